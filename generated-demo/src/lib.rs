@@ -1,0 +1,1 @@
+//! Kernels generated at compile time by `kingen-macros`.

@@ -1,0 +1,38 @@
+//! The one precedence table every printer shares, and the one rule for parentheses.
+
+use crate::sym::Expr;
+
+/// Binding strength: a child binding more loosely than its context needs parentheses.
+pub const SUM: u8 = 1;
+/// A unary minus binds like a product.
+pub const NEG: u8 = 2;
+/// Products and quotients.
+pub const PRODUCT: u8 = 3;
+/// Powers.
+pub const POWER: u8 = 4;
+/// Atoms and calls.
+pub const ATOM: u8 = 5;
+
+/// The precedence of an expression's top node.
+#[must_use]
+pub fn of(e: &Expr) -> u8 {
+    match e {
+        Expr::Add(_) => SUM,
+        Expr::Neg(_) => NEG,
+        Expr::Num(q) if q.is_negative() => NEG,
+        Expr::Num(q) if !q.is_integer() => PRODUCT,
+        Expr::Mul(_) | Expr::Div(..) => PRODUCT,
+        Expr::Pow(..) => POWER,
+        _ => ATOM,
+    }
+}
+
+/// `text` in parentheses when `e` binds more loosely than `context`.
+#[must_use]
+pub fn parenthesize(e: &Expr, context: u8, text: String, open: &str, close: &str) -> String {
+    if of(e) < context {
+        format!("{open}{text}{close}")
+    } else {
+        text
+    }
+}

@@ -1,0 +1,225 @@
+//! Printing expressions as text (the seed notation, parseable back) and as LaTeX (lecture-note notation).
+//!
+//! One printer serves both notations: the structure (signs, parentheses, precedence) is shared and only the
+//! leaves and operators differ, so the two can never disagree about what an expression is.
+
+use super::precedence::{parenthesize, ATOM, POWER, PRODUCT, SUM};
+use crate::sym::{Angle, Expr, Func, Name, Q};
+
+/// Which notation to print in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Notation {
+    /// `c1*(a2*c2 + a3*c23) - s1*d2`: one line, `*` for products, parseable by [`crate::sym::parse`].
+    Text,
+    /// `c_{1} (a_{2} c_{2} + a_{3} c_{23}) - s_{1} d_{2}` for amsmath.
+    Latex,
+}
+
+/// A printer: a notation and the names of program variables.
+pub struct Printer<'a> {
+    /// The notation.
+    pub notation: Notation,
+    /// The printed name of program variable `i`.
+    pub var_name: &'a dyn Fn(usize) -> String,
+}
+
+fn default_var_name(i: usize) -> String {
+    format!("t{i}")
+}
+
+/// `e` in the text notation.
+#[must_use]
+pub fn text(e: &Expr) -> String {
+    Printer { notation: Notation::Text, var_name: &default_var_name }.print(e)
+}
+
+/// `e` in LaTeX.
+#[must_use]
+pub fn latex(e: &Expr) -> String {
+    Printer { notation: Notation::Latex, var_name: &default_var_name }.print(e)
+}
+
+const GREEK: [&str; 24] = [
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu", "nu", "xi",
+    "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi", "omega", "varphi",
+];
+
+/// A symbol in LaTeX: `a2 -> a_{2}`, `lc1 -> l_{c1}`, `alpha1 -> \alpha_{1}`, `qd2 -> \dot{q}_{2}`.
+#[must_use]
+pub fn latex_name(n: &str) -> String {
+    if let Some(hash) = n.strip_prefix('#') {
+        return hash.replace("pi", "\\pi");
+    }
+    for (prefix, accent) in [("qdd", "\\ddot{q}"), ("qd", "\\dot{q}")] {
+        if let Some(d) = n.strip_prefix(prefix) {
+            if !d.is_empty() && d.bytes().all(|b| b.is_ascii_digit()) {
+                return format!("{accent}_{{{d}}}");
+            }
+        }
+    }
+    let head_len = n.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+    let (head, digits) = n.split_at(head_len);
+    let head = head.trim_end_matches('_');
+    if let Some(g) = GREEK.iter().find(|g| **g == head) {
+        return if digits.is_empty() { format!("\\{g}") } else { format!("\\{g}_{{{digits}}}") };
+    }
+    if head.len() <= 1 {
+        return if digits.is_empty() { head.to_string() } else { format!("{head}_{{{digits}}}") };
+    }
+    let (first, rest) = head.split_at(1);
+    format!("{first}_{{{rest}{digits}}}")
+}
+
+impl Printer<'_> {
+    /// Prints an expression.
+    #[must_use]
+    pub fn print(&self, e: &Expr) -> String {
+        let latex = self.notation == Notation::Latex;
+        match e {
+            Expr::Num(q) => self.number(q),
+            Expr::Sym(n) => self.name(*n),
+            Expr::Cos(a) => self.trig("c", "cos", a),
+            Expr::Sin(a) => self.trig("s", "sin", a),
+            Expr::Var(i) => (self.var_name)(*i),
+            Expr::Add(ts) => {
+                let mut out = String::new();
+                for (i, t) in ts.iter().enumerate() {
+                    let (neg, body) = split_sign(t);
+                    let body_text = parenthesize(&body, SUM + 1, self.print(&body), "(", ")");
+                    match (i, neg) {
+                        (0, false) => out.push_str(&body_text),
+                        (0, true) => {
+                            out.push('-');
+                            out.push_str(&parenthesize(&body, PRODUCT, self.print(&body), "(", ")"));
+                        }
+                        (_, false) => {
+                            out.push_str(" + ");
+                            out.push_str(&body_text);
+                        }
+                        (_, true) => {
+                            out.push_str(" - ");
+                            out.push_str(&body_text);
+                        }
+                    }
+                }
+                out
+            }
+            Expr::Mul(fs) => {
+                let parts: Vec<String> = fs
+                    .iter()
+                    .map(|f| {
+                        let ctx = if matches!(f, Expr::Num(q) if !q.is_integer()) { ATOM } else { PRODUCT };
+                        parenthesize(f, ctx, self.print(f), "(", ")")
+                    })
+                    .collect();
+                if latex {
+                    let mut out = String::new();
+                    for (i, p) in parts.iter().enumerate() {
+                        if i > 0 {
+                            let starts_numeric = p.starts_with(|c: char| c.is_ascii_digit());
+                            out.push_str(if starts_numeric { " \\cdot " } else { " " });
+                        }
+                        out.push_str(p);
+                    }
+                    out
+                } else {
+                    parts.join("*")
+                }
+            }
+            Expr::Neg(x) => format!("-{}", parenthesize(x, PRODUCT, self.print(x), "(", ")")),
+            Expr::Pow(b, k) => {
+                let base = parenthesize(b, ATOM, self.print(b), "(", ")");
+                match (latex, *k < 0) {
+                    (true, _) => format!("{base}^{{{k}}}"),
+                    (false, false) => format!("{base}^{k}"),
+                    (false, true) => format!("{base}^({k})"),
+                }
+            }
+            Expr::Div(a, b) => {
+                if latex {
+                    format!("\\frac{{{}}}{{{}}}", self.print(a), self.print(b))
+                } else {
+                    format!(
+                        "{}/{}",
+                        parenthesize(a, PRODUCT, self.print(a), "(", ")"),
+                        parenthesize(b, POWER, self.print(b), "(", ")")
+                    )
+                }
+            }
+            Expr::Call(f, args) => {
+                let args_text: Vec<String> = args.iter().map(|a| self.print(a)).collect();
+                match (latex, f) {
+                    (false, _) => format!("{}({})", f.name(), args_text.join(", ")),
+                    (true, Func::Sqrt) => format!("\\sqrt{{{}}}", args_text[0]),
+                    (true, Func::Abs) => format!("\\left|{}\\right|", args_text[0]),
+                    (true, Func::Atan2) => format!("\\operatorname{{atan2}}\\left({}\\right)", args_text.join(", ")),
+                    (true, Func::Cos | Func::Sin) => format!("\\{}\\left({}\\right)", f.name(), args_text[0]),
+                }
+            }
+        }
+    }
+
+    fn number(&self, q: &Q) -> String {
+        if self.notation == Notation::Latex && !q.is_integer() {
+            let (n, d) = q.parts();
+            let sign = if q.is_negative() { "-" } else { "" };
+            return format!("{sign}\\frac{{{}}}{{{d}}}", n.magnitude());
+        }
+        q.to_string()
+    }
+
+    fn name(&self, n: Name) -> String {
+        match self.notation {
+            Notation::Text => n.as_str().trim_start_matches('#').to_string(),
+            Notation::Latex => latex_name(n.as_str()),
+        }
+    }
+
+    fn trig(&self, short: &str, long: &str, a: &Angle) -> String {
+        let latex = self.notation == Notation::Latex;
+        if let Some(d) = a.joint_digits() {
+            return if latex { format!("{short}_{{{d}}}") } else { format!("{short}{d}") };
+        }
+        let mut arg = String::new();
+        for (i, (n, k)) in a.terms().iter().enumerate() {
+            let name = self.name(*n);
+            let mag = k.unsigned_abs();
+            let coef = if mag == 1 { String::new() } else if latex { format!("{mag} ") } else { format!("{mag}*") };
+            match (i, *k < 0) {
+                (0, false) => arg.push_str(&format!("{coef}{name}")),
+                (0, true) => arg.push_str(&format!("-{coef}{name}")),
+                (_, false) => arg.push_str(&format!(" + {coef}{name}")),
+                (_, true) => arg.push_str(&format!(" - {coef}{name}")),
+            }
+        }
+        if latex {
+            format!("\\{long}\\left({arg}\\right)")
+        } else {
+            format!("{long}({arg})")
+        }
+    }
+}
+
+/// Splits a leading minus off a term: `-x -> (true, x)`, `-3 -> (true, 3)`.
+fn split_sign(e: &Expr) -> (bool, Expr) {
+    match e {
+        Expr::Neg(x) => (true, (**x).clone()),
+        Expr::Num(q) if q.is_negative() => (true, Expr::Num(-q.clone())),
+        _ => (false, e.clone()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn latex_names() {
+        assert_eq!(latex_name("a2"), "a_{2}");
+        assert_eq!(latex_name("lc1"), "l_{c1}");
+        assert_eq!(latex_name("alpha"), "\\alpha");
+        assert_eq!(latex_name("theta3"), "\\theta_{3}");
+        assert_eq!(latex_name("qd2"), "\\dot{q}_{2}");
+        assert_eq!(latex_name("g"), "g");
+    }
+}

@@ -1,0 +1,175 @@
+//! Branch-free, allocation-free, dependency-free `sincos` for generated kernels.
+//!
+//! This file is self-contained on purpose: its source text is also pasted
+//! verbatim into generated `no_std` modules. It uses only `core` arithmetic and
+//! bit operations (`to_bits`/`from_bits`), has no `if`/`match`/loops, and every
+//! private item carries a `sincos_`/`SINCOS_` prefix to avoid name clashes.
+//!
+//! # Method
+//!
+//! 1. **Quadrant:** `k = round(x * 2/pi)` via the magic-constant trick: adding
+//!    `1.5 * 2^52` forces the fraction bits out of the significand under
+//!    round-to-nearest-even, so `t - 1.5*2^52` is `k` as an `f64` and the low
+//!    two bits of `t.to_bits()` are `k mod 4` (two's complement for `k < 0`).
+//! 2. **Cody–Waite reduction:** `r = x - k*pi/2` with pi/2 split as in fdlibm's
+//!    `__ieee754_rem_pio2`: three 33-bit parts (`k * part` is exact for
+//!    `|k| < 2^20`) plus a 53-bit tail, i.e. ~150 bits of pi/2. Each
+//!    subtraction is exact (Sterbenz) whenever cancellation is heavy, so `r` is
+//!    accurate to a few units of 2^-53 *relative to `r`* even for the doubles
+//!    closest to multiples of pi/2 (the fourth part is what keeps those worst
+//!    cases, `|r| ~ 2^-60`, within 1 ulp; it costs one mul and one sub).
+//! 3. **Kernels:** on `[-pi/4, pi/4]`, fdlibm's `__kernel_sin` /
+//!    `__kernel_cos` minimax polynomials (degree 13 odd / degree 14 even, error
+//!    below 2^-58 relative), with the `w = 1 - z/2` compensation for cos.
+//!    The `f32` variant uses FreeBSD's shorter `__kernel_sindf` /
+//!    `__kernel_cosdf` (evaluated in `f64`, error below 2^-34).
+//! 4. **Quadrant fix-up:** `(sin, cos)` of `x` is
+//!    `(s, c), (c, -s), (-s, -c), (-c, s)` for `k mod 4 = 0..3`: the swap is
+//!    an integer bit-mask select on the bit patterns and the negations are
+//!    sign-bit xors, so the whole function is straight-line code.
+//!
+//! No `f64::mul_add` is used (it is `std`-only), so every product is rounded;
+//! the error budgets above account for that.
+
+/// `1.5 * 2^52`: adding then subtracting it rounds an `f64` of magnitude
+/// `< 2^51` to the nearest integer (ties to even), leaving the integer in
+/// the low significand bits.
+const SINCOS_ROUND_MAGIC: f64 = 6755399441055744.0;
+/// `2/pi` rounded to `f64`.
+const SINCOS_INV_PIO2: f64 = core::f64::consts::FRAC_2_PI;
+/// First 33 bits of pi/2 (`0x3FF921FB_54400000`).
+const SINCOS_PIO2_1: f64 = 1.5707963267341256;
+/// Next 33 bits of pi/2 (`0x3DD0B461_1A600000`).
+const SINCOS_PIO2_2: f64 = 6.077100506303966e-11;
+/// Next 33 bits of pi/2 (`0x3BA3198A_2E000000`).
+const SINCOS_PIO2_3: f64 = 2.0222662487111665e-21;
+/// pi/2 minus the three parts above, rounded to `f64` (`0x397B839A_252049C1`).
+const SINCOS_PIO2_3T: f64 = 8.4784276603689e-32;
+/// Sign bit of an `f64`.
+const SINCOS_SIGN_64: u64 = 1 << 63;
+/// pi/2 minus [`SINCOS_PIO2_1`], rounded to `f64` (two-part split for `f32`).
+const SINCOS_PIO2_1T: f64 = 6.077100506506192e-11;
+
+/// Sine and cosine of `x` (radians), returned as `(sin x, cos x)`.
+///
+/// Branch-free straight-line code (Cody–Waite reduction by pi/2 with a
+/// 33/33/33/53-bit split of pi/2, fdlibm minimax kernels, bit-mask quadrant
+/// fix-up); see the module docs.
+///
+/// Accuracy:
+/// * `|x| <= 1e4` (documented and tested range): within 2 ulp of
+///   `std`'s `f64::sin` / `f64::cos` and within `1e-15` absolute (measured
+///   max: 1 ulp). `sincos_f64(-0.0) == (-0.0, 1.0)`; tiny and subnormal `x`
+///   give `(x, 1.0)`.
+/// * `|x| < 2^20 * pi/2 ~= 1.6e6`: the reduction stays exact in the same way,
+///   so about the same accuracy.
+/// * `1.6e6 <= |x| <= 1e9` (and beyond, up to `~2^51 * pi/2 ~= 3.5e15`): results
+///   are finite and `|sin|, |cos| <~ 1`, but the absolute error grows like
+///   `|x| * 2^-53` (e.g. `~1e-7` at `1e9`) because `k * pi/2` is no longer
+///   exact.
+/// * `|x| >~ 3.5e15`: the quadrant rounding breaks down and the result is
+///   meaningless (may be NaN or infinite). NaN or infinite `x` gives NaN.
+#[inline(always)]
+pub fn sincos_f64(x: f64) -> (f64, f64) {
+    // Quadrant: k = round(x * 2/pi); q = k mod 4 from the low bits.
+    let t = x * SINCOS_INV_PIO2 + SINCOS_ROUND_MAGIC;
+    let q = t.to_bits();
+    let k = t - SINCOS_ROUND_MAGIC;
+
+    // Cody–Waite: x - k*pi/2 = r + y as a double-double. For |k| < 2^20 every
+    // `k * part` below is exact and `x - k*P1` is exact (Sterbenz); each later
+    // subtraction either is exact (heavy cancellation) or satisfies the
+    // Fast2Sum precondition, so `e1`, `e2` are its exact rounding errors.
+    let y1 = x - k * SINCOS_PIO2_1;
+    let a2 = k * SINCOS_PIO2_2;
+    let r1 = y1 - a2;
+    let e1 = (y1 - r1) - a2;
+    let a3 = k * SINCOS_PIO2_3;
+    let r = r1 - a3;
+    let e2 = (r1 - r) - a3;
+    let y = (e1 + e2) - k * SINCOS_PIO2_3T;
+
+    // fdlibm __kernel_sin(r, y): |sin(r)/r - poly| < 2^-58 on [-pi/4, pi/4].
+    let z = r * r;
+    let w = z * z;
+    let sp = 0.00833333333332249
+        + z * (-0.0001984126982985795 + z * 2.7557313707070068e-06)
+        + z * w * (-2.5050760253406863e-08 + z * 1.58969099521155e-10);
+    let v = z * r;
+    let s = r - ((z * (0.5 * y - v * sp) - y) - v * -0.16666666666666632);
+    // sin(r) has the sign of r; OR-ing r's sign bit only matters for r = -0.0
+    // (where the polynomial alone would return +0.0).
+    let s = f64::from_bits(s.to_bits() | (r.to_bits() & SINCOS_SIGN_64));
+
+    // fdlibm __kernel_cos(r, y): |cos(r) - poly| < 2^-58.
+    let cp = z
+        * (0.0416666666666666
+            + z * (-0.001388888888887411 + z * 2.480158728947673e-05))
+        + w * w
+            * (-2.7557314351390663e-07
+                + z * (2.087572321298175e-09 + z * -1.1359647557788195e-11));
+    let hz = 0.5 * z;
+    let one_m_hz = 1.0 - hz;
+    let c = one_m_hz + (((1.0 - one_m_hz) - hz) + (z * cp - r * y));
+
+    // Quadrant fix-up: swap on odd q, negate sin for q in {2,3}, cos for {1,2}.
+    let swap = 0u64.wrapping_sub(q & 1);
+    let sb = s.to_bits();
+    let cb = c.to_bits();
+    let sin_bits = ((sb & !swap) | (cb & swap)) ^ ((q & 2) << 62);
+    let cos_bits = ((cb & !swap) | (sb & swap)) ^ ((q.wrapping_add(1) & 2) << 62);
+    (f64::from_bits(sin_bits), f64::from_bits(cos_bits))
+}
+
+/// Sine and cosine of `x` (radians), returned as `(sin x, cos x)`.
+///
+/// Computed internally in `f64` (then rounded once to `f32`): on scalar
+/// hardware `f64` arithmetic costs the same as `f32`, and the extra precision
+/// makes a two-part (33 + 53-bit) Cody–Waite reduction exact enough and lets
+/// short FreeBSD `__kernel_sindf`/`__kernel_cosdf` polynomials (error below
+/// 2^-34) deliver a nearly correctly rounded `f32`, with none of the
+/// cancellation headaches of an all-`f32` reduction. Same branch-free
+/// structure as [`sincos_f64`].
+///
+/// Accuracy:
+/// * `|x| <= 1e4` (documented and tested range): within 2 ulp of
+///   `(x as f64).sin() as f32` / `.cos()` (measured max: 1 ulp).
+///   `sincos_f32(-0.0) == (-0.0, 1.0)`; tiny and subnormal `x` give `(x, 1.0)`.
+/// * `|x| < 2^20 * pi/2 ~= 1.6e6`: about the same accuracy.
+/// * `1.6e6 <= |x| <= 1e9` (and beyond, up to `~3.5e15`): finite results with
+///   `|sin|, |cos| <~ 1`, absolute error growing like `|x| * 2^-53`
+///   (still far below one `f32` ulp of the result at `1e9`... rarely more).
+/// * `|x| >~ 3.5e15`: meaningless (may be NaN or infinite); NaN/inf give NaN.
+#[inline(always)]
+pub fn sincos_f32(x: f32) -> (f32, f32) {
+    let xd = x as f64;
+    let t = xd * SINCOS_INV_PIO2 + SINCOS_ROUND_MAGIC;
+    let q = t.to_bits();
+    let k = t - SINCOS_ROUND_MAGIC;
+
+    // Two-part Cody–Waite in f64: error ~ |k| * 2^-87, ample for f32.
+    let r = xd - k * SINCOS_PIO2_1;
+    let r = r - k * SINCOS_PIO2_1T;
+
+    // FreeBSD __kernel_sindf: |sin(r)/r - poly| < 2^-37.5.
+    let z = r * r;
+    let w = z * z;
+    let v = z * r;
+    let s = (r + v * (-0.16666666641626524 + z * 0.008333329385889463))
+        + v * w * (-0.00019839334836096632 + z * 2.718311493989822e-06);
+    // FreeBSD __kernel_cosdf: |cos(r) - poly| < 2^-34.1.
+    let c = ((1.0 + z * -0.499999997251031) + w * 0.04166662332373906)
+        + (w * z) * (-0.001388676377460993 + z * 2.439044879627741e-05);
+
+    // Keep sin(-0.0) = -0.0 (sin(r) has the sign of r).
+    let s = f64::from_bits(s.to_bits() | (r.to_bits() & SINCOS_SIGN_64));
+    let s = s as f32;
+    let c = c as f32;
+    let q = q as u32;
+    let swap = 0u32.wrapping_sub(q & 1);
+    let sb = s.to_bits();
+    let cb = c.to_bits();
+    let sin_bits = ((sb & !swap) | (cb & swap)) ^ ((q & 2) << 30);
+    let cos_bits = ((cb & !swap) | (sb & swap)) ^ ((q.wrapping_add(1) & 2) << 30);
+    (f32::from_bits(sin_bits), f32::from_bits(cos_bits))
+}

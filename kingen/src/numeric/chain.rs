@@ -1,0 +1,202 @@
+//! The kinematic chain: DH link transforms, the frames of every link, and where each joint's axis lies.
+
+use nalgebra::{Matrix4, Vector3};
+
+use super::model::NumRobot;
+use crate::robot::{Convention, JointKind};
+
+fn rot_x(angle: f64) -> Matrix4<f64> {
+    Matrix4::new_rotation(Vector3::x() * angle)
+}
+
+fn rot_z(angle: f64) -> Matrix4<f64> {
+    Matrix4::new_rotation(Vector3::z() * angle)
+}
+
+fn trans_x(distance: f64) -> Matrix4<f64> {
+    Matrix4::new_translation(&Vector3::new(distance, 0.0, 0.0))
+}
+
+fn trans_z(distance: f64) -> Matrix4<f64> {
+    Matrix4::new_translation(&Vector3::new(0.0, 0.0, distance))
+}
+
+/// The transform `A_{i+1}` of row `i` (0-based index into `robot.joints`) at joint value `qi`.
+///
+/// Standard: `Rotz(theta) Transz(d) Transx(a) Rotx(alpha)`; modified: `Transx(a) Rotx(alpha) Transz(d)
+/// Rotz(theta)`. A revolute joint uses `theta = qi + offset`, a prismatic one `d = qi + offset`.
+///
+/// # Panics
+/// If `i` is not a row of the table.
+#[must_use]
+pub fn link_transform(robot: &NumRobot, i: usize, qi: f64) -> Matrix4<f64> {
+    let joint = &robot.joints[i];
+    let (theta, d) = match joint.kind {
+        JointKind::Revolute => (qi + joint.offset, joint.d),
+        JointKind::Prismatic => (joint.theta, qi + joint.offset),
+    };
+    match robot.convention {
+        Convention::Standard => rot_z(theta) * trans_z(d) * trans_x(joint.a) * rot_x(joint.alpha),
+        Convention::Modified => trans_x(joint.a) * rot_x(joint.alpha) * trans_z(d) * rot_z(theta),
+    }
+}
+
+/// The world pose of every link frame: entry `k` is `base * A_1 * .. * A_{k+1}` (frames 1..n, no tool).
+///
+/// # Panics
+/// If `q` does not have one value per joint.
+#[must_use]
+pub fn fk_all(robot: &NumRobot, q: &[f64]) -> Vec<Matrix4<f64>> {
+    assert_eq!(q.len(), robot.dof(), "one joint value per joint");
+    let mut pose = robot.base;
+    q.iter()
+        .enumerate()
+        .map(|(i, &qi)| {
+            pose *= link_transform(robot, i, qi);
+            pose
+        })
+        .collect()
+}
+
+/// The world pose of the tool: `base * A_1 * .. * A_n * tool`.
+///
+/// # Panics
+/// If `q` does not have one value per joint.
+#[must_use]
+pub fn fk(robot: &NumRobot, q: &[f64]) -> Matrix4<f64> {
+    let flange = fk_all(robot, q).last().copied().unwrap_or(robot.base);
+    flange * robot.tool
+}
+
+/// Where a joint moves, in world coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointAxis {
+    /// Unit direction of the joint's z axis.
+    pub z: Vector3<f64>,
+    /// A point on the axis: the origin of the frame whose z axis it is.
+    pub origin: Vector3<f64>,
+}
+
+/// The axis of every joint, given the link frames from [`fk_all`].
+///
+/// Standard DH moves joint `i` about the z axis of frame `i-1` (frame 0 being `base`); modified DH about the
+/// z axis of frame `i`. This is the only place the numeric path cares about the convention besides
+/// [`link_transform`].
+#[must_use]
+pub fn joint_axes(robot: &NumRobot, frames: &[Matrix4<f64>]) -> Vec<JointAxis> {
+    let axis_of = |frame: &Matrix4<f64>| JointAxis {
+        z: frame.fixed_view::<3, 1>(0, 2).into_owned(),
+        origin: frame.fixed_view::<3, 1>(0, 3).into_owned(),
+    };
+    (0..frames.len())
+        .map(|k| match robot.convention {
+            Convention::Standard if k == 0 => axis_of(&robot.base),
+            Convention::Standard => axis_of(&frames[k - 1]),
+            Convention::Modified => axis_of(&frames[k]),
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use approx::assert_relative_eq;
+    use nalgebra::Matrix4;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::numeric::test_arms::{
+        planar_2r, planar_2r_modified, random_arm, random_q, ALL_REVOLUTE,
+    };
+
+    #[test]
+    fn planar_2r_position_is_the_textbook_one() {
+        let (l1, l2) = (0.7, 0.4);
+        let robot = planar_2r(l1, l2);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        for _ in 0..20 {
+            let q = [rng.gen_range(-3.0..3.0), rng.gen_range(-3.0..3.0)];
+            let t = fk(&robot, &q);
+            assert_relative_eq!(
+                t[(0, 3)],
+                l1 * q[0].cos() + l2 * (q[0] + q[1]).cos(),
+                epsilon = 1e-12
+            );
+            assert_relative_eq!(
+                t[(1, 3)],
+                l1 * q[0].sin() + l2 * (q[0] + q[1]).sin(),
+                epsilon = 1e-12
+            );
+            assert_relative_eq!(t[(2, 3)], 0.0, epsilon = 1e-12);
+            // Both conventions describe the same physical arm.
+            assert_relative_eq!(t, fk(&planar_2r_modified(l1, l2), &q), epsilon = 1e-12);
+        }
+    }
+
+    #[test]
+    fn link_transforms_match_the_closed_forms() {
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        for convention in [Convention::Standard, Convention::Modified] {
+            let robot = random_arm(
+                &mut rng,
+                convention,
+                &[JointKind::Revolute, JointKind::Prismatic],
+            );
+            for (i, qi) in [(0, 0.3), (1, -0.8)] {
+                let j = &robot.joints[i];
+                let (th, d, a, al) = match j.kind {
+                    JointKind::Revolute => (qi + j.offset, j.d, j.a, j.alpha),
+                    JointKind::Prismatic => (j.theta, qi + j.offset, j.a, j.alpha),
+                };
+                let (ct, st, ca, sa) = (th.cos(), th.sin(), al.cos(), al.sin());
+                #[rustfmt::skip]
+                let expected = match convention {
+                    Convention::Standard => Matrix4::new(
+                        ct, -st * ca,  st * sa, a * ct,
+                        st,  ct * ca, -ct * sa, a * st,
+                        0.0,      sa,       ca,      d,
+                        0.0,     0.0,      0.0,    1.0),
+                    Convention::Modified => Matrix4::new(
+                        ct,      -st,      0.0,       a,
+                        st * ca, ct * ca,  -sa, -sa * d,
+                        st * sa, ct * sa,   ca,  ca * d,
+                        0.0,     0.0,      0.0,     1.0),
+                };
+                assert_relative_eq!(link_transform(&robot, i, qi), expected, epsilon = 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn ignored_parameters_are_ignored() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let robot = random_arm(
+            &mut rng,
+            Convention::Standard,
+            &[JointKind::Revolute, JointKind::Prismatic],
+        );
+        let mut changed = robot.clone();
+        changed.joints[0].theta += 1.0; // revolute: theta comes from q
+        changed.joints[1].d += 1.0; // prismatic: d comes from q
+        let q = [0.4, 0.2];
+        assert_relative_eq!(fk(&robot, &q), fk(&changed, &q), epsilon = 1e-14);
+        changed.joints[0].offset += 0.1;
+        assert!((fk(&robot, &q) - fk(&changed, &q)).norm() > 1e-3);
+    }
+
+    #[test]
+    fn fk_is_base_times_links_times_tool() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for convention in [Convention::Standard, Convention::Modified] {
+            let robot = random_arm(&mut rng, convention, &ALL_REVOLUTE);
+            let q = random_q(&mut rng, 6);
+            let frames = fk_all(&robot, &q);
+            let mut pose = robot.base;
+            for (i, frame) in frames.iter().enumerate() {
+                pose *= link_transform(&robot, i, q[i]);
+                assert_relative_eq!(*frame, pose, epsilon = 1e-12);
+            }
+            assert_relative_eq!(fk(&robot, &q), pose * robot.tool, epsilon = 1e-12);
+        }
+    }
+}

@@ -1,0 +1,21 @@
+//! The plain numeric reference path: forward kinematics, Jacobians, inverse dynamics, mass matrix and
+//! damped-least-squares IK in `f64` with nalgebra.
+//!
+//! Nothing here is clever on purpose. Every symbolic closed form is checked against these functions and every
+//! generated kernel is benchmarked against them, so they favour being obviously right over being fast:
+//! everything is computed in world coordinates from the frames of [`fk_all`], which also makes the code
+//! indifferent to the DH convention.
+
+mod chain;
+mod dynamics;
+mod ik;
+mod jacobian;
+mod model;
+#[cfg(test)]
+mod test_arms;
+
+pub use chain::{fk, fk_all, joint_axes, link_transform, JointAxis};
+pub use dynamics::{coriolis_torques, gravity_torques, mass_matrix, rnea};
+pub use ik::{dls_ik, DlsOptions, DlsResult};
+pub use jacobian::{jacobian, manipulability_det, JacobianFrame};
+pub use model::{NumJoint, NumRobot};

@@ -1,0 +1,86 @@
+//! The Denavit–Hartenberg model: conventions, joint kinds, and a robot whose every parameter is an expression.
+
+use crate::sym::{Expr, Name};
+
+/// Which DH convention a table is written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Convention {
+    /// `A_i = Rotz(theta_i) Transz(d_i) Transx(a_i) Rotx(alpha_i)`.
+    Standard,
+    /// Craig's modified DH: `A_i = Transx(a_{i-1}) Rotx(alpha_{i-1}) Transz(d_i) Rotz(theta_i)`; row `i` holds
+    /// `a_{i-1}` and `alpha_{i-1}`.
+    Modified,
+}
+
+/// Whether a joint turns or slides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    /// `theta = q_i + offset`.
+    Revolute,
+    /// `d = q_i + offset`.
+    Prismatic,
+}
+
+/// Mass, centre of mass (link frame) and inertia tensor `[Ixx, Iyy, Izz, Ixy, Iyz, Ixz]` about the centre of
+/// mass, in the link frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inertial {
+    /// Mass of the link.
+    pub mass: Expr,
+    /// Centre of mass in the link's frame.
+    pub com: [Expr; 3],
+    /// `[Ixx, Iyy, Izz, Ixy, Iyz, Ixz]` about the centre of mass, in the link's frame.
+    pub inertia: [Expr; 6],
+}
+
+/// One row of a DH table. For a revolute joint `theta` is ignored in favour of `q_i + offset`, for a prismatic
+/// one `d` is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// Link length (`a_{i-1}` in the modified convention).
+    pub a: Expr,
+    /// Link twist (`alpha_{i-1}` in the modified convention).
+    pub alpha: Expr,
+    /// Link offset.
+    pub d: Expr,
+    /// Joint angle.
+    pub theta: Expr,
+    /// Constant added to the joint variable.
+    pub offset: Expr,
+    /// Inertial data, when given.
+    pub inertial: Option<Inertial>,
+}
+
+/// A serial arm: a DH table, optional fixed base and tool transforms, gravity.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot {
+    /// Short name, such as `puma560`.
+    pub name: String,
+    /// One line saying what the arm is.
+    pub description: String,
+    /// The convention of the table.
+    pub convention: Convention,
+    /// The rows, base to tip.
+    pub joints: Vec<Joint>,
+    /// Gravity in the base frame.
+    pub gravity: [Expr; 3],
+    /// A fixed transform before joint 1 (row-major 4x4).
+    pub base: Option<[[Expr; 4]; 4]>,
+    /// A fixed transform after the last joint (row-major 4x4).
+    pub tool: Option<[[Expr; 4]; 4]>,
+}
+
+impl Robot {
+    /// The number of joints.
+    #[must_use]
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+    /// The joint variables `q1 .. qn`.
+    #[must_use]
+    pub fn joint_names(&self) -> Vec<Name> {
+        (1..=self.dof()).map(Name::joint).collect()
+    }
+}

@@ -1,0 +1,28 @@
+//! The algebra, knowing nothing of robots.
+//!
+//! - [`Q`]: exact rationals of any size; [`Name`]: symbol names.
+//! - [`Poly`]: sparse polynomials over any atom; [`TrigPoly`]: the canonical algebra of symbols and `cos`/`sin`
+//!   of single angles with `s^2 + c^2 = 1` applied, whose `==` decides equality exactly.
+//! - [`Expr`]: general expression trees (division, `sqrt`, `atan2`), [`parse`]d from and printed to text.
+//! - presentation: [`present`] (angle-sum compaction and factoring), [`Program`] (common subexpressions), [`OpCount`].
+
+mod expr;
+pub(crate) mod name;
+mod ops;
+mod parse;
+mod poly;
+mod present;
+mod program;
+mod rational;
+pub(crate) mod trig;
+
+pub use crate::emit::text;
+pub use expr::{Angle, Expr, Func};
+pub use name::Name;
+pub use ops::OpCount;
+pub use parse::{parse, ParseError};
+pub use poly::{Mono, Poly};
+pub use present::{compact, factor, present, to_display, DAtom, DPoly};
+pub use program::{Output, Program};
+pub use rational::Q;
+pub use trig::{pi_name, Atom, TrigPoly};

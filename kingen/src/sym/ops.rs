@@ -1,0 +1,105 @@
+//! Counting the arithmetic an expression or a straight-line program costs.
+
+use super::{Expr, Func};
+use std::fmt;
+use std::ops::{Add, AddAssign};
+
+/// Operation counts. A negated term of a sum is a subtraction (counted under `adds`); a lone negation under
+/// `negs`. `cos`/`sin` atoms such as `c23` are leaves (their cost is the program's, see `sincos` in a program).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCount {
+    /// Additions and subtractions.
+    pub adds: usize,
+    /// Multiplications.
+    pub muls: usize,
+    /// Divisions.
+    pub divs: usize,
+    /// Negations that are not part of a subtraction.
+    pub negs: usize,
+    /// Calls of `sin`, `cos` or a combined `sin_cos`.
+    pub trig: usize,
+    /// Square roots, `atan2`, `abs`.
+    pub other: usize,
+}
+
+impl OpCount {
+    /// All arithmetic operations (adds, muls, divs), the figure compared against a hand derivation.
+    #[must_use]
+    pub fn arithmetic(&self) -> usize {
+        self.adds + self.muls + self.divs
+    }
+    /// The count for one expression.
+    #[must_use]
+    pub fn of(e: &Expr) -> OpCount {
+        let mut c = OpCount::default();
+        count(e, &mut c, false);
+        c
+    }
+}
+
+fn count(e: &Expr, c: &mut OpCount, in_sum: bool) {
+    match e {
+        Expr::Num(_) | Expr::Sym(_) | Expr::Cos(_) | Expr::Sin(_) | Expr::Var(_) => {}
+        Expr::Add(ts) => {
+            c.adds += ts.len() - 1;
+            for (i, t) in ts.iter().enumerate() {
+                // a negated term after the first is a subtraction; the first one a negation
+                count(t, c, i > 0);
+            }
+        }
+        Expr::Mul(fs) => {
+            c.muls += fs.len() - 1;
+            fs.iter().for_each(|f| count(f, c, false));
+        }
+        Expr::Neg(x) => {
+            if !in_sum {
+                c.negs += 1;
+            }
+            count(x, c, false);
+        }
+        Expr::Pow(b, e) => {
+            c.muls += e.unsigned_abs().saturating_sub(1) as usize;
+            if *e < 0 {
+                c.divs += 1;
+            }
+            count(b, c, false);
+        }
+        Expr::Div(a, b) => {
+            c.divs += 1;
+            count(a, c, false);
+            count(b, c, false);
+        }
+        Expr::Call(f, args) => {
+            match f {
+                Func::Cos | Func::Sin => c.trig += 1,
+                _ => c.other += 1,
+            }
+            args.iter().for_each(|a| count(a, c, false));
+        }
+    }
+}
+
+impl Add for OpCount {
+    type Output = OpCount;
+    fn add(self, o: OpCount) -> OpCount {
+        OpCount {
+            adds: self.adds + o.adds,
+            muls: self.muls + o.muls,
+            divs: self.divs + o.divs,
+            negs: self.negs + o.negs,
+            trig: self.trig + o.trig,
+            other: self.other + o.other,
+        }
+    }
+}
+impl AddAssign for OpCount {
+    fn add_assign(&mut self, o: OpCount) {
+        *self = *self + o;
+    }
+}
+
+impl fmt::Display for OpCount {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} mul, {} add, {} div, {} neg, {} trig, {} other", self.muls, self.adds, self.divs, self.negs, self.trig, self.other)
+    }
+}

@@ -1,0 +1,310 @@
+//! Presentation: from the canonical (expanded) form to the compact form a textbook prints.
+//!
+//! Two passes, each an exact identity:
+//! - [`compact`]: angle-sum compaction, `c2 c3 - s2 s3 -> c23`, `s23 c4 + c23 s4 -> s234`, and differences
+//!   `c2 c3 + s2 s3 -> cos(q2 - q3)`, applied until no pair of terms matches;
+//! - [`factor`]: a multivariate Horner scheme that pulls out the atom shared by most terms, trying the few most
+//!   shared atoms at each level and keeping the form with the fewest operations.
+
+use super::{Angle, Atom, Expr, Mono, Name, OpCount, Poly, TrigPoly, Q};
+use std::cmp::Ordering;
+use std::collections::HashMap;
+
+/// An atom of the presentation layer: a symbol, or `cos`/`sin` of an angle combination.
+#[derive(Clone, PartialEq, Eq, Hash, Debug)]
+pub enum DAtom {
+    /// A symbol.
+    Sym(Name),
+    /// `cos` of an angle combination.
+    Cos(Angle),
+    /// `sin` of an angle combination.
+    Sin(Angle),
+}
+
+impl DAtom {
+    fn angle(&self) -> Option<&Angle> {
+        match self {
+            DAtom::Sym(_) => None,
+            DAtom::Cos(a) | DAtom::Sin(a) => Some(a),
+        }
+    }
+    fn to_expr(&self) -> Expr {
+        match self {
+            DAtom::Sym(n) => Expr::Sym(*n),
+            DAtom::Cos(a) => Expr::Cos(a.clone()),
+            DAtom::Sin(a) => Expr::Sin(a.clone()),
+        }
+    }
+}
+
+impl Ord for DAtom {
+    /// Reading order: parameters before trig, `q2` before `q10`, by angle, `c` before `s` of the same angle.
+    fn cmp(&self, other: &DAtom) -> Ordering {
+        match (self, other) {
+            (DAtom::Sym(a), DAtom::Sym(b)) => a.natural_cmp(b),
+            (DAtom::Sym(_), _) => Ordering::Less,
+            (_, DAtom::Sym(_)) => Ordering::Greater,
+            (x, y) => {
+                let rank = |d: &DAtom| u8::from(matches!(d, DAtom::Sin(_)));
+                let (ax, ay) = (x.angle().expect("trig"), y.angle().expect("trig"));
+                ax.natural_cmp(ay).then(rank(x).cmp(&rank(y)))
+            }
+        }
+    }
+}
+impl PartialOrd for DAtom {
+    fn partial_cmp(&self, other: &DAtom) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// A polynomial of the presentation layer.
+pub type DPoly = Poly<DAtom>;
+
+/// The canonical form as a presentation polynomial (no compaction yet).
+#[must_use]
+pub fn to_display(p: &TrigPoly) -> DPoly {
+    let mut out = DPoly::zero();
+    for (m, c) in p.poly().terms() {
+        let pairs = m
+            .pairs()
+            .iter()
+            .map(|(a, e)| {
+                let d = match a {
+                    Atom::Sym(n) => DAtom::Sym(*n),
+                    Atom::Cos(n) => DAtom::Cos(Angle::single(*n)),
+                    Atom::Sin(n) => DAtom::Sin(Angle::single(*n)),
+                };
+                (d, *e)
+            })
+            .collect();
+        out.add_term(c.clone(), Mono::from_pairs(pairs));
+    }
+    out
+}
+
+/// Angle-sum compaction until no pair of terms matches. Each step replaces two terms `k R X(A) Y(B)` and
+/// `±k R X'(A) Y'(B)` by one `k R Z(A ± B)`, so the number of terms strictly falls and the loop ends.
+#[must_use]
+pub fn compact(p: &DPoly) -> DPoly {
+    let mut p = p.clone();
+    while let Some((remove, add)) = find_pair(&p) {
+        for (m, c) in remove {
+            p.add_term(-c, m);
+        }
+        p.add_term(add.1, add.0);
+    }
+    p
+}
+
+type Term = (Mono<DAtom>, Q);
+
+fn find_pair(p: &DPoly) -> Option<([Term; 2], Term)> {
+    for (m, k) in p.terms() {
+        let trig: Vec<&DAtom> = m.pairs().iter().filter(|(a, _)| a.angle().is_some()).map(|(a, _)| a).collect();
+        for (i, x) in trig.iter().enumerate() {
+            for y in &trig[i + 1..] {
+                let (a, b) = (x.angle().expect("trig"), y.angle().expect("trig"));
+                if !a.disjoint(b) {
+                    continue;
+                }
+                // (partner atoms, sign of partner's coefficient for a sum, result for sum, result for difference)
+                let (px, py) = match (x, y) {
+                    (DAtom::Cos(_), DAtom::Cos(_)) => (DAtom::Sin(a.clone()), DAtom::Sin(b.clone())),
+                    (DAtom::Sin(_), DAtom::Cos(_)) => (DAtom::Cos(a.clone()), DAtom::Sin(b.clone())),
+                    (DAtom::Cos(_), DAtom::Sin(_)) => (DAtom::Sin(a.clone()), DAtom::Cos(b.clone())),
+                    _ => continue,
+                };
+                let rest = m.div(&Mono::from_pairs(vec![((*x).clone(), 1), ((*y).clone(), 1)])).expect("divides");
+                let partner = rest.mul(&Mono::from_pairs(vec![(px, 1), (py, 1)]));
+                let kp = p.coeff(&partner);
+                if kp.is_zero() {
+                    continue;
+                }
+                let same = kp == *k;
+                if !same && kp != -k.clone() {
+                    continue;
+                }
+                let sum = a.plus(b, 1);
+                let diff = a.plus(b, -1);
+                // cos A cos B ∓ sin A sin B = cos(A ± B); sin A cos B ± cos A sin B = sin(A ± B)
+                let (atom, sign) = match (x, y, same) {
+                    (DAtom::Cos(_), _, false) if matches!(y, DAtom::Cos(_)) => (DAtom::Cos(sum), Q::one()),
+                    (DAtom::Cos(_), DAtom::Cos(_), true) => normalise_cos(diff),
+                    (DAtom::Sin(_), DAtom::Cos(_), true) => (DAtom::Sin(sum), Q::one()),
+                    (DAtom::Sin(_), DAtom::Cos(_), false) => normalise_sin(diff),
+                    (DAtom::Cos(_), DAtom::Sin(_), true) => (DAtom::Sin(sum), Q::one()),
+                    (DAtom::Cos(_), DAtom::Sin(_), false) => normalise_sin(b.plus(a, -1)),
+                    _ => continue,
+                };
+                let new = rest.mul(&Mono::atom(atom));
+                return Some(([(m.clone(), k.clone()), (partner, kp)], (new, k * &sign)));
+            }
+        }
+    }
+    None
+}
+
+fn normalise_cos(a: Angle) -> (DAtom, Q) {
+    if a.is_negative() {
+        (DAtom::Cos(a.negated()), Q::one())
+    } else {
+        (DAtom::Cos(a), Q::one())
+    }
+}
+fn normalise_sin(a: Angle) -> (DAtom, Q) {
+    if a.is_negative() {
+        (DAtom::Sin(a.negated()), -Q::one())
+    } else {
+        (DAtom::Sin(a), Q::one())
+    }
+}
+
+/// The cost that factoring minimises: arithmetic operations plus lone negations.
+#[must_use]
+pub fn cost(e: &Expr) -> usize {
+    let c = OpCount::of(e);
+    c.arithmetic() + c.negs
+}
+
+/// Factors a presentation polynomial into a compact expression (multivariate Horner with a small search).
+#[must_use]
+pub fn factor(p: &DPoly) -> Expr {
+    let mut memo = HashMap::new();
+    factor_rec(p, &mut memo)
+}
+
+fn monomial(c: &Q, m: &Mono<DAtom>) -> Expr {
+    let mut fs = vec![Expr::Num(c.clone())];
+    for (a, e) in m.pairs() {
+        fs.push(Expr::pow(a.to_expr(), *e as i32));
+    }
+    Expr::mul(fs)
+}
+
+fn factor_rec(p: &DPoly, memo: &mut HashMap<DPoly, Expr>) -> Expr {
+    if let Some(e) = memo.get(p) {
+        return e.clone();
+    }
+    let result = factor_uncached(p, memo);
+    memo.insert(p.clone(), result.clone());
+    result
+}
+
+fn factor_uncached(p: &DPoly, memo: &mut HashMap<DPoly, Expr>) -> Expr {
+    match p.len() {
+        0 => return Expr::int(0),
+        1 => {
+            let (m, c) = p.terms().next().expect("one term");
+            return monomial(c, m);
+        }
+        _ => {}
+    }
+    let (mut g, mg) = p.content();
+    if p.terms().all(|(_, c)| c.is_negative()) {
+        g = -g;
+    }
+    if !g.is_one() || !mg.is_one() {
+        let inner = factor_rec(&p.div_term(&g, &mg), memo);
+        return Expr::mul(vec![monomial(&g, &mg), inner]);
+    }
+    let mut counts: HashMap<&DAtom, usize> = HashMap::new();
+    for (m, _) in p.terms() {
+        for (a, _) in m.pairs() {
+            *counts.entry(a).or_default() += 1;
+        }
+    }
+    let mut candidates: Vec<(&DAtom, usize)> = counts.into_iter().filter(|(_, n)| *n >= 2).collect();
+    candidates.sort_by(|(a, n), (b, k)| k.cmp(n).then_with(|| a.cmp(b)));
+    let width = match p.len() {
+        0..=16 => 3,
+        17..=48 => 2,
+        _ => 1,
+    };
+    let mut best: Option<(usize, Expr)> = None;
+    for (x, _) in candidates.into_iter().take(width) {
+        let unit = Mono::atom(x.clone());
+        let (mut with, mut without) = (DPoly::zero(), DPoly::zero());
+        for (m, c) in p.terms() {
+            match m.div(&unit) {
+                Some(q) => with.add_term(c.clone(), q),
+                None => without.add_term(c.clone(), m.clone()),
+            }
+        }
+        let e = positive_first(Expr::add(vec![
+            Expr::mul(vec![x.to_expr(), factor_rec(&with, memo)]),
+            factor_rec(&without, memo),
+        ]));
+        let c = cost(&e);
+        if best.as_ref().is_none_or(|(b, _)| c < *b) {
+            best = Some((c, e));
+        }
+    }
+    best.map_or_else(|| positive_first(Expr::add(p.terms().map(|(m, c)| monomial(c, m)).collect())), |(_, e)| e)
+}
+
+/// Moves the first positive term of a sum to the front (`-a + b -> b - a`), as a textbook writes it.
+/// A negated sum inside a sum is spread out (`a - (b + c) -> a - b - c`).
+fn positive_first(e: Expr) -> Expr {
+    match e {
+        Expr::Add(terms) => {
+            let mut ts = Vec::with_capacity(terms.len());
+            for t in terms {
+                match t {
+                    Expr::Neg(inner) if matches!(*inner, Expr::Add(_)) => {
+                        let Expr::Add(inner) = *inner else { unreachable!() };
+                        ts.extend(inner.into_iter().map(Expr::neg));
+                    }
+                    t => ts.push(t),
+                }
+            }
+            if let Some(i) = ts.iter().position(|t| !matches!(t, Expr::Neg(_)) && !matches!(t, Expr::Num(q) if q.is_negative())) {
+                let t = ts.remove(i);
+                ts.insert(0, t);
+            }
+            Expr::Add(ts)
+        }
+        e => e,
+    }
+}
+
+/// The whole presentation pipeline: canonical form -> compaction -> factoring.
+///
+/// # Example
+/// ```
+/// use kingen::sym::{parse, present};
+/// let expanded = parse("L2*(c1*c2 - s1*s2) + L1*c1").unwrap().to_trig().unwrap();
+/// assert_eq!(kingen::emit::text(&present(&expanded)), "L1*c1 + L2*c12");
+/// ```
+#[must_use]
+pub fn present(p: &TrigPoly) -> Expr {
+    factor(&compact(&to_display(p)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::emit::text;
+    use crate::sym::parse;
+
+    fn show(s: &str) -> String {
+        text(&present(&parse(s).unwrap().to_trig().unwrap()))
+    }
+
+    #[test]
+    fn compacts_sums_and_differences() {
+        assert_eq!(show("c2*c3 - s2*s3"), "c23");
+        assert_eq!(show("s2*c3 + c2*s3"), "s23");
+        assert_eq!(show("c2*c3 + s2*s3"), "cos(q2 - q3)");
+        assert_eq!(show("s2*c3 - c2*s3"), "sin(q2 - q3)");
+        assert_eq!(show("c3*s2 - c2*s3"), "sin(q2 - q3)");
+        assert_eq!(show("c23*c4 - s23*s4"), "c234");
+        assert_eq!(show("L3*(c1*c2*c3 - s1*s2*c3 - c1*s2*s3 - s1*c2*s3)"), "L3*c123");
+    }
+
+    #[test]
+    fn factors() {
+        assert_eq!(show("a*x + a*y"), "a*(x + y)");
+        assert_eq!(show("-a - b"), "-(a + b)");
+    }
+}

@@ -1,0 +1,268 @@
+//! Straight-line programs: the one meeting point of the emitters and the evaluator.
+//!
+//! A program has inputs (names), bindings `t_i = expr` in order, and named outputs. Invariant, checked where a
+//! binding is added: a binding refers only to earlier bindings (children before parents), so evaluation and code
+//! generation are a single pass. Building one from output expressions (1) turns every `c23`-style atom into
+//! bindings, one `sin`/`cos` pair per joint angle and angle sums by the addition theorems, then (2) numbers every
+//! subtree so that a subtree met twice is computed once (common-subexpression elimination), then (3) inlines the
+//! bindings used only once and drops the unused ones.
+
+use super::{Angle, Expr, Func, Name, OpCount};
+use std::collections::HashMap;
+
+/// A named output of a program.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Output {
+    /// The name, such as `n_x` or `J11`.
+    pub name: String,
+    /// Its value, in terms of inputs and bindings.
+    pub expr: Expr,
+}
+
+/// A straight-line program.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    /// The inputs, in order.
+    pub inputs: Vec<Name>,
+    /// Bindings: `lets[i]` may use `Expr::Var(j)` only for `j < i`.
+    pub lets: Vec<Expr>,
+    /// The outputs.
+    pub outputs: Vec<Output>,
+}
+
+struct Builder {
+    lets: Vec<Expr>,
+    table: HashMap<Expr, usize>,
+    trig: HashMap<Angle, (usize, usize)>,
+}
+
+impl Builder {
+    fn push(&mut self, e: Expr) -> usize {
+        if let Some(i) = self.table.get(&e) {
+            return *i;
+        }
+        debug_assert!(refs_below(&e, self.lets.len()), "a binding may only use earlier bindings");
+        self.lets.push(e.clone());
+        self.table.insert(e, self.lets.len() - 1);
+        self.lets.len() - 1
+    }
+
+    /// `(cos, sin)` bindings of an angle combination.
+    fn trig(&mut self, a: &Angle) -> (usize, usize) {
+        if let Some(p) = self.trig.get(a) {
+            return *p;
+        }
+        let terms = a.terms();
+        let pair = if let [(n, 1)] = terms {
+            let x = Expr::Sym(*n);
+            (self.push(Expr::call(Func::Cos, vec![x.clone()])), self.push(Expr::call(Func::Sin, vec![x])))
+        } else {
+            // a = rest + sign * x
+            let (n, k) = *terms.last().expect("non-empty angle");
+            let sign = k.signum();
+            let rest = Angle::from_terms(terms[..terms.len() - 1].iter().copied().chain([(n, k - sign)]).collect());
+            let unit = Angle::single(n);
+            let (cx, sx) = self.trig(&unit);
+            let (c, s, cx, sx) = if rest.terms().is_empty() {
+                // a = -x
+                let (cx, sx) = (Expr::Var(cx), Expr::Var(sx));
+                (cx.clone(), Expr::neg(sx.clone()), cx, sx)
+            } else {
+                let (cr, sr) = self.trig(&rest);
+                (Expr::Var(cr), Expr::Var(sr), Expr::Var(cx), Expr::Var(sx))
+            };
+            if rest.terms().is_empty() {
+                (self.push(c), self.push(s))
+            } else {
+                let prod = |a: &Expr, b: &Expr| Expr::Mul(vec![a.clone(), b.clone()]);
+                let (cos, sin) = if sign > 0 {
+                    (Expr::sub(prod(&c, &cx), prod(&s, &sx)), Expr::add(vec![prod(&s, &cx), prod(&c, &sx)]))
+                } else {
+                    (Expr::add(vec![prod(&c, &cx), prod(&s, &sx)]), Expr::sub(prod(&s, &cx), prod(&c, &sx)))
+                };
+                (self.push(cos), self.push(sin))
+            }
+        };
+        self.trig.insert(a.clone(), pair);
+        pair
+    }
+
+    /// Numbers a tree: every inner node becomes a binding (shared when met again); leaves stay.
+    fn number(&mut self, e: &Expr) -> Expr {
+        let node = match e {
+            Expr::Num(_) | Expr::Sym(_) | Expr::Var(_) => return e.clone(),
+            Expr::Cos(a) => return Expr::Var(self.trig(a).0),
+            Expr::Sin(a) => return Expr::Var(self.trig(a).1),
+            Expr::Add(xs) => Expr::Add(xs.iter().map(|x| self.number(x)).collect()),
+            Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| self.number(x)).collect()),
+            Expr::Call(f, xs) => Expr::Call(*f, xs.iter().map(|x| self.number(x)).collect()),
+            Expr::Neg(x) => Expr::Neg(Box::new(self.number(x))),
+            Expr::Pow(x, k) => Expr::Pow(Box::new(self.number(x)), *k),
+            Expr::Div(a, b) => Expr::Div(Box::new(self.number(a)), Box::new(self.number(b))),
+        };
+        Expr::Var(self.push(node))
+    }
+}
+
+fn refs_below(e: &Expr, n: usize) -> bool {
+    let mut ok = true;
+    e.visit(&mut |x| {
+        if let Expr::Var(i) = x {
+            ok &= *i < n;
+        }
+    });
+    ok
+}
+
+fn map_vars(e: &Expr, f: &dyn Fn(usize) -> Expr) -> Expr {
+    match e {
+        Expr::Var(i) => f(*i),
+        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_vars(x, f)).collect()),
+        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_vars(x, f)).collect()),
+        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_vars(x, f)).collect()),
+        Expr::Neg(x) => Expr::neg(map_vars(x, f)),
+        Expr::Pow(x, k) => Expr::Pow(Box::new(map_vars(x, f)), *k),
+        Expr::Div(a, b) => Expr::Div(Box::new(map_vars(a, f)), Box::new(map_vars(b, f))),
+        leaf => leaf.clone(),
+    }
+}
+
+impl Program {
+    /// Builds a program computing `outputs` from `inputs`, sharing common subexpressions.
+    #[must_use]
+    pub fn build(inputs: Vec<Name>, outputs: Vec<(String, Expr)>) -> Program {
+        let mut b = Builder { lets: Vec::new(), table: HashMap::new(), trig: HashMap::new() };
+        let numbered: Vec<(String, Expr)> = outputs.iter().map(|(n, e)| (n.clone(), b.number(e))).collect();
+        // Count uses; a binding used once is inlined into its user, except sin/cos calls (kept so that an
+        // emitter can pair them into one sin_cos).
+        let mut uses = vec![0usize; b.lets.len()];
+        let count = |e: &Expr, uses: &mut Vec<usize>| {
+            let mut direct = Vec::new();
+            collect_direct_vars(e, &mut direct);
+            for i in direct {
+                uses[i] += 1;
+            }
+        };
+        for l in &b.lets {
+            count(l, &mut uses);
+        }
+        for (_, e) in &numbered {
+            count(e, &mut uses);
+        }
+        let keep: Vec<bool> = b
+            .lets
+            .iter()
+            .zip(&uses)
+            .map(|(l, u)| *u >= 2 || (*u >= 1 && matches!(l, Expr::Call(Func::Sin | Func::Cos, _))))
+            .collect();
+        // Rebuild in order: kept bindings get new numbers, inlined ones are substituted where used.
+        let mut resolved: Vec<Expr> = Vec::with_capacity(b.lets.len());
+        let mut lets = Vec::new();
+        for (i, l) in b.lets.iter().enumerate() {
+            let body = map_vars(l, &|j| resolved[j].clone());
+            if keep[i] {
+                lets.push(body);
+                resolved.push(Expr::Var(lets.len() - 1));
+            } else {
+                resolved.push(body);
+            }
+        }
+        let outputs =
+            numbered.into_iter().map(|(name, e)| Output { name, expr: map_vars(&e, &|j| resolved[j].clone()) }).collect();
+        let mut p = Program { inputs, lets, outputs };
+        p.drop_unused();
+        p
+    }
+
+    /// Removes bindings nothing uses (after inlining, a binding may be left unused) and renumbers.
+    fn drop_unused(&mut self) {
+        let n = self.lets.len();
+        let mut live = vec![false; n];
+        let mut stack: Vec<usize> = Vec::new();
+        for o in &self.outputs {
+            collect_direct_vars(&o.expr, &mut stack);
+        }
+        while let Some(i) = stack.pop() {
+            if !live[i] {
+                live[i] = true;
+                collect_direct_vars(&self.lets[i], &mut stack);
+            }
+        }
+        let mut new_index = vec![usize::MAX; n];
+        let mut lets = Vec::new();
+        for i in 0..n {
+            if live[i] {
+                lets.push(map_vars(&self.lets[i], &|j| Expr::Var(new_index[j])));
+                new_index[i] = lets.len() - 1;
+            }
+        }
+        for o in &mut self.outputs {
+            o.expr = map_vars(&o.expr, &|j| Expr::Var(new_index[j]));
+        }
+        self.lets = lets;
+    }
+
+    /// Evaluates every output.
+    ///
+    /// # Errors
+    /// The first input without a value.
+    pub fn eval(&self, values: &dyn Fn(Name) -> Option<f64>) -> Result<Vec<f64>, Name> {
+        let mut vars = Vec::with_capacity(self.lets.len());
+        for l in &self.lets {
+            let v = l.eval(values, &vars)?;
+            vars.push(v);
+        }
+        self.outputs.iter().map(|o| o.expr.eval(values, &vars)).collect()
+    }
+
+    /// The operations the program performs.
+    #[must_use]
+    pub fn op_count(&self) -> OpCount {
+        let mut c = OpCount::default();
+        for e in self.lets.iter().chain(self.outputs.iter().map(|o| &o.expr)) {
+            c += OpCount::of(e);
+        }
+        c
+    }
+
+    /// The output named `name`.
+    #[must_use]
+    pub fn output(&self, name: &str) -> Option<&Expr> {
+        self.outputs.iter().find(|o| o.name == name).map(|o| &o.expr)
+    }
+}
+
+fn collect_direct_vars(e: &Expr, out: &mut Vec<usize>) {
+    e.visit(&mut |x| {
+        if let Expr::Var(i) = x {
+            out.push(*i);
+        }
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::parse;
+
+    #[test]
+    fn shares_subexpressions_and_evaluates() {
+        let a = parse("c1*(a2*c23 + d4) ").unwrap();
+        let b = parse("s1*(a2*c23 + d4)").unwrap();
+        let p = Program::build(vec![Name::joint(1)], vec![("x".into(), a.clone()), ("y".into(), b.clone())]);
+        // a2*c23 + d4 once: cos/sin of q1, q2, q3 (6), c23 (1), the shared sum (1)
+        let sums = p.lets.iter().filter(|l| matches!(l, Expr::Add(_))).count();
+        assert_eq!(sums, 2, "{p:?}");
+        let vals = |n: Name| match n.as_str() {
+            "q1" => Some(0.3),
+            "q2" => Some(-1.1),
+            "q3" => Some(0.7),
+            "a2" => Some(0.4),
+            "d4" => Some(0.2),
+            _ => None,
+        };
+        let out = p.eval(&vals).unwrap();
+        assert!((out[0] - a.eval(&vals, &[]).unwrap()).abs() < 1e-15);
+        assert!((out[1] - b.eval(&vals, &[]).unwrap()).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,419 @@
+//! The canonical algebra: polynomials in symbols and in `cos`/`sin` of single angles, with `s^2 = 1 - c^2` applied.
+//!
+//! Every angle sum is expanded (`cos(q2+q3) = c2 c3 - s2 s3`) and every even power of a sine is replaced, so a
+//! value has exactly one representation: the exponent of each `sin x` is 0 or 1. Since the polynomials
+//! `s_x^2 + c_x^2 - 1` of distinct angles have coprime leading terms they form a Gröbner basis, and this normal form
+//! is unique; equality of trig polynomials is therefore decided exactly by comparing term maps.
+
+use super::{Mono, Name, Poly, Q};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// An atom of the canonical algebra.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Debug)]
+pub enum Atom {
+    /// A symbol used polynomially: a parameter (`a2`, `L1`), a prismatic joint variable, a joint rate.
+    Sym(Name),
+    /// `cos` of a single angle.
+    Cos(Name),
+    /// `sin` of a single angle.
+    Sin(Name),
+}
+
+/// A trig polynomial in canonical form. `==` is exact mathematical equality.
+#[derive(Clone, PartialEq, Eq, Hash, Default)]
+pub struct TrigPoly(Poly<Atom>);
+
+/// The symbol standing for pi; it is a number to the evaluator and a half-turn to [`TrigPoly::cos_sin_of`].
+pub fn pi_name() -> Name {
+    Name::raw("pi")
+}
+
+impl TrigPoly {
+    /// Zero.
+    #[must_use]
+    pub fn zero() -> Self {
+        TrigPoly(Poly::zero())
+    }
+    /// One.
+    #[must_use]
+    pub fn one() -> Self {
+        TrigPoly(Poly::one())
+    }
+    /// A rational constant.
+    #[must_use]
+    pub fn constant(c: Q) -> Self {
+        TrigPoly(Poly::constant(c))
+    }
+    /// An integer constant.
+    #[must_use]
+    pub fn int(n: i64) -> Self {
+        TrigPoly::constant(Q::from(n))
+    }
+    /// A symbol.
+    #[must_use]
+    pub fn sym(n: Name) -> Self {
+        TrigPoly(Poly::atom(Atom::Sym(n)))
+    }
+    /// `cos n`.
+    #[must_use]
+    pub fn cos(n: Name) -> Self {
+        TrigPoly(Poly::atom(Atom::Cos(n)))
+    }
+    /// `sin n`.
+    #[must_use]
+    pub fn sin(n: Name) -> Self {
+        TrigPoly(Poly::atom(Atom::Sin(n)))
+    }
+    /// Brings any polynomial over [`Atom`] into canonical form.
+    #[must_use]
+    pub fn reduce(p: Poly<Atom>) -> Self {
+        let needs = p.terms().any(|(m, _)| m.pairs().iter().any(|(a, e)| matches!(a, Atom::Sin(_)) && *e >= 2));
+        if !needs {
+            return TrigPoly(p);
+        }
+        let mut out = Poly::zero();
+        for (m, c) in p.terms() {
+            // s^e = s^(e mod 2) (1 - c^2)^(e div 2)
+            let mut keep = Vec::new();
+            let mut expand: Vec<(Name, u32)> = Vec::new();
+            for (a, e) in m.pairs() {
+                match a {
+                    Atom::Sin(n) if *e >= 2 => {
+                        if e % 2 == 1 {
+                            keep.push((*a, 1));
+                        }
+                        expand.push((*n, e / 2));
+                    }
+                    _ => keep.push((*a, *e)),
+                }
+            }
+            let mut term = Poly::term(c.clone(), Mono::from_pairs(keep));
+            for (n, k) in expand {
+                let one_minus_c2 = Poly::one() - Poly::term(Q::one(), Mono::from_pairs(vec![(Atom::Cos(n), 2)]));
+                for _ in 0..k {
+                    term = &term * &one_minus_c2;
+                }
+            }
+            out = out + term;
+        }
+        TrigPoly(out)
+    }
+    /// The underlying polynomial (canonical).
+    #[must_use]
+    pub fn poly(&self) -> &Poly<Atom> {
+        &self.0
+    }
+    /// True for zero.
+    #[must_use]
+    pub fn is_zero(&self) -> bool {
+        self.0.is_zero()
+    }
+    /// The constant, when it is one.
+    #[must_use]
+    pub fn as_constant(&self) -> Option<Q> {
+        self.0.as_constant()
+    }
+    /// Multiplies by a rational.
+    #[must_use]
+    pub fn scale(&self, c: &Q) -> Self {
+        TrigPoly(self.0.scale(c))
+    }
+    /// `self^e`.
+    #[must_use]
+    pub fn pow(&self, e: u32) -> Self {
+        let mut out = TrigPoly::one();
+        for _ in 0..e {
+            out = &out * self;
+        }
+        out
+    }
+    /// Every name that occurs, as a symbol or inside a trig function.
+    #[must_use]
+    pub fn names(&self) -> std::collections::BTreeSet<Name> {
+        self.0.atoms().into_iter().map(|a| match a {
+            Atom::Sym(n) | Atom::Cos(n) | Atom::Sin(n) => n,
+        }).collect()
+    }
+    /// Replaces symbols and angles: `sym(n)` gives a replacement for the symbol `n`, `angle(n)` one for the angle
+    /// `n` as the pair `(cos, sin)`; `None` keeps the atom.
+    #[must_use]
+    pub fn substitute(
+        &self,
+        sym: &dyn Fn(Name) -> Option<TrigPoly>,
+        angle: &dyn Fn(Name) -> Option<(TrigPoly, TrigPoly)>,
+    ) -> Self {
+        let mapped = self.0.map_atoms(
+            |a| match *a {
+                Atom::Sym(n) => sym(n).map_or_else(|| Poly::atom(*a), |p| p.0),
+                Atom::Cos(n) => angle(n).map_or_else(|| Poly::atom(*a), |(c, _)| c.0),
+                Atom::Sin(n) => angle(n).map_or_else(|| Poly::atom(*a), |(_, s)| s.0),
+            },
+            |x, y| TrigPoly::reduce(x * y).0,
+        );
+        TrigPoly(mapped)
+    }
+    /// Replaces the symbol `n` by `value`.
+    #[must_use]
+    pub fn subs(&self, n: Name, value: &TrigPoly) -> Self {
+        self.substitute(&|m| (m == n).then(|| value.clone()), &|_| None)
+    }
+    /// The partial derivative by `n`, which may occur as a symbol and as an angle.
+    #[must_use]
+    pub fn diff(&self, n: Name) -> Self {
+        let mut out = Poly::zero();
+        for (m, c) in self.0.terms() {
+            for (i, (a, e)) in m.pairs().iter().enumerate() {
+                let (factor, inner): (Q, Option<Atom>) = match *a {
+                    Atom::Sym(x) if x == n => (Q::one(), None),
+                    Atom::Cos(x) if x == n => (-Q::one(), Some(Atom::Sin(x))),
+                    Atom::Sin(x) if x == n => (Q::one(), Some(Atom::Cos(x))),
+                    _ => continue,
+                };
+                let mut pairs: Vec<(Atom, u32)> = m.pairs().to_vec();
+                pairs[i].1 -= 1;
+                if let Some(inner) = inner {
+                    pairs.push((inner, 1));
+                }
+                out.add_term(c * &(factor * Q::from(i64::from(*e))), Mono::from_pairs(pairs));
+            }
+        }
+        TrigPoly::reduce(out)
+    }
+    /// `(cos, sin)` of a linear angle `sum k_j x_j + r pi` with integer `k_j`; `r` a multiple of 1/2 is applied
+    /// exactly, any other constant part of the angle becomes an angle constant of its own (named `#value`).
+    ///
+    /// # Errors
+    /// When the angle is not linear, or a symbol's coefficient is not an integer.
+    pub fn cos_sin_of(angle: &TrigPoly) -> Result<(TrigPoly, TrigPoly), String> {
+        let pi = pi_name();
+        let mut names: BTreeMap<Name, i64> = BTreeMap::new();
+        let mut pi_coef = Q::zero();
+        let mut rest = Q::zero();
+        for (m, c) in angle.0.terms() {
+            match m.pairs() {
+                [] => rest = c.clone(),
+                [(Atom::Sym(x), 1)] if *x == pi => pi_coef = c.clone(),
+                [(Atom::Sym(x), 1)] => {
+                    let k = c.to_i64().ok_or_else(|| {
+                        format!("the angle uses {c}*{x}; only whole multiples of a variable are supported")
+                    })?;
+                    names.insert(*x, k);
+                }
+                _ => return Err(format!("the angle {angle} is not a linear combination of variables")),
+            }
+        }
+        // e^{i angle} = prod (c_x + i s_x)^k * i^(2 pi_coef) * e^{i rest}
+        let mut z = (TrigPoly::one(), TrigPoly::zero());
+        let mul = |a: &(TrigPoly, TrigPoly), b: &(TrigPoly, TrigPoly)| {
+            (&(&a.0 * &b.0) - &(&a.1 * &b.1), &(&a.0 * &b.1) + &(&a.1 * &b.0))
+        };
+        for (x, k) in names {
+            let unit = (TrigPoly::cos(x), TrigPoly::sin(x).scale(&Q::from(k.signum())));
+            for _ in 0..k.unsigned_abs() {
+                z = mul(&z, &unit);
+            }
+        }
+        let half_turns = pi_coef.clone() * Q::from(2);
+        let mut literal = Q::zero();
+        if let Some(quarter) = half_turns.to_i64() {
+            let unit = [(1, 0), (0, 1), (-1, 0), (0, -1)][quarter.rem_euclid(4) as usize];
+            z = mul(&z, &(TrigPoly::int(unit.0), TrigPoly::int(unit.1)));
+        } else {
+            literal = pi_coef.clone();
+        }
+        if !rest.is_zero() || !literal.is_zero() {
+            let text = match (rest.is_zero(), literal.is_zero()) {
+                (false, true) => format!("#{rest}"),
+                (true, false) => format!("#{literal}pi"),
+                _ => format!("#{rest}+{literal}pi"),
+            };
+            if text.len() > super::name::MAX_NAME_LEN {
+                return Err(format!("the constant angle {text} is too long to name"));
+            }
+            let n = Name::raw(&text);
+            z = mul(&z, &(TrigPoly::cos(n), TrigPoly::sin(n)));
+        }
+        Ok(z)
+    }
+    /// Numeric value; `Err(name)` names the first symbol without a value.
+    ///
+    /// # Errors
+    /// When a symbol has no value in `values` (pi and `#` angle constants need none).
+    pub fn eval(&self, values: &dyn Fn(Name) -> Option<f64>) -> Result<f64, Name> {
+        let mut cache: BTreeMap<Atom, f64> = BTreeMap::new();
+        let mut total = 0.0;
+        for (m, c) in self.0.terms() {
+            let mut t = c.to_f64();
+            for (a, e) in m.pairs() {
+                let v = match cache.get(a) {
+                    Some(v) => *v,
+                    None => {
+                        let v = match *a {
+                            Atom::Sym(n) => value_of(n, values)?,
+                            Atom::Cos(n) => value_of(n, values)?.cos(),
+                            Atom::Sin(n) => value_of(n, values)?.sin(),
+                        };
+                        cache.insert(*a, v);
+                        v
+                    }
+                };
+                t *= v.powi(*e as i32);
+            }
+            total += t;
+        }
+        Ok(total)
+    }
+}
+
+/// The value of a name: from `values`, or pi, or an angle constant `#r`, `#kpi`, `#r+kpi`.
+pub fn value_of(n: Name, values: &dyn Fn(Name) -> Option<f64>) -> Result<f64, Name> {
+    if let Some(v) = values(n) {
+        return Ok(v);
+    }
+    let s = n.as_str();
+    if s == "pi" {
+        return Ok(std::f64::consts::PI);
+    }
+    let Some(lit) = s.strip_prefix('#') else { return Err(n) };
+    let rational = |t: &str| -> Option<f64> {
+        match t.split_once('/') {
+            Some((a, b)) => Some(a.parse::<f64>().ok()? / b.parse::<f64>().ok()?),
+            None => t.parse::<f64>().ok(),
+        }
+    };
+    let (rest, pis) = match lit.split_once('+') {
+        Some((r, p)) => (Some(r), Some(p)),
+        None if lit.ends_with("pi") => (None, Some(lit)),
+        None => (Some(lit), None),
+    };
+    let mut v = 0.0;
+    if let Some(r) = rest {
+        v += rational(r).ok_or(n)?;
+    }
+    if let Some(p) = pis {
+        v += rational(p.trim_end_matches("pi")).ok_or(n)? * std::f64::consts::PI;
+    }
+    Ok(v)
+}
+
+impl Add for &TrigPoly {
+    type Output = TrigPoly;
+    fn add(self, rhs: &TrigPoly) -> TrigPoly {
+        TrigPoly(self.0.clone() + rhs.0.clone())
+    }
+}
+impl Sub for &TrigPoly {
+    type Output = TrigPoly;
+    fn sub(self, rhs: &TrigPoly) -> TrigPoly {
+        TrigPoly(self.0.clone() - rhs.0.clone())
+    }
+}
+impl Mul for &TrigPoly {
+    type Output = TrigPoly;
+    fn mul(self, rhs: &TrigPoly) -> TrigPoly {
+        TrigPoly::reduce(&self.0 * &rhs.0)
+    }
+}
+impl Neg for &TrigPoly {
+    type Output = TrigPoly;
+    fn neg(self) -> TrigPoly {
+        TrigPoly(-self.0.clone())
+    }
+}
+impl Add for TrigPoly {
+    type Output = TrigPoly;
+    fn add(self, rhs: TrigPoly) -> TrigPoly {
+        TrigPoly(self.0 + rhs.0)
+    }
+}
+impl Sub for TrigPoly {
+    type Output = TrigPoly;
+    fn sub(self, rhs: TrigPoly) -> TrigPoly {
+        TrigPoly(self.0 - rhs.0)
+    }
+}
+impl Neg for TrigPoly {
+    type Output = TrigPoly;
+    fn neg(self) -> TrigPoly {
+        TrigPoly(-self.0)
+    }
+}
+impl Mul for TrigPoly {
+    type Output = TrigPoly;
+    fn mul(self, rhs: TrigPoly) -> TrigPoly {
+        &self * &rhs
+    }
+}
+
+impl fmt::Display for TrigPoly {
+    /// The expanded canonical form in the text notation (for messages and debugging; printers give nicer forms).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_zero() {
+            return f.write_str("0");
+        }
+        for (i, (m, c)) in self.0.terms().enumerate() {
+            let neg = c.is_negative();
+            if i > 0 {
+                f.write_str(if neg { " - " } else { " + " })?;
+            } else if neg {
+                f.write_str("-")?;
+            }
+            let c = c.abs();
+            let mut parts: Vec<String> = Vec::new();
+            if !c.is_one() || m.is_one() {
+                parts.push(c.to_string());
+            }
+            for (a, e) in m.pairs() {
+                let base = match a {
+                    Atom::Sym(n) => n.to_string(),
+                    Atom::Cos(n) => format!("cos({n})"),
+                    Atom::Sin(n) => format!("sin({n})"),
+                };
+                parts.push(if *e == 1 { base } else { format!("{base}^{e}") });
+            }
+            f.write_str(&parts.join("*"))?;
+        }
+        Ok(())
+    }
+}
+impl fmt::Debug for TrigPoly {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn n(s: &str) -> Name {
+        Name::new(s).unwrap()
+    }
+
+    #[test]
+    fn pythagoras_is_zero_tested_exactly() {
+        let (c, s) = (TrigPoly::cos(n("q1")), TrigPoly::sin(n("q1")));
+        assert_eq!(&(&c * &c) + &(&s * &s), TrigPoly::one());
+    }
+
+    #[test]
+    fn angle_sums_expand() {
+        let angle = &TrigPoly::sym(n("q2")) + &TrigPoly::sym(n("q3"));
+        let (c23, s23) = TrigPoly::cos_sin_of(&angle).unwrap();
+        let (c2, s2, c3, s3) = (TrigPoly::cos(n("q2")), TrigPoly::sin(n("q2")), TrigPoly::cos(n("q3")), TrigPoly::sin(n("q3")));
+        assert_eq!(c23, &(&c2 * &c3) - &(&s2 * &s3));
+        assert_eq!(s23, &(&s2 * &c3) + &(&c2 * &s3));
+        let half_pi = TrigPoly::sym(pi_name()).scale(&Q::new(-1, 2));
+        assert_eq!(TrigPoly::cos_sin_of(&half_pi).unwrap(), (TrigPoly::zero(), TrigPoly::int(-1)));
+    }
+
+    #[test]
+    fn derivative_of_trig() {
+        let q = n("q1");
+        let f = &TrigPoly::sin(q) * &TrigPoly::sin(q);
+        // d/dq sin^2 = 2 s c
+        assert_eq!(f.diff(q), (&TrigPoly::sin(q) * &TrigPoly::cos(q)).scale(&Q::from(2)));
+    }
+}
