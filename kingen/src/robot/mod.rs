@@ -1,5 +1,6 @@
 //! The robot model: DH tables in the standard and modified conventions, robot files, the built-in library.
 
+mod bind;
 mod builtin;
 mod dh;
 mod file;

@@ -1,0 +1,95 @@
+//! Binding a robot's symbolic parameters to numbers: the bridge from the symbolic model to the numeric path.
+
+use super::Robot;
+use crate::numeric::{NumJoint, NumRobot};
+use crate::sym::{Expr, Name};
+use nalgebra::{Matrix3, Matrix4, Vector3};
+use std::collections::BTreeSet;
+
+impl Robot {
+    /// Every parameter symbol of the table, the fixed transforms, gravity and the inertial data (the joint
+    /// variables `q1..qn` and `pi` excluded), in natural order.
+    #[must_use]
+    pub fn parameters(&self) -> Vec<Name> {
+        let mut names = BTreeSet::new();
+        let mut add = |e: &Expr| {
+            e.visit(&mut |x| match x {
+                Expr::Sym(n) => {
+                    names.insert(*n);
+                }
+                Expr::Cos(a) | Expr::Sin(a) => names.extend(a.terms().iter().map(|(n, _)| *n)),
+                _ => {}
+            });
+        };
+        for j in &self.joints {
+            for e in [&j.a, &j.alpha, &j.d, &j.theta, &j.offset] {
+                add(e);
+            }
+            if let Some(i) = &j.inertial {
+                add(&i.mass);
+                i.com.iter().chain(&i.inertia).for_each(&mut add);
+            }
+        }
+        self.gravity.iter().for_each(&mut add);
+        for m in [&self.base, &self.tool].into_iter().flatten() {
+            m.iter().flatten().for_each(&mut add);
+        }
+        let joints: BTreeSet<Name> = self.joint_names().into_iter().collect();
+        let mut out: Vec<Name> = names
+            .into_iter()
+            .filter(|n| !joints.contains(n) && n.as_str() != "pi" && !n.as_str().starts_with('#'))
+            .collect();
+        out.sort_by(Name::natural_cmp);
+        out
+    }
+
+    /// The numeric robot with every parameter given a value by `values`; missing inertial data is zero.
+    ///
+    /// # Errors
+    /// The first symbol without a value.
+    pub fn numeric(&self, values: &dyn Fn(Name) -> Option<f64>) -> Result<NumRobot, Name> {
+        let ev = |e: &Expr| e.eval(values, &[]);
+        let mut joints = Vec::with_capacity(self.dof());
+        for j in &self.joints {
+            let (mass, com, inertia) = match &j.inertial {
+                None => (0.0, Vector3::zeros(), Matrix3::zeros()),
+                Some(i) => {
+                    let c: Vec<f64> = i.com.iter().map(ev).collect::<Result<_, _>>()?;
+                    let t: Vec<f64> = i.inertia.iter().map(ev).collect::<Result<_, _>>()?;
+                    // [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]
+                    let inertia = Matrix3::new(t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2]);
+                    (ev(&i.mass)?, Vector3::new(c[0], c[1], c[2]), inertia)
+                }
+            };
+            joints.push(NumJoint {
+                kind: j.kind,
+                a: ev(&j.a)?,
+                alpha: ev(&j.alpha)?,
+                d: ev(&j.d)?,
+                theta: ev(&j.theta)?,
+                offset: ev(&j.offset)?,
+                mass,
+                com,
+                inertia,
+            });
+        }
+        let matrix = |m: &Option<[[Expr; 4]; 4]>| -> Result<Matrix4<f64>, Name> {
+            let Some(m) = m else { return Ok(Matrix4::identity()) };
+            let mut out = Matrix4::zeros();
+            for i in 0..4 {
+                for k in 0..4 {
+                    out[(i, k)] = ev(&m[i][k])?;
+                }
+            }
+            Ok(out)
+        };
+        let g: Vec<f64> = self.gravity.iter().map(ev).collect::<Result<_, _>>()?;
+        Ok(NumRobot {
+            convention: self.convention,
+            joints,
+            gravity: Vector3::new(g[0], g[1], g[2]),
+            base: matrix(&self.base)?,
+            tool: matrix(&self.tool)?,
+        })
+    }
+}
