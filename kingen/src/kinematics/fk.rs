@@ -11,6 +11,20 @@ pub struct Fk {
     pub frames: Vec<Transform>,
     /// `0T_tool = base * A_1 ... A_n * tool` (equal to the last frame when there is no tool).
     pub tool: Transform,
+    /// Each joint's axis in the base frame: what the Jacobian, statics and dynamics need, whatever the
+    /// convention (or, for a general chain, whichever elementary motion the joint is).
+    pub joints: Vec<JointAxis>,
+}
+
+/// Where a joint acts, in base coordinates: the line it turns about or slides along.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct JointAxis {
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// A point on the axis (the origin of the frame the joint moves).
+    pub origin: [TrigPoly; 3],
+    /// The unit direction of the axis.
+    pub axis: [TrigPoly; 3],
 }
 
 /// A derivation failed because a parameter is outside what it can handle.
@@ -81,11 +95,24 @@ fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Transform, DeriveErro
 /// When a parameter cannot be handled (see [`link_transform`]).
 pub fn forward_kinematics(robot: &Robot) -> Result<Fk, DeriveError> {
     let mut frames = Vec::with_capacity(robot.dof());
+    let mut joints = Vec::with_capacity(robot.dof());
     let mut t = fixed(&robot.base, "base")?;
-    for i in 0..robot.dof() {
+    let z_axis = |t: &Transform| JointAxis {
+        kind: JointKind::Revolute,
+        origin: t.p.clone(),
+        axis: std::array::from_fn(|i| t.r[i][2].clone()),
+    };
+    for (i, j) in robot.joints.iter().enumerate() {
+        // standard DH: joint i moves about z_{i-1}; modified: about z_i (Rotz/Transz come last in A_i)
+        let before = z_axis(&t);
         t = t.then(&link_transform(robot, i)?);
+        let at = match robot.convention {
+            Convention::Standard => before,
+            Convention::Modified => z_axis(&t),
+        };
+        joints.push(JointAxis { kind: j.kind, ..at });
         frames.push(t.clone());
     }
     let tool = t.then(&fixed(&robot.tool, "tool")?);
-    Ok(Fk { frames, tool })
+    Ok(Fk { frames, tool, joints })
 }

@@ -3,5 +3,5 @@
 mod fk;
 mod transform;
 
-pub use fk::{forward_kinematics, link_transform, DeriveError, Fk};
+pub use fk::{forward_kinematics, link_transform, DeriveError, Fk, JointAxis};
 pub use transform::Transform;
