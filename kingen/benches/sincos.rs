@@ -9,7 +9,8 @@ use rand_chacha::ChaCha8Rng;
 /// Criterion group "sincos": `fast` vs `std` on six seeded random angles.
 pub fn benches(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(0x5EED_51C0);
-    let q: [f64; 6] = core::array::from_fn(|_| rng.gen_range(-core::f64::consts::PI..core::f64::consts::PI));
+    let q: [f64; 6] =
+        core::array::from_fn(|_| rng.gen_range(-core::f64::consts::PI..core::f64::consts::PI));
 
     let mut g = c.benchmark_group("sincos");
     g.bench_with_input(BenchmarkId::new("fast", "6 angles"), &q, |b, q| {

@@ -11,18 +11,25 @@
 //!    `1.5 * 2^52` forces the fraction bits out of the significand under
 //!    round-to-nearest-even, so `t - 1.5*2^52` is `k` as an `f64` and the low
 //!    two bits of `t.to_bits()` are `k mod 4` (two's complement for `k < 0`).
-//! 2. **Cody–Waite reduction:** `r = x - k*pi/2` with pi/2 split as in fdlibm's
-//!    `__ieee754_rem_pio2`: three 33-bit parts (`k * part` is exact for
-//!    `|k| < 2^20`) plus a 53-bit tail, i.e. ~150 bits of pi/2. Each
-//!    subtraction is exact (Sterbenz) whenever cancellation is heavy, so `r` is
-//!    accurate to a few units of 2^-53 *relative to `r`* even for the doubles
-//!    closest to multiples of pi/2 (the fourth part is what keeps those worst
-//!    cases, `|r| ~ 2^-60`, within 1 ulp; it costs one mul and one sub).
-//! 3. **Kernels:** on `[-pi/4, pi/4]`, fdlibm's `__kernel_sin` /
-//!    `__kernel_cos` minimax polynomials (degree 13 odd / degree 14 even, error
-//!    below 2^-58 relative), with the `w = 1 - z/2` compensation for cos.
-//!    The `f32` variant uses FreeBSD's shorter `__kernel_sindf` /
-//!    `__kernel_cosdf` (evaluated in `f64`, error below 2^-34).
+//! 2. **Cody–Waite reduction:** `x - k*pi/2` with pi/2 split as in fdlibm's
+//!    `__ieee754_rem_pio2`: three 33-bit parts (so `k * part` is exact for
+//!    `|k| < 2^20`) plus a 53-bit tail, ~150 bits of pi/2 in all. The
+//!    subtractions are exact under heavy cancellation (Sterbenz) and otherwise
+//!    satisfy the Fast2Sum precondition, so their rounding errors are
+//!    recovered exactly and the reduced argument comes out as a double-double
+//!    `r + y` accurate to ~2^-100 *relative to `r`*, even for the doubles
+//!    closest to a multiple of pi/2 (e.g. `x = 45.553093477052`, where
+//!    `|r| ~ 2^-60.5`).
+//! 3. **Kernels:** on `[-pi/4, pi/4]`, the minimax polynomials of fdlibm's
+//!    `__kernel_sin(r, y)` / `__kernel_cos(r, y)` (degree 13 odd / degree 14
+//!    even, approximation error below 2^-58), including their first-order
+//!    use of the tail `y` and the exact compensation of `1 - r^2/2` in cos,
+//!    evaluated in Estrin form (shorter dependency chains than Horner, which
+//!    matters in straight-line code). Result: below 0.8 ulp max error
+//!    against the exact value (`std`/glibc measures 0.51-0.56), hence at most
+//!    1-2 ulp from `std`. The `f32` variant uses FreeBSD's shorter
+//!    `__kernel_sindf` / `__kernel_cosdf` (evaluated in `f64`, error below
+//!    2^-34).
 //! 4. **Quadrant fix-up:** `(sin, cos)` of `x` is
 //!    `(s, c), (c, -s), (-s, -c), (-c, s)` for `k mod 4 = 0..3`: the swap is
 //!    an integer bit-mask select on the bit patterns and the negations are
@@ -53,19 +60,20 @@ const SINCOS_PIO2_1T: f64 = 6.077100506506192e-11;
 /// Sine and cosine of `x` (radians), returned as `(sin x, cos x)`.
 ///
 /// Branch-free straight-line code (Cody–Waite reduction by pi/2 with a
-/// 33/33/33/53-bit split of pi/2, fdlibm minimax kernels, bit-mask quadrant
-/// fix-up); see the module docs.
+/// 33/33/33/53-bit split of pi/2 into a double-double, fdlibm minimax
+/// kernels, bit-mask quadrant fix-up); see the module docs.
 ///
 /// Accuracy:
 /// * `|x| <= 1e4` (documented and tested range): within 2 ulp of
-///   `std`'s `f64::sin` / `f64::cos` and within `1e-15` absolute (measured
-///   max: 1 ulp). `sincos_f64(-0.0) == (-0.0, 1.0)`; tiny and subnormal `x`
-///   give `(x, 1.0)`.
+///   `std`'s `f64::sin` / `f64::cos` and within `1e-15` absolute (measured:
+///   max 1 ulp from `std`, < 0.8 ulp from the exact value, 1.1e-16 absolute).
+///   `sincos_f64(-0.0) == (-0.0, 1.0)`; tiny and subnormal `x` give
+///   `(x, 1.0)`.
 /// * `|x| < 2^20 * pi/2 ~= 1.6e6`: the reduction stays exact in the same way,
-///   so about the same accuracy.
+///   so the same accuracy (measured max 1 ulp from `std`).
 /// * `1.6e6 <= |x| <= 1e9` (and beyond, up to `~2^51 * pi/2 ~= 3.5e15`): results
-///   are finite and `|sin|, |cos| <~ 1`, but the absolute error grows like
-///   `|x| * 2^-53` (e.g. `~1e-7` at `1e9`) because `k * pi/2` is no longer
+///   are finite with `|sin|, |cos| <= 1`, but the absolute error grows like
+///   `|x| * 2^-53` (measured `6e-8` at `1e9`) because `k * pi/2` is no longer
 ///   exact.
 /// * `|x| >~ 3.5e15`: the quadrant rounding breaks down and the result is
 ///   meaningless (may be NaN or infinite). NaN or infinite `x` gives NaN.
@@ -89,35 +97,37 @@ pub fn sincos_f64(x: f64) -> (f64, f64) {
     let e2 = (r1 - r) - a3;
     let y = (e1 + e2) - k * SINCOS_PIO2_3T;
 
-    // fdlibm __kernel_sin(r, y): |sin(r)/r - poly| < 2^-58 on [-pi/4, pi/4].
+    // fdlibm __kernel_sin / __kernel_cos coefficients (minimax on
+    // [-pi/4, pi/4], |sin(r)/r - r*(1 + z*ps)| < 2^-58, |cos(r) - poly| <
+    // 2^-58), evaluated in Estrin form (shorter dependency chains than
+    // fdlibm's Horner form; same accuracy).
     let z = r * r;
     let w = z * z;
-    let sp = 0.00833333333332249
-        + z * (-0.0001984126982985795 + z * 2.7557313707070068e-06)
-        + z * w * (-2.5050760253406863e-08 + z * 1.58969099521155e-10);
-    let v = z * r;
-    let s = r - ((z * (0.5 * y - v * sp) - y) - v * -0.16666666666666632);
+    let w2 = w * w;
+    let ps = (-0.16666666666666632 + z * 0.00833333333332249)
+        + w * (-0.0001984126982985795 + z * 2.7557313707070068e-06)
+        + w2 * (-2.5050760253406863e-08 + z * 1.58969099521155e-10);
+    let pc = (0.0416666666666666 + z * -0.001388888888887411)
+        + w * (2.480158728947673e-05 + z * -2.7557314351390663e-07)
+        + w2 * (2.087572321298175e-09 + z * -1.1359647557788195e-11);
+    let hz = 0.5 * z;
+    // sin(r + y) ~= r + y*(1 - z/2) + r^3 * ps(z).
+    let s = r + ((y - hz * y) + (r * z) * ps);
+    // cos(r + y) ~= (1 - z/2) - r*y + z^2 * pc(z), with fdlibm's exact
+    // recovery of the rounding error of `1 - z/2`.
+    let one_m_hz = 1.0 - hz;
+    let c = one_m_hz + ((((1.0 - one_m_hz) - hz) - r * y) + w * pc);
     // sin(r) has the sign of r; OR-ing r's sign bit only matters for r = -0.0
     // (where the polynomial alone would return +0.0).
-    let s = f64::from_bits(s.to_bits() | (r.to_bits() & SINCOS_SIGN_64));
-
-    // fdlibm __kernel_cos(r, y): |cos(r) - poly| < 2^-58.
-    let cp = z
-        * (0.0416666666666666
-            + z * (-0.001388888888887411 + z * 2.480158728947673e-05))
-        + w * w
-            * (-2.7557314351390663e-07
-                + z * (2.087572321298175e-09 + z * -1.1359647557788195e-11));
-    let hz = 0.5 * z;
-    let one_m_hz = 1.0 - hz;
-    let c = one_m_hz + (((1.0 - one_m_hz) - hz) + (z * cp - r * y));
+    let sb = s.to_bits() | (r.to_bits() & SINCOS_SIGN_64);
+    let cb = c.to_bits();
 
     // Quadrant fix-up: swap on odd q, negate sin for q in {2,3}, cos for {1,2}.
+    // The swap is an xor-swap under the all-ones mask `swap`.
     let swap = 0u64.wrapping_sub(q & 1);
-    let sb = s.to_bits();
-    let cb = c.to_bits();
-    let sin_bits = ((sb & !swap) | (cb & swap)) ^ ((q & 2) << 62);
-    let cos_bits = ((cb & !swap) | (sb & swap)) ^ ((q.wrapping_add(1) & 2) << 62);
+    let d = (sb ^ cb) & swap;
+    let sin_bits = (sb ^ d) ^ ((q & 2) << 62);
+    let cos_bits = (cb ^ d) ^ ((q.wrapping_add(1) & 2) << 62);
     (f64::from_bits(sin_bits), f64::from_bits(cos_bits))
 }
 
@@ -135,10 +145,11 @@ pub fn sincos_f64(x: f64) -> (f64, f64) {
 /// * `|x| <= 1e4` (documented and tested range): within 2 ulp of
 ///   `(x as f64).sin() as f32` / `.cos()` (measured max: 1 ulp).
 ///   `sincos_f32(-0.0) == (-0.0, 1.0)`; tiny and subnormal `x` give `(x, 1.0)`.
-/// * `|x| < 2^20 * pi/2 ~= 1.6e6`: about the same accuracy.
+/// * `|x| < 2^20 * pi/2 ~= 1.6e6`: the same accuracy (reduction error
+///   `<= 2^-67` absolute, far below the smallest `|x mod pi/2|` of an `f32`).
 /// * `1.6e6 <= |x| <= 1e9` (and beyond, up to `~3.5e15`): finite results with
-///   `|sin|, |cos| <~ 1`, absolute error growing like `|x| * 2^-53`
-///   (still far below one `f32` ulp of the result at `1e9`... rarely more).
+///   `|sin|, |cos| <= 1`, absolute error growing like `|x| * 2^-53` (about
+///   one `f32` ulp at `1e9`).
 /// * `|x| >~ 3.5e15`: meaningless (may be NaN or infinite); NaN/inf give NaN.
 #[inline(always)]
 pub fn sincos_f32(x: f32) -> (f32, f32) {
@@ -169,7 +180,8 @@ pub fn sincos_f32(x: f32) -> (f32, f32) {
     let swap = 0u32.wrapping_sub(q & 1);
     let sb = s.to_bits();
     let cb = c.to_bits();
-    let sin_bits = ((sb & !swap) | (cb & swap)) ^ ((q & 2) << 30);
-    let cos_bits = ((cb & !swap) | (sb & swap)) ^ ((q.wrapping_add(1) & 2) << 30);
+    let d = (sb ^ cb) & swap;
+    let sin_bits = (sb ^ d) ^ ((q & 2) << 30);
+    let cos_bits = (cb ^ d) ^ ((q.wrapping_add(1) & 2) << 30);
     (f32::from_bits(sin_bits), f32::from_bits(cos_bits))
 }

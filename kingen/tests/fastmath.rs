@@ -1,5 +1,8 @@
 //! Accuracy of `kingen::fastmath` against `std` over the documented range.
 
+// The hard-case table legitimately contains doubles next to pi/2, pi, 2pi.
+#![allow(clippy::approx_constant)]
+
 use kingen::fastmath::{sincos_f32, sincos_f64};
 
 const RANGE: f64 = 1e4;
@@ -40,13 +43,33 @@ fn unit(state: &mut u64) -> f64 {
 }
 
 const HARD: [f64; 27] = [
-    1.5707963267948966, 1.5707963267948968, 3.141592653589793, 3.1415926535897936,
-    4.71238898038469, 6.283185307179586, 9.42477796076938, 10.995574287564276,
-    12.566370614359172, 18.84955592153876, 26.703537555513243, 29.845130209103036,
-    45.553093477052, 91.106186954104, 182.212373908208, 364.424747816416,
-    728.849495632832, 1457.698991265664, 2915.397982531328, 5830.795965062656,
-    11661.591930125313, 22743.560015663308, 46066.74387591393, 91553.86390724055,
-    138200.2316277418, 229174.47169039503, 321307.9594422229,
+    1.5707963267948966,
+    1.5707963267948968,
+    3.141592653589793,
+    3.1415926535897936,
+    4.71238898038469,
+    6.283185307179586,
+    9.42477796076938,
+    10.995574287564276,
+    12.566370614359172,
+    18.84955592153876,
+    26.703537555513243,
+    29.845130209103036,
+    45.553093477052,
+    91.106186954104,
+    182.212373908208,
+    364.424747816416,
+    728.849495632832,
+    1457.698991265664,
+    2915.397982531328,
+    5830.795965062656,
+    11661.591930125313,
+    22743.560015663308,
+    46066.74387591393,
+    91553.86390724055,
+    138200.2316277418,
+    229174.47169039503,
+    321307.9594422229,
 ];
 
 fn tiny_points() -> Vec<f64> {
@@ -65,7 +88,7 @@ fn tiny_points() -> Vec<f64> {
         1e-3,
     ];
     v.extend((0..1000).map(|i| f64::MIN_POSITIVE * (i as f64) / 1000.0)); // subnormals
-    v.extend((0..1000).map(|i| 2f64.powi(-(i as i32) - 1) * 1.2345)); // all scales
+    v.extend((0..1000).map(|i| 2f64.powi(-i - 1) * 1.2345)); // all scales
     let neg: Vec<f64> = v.iter().map(|x| -x).collect();
     v.extend(neg);
     v
@@ -129,7 +152,9 @@ fn f64_within_2_ulp_of_std() {
             x.to_bits()
         );
     }
-    println!("f64 |x| <= 1e4: max ulp sin {max_s}, cos {max_c}, max abs {max_abs:e} (at x = {worst:e})");
+    println!(
+        "f64 |x| <= 1e4: max ulp sin {max_s}, cos {max_c}, max abs {max_abs:e} (at x = {worst:e})"
+    );
     assert!(max_abs <= 1e-15);
 }
 
@@ -169,17 +194,29 @@ fn f64_outside_range() {
     }
     println!("f64 |x| <= 1.6e6: max ulp {max_u}");
     assert!(max_u <= 2);
-    let mut max_abs = 0f64;
+    let mut max_u32 = 0u32;
+    for _ in 0..50_000 {
+        let x = ((2.0 * unit(&mut st) - 1.0) * 1.6e6) as f32;
+        let (s, c) = sincos_f32(x);
+        let (es, ec) = ((x as f64).sin() as f32, (x as f64).cos() as f32);
+        max_u32 = max_u32.max(ulps32(s, es)).max(ulps32(c, ec));
+    }
+    println!("f32 |x| <= 1.6e6: max ulp {max_u32}");
+    assert!(max_u32 <= 2);
+    let (mut max_abs, mut max_abs32) = (0f64, 0f32);
     for _ in 0..50_000 {
         let x = (2.0 * unit(&mut st) - 1.0) * 1e9;
         let (s, c) = sincos_f64(x);
-        assert!(s.is_finite() && c.is_finite(), "x = {x:e}");
+        assert!(s.abs() <= 1.0 && c.abs() <= 1.0, "x = {x:e}: ({s}, {c})");
         max_abs = max_abs.max((s - x.sin()).abs()).max((c - x.cos()).abs());
-        let (s, c) = sincos_f32(x as f32);
-        assert!(s.is_finite() && c.is_finite(), "x = {x:e}");
+        let x = x as f32;
+        let (s, c) = sincos_f32(x);
+        assert!(s.abs() <= 1.0 && c.abs() <= 1.0, "x = {x:e}: ({s}, {c})");
+        let (es, ec) = ((x as f64).sin() as f32, (x as f64).cos() as f32);
+        max_abs32 = max_abs32.max((s - es).abs()).max((c - ec).abs());
     }
-    println!("f64 |x| <= 1e9: max abs err {max_abs:e}");
-    assert!(max_abs <= 1e-6);
+    println!("|x| <= 1e9: max abs err f64 {max_abs:e}, f32 {max_abs32:e}");
+    assert!(max_abs <= 1e-6 && max_abs32 <= 1e-6);
 }
 
 #[test]

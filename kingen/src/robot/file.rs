@@ -141,7 +141,7 @@ impl Default for Expr {
 pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
     let ctx = Ctx { file, text };
     let raw: FileRobot = toml::from_str(text).map_err(|e| {
-        let msg = e.message().trim().to_string();
+        let msg = e.message().trim().lines().map(str::trim).collect::<Vec<_>>().join("; ");
         ctx.err(e.span(), msg)
     })?;
     let convention = match &raw.convention {
