@@ -250,9 +250,10 @@ mod tests {
         let a = parse("c1*(a2*c23 + d4) ").unwrap();
         let b = parse("s1*(a2*c23 + d4)").unwrap();
         let p = Program::build(vec![Name::joint(1)], vec![("x".into(), a.clone()), ("y".into(), b.clone())]);
-        // a2*c23 + d4 once: cos/sin of q1, q2, q3 (6), c23 (1), the shared sum (1)
-        let sums = p.lets.iter().filter(|l| matches!(l, Expr::Add(_))).count();
-        assert_eq!(sums, 2, "{p:?}");
+        // a2*c23 + d4 is bound once (c23, used only there, inlined into it) and both outputs use that binding
+        assert_eq!(p.lets.len(), 7, "six sin/cos and the shared sum: {p:?}");
+        assert!(matches!(&p.lets[6], Expr::Add(_)));
+        assert!(p.outputs.iter().all(|o| matches!(&o.expr, Expr::Mul(f) if f.contains(&Expr::Var(6)))));
         let vals = |n: Name| match n.as_str() {
             "q1" => Some(0.3),
             "q2" => Some(-1.1),
