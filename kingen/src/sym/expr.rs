@@ -237,11 +237,13 @@ impl Expr {
     }
     /// `a - b`.
     #[must_use]
+    #[allow(clippy::should_implement_trait)]
     pub fn sub(a: Expr, b: Expr) -> Expr {
         Expr::add(vec![a, Expr::neg(b)])
     }
     /// `a / b`.
     #[must_use]
+    #[allow(clippy::should_implement_trait)]
     pub fn div(a: Expr, b: Expr) -> Expr {
         Expr::Div(Box::new(a), Box::new(b))
     }
