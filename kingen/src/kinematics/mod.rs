@@ -2,6 +2,12 @@
 
 mod fk;
 mod transform;
+mod jacobian;
+mod singularities;
+mod statics;
 
 pub use fk::{forward_kinematics, link_transform, DeriveError, Fk, JointAxis};
 pub use transform::Transform;
+pub use jacobian::{jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES};
+pub use singularities::{determinant, inverse_jacobian, measure, singularities, Factor, InverseJacobian, Matrix, Measure, Singularities, MAX_INVERSE};
+pub use statics::{joint_torques, presented_torques, wrench_names, WRENCH};

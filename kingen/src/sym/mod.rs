@@ -6,6 +6,7 @@
 //! - [`Expr`]: general expression trees (division, `sqrt`, `atan2`), [`parse`]d from and printed to text.
 //! - presentation: [`present`] (angle-sum compaction and factoring), [`Program`] (common subexpressions), [`OpCount`].
 
+mod divide;
 mod expr;
 pub(crate) mod name;
 mod ops;
