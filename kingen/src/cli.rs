@@ -135,6 +135,263 @@ pub fn eval(name: &str, q: &str, set: Option<&str>) -> CliResult {
     for (k, v) in out.iter().enumerate() {
         m[k % 3][k / 3] = *v;
     }
-    let json = serde_json::json!({ "fk": m });
+    let mut json = serde_json::json!({ "fk": m });
+    json["jacobian"] = eval_jacobian(&r, &values)?;
+    Ok(format!("{json}\n"))
+}
+
+// Jacobian, singularities, statics, and the numeric evaluation (issue 3).
+
+use crate::kinematics::{
+    inverse_jacobian, jacobian as derive_jacobian, presented_torques, singularities as derive_singularities, Jacobian,
+    JacobianFrame, Measure, ROW_NAMES, WRENCH,
+};
+
+fn derived_jacobian(r: &Robot, frame: JacobianFrame) -> Result<Jacobian, String> {
+    let fk = forward_kinematics(r).map_err(|e| format!("{}: {e}", r.name))?;
+    Ok(derive_jacobian(&fk, frame))
+}
+
+fn frame_words(frame: JacobianFrame) -> &'static str {
+    match frame {
+        JacobianFrame::Base => "base frame",
+        JacobianFrame::Tool => "tool frame",
+    }
+}
+
+/// Named expressions one per line (`text`), as an amsmath `aligned` block (`latex`, names through `latex_name`),
+/// or a JSON object of texts.
+fn print_named(entries: &[(String, Expr)], format: Format, latex_name: &dyn Fn(&str) -> String) -> CliResult {
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            for (n, e) in entries {
+                let _ = writeln!(out, "{n} = {}", text(e));
+            }
+        }
+        Format::Latex => {
+            out.push_str("\\begin{aligned}\n");
+            for (i, (n, e)) in entries.iter().enumerate() {
+                let end = if i + 1 < entries.len() { " \\\\" } else { "" };
+                let _ = writeln!(out, "  {} &= {}{end}", latex_name(n), latex(e));
+            }
+            out.push_str("\\end{aligned}\n");
+        }
+        Format::Json => {
+            let map: serde_json::Map<String, serde_json::Value> =
+                entries.iter().map(|(n, e)| (n.clone(), serde_json::Value::String(text(e)))).collect();
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
+        }
+        Format::Rust => return Err("--format rust: not available yet; it comes with the Rust emitter".into()),
+    }
+    Ok(out)
+}
+
+/// `J11 -> J_{11}`, `J1_10 -> J_{1,10}`, `tau2 -> \tau_{2}`, `adj12 -> \operatorname{adj}_{12}`.
+fn latex_entry_name(n: &str) -> String {
+    let (head, digits) = n.split_at(n.trim_end_matches(|c: char| c.is_ascii_digit() || c == '_').len());
+    let digits = digits.replace('_', ",");
+    match head {
+        "tau" => format!("\\tau_{{{digits}}}"),
+        "adj" => format!("(\\operatorname{{adj}} J)_{{{digits}}}"),
+        h => format!("{h}_{{{digits}}}"),
+    }
+}
+
+/// `kingen jacobian ROBOT [--format ..] [--frame base|tool] [--inverse]`: the geometric Jacobian `J11 .. J6n`
+/// (rows `vx vy vz wx wy wz`, the velocity of the tool origin then the angular velocity), or with `--inverse`
+/// the closed-form inverse of its square part as `adj / det`.
+///
+/// # Errors
+/// An unknown robot, a malformed file, `--format rust`, `--inverse` for a Jacobian with no small square part.
+pub fn jacobian(name: &str, format: Format, frame: JacobianFrame, inverse: bool) -> CliResult {
+    let r = robot(name)?;
+    if inverse {
+        return jacobian_inverse(&r, format, frame);
+    }
+    let j = derived_jacobian(&r, frame)?;
+    let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
+    print_named(&entries, format, &latex_entry_name)
+}
+
+fn jacobian_inverse(r: &Robot, format: Format, frame: JacobianFrame) -> CliResult {
+    if frame != JacobianFrame::Base {
+        return Err("--inverse: the inverse is derived in the base frame; drop --frame tool".into());
+    }
+    let fk = forward_kinematics(r).map_err(|e| format!("{}: {e}", r.name))?;
+    let inv = inverse_jacobian(&fk).map_err(|e| format!("--inverse: {}: {e}", r.name))?;
+    let det = inv.det.present();
+    let rows = match &inv.measure {
+        Measure::Rows(rows) => rows.clone(),
+        _ => (0..6).collect(),
+    };
+    let row_names: Vec<&str> = rows.iter().map(|k| ROW_NAMES[*k]).collect();
+    let n = inv.adjugate.len();
+    let adj: Vec<Vec<Expr>> = inv.adjugate.iter().map(|row| row.iter().map(present).collect()).collect();
+    let one_over = Expr::div(Expr::int(1), det.clone());
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            let _ = writeln!(
+                out,
+                "J^-1 = {} * adj, the inverse of the rows {} of J (base frame, tool point): [{}] = J^-1 [{}]",
+                text(&one_over),
+                row_names.join(", "),
+                (1..=n).map(|i| format!("qd{i}")).collect::<Vec<_>>().join(", "),
+                row_names.join(", ")
+            );
+            for (i, row) in adj.iter().enumerate() {
+                for (k, e) in row.iter().enumerate() {
+                    let _ = writeln!(out, "adj{}{} = {}", i + 1, k + 1, text(e));
+                }
+            }
+        }
+        Format::Latex => {
+            let _ = writeln!(out, "% the inverse of the rows {} of J (base frame, tool point)", row_names.join(", "));
+            let body: Vec<String> =
+                adj.iter().map(|row| row.iter().map(|e| latex(e)).collect::<Vec<_>>().join(" & ")).collect();
+            let _ = writeln!(
+                out,
+                "J^{{-1}} = {} \\begin{{bmatrix}} {} \\end{{bmatrix}}",
+                latex(&one_over),
+                body.join(" \\\\ ")
+            );
+        }
+        Format::Json => {
+            let json = serde_json::json!({
+                "rows": row_names,
+                "det": text(&det),
+                "adjugate": adj.iter().map(|row| row.iter().map(text).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            });
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
+        }
+        Format::Rust => return Err("--format rust: not available yet; it comes with the Rust emitter".into()),
+    }
+    Ok(out)
+}
+
+/// `kingen singularities ROBOT [--format text|latex|json]`: the determinant, factored, and each factor that
+/// involves a joint variable as a condition `factor = 0`.
+///
+/// # Errors
+/// An unknown robot, a malformed file, `--format rust`.
+pub fn singularities(name: &str, format: Format) -> CliResult {
+    let r = robot(name)?;
+    let fk = forward_kinematics(&r).map_err(|e| format!("{}: {e}", r.name))?;
+    let s = derive_singularities(&fk);
+    let det = s.present();
+    let conditions: Vec<Expr> = s.conditions().map(|f| f.present()).collect();
+    let note = match &s.measure {
+        Measure::Det => None,
+        m => Some(m.describe()),
+    };
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            let _ = writeln!(out, "det J = {}", text(&det));
+            if let Some(note) = &note {
+                let _ = writeln!(out, "  ({note})");
+            }
+            if s.det.is_zero() {
+                out.push_str("singular in every configuration\n");
+            } else if conditions.is_empty() {
+                out.push_str("never singular\n");
+            } else {
+                out.push_str("singular when:\n");
+                for c in &conditions {
+                    let _ = writeln!(out, "  {} = 0", text(c));
+                }
+            }
+        }
+        Format::Latex => {
+            if let Some(note) = &note {
+                let _ = writeln!(out, "% {note}");
+            }
+            let _ = writeln!(out, "\\det J = {}", latex(&det));
+            if !conditions.is_empty() {
+                out.push_str("\\begin{aligned}\n");
+                for (i, c) in conditions.iter().enumerate() {
+                    let end = if i + 1 < conditions.len() { " \\\\" } else { "" };
+                    let _ = writeln!(out, "  {} &= 0{end}", latex(c));
+                }
+                out.push_str("\\end{aligned}\n");
+            }
+        }
+        Format::Json => {
+            let json = serde_json::json!({
+                "measure": s.measure.describe(),
+                "det": text(&det),
+                "factors": s.factors.iter().map(|f| serde_json::json!({
+                    "factor": text(&f.present()),
+                    "exponent": f.exponent,
+                    "condition": f.is_condition(),
+                })).collect::<Vec<_>>(),
+                "conditions": conditions.iter().map(|c| format!("{} = 0", text(c))).collect::<Vec<_>>(),
+            });
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
+        }
+        Format::Rust => return Err("--format rust: not available for singularities (a condition is not a kernel)".into()),
+    }
+    Ok(out)
+}
+
+/// `kingen statics ROBOT [--format ..] [--frame base|tool]`: the joint torques `tau = J^T F` that hold the wrench
+/// `F = [fx, fy, fz, nx, ny, nz]` (force, moment) at the tool point.
+///
+/// # Errors
+/// An unknown robot, a malformed file, a robot that uses a wrench name as a parameter, `--format rust`.
+pub fn statics(name: &str, format: Format, frame: JacobianFrame) -> CliResult {
+    let r = robot(name)?;
+    if let Some(p) = r.parameters().into_iter().find(|p| WRENCH.contains(&p.as_str())) {
+        return Err(format!("{}: the parameter `{p}` has the name of a wrench component ({})", r.name, WRENCH.join(" ")));
+    }
+    let j = derived_jacobian(&r, frame)?;
+    let entries: Vec<(String, Expr)> =
+        presented_torques(&j).into_iter().enumerate().map(|(i, e)| (format!("tau{}", i + 1), e)).collect();
+    let body = print_named(&entries, format, &latex_entry_name)?;
+    let header = format!(
+        "tau = J^T F, F = [{}]: force and moment at the tool point, in the {}",
+        WRENCH.join(", "),
+        frame_words(frame)
+    );
+    Ok(match format {
+        Format::Text => format!("{header}\n{body}"),
+        Format::Latex => format!("% {header}\n{body}"),
+        _ => body,
+    })
+}
+
+/// The Jacobian (base frame) of the closed form, evaluated through its straight-line program: 6 rows of n.
+fn eval_jacobian(r: &Robot, values: &BTreeMap<Name, f64>) -> Result<serde_json::Value, String> {
+    let j = derived_jacobian(r, JacobianFrame::Base)?;
+    let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
+    let program = Program::build(r.joint_names(), entries);
+    let out = program
+        .eval(&|n| values.get(&n).copied())
+        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
+    let rows: Vec<Vec<f64>> = out.chunks(j.dof().max(1)).map(<[f64]>::to_vec).collect();
+    Ok(serde_json::json!(rows))
+}
+
+/// `kingen eval ROBOT --q .. [--set ..] --numeric`: the same quantities as [`eval`], computed by the numeric
+/// reference path (nalgebra) instead of the closed forms, so that the two can be compared.
+///
+/// # Errors
+/// A wrong number of joint values, a value that is not a number, a symbol without a value.
+pub fn eval_numeric(name: &str, q: &str, set: Option<&str>) -> CliResult {
+    let r = robot(name)?;
+    let q = numbers(q, "--q")?;
+    if q.len() != r.dof() {
+        return Err(format!("--q: {} has {} joints, but {} values were given", r.name, r.dof(), q.len()));
+    }
+    let values = set.map(assignments).transpose()?.unwrap_or_default();
+    let num = r
+        .numeric(&|n| values.get(&n).copied())
+        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
+    let t = crate::numeric::fk(&num, &q);
+    let fk: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|k| t[(i, k)]).collect()).collect();
+    let j = crate::numeric::jacobian(&num, &q, JacobianFrame::Base);
+    let jac: Vec<Vec<f64>> = (0..6).map(|i| (0..j.ncols()).map(|k| j[(i, k)]).collect()).collect();
+    let json = serde_json::json!({ "fk": fk, "jacobian": jac });
     Ok(format!("{json}\n"))
 }

@@ -43,7 +43,46 @@ enum Command {
         /// Values of symbolic parameters: a2=0.43,d4=0.43
         #[arg(long)]
         set: Option<String>,
+        /// Compute everything by the numeric reference path (nalgebra) instead of the closed forms.
+        #[arg(long)]
+        numeric: bool,
     },
+    /// The geometric Jacobian J11 .. J6n (rows vx vy vz wx wy wz), or the inverse of its square part.
+    Jacobian {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// The frame the Jacobian is expressed in.
+        #[arg(long, value_enum, default_value = "base")]
+        frame: JacobianFrame,
+        /// Print the closed-form inverse (adj / det) of the square part instead.
+        #[arg(long)]
+        inverse: bool,
+    },
+    /// The Jacobian's determinant, factored, and the singular configurations.
+    Singularities {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+    },
+    /// Static forces: the joint torques tau = J^T F that hold a wrench F at the tool.
+    Statics {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// The frame the wrench is given in.
+        #[arg(long, value_enum, default_value = "base")]
+        frame: JacobianFrame,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum JacobianFrame {
+    Base,
+    Tool,
 }
 
 fn main() -> ExitCode {
@@ -51,7 +90,13 @@ fn main() -> ExitCode {
     let result = match args.command {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
-        Command::Eval { robot, q, set } => cli::eval(&robot, &q, set.as_deref()),
+        Command::Eval { robot, q, set, numeric: false } => cli::eval(&robot, &q, set.as_deref()),
+        Command::Eval { robot, q, set, numeric: true } => cli::eval_numeric(&robot, &q, set.as_deref()),
+        Command::Jacobian { robot, format, frame, inverse } => {
+            cli::jacobian(&robot, cli_format(format), jacobian_frame(frame), inverse)
+        }
+        Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)),
+        Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format), jacobian_frame(frame)),
     };
     match result {
         Ok(out) => {
@@ -71,5 +116,12 @@ fn cli_format(f: Format) -> cli::Format {
         Format::Latex => cli::Format::Latex,
         Format::Rust => cli::Format::Rust,
         Format::Json => cli::Format::Json,
+    }
+}
+
+fn jacobian_frame(f: JacobianFrame) -> kingen::numeric::JacobianFrame {
+    match f {
+        JacobianFrame::Base => kingen::numeric::JacobianFrame::Base,
+        JacobianFrame::Tool => kingen::numeric::JacobianFrame::Tool,
     }
 }

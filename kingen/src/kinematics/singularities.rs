@@ -46,7 +46,7 @@ impl Measure {
             Measure::Det => "det J".into(),
             Measure::Rows(rows) => {
                 let names: Vec<&str> = rows.iter().map(|r| ROW_NAMES[*r]).collect();
-                format!("det of the rows {} of J (base frame, tool point)", names.join(", "))
+                format!("det of the rows {} of J, in the base frame at the tool point", names.join(", "))
             }
             Measure::Gram => "det(J^T J) of the non-zero rows of J (det(J J^T) for more than six joints)".into(),
         }
@@ -85,7 +85,7 @@ pub struct Singularities {
     pub det: TrigPoly,
     /// `det = constant * prod factor^exponent`.
     pub constant: Q,
-    /// The factors, those with joint variables after those without, each group in the order found.
+    /// The factors: those without joint variables first, then by number of terms, else in the order found.
     pub factors: Vec<Factor>,
 }
 
@@ -389,8 +389,8 @@ pub fn singularities(fk: &Fk) -> Singularities {
     if det.is_zero() {
         return Singularities { measure, det, constant: Q::zero(), factors: Vec::new() };
     }
-    // parameters first (they read as a coefficient), then the conditions
-    factors.sort_by_key(Factor::is_condition);
+    // parameters first (they read as a coefficient), then the conditions, shorter ones first
+    factors.sort_by_key(|f| (f.is_condition(), f.poly.poly().len()));
     Singularities { measure, det, constant, factors }
 }
 

@@ -1,0 +1,128 @@
+//! The printed singularities of every built-in robot, read back from the command's text: the printed product
+//! equals the determinant computed independently (in the base frame at the tool point, by plain Laplace
+//! expansion), exactly in the algebra; and at a configuration solving each printed condition the numeric
+//! determinant vanishes (below 1e-12) while it does not at the random configurations the roots are found from.
+
+use kingen::kinematics::{determinant, forward_kinematics, measure, Measure};
+use kingen::numeric::{self, JacobianFrame, NumRobot};
+use kingen::robot::{builtin, builtin_names};
+use kingen::sym::{parse, Name, TrigPoly};
+use nalgebra::DMatrix;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::collections::BTreeMap;
+use std::f64::consts::PI;
+
+/// `(det, conditions)` read back from `kingen singularities NAME`.
+fn printed(name: &str) -> (TrigPoly, Vec<TrigPoly>) {
+    let out = kingen::cli::singularities(name, kingen::cli::Format::Text).unwrap();
+    let mut lines = out.lines();
+    let det = lines.next().unwrap().strip_prefix("det J = ").unwrap();
+    let det = parse(det).unwrap().to_trig().unwrap();
+    let conditions = lines
+        .skip_while(|l| *l != "singular when:")
+        .skip(1)
+        .map(|l| {
+            let lhs = l.trim().strip_suffix(" = 0").unwrap_or_else(|| panic!("`{l}` is a condition"));
+            parse(lhs).unwrap().to_trig().unwrap()
+        })
+        .collect();
+    (det, conditions)
+}
+
+/// The numeric determinant the measure stands for.
+fn numeric_det(num: &NumRobot, q: &[f64], m: &Measure) -> f64 {
+    let j = numeric::jacobian(num, q, JacobianFrame::Base);
+    match m {
+        Measure::Det => j.determinant(),
+        Measure::Rows(rows) => DMatrix::from_fn(rows.len(), rows.len(), |r, c| j[(rows[r], c)]).determinant(),
+        Measure::Gram => numeric::manipulability_det(num, q),
+    }
+}
+
+/// A root of `f` in the joint `k` (the others as in `q`) by a sign change on a grid and bisection.
+fn solve(f: &TrigPoly, params: &BTreeMap<Name, f64>, q: &[f64], k: usize) -> Option<Vec<f64>> {
+    let value = |x: f64| {
+        let mut v = params.clone();
+        v.extend(q.iter().enumerate().map(|(i, y)| (Name::joint(i + 1), if i == k { x } else { *y })));
+        f.eval(&|n| v.get(&n).copied()).unwrap()
+    };
+    let steps = 720;
+    let grid: Vec<f64> = (0..=steps).map(|i| -PI + 2.0 * PI * i as f64 / steps as f64).collect();
+    for w in grid.windows(2) {
+        let (mut a, mut b) = (w[0], w[1]);
+        let (fa, fb) = (value(a), value(b));
+        if fa == 0.0 {
+            b = a;
+        } else if fa.signum() == fb.signum() {
+            continue;
+        }
+        for _ in 0..200 {
+            let m = 0.5 * (a + b);
+            if value(m) == 0.0 || m == a || m == b {
+                a = m;
+                b = m;
+                break;
+            }
+            if value(m).signum() == value(a).signum() {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        let mut out = q.to_vec();
+        out[k] = 0.5 * (a + b);
+        return Some(out);
+    }
+    None
+}
+
+#[test]
+fn planar_2r_prints_l1_l2_s2() {
+    let (det, conditions) = printed("planar2r");
+    assert_eq!(det, parse("L1*L2*s2").unwrap().to_trig().unwrap());
+    assert_eq!(conditions, vec![parse("s2").unwrap().to_trig().unwrap()]);
+}
+
+#[test]
+fn puma_560_has_a_wrist_an_elbow_and_a_shoulder_condition() {
+    let (_, conditions) = printed("puma560");
+    assert_eq!(conditions.len(), 3, "{conditions:?}");
+    let joints = |f: &TrigPoly| -> Vec<usize> { f.names().iter().filter_map(Name::joint_index).collect() };
+    // wrist: q5 alone; elbow: q3 alone; shoulder: q2 and q3 (where the wrist centre is, not q1)
+    assert_eq!(conditions[0], parse("s5").unwrap().to_trig().unwrap());
+    assert_eq!(joints(&conditions[1]), vec![3]);
+    assert_eq!(joints(&conditions[2]), vec![2, 3]);
+}
+
+#[test]
+fn printed_product_is_the_determinant_and_each_condition_is_singular() {
+    let mut rng = ChaCha8Rng::seed_from_u64(41);
+    for name in builtin_names() {
+        let robot = builtin(name).unwrap();
+        let fk = forward_kinematics(&robot).unwrap();
+        let (measure, square) = measure(&fk);
+        let square = square.unwrap_or_else(|| panic!("{name}: every built-in has a square determinant"));
+        let (det, conditions) = printed(name);
+        assert_eq!(det, determinant(&square), "{name}: the printed product is det J");
+        assert!(!conditions.is_empty(), "{name}");
+
+        let params: BTreeMap<Name, f64> = robot.parameters().into_iter().map(|p| (p, rng.gen_range(0.1..1.0))).collect();
+        let num = robot.numeric(&|n| params.get(&n).copied()).unwrap();
+        for f in &conditions {
+            let joints: Vec<usize> = f.names().iter().filter_map(Name::joint_index).collect();
+            let mut solved = 0;
+            for trial in 0..20 {
+                let q: Vec<f64> = (0..robot.dof()).map(|_| rng.gen_range(-PI..PI)).collect();
+                let generic = numeric_det(&num, &q, &measure).abs();
+                assert!(generic > 1e-6, "{name}: det {generic:e} at a random q = {q:?}");
+                let k = joints[trial % joints.len()] - 1;
+                let Some(root) = solve(f, &params, &q, k) else { continue };
+                let d = numeric_det(&num, &root, &measure).abs();
+                assert!(d < 1e-12, "{name}: det {d:e} at q = {root:?} where {f} = 0");
+                solved += 1;
+            }
+            assert!(solved >= 5, "{name}: only {solved} roots of {f} found");
+        }
+    }
+}
