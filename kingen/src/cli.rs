@@ -285,10 +285,15 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
         Measure::Det => None,
         m => Some(m.describe()),
     };
+    let (label, latex_label) = match &s.measure {
+        Measure::Gram(rows) if rows.len() < r.dof() => ("det(J J^T)", "\\det(J J^T)"),
+        Measure::Gram(_) => ("det(J^T J)", "\\det(J^T J)"),
+        _ => ("det J", "\\det J"),
+    };
     let mut out = String::new();
     match format {
         Format::Text => {
-            let _ = writeln!(out, "det J = {}", text(&det));
+            let _ = writeln!(out, "{label} = {}", text(&det));
             if let Some(note) = &note {
                 let _ = writeln!(out, "  ({note})");
             }
@@ -307,7 +312,7 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
             if let Some(note) = &note {
                 let _ = writeln!(out, "% {note}");
             }
-            let _ = writeln!(out, "\\det J = {}", latex(&det));
+            let _ = writeln!(out, "{latex_label} = {}", latex(&det));
             if !conditions.is_empty() {
                 out.push_str("\\begin{aligned}\n");
                 for (i, c) in conditions.iter().enumerate() {

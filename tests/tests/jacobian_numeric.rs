@@ -57,7 +57,11 @@ fn arm(name: &'static str, rng: &mut ChaCha8Rng) -> Arm {
         .enumerate()
         .map(|(i, e)| (format!("tau{}", i + 1), e))
         .collect();
-    let params: BTreeMap<Name, f64> = robot.parameters().into_iter().map(|p| (p, rng.gen_range(0.1..1.0))).collect();
+    let params: BTreeMap<Name, f64> = robot
+        .parameters()
+        .into_iter()
+        .map(|p| (p, rng.gen_range(0.1..1.0)))
+        .collect();
     let num = robot.numeric(&|n| params.get(&n).copied()).unwrap();
     Arm {
         name,
@@ -105,7 +109,10 @@ fn closed_form_jacobian_equals_numeric_and_finite_differences() {
             );
             worst = (worst.0.max(errors.0), worst.1.max(errors.1), worst.2.max(errors.2));
         }
-        eprintln!("{name}: worst |closed - numeric| base {:.1e}, tool {:.1e}; |closed - finite difference| {:.1e}", worst.0, worst.1, worst.2);
+        eprintln!(
+            "{name}: worst |closed - numeric| base {:.1e}, tool {:.1e}; |closed - finite difference| {:.1e}",
+            worst.0, worst.1, worst.2
+        );
     }
 }
 
@@ -122,8 +129,12 @@ fn closed_form_static_torques_equal_numeric_j_transpose_f() {
             v.extend(q.iter().enumerate().map(|(i, x)| (Name::joint(i + 1), *x)));
             v.extend(WRENCH.iter().zip(&f).map(|(n, x)| (Name::new(n).unwrap(), *x)));
             let tau = eval(&arm.torques, &v, 1);
-            let reference = numeric::jacobian(&arm.num, &q, JacobianFrame::Base).transpose() * DMatrix::from_column_slice(6, 1, &f);
-            assert!(max_diff(&tau, &reference) < 1e-9, "{name}: tau {tau} vs {reference} at q = {q:?}");
+            let reference =
+                numeric::jacobian(&arm.num, &q, JacobianFrame::Base).transpose() * DMatrix::from_column_slice(6, 1, &f);
+            assert!(
+                max_diff(&tau, &reference) < 1e-9,
+                "{name}: tau {tau} vs {reference} at q = {q:?}"
+            );
         }
     }
 }

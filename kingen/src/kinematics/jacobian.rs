@@ -50,7 +50,9 @@ fn column(joint: &JointAxis, point: &Vec3) -> [TrigPoly; 6] {
 /// coordinates. `det` of a square one does not depend on the point (see [`crate::kinematics::singularities`]).
 #[must_use]
 pub fn jacobian_at(fk: &Fk, point: &Vec3) -> Jacobian {
-    Jacobian { columns: fk.joints.iter().map(|j| column(j, point)).collect() }
+    Jacobian {
+        columns: fk.joints.iter().map(|j| column(j, point)).collect(),
+    }
 }
 
 /// The geometric Jacobian of the tool frame: the velocity of its origin and its angular velocity, in base
@@ -104,7 +106,9 @@ impl Jacobian {
     /// The matrix by rows.
     #[must_use]
     pub fn rows(&self) -> Vec<Vec<TrigPoly>> {
-        (0..6).map(|r| self.columns.iter().map(|c| c[r].clone()).collect()).collect()
+        (0..6)
+            .map(|r| self.columns.iter().map(|c| c[r].clone()).collect())
+            .collect()
     }
     /// Both halves expressed in the axes of `frame` (`R^T v`, `R^T omega`). The reference point stays.
     #[must_use]
@@ -188,7 +192,10 @@ mod tests {
         let base = jacobian(&fk, JacobianFrame::Base);
         let tool = jacobian(&fk, JacobianFrame::Tool);
         // R R^T = I, so R (R^T v) is v again
-        let inverse = Transform { r: std::array::from_fn(|i| std::array::from_fn(|k| fk.tool.r[k][i].clone())), p: fk.tool.p.clone() };
+        let inverse = Transform {
+            r: std::array::from_fn(|i| std::array::from_fn(|k| fk.tool.r[k][i].clone())),
+            p: fk.tool.p.clone(),
+        };
         assert_eq!(tool.rotated_into(&inverse), base);
     }
 }

@@ -34,8 +34,10 @@ pub enum Measure {
     /// `det` of these rows (0-based, in `vx vy vz wx wy wz` order) of the Jacobian in the base frame at the tool
     /// point: the square part of a Jacobian with fewer than six joints.
     Rows(Vec<usize>),
-    /// `det(J^T J)` of the non-zero rows (fewer than six joints), or `det(J J^T)` (more than six).
-    Gram,
+    /// The Gram determinant of the rows of `J` (base frame, tool point) that are not identically zero, `J_r`
+    /// (0-based row indices): `det(J_r^T J_r)` when there are at least as many rows as joints, else
+    /// `det(J_r J_r^T)`. Zero exactly where `J_r` loses rank.
+    Gram(Vec<usize>),
 }
 
 impl Measure {
@@ -46,9 +48,18 @@ impl Measure {
             Measure::Det => "det J".into(),
             Measure::Rows(rows) => {
                 let names: Vec<&str> = rows.iter().map(|r| ROW_NAMES[*r]).collect();
-                format!("det of the rows {} of J, in the base frame at the tool point", names.join(", "))
+                format!(
+                    "det of the rows {} of J, in the base frame at the tool point",
+                    names.join(", ")
+                )
             }
-            Measure::Gram => "det(J^T J) of the non-zero rows of J (det(J J^T) for more than six joints)".into(),
+            Measure::Gram(rows) => {
+                let names: Vec<&str> = rows.iter().map(|r| ROW_NAMES[*r]).collect();
+                format!(
+                    "the Gram determinant of the rows {} of J, in the base frame at the tool point",
+                    names.join(", ")
+                )
+            }
         }
     }
 }
@@ -93,7 +104,11 @@ impl Singularities {
     /// `constant * prod factor^exponent`, multiplied out.
     #[must_use]
     pub fn product(&self) -> TrigPoly {
-        self.factors.iter().fold(TrigPoly::constant(self.constant.clone()), |acc, f| &acc * &f.poly.pow(f.exponent))
+        self.factors
+            .iter()
+            .fold(TrigPoly::constant(self.constant.clone()), |acc, f| {
+                &acc * &f.poly.pow(f.exponent)
+            })
     }
     /// The factors that are conditions on the configuration (see [`Factor::is_condition`]).
     pub fn conditions(&self) -> impl Iterator<Item = &Factor> {
@@ -116,7 +131,10 @@ impl Singularities {
 #[must_use]
 pub fn determinant(m: &[Vec<TrigPoly>]) -> TrigPoly {
     let n = m.len();
-    assert!(n <= 16 && m.iter().all(|r| r.len() == n), "a square matrix of at most 16 rows");
+    assert!(
+        n <= 16 && m.iter().all(|r| r.len() == n),
+        "a square matrix of at most 16 rows"
+    );
     if n == 0 {
         return TrigPoly::one();
     }
@@ -186,7 +204,11 @@ fn subsets(items: &[usize], k: usize) -> Vec<Vec<usize>> {
 fn split(m: &[Vec<TrigPoly>], rows: &[usize], cols: &[usize]) -> Option<(bool, Vec<Block>)> {
     for k in 1..rows.len() {
         for t in subsets(rows, k) {
-            let support: Vec<usize> = cols.iter().copied().filter(|c| t.iter().any(|r| !m[*r][*c].is_zero())).collect();
+            let support: Vec<usize> = cols
+                .iter()
+                .copied()
+                .filter(|c| t.iter().any(|r| !m[*r][*c].is_zero()))
+                .collect();
             if support.len() < k {
                 return None;
             }
@@ -208,7 +230,9 @@ fn split(m: &[Vec<TrigPoly>], rows: &[usize], cols: &[usize]) -> Option<(bool, V
 }
 
 fn submatrix(m: &[Vec<TrigPoly>], (rows, cols): &Block) -> Matrix {
-    rows.iter().map(|r| cols.iter().map(|c| m[*r][*c].clone()).collect()).collect()
+    rows.iter()
+        .map(|r| cols.iter().map(|c| m[*r][*c].clone()).collect())
+        .collect()
 }
 
 fn all(n: usize) -> Vec<usize> {
@@ -229,11 +253,17 @@ impl Split {
     fn of(m: &[Vec<TrigPoly>]) -> Option<Split> {
         let n = m.len();
         let (negative, blocks) = split(m, &all(n), &all(n))?;
-        Some(Split { negative, blocks: blocks.iter().map(|b| submatrix(m, b)).collect() })
+        Some(Split {
+            negative,
+            blocks: blocks.iter().map(|b| submatrix(m, b)).collect(),
+        })
     }
     /// More blocks is better, then fewer terms.
     fn score(&self) -> (usize, std::cmp::Reverse<usize>) {
-        (self.blocks.len(), std::cmp::Reverse(self.blocks.iter().map(|b| terms(b)).sum()))
+        (
+            self.blocks.len(),
+            std::cmp::Reverse(self.blocks.iter().map(|b| terms(b)).sum()),
+        )
     }
 }
 
@@ -242,18 +272,28 @@ fn matrix(j: &super::Jacobian) -> Matrix {
     j.rows()
 }
 
-/// Splits the 6 x 6 Jacobian as finely as changing the reference point and the frames allows, into blocks whose
-/// determinants multiply to `det J`. `None` when `det J` is identically zero.
-fn split_square(fk: &Fk) -> Option<(bool, Vec<Matrix>)> {
+/// Splits the 6 x 6 Jacobian of the joints `cols` (0-based) as finely as changing the reference point and the
+/// frames allows, into blocks whose determinants multiply to its determinant. `None` when that is identically
+/// zero.
+fn split_square(fk: &Fk, cols: &[usize]) -> Option<(bool, Vec<Matrix>)> {
     let mut points: Vec<Vec3> = Vec::new();
-    for p in fk.joints.iter().map(|j| &j.origin).chain(fk.frames.iter().map(|f| &f.p)).chain([&fk.tool.p]) {
+    for p in fk
+        .joints
+        .iter()
+        .map(|j| &j.origin)
+        .chain(fk.frames.iter().map(|f| &f.p))
+        .chain([&fk.tool.p])
+    {
         if !points.contains(p) {
             points.push(p.clone());
         }
     }
     let mut best: Option<(Matrix, (usize, std::cmp::Reverse<usize>))> = None;
     for p in &points {
-        let m = matrix(&jacobian_at(fk, p));
+        let j = jacobian_at(fk, p);
+        let m: Matrix = (0..6)
+            .map(|r| cols.iter().map(|c| j.columns[*c][r].clone()).collect())
+            .collect();
         let s = Split::of(&m)?;
         if best.as_ref().map_or(true, |(_, b)| s.score() > *b) {
             best = Some((m, s.score()));
@@ -289,7 +329,10 @@ fn rotate_block(m: &[Vec<TrigPoly>], halves: &[usize], cols: &[usize], frame: &T
     let mut out: Matrix = vec![Vec::with_capacity(cols.len()); 3 * halves.len()];
     for c in cols {
         for (k, h) in halves.iter().enumerate() {
-            let v = rotate_into(&frame.r, &[m[*h][*c].clone(), m[h + 1][*c].clone(), m[h + 2][*c].clone()]);
+            let v = rotate_into(
+                &frame.r,
+                &[m[*h][*c].clone(), m[h + 1][*c].clone(), m[h + 2][*c].clone()],
+            );
             for (i, x) in v.into_iter().enumerate() {
                 out[3 * k + i].push(x);
             }
@@ -298,11 +341,15 @@ fn rotate_block(m: &[Vec<TrigPoly>], halves: &[usize], cols: &[usize], frame: &T
     out
 }
 
-/// The square matrix whose determinant measures the singularities of an arm with other than six joints, or
-/// `None` for the Gram case.
+fn nonzero_rows(j: &super::Jacobian) -> Vec<usize> {
+    (0..6).filter(|r| j.columns.iter().any(|c| !c[*r].is_zero())).collect()
+}
+
+/// The rows whose square matrix measures the singularities of an arm with fewer than six joints, or `None` for
+/// the Gram case.
 fn reduced_rows(j: &super::Jacobian) -> Option<Vec<usize>> {
     let n = j.dof();
-    let nonzero: Vec<usize> = (0..6).filter(|r| j.columns.iter().any(|c| !c[*r].is_zero())).collect();
+    let nonzero = nonzero_rows(j);
     if nonzero.len() == n {
         return Some(nonzero);
     }
@@ -325,20 +372,137 @@ pub fn measure(fk: &Fk) -> (Measure, Option<Matrix>) {
             return (Measure::Rows(rows), Some(sq));
         }
     }
-    (Measure::Gram, None)
+    (Measure::Gram(nonzero_rows(&j)), None)
 }
 
-fn gram(fk: &Fk) -> Matrix {
-    let m = matrix(&jacobian(fk, JacobianFrame::Base));
-    let n = m[0].len();
-    let dot = |a: &[TrigPoly], b: &[TrigPoly]| a.iter().zip(b).fold(TrigPoly::zero(), |acc, (x, y)| &acc + &(x * y));
-    if n > 6 {
-        (0..6).map(|i| (0..6).map(|k| dot(&m[i], &m[k])).collect()).collect()
+/// The minors whose squares sum to the Gram determinant (Cauchy–Binet): those of the `n` x `n` row subsets of
+/// `J_r` when it has at least `n` rows, else those of its column subsets; each as the blocks of its split.
+fn gram_minors(fk: &Fk, rows: &[usize]) -> Vec<(bool, Vec<Matrix>)> {
+    let j = jacobian(fk, JacobianFrame::Base);
+    let n = j.dof();
+    let entry = |r: usize, c: usize| j.columns[c][r].clone();
+    if rows.len() >= n {
+        subsets(rows, n)
+            .iter()
+            .filter_map(|rs| {
+                Split::of(
+                    &rs.iter()
+                        .map(|r| (0..n).map(|c| entry(*r, c)).collect())
+                        .collect::<Matrix>(),
+                )
+            })
+            .map(|s| (s.negative, s.blocks))
+            .collect()
+    } else if rows.len() == 6 {
+        // each minor is the square Jacobian of a sub-arm: split it at its best point and frames
+        subsets(&all(n), 6)
+            .iter()
+            .filter_map(|cs| split_square(fk, cs))
+            .collect()
     } else {
-        let rows: Vec<&Vec<TrigPoly>> = m.iter().filter(|r| r.iter().any(|x| !x.is_zero())).collect();
-        let col = |c: usize| rows.iter().map(|r| r[c].clone()).collect::<Vec<_>>();
-        (0..n).map(|i| (0..n).map(|k| dot(&col(i), &col(k))).collect()).collect()
+        subsets(&all(n), rows.len())
+            .iter()
+            .filter_map(|cs| {
+                Split::of(
+                    &rows
+                        .iter()
+                        .map(|r| cs.iter().map(|c| entry(*r, *c)).collect())
+                        .collect::<Matrix>(),
+                )
+            })
+            .map(|s| (s.negative, s.blocks))
+            .collect()
     }
+}
+
+/// A determinant as `constant * prod factors`, and multiplied out.
+struct Factored {
+    det: TrigPoly,
+    constant: Q,
+    factors: Vec<Factor>,
+}
+
+/// Factors the determinant of a split matrix: each block's determinant by its content and by trial division by
+/// the blocks' entries and 2 x 2 minors.
+fn factor_blocks(negative: bool, blocks: &[Matrix]) -> Factored {
+    let mut candidates: Vec<TrigPoly> = Vec::new();
+    for b in blocks {
+        candidates.extend(b.iter().flatten().cloned());
+        let n = b.len();
+        if n >= 3 {
+            for (i, k) in (0..n).flat_map(|i| (i + 1..n).map(move |k| (i, k))) {
+                for (c, d) in (0..n).flat_map(|c| (c + 1..n).map(move |d| (c, d))) {
+                    candidates.push(&(&b[i][c] * &b[k][d]) - &(&b[i][d] * &b[k][c]));
+                }
+            }
+        }
+    }
+    let candidates = candidate_factors(candidates);
+    let mut constant = if negative { -Q::one() } else { Q::one() };
+    let mut det = TrigPoly::constant(constant.clone());
+    let mut factors: Vec<Factor> = Vec::new();
+    for b in blocks {
+        let d = determinant(b);
+        det = &det * &d;
+        let (c, fs) = factor_poly(&d, &candidates);
+        constant = constant * c;
+        for f in fs {
+            push_factor(&mut factors, f, 1);
+        }
+    }
+    Factored { det, constant, factors }
+}
+
+/// The Gram determinant as the sum of the squared minors, with the factors common to every non-zero minor
+/// pulled out (squared); the rest, a sum of squares, vanishes exactly where every reduced minor does.
+fn factor_gram(minors: &[(bool, Vec<Matrix>)]) -> Factored {
+    let minors: Vec<Factored> = minors
+        .iter()
+        .map(|(neg, b)| factor_blocks(*neg, b))
+        .filter(|f| !f.det.is_zero())
+        .collect();
+    let Some(first) = minors.first() else {
+        return Factored {
+            det: TrigPoly::zero(),
+            constant: Q::zero(),
+            factors: Vec::new(),
+        };
+    };
+    let exponent_in = |m: &Factored, p: &TrigPoly| m.factors.iter().find(|f| f.poly == *p).map_or(0, |f| f.exponent);
+    let common: Vec<Factor> = first
+        .factors
+        .iter()
+        .map(|f| Factor {
+            poly: f.poly.clone(),
+            exponent: minors.iter().map(|m| exponent_in(m, &f.poly)).min().unwrap_or(0),
+        })
+        .filter(|f| f.exponent > 0)
+        .collect();
+    let mut det = TrigPoly::zero();
+    let mut rest = TrigPoly::zero();
+    for m in &minors {
+        det = &det + &(&m.det * &m.det);
+        let reduced = m.factors.iter().fold(TrigPoly::constant(m.constant.clone()), |acc, f| {
+            &acc * &f.poly.pow(f.exponent - exponent_in_common(&common, &f.poly))
+        });
+        rest = &rest + &(&reduced * &reduced);
+    }
+    let mut factors: Vec<Factor> = common
+        .into_iter()
+        .map(|f| Factor {
+            exponent: 2 * f.exponent,
+            ..f
+        })
+        .collect();
+    let (constant, fs) = factor_poly(&rest, &[]);
+    for f in fs {
+        push_factor(&mut factors, f, 1);
+    }
+    Factored { det, constant, factors }
+}
+
+fn exponent_in_common(common: &[Factor], p: &TrigPoly) -> u32 {
+    common.iter().find(|f| f.poly == *p).map_or(0, |f| f.exponent)
 }
 
 /// The singularities of an arm: its determinant measure, factored.
@@ -354,44 +518,53 @@ fn gram(fk: &Fk) -> Matrix {
 pub fn singularities(fk: &Fk) -> Singularities {
     let (measure, square) = measure(fk);
     let parts = match (&measure, square) {
-        (Measure::Det, _) => split_square(fk),
+        (Measure::Det, _) => split_square(fk, &all(6)),
         (Measure::Rows(_), Some(m)) => Split::of(&m).map(|s| (s.negative, s.blocks)),
-        _ => Split::of(&gram(fk)).map(|s| (s.negative, s.blocks)),
+        (Measure::Gram(rows), _) => {
+            let Factored {
+                det,
+                constant,
+                mut factors,
+            } = factor_gram(&gram_minors(fk, rows));
+            factors.sort_by_key(|f| (f.is_condition(), f.poly.poly().len()));
+            return Singularities {
+                measure,
+                det,
+                constant,
+                factors,
+            };
+        }
+        (Measure::Rows(_), None) => unreachable!("a row measure has its square matrix"),
     };
     let Some((negative, blocks)) = parts else {
-        return Singularities { measure, det: TrigPoly::zero(), constant: Q::zero(), factors: Vec::new() };
+        return Singularities {
+            measure,
+            det: TrigPoly::zero(),
+            constant: Q::zero(),
+            factors: Vec::new(),
+        };
     };
-    let mut candidates: Vec<TrigPoly> = Vec::new();
-    for b in &blocks {
-        candidates.extend(b.iter().flatten().cloned());
-        let n = b.len();
-        if n >= 3 {
-            for (i, k) in (0..n).flat_map(|i| (i + 1..n).map(move |k| (i, k))) {
-                for (c, d) in (0..n).flat_map(|c| (c + 1..n).map(move |d| (c, d))) {
-                    candidates.push(&(&b[i][c] * &b[k][d]) - &(&b[i][d] * &b[k][c]));
-                }
-            }
-        }
-    }
-    let candidates = candidate_factors(candidates);
-    let mut constant = if negative { -Q::one() } else { Q::one() };
-    let mut det = TrigPoly::constant(constant.clone());
-    let mut factors: Vec<Factor> = Vec::new();
-    for b in &blocks {
-        let d = determinant(b);
-        det = &det * &d;
-        let (c, fs) = factor_poly(&d, &candidates);
-        constant = constant * c;
-        for f in fs {
-            push_factor(&mut factors, f, 1);
-        }
-    }
+    let Factored {
+        det,
+        constant,
+        mut factors,
+    } = factor_blocks(negative, &blocks);
     if det.is_zero() {
-        return Singularities { measure, det, constant: Q::zero(), factors: Vec::new() };
+        return Singularities {
+            measure,
+            det,
+            constant: Q::zero(),
+            factors: Vec::new(),
+        };
     }
     // parameters first (they read as a coefficient), then the conditions, shorter ones first
     factors.sort_by_key(|f| (f.is_condition(), f.poly.poly().len()));
-    Singularities { measure, det, constant, factors }
+    Singularities {
+        measure,
+        det,
+        constant,
+        factors,
+    }
 }
 
 fn push_factor(factors: &mut Vec<Factor>, poly: TrigPoly, exponent: u32) {
@@ -458,10 +631,13 @@ fn factor_poly(p: &TrigPoly, candidates: &[TrigPoly]) -> (Q, Vec<TrigPoly>) {
     let mut pending = vec![prim];
     while let Some(f) = pending.pop() {
         let names = f.names();
-        let split = candidates.iter().filter(|g| **g != f && g.names().is_subset(&names)).find_map(|g| {
-            let q = f.exact_div(g)?;
-            q.as_constant().is_none().then(|| (g.clone(), q))
-        });
+        let split = candidates
+            .iter()
+            .filter(|g| **g != f && g.names().is_subset(&names))
+            .find_map(|g| {
+                let q = f.exact_div(g)?;
+                q.as_constant().is_none().then(|| (g.clone(), q))
+            });
         match split {
             Some((g, q)) => {
                 let (c, qs) = factor_poly(&q, candidates);
@@ -497,7 +673,10 @@ pub const MAX_INVERSE: usize = 4;
 pub fn inverse_jacobian(fk: &Fk) -> Result<InverseJacobian, DeriveError> {
     let (measure, square) = measure(fk);
     let Some(m) = square else {
-        return Err(DeriveError(format!("the Jacobian ({} joints) has no square part to invert", fk.joints.len())));
+        return Err(DeriveError(format!(
+            "the Jacobian ({} joints) has no square part to invert",
+            fk.joints.len()
+        )));
     };
     let n = m.len();
     if n > MAX_INVERSE {
@@ -513,9 +692,17 @@ pub fn inverse_jacobian(fk: &Fk) -> Result<InverseJacobian, DeriveError> {
         determinant(&sub)
     };
     let adjugate = (0..n)
-        .map(|i| (0..n).map(|k| if (i + k) % 2 == 0 { minor(k, i) } else { -minor(k, i) }).collect())
+        .map(|i| {
+            (0..n)
+                .map(|k| if (i + k) % 2 == 0 { minor(k, i) } else { -minor(k, i) })
+                .collect()
+        })
         .collect();
-    Ok(InverseJacobian { measure, det: singularities(fk), adjugate })
+    Ok(InverseJacobian {
+        measure,
+        det: singularities(fk),
+        adjugate,
+    })
 }
 
 #[cfg(test)]
@@ -556,7 +743,12 @@ mod tests {
         ];
         let s = Split::of(&m).unwrap();
         assert_eq!(s.blocks.len(), 2);
-        let product = s.blocks.iter().fold(TrigPoly::int(if s.negative { -1 } else { 1 }), |acc, b| &acc * &determinant(b));
+        let product = s
+            .blocks
+            .iter()
+            .fold(TrigPoly::int(if s.negative { -1 } else { 1 }), |acc, b| {
+                &acc * &determinant(b)
+            });
         assert_eq!(product, determinant(&m));
     }
 
@@ -578,6 +770,26 @@ mod tests {
                 assert_eq!(determinant(&m), s.det, "{name}");
             }
         }
+    }
+
+    #[test]
+    fn a_redundant_planar_arm_has_the_gram_determinant() {
+        let text4 = "name = \"p4\"\nconvention = \"standard\"\n".to_string()
+            + &(1..=4)
+                .map(|i| format!("[[joint]]\ntype = \"revolute\"\na = \"L{i}\"\n"))
+                .collect::<String>();
+        let fk = forward_kinematics(&crate::robot::parse_robot(&text4, "p4").unwrap()).unwrap();
+        let s = singularities(&fk);
+        assert_eq!(s.measure, Measure::Gram(vec![0, 1, 5]));
+        assert_eq!(s.product(), s.det);
+        // against det(J_r J_r^T) multiplied out directly
+        let j = jacobian(&fk, JacobianFrame::Base).rows();
+        let jr: Vec<&Vec<TrigPoly>> = [0, 1, 5].iter().map(|r| &j[*r]).collect();
+        let dot =
+            |a: &[TrigPoly], b: &[TrigPoly]| a.iter().zip(b).fold(TrigPoly::zero(), |acc, (x, y)| &acc + &(x * y));
+        let gram: Matrix = jr.iter().map(|a| jr.iter().map(|b| dot(a, b)).collect()).collect();
+        assert_eq!(determinant(&gram), s.det);
+        assert!(s.conditions().count() >= 1);
     }
 
     #[test]
