@@ -1,7 +1,8 @@
 use criterion::{criterion_group, criterion_main};
 
 mod derive;
+mod jacobian;
 mod sincos;
 
-criterion_group!(benches, derive::benches, sincos::benches);
+criterion_group!(benches, derive::benches, jacobian::benches, sincos::benches);
 criterion_main!(benches);
