@@ -78,7 +78,7 @@ pub fn link_transform(robot: &Robot, index: usize) -> Result<Transform, DeriveEr
     Ok(Transform::from_rows(&rows))
 }
 
-fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Transform, DeriveError> {
+pub(super) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Transform, DeriveError> {
     let Some(m) = m else { return Ok(Transform::identity()) };
     let mut rows: [[TrigPoly; 4]; 3] = Default::default();
     for (i, row) in rows.iter_mut().enumerate() {
@@ -89,11 +89,14 @@ fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Transform, DeriveErro
     Ok(Transform::from_rows(&rows))
 }
 
-/// Derives every frame of the arm.
+/// Derives every frame of the arm (of its DH table, or of its general chain when it has one).
 ///
 /// # Errors
 /// When a parameter cannot be handled (see [`link_transform`]).
 pub fn forward_kinematics(robot: &Robot) -> Result<Fk, DeriveError> {
+    if let Some(chain) = &robot.chain {
+        return super::chain_fk(robot, chain);
+    }
     let mut frames = Vec::with_capacity(robot.dof());
     let mut joints = Vec::with_capacity(robot.dof());
     let mut t = fixed(&robot.base, "base")?;

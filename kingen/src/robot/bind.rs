@@ -30,6 +30,9 @@ impl Robot {
                 i.com.iter().chain(&i.inertia).for_each(&mut add);
             }
         }
+        for e in self.chain.iter().flatten() {
+            add(&e.amount);
+        }
         self.gravity.iter().for_each(&mut add);
         for m in [&self.base, &self.tool].into_iter().flatten() {
             m.iter().flatten().for_each(&mut add);
@@ -44,6 +47,7 @@ impl Robot {
     }
 
     /// The numeric robot with every parameter given a value by `values`; missing inertial data is zero.
+    /// DH tables only: a robot given as a `chain` has no rows, so its numeric robot has no joints.
     ///
     /// # Errors
     /// The first symbol without a value.

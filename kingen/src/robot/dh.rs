@@ -1,5 +1,6 @@
 //! The Denavit–Hartenberg model: conventions, joint kinds, and a robot whose every parameter is an expression.
 
+use super::Elementary;
 use crate::sym::{Expr, Name};
 
 /// Which DH convention a table is written in.
@@ -53,7 +54,8 @@ pub struct Joint {
     pub inertial: Option<Inertial>,
 }
 
-/// A serial arm: a DH table, optional fixed base and tool transforms, gravity.
+/// A serial arm: a DH table (or a general chain of elementary motions), optional fixed base and tool
+/// transforms, gravity.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Robot {
     /// Short name, such as `puma560`.
@@ -62,8 +64,10 @@ pub struct Robot {
     pub description: String,
     /// The convention of the table.
     pub convention: Convention,
-    /// The rows, base to tip.
+    /// The rows, base to tip (empty when the arm is given as a `chain`).
     pub joints: Vec<Joint>,
+    /// A general chain of elementary motions in place of DH rows; its joints are `q1..qn` in order.
+    pub chain: Option<Vec<Elementary>>,
     /// Gravity in the base frame.
     pub gravity: [Expr; 3],
     /// A fixed transform before joint 1 (row-major 4x4).
@@ -76,7 +80,10 @@ impl Robot {
     /// The number of joints.
     #[must_use]
     pub fn dof(&self) -> usize {
-        self.joints.len()
+        match &self.chain {
+            Some(chain) => chain.iter().filter(|e| e.joint().is_some()).count(),
+            None => self.joints.len(),
+        }
     }
     /// The joint variables `q1 .. qn`.
     #[must_use]

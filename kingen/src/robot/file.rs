@@ -3,7 +3,7 @@
 //! Numbers are taken from the file's own text, so `0.4318` is exactly 4318/10000 and never a rounded binary
 //! float; expression strings (`"pi/2"`, `"a2"`, `"L1/2"`) go through the expression parser.
 
-use super::{Convention, Inertial, Joint, JointKind, Robot};
+use super::{parse_chain, Convention, Inertial, Joint, JointKind, Robot};
 use crate::sym::{parse, Expr, Q};
 use serde::Deserialize;
 use std::fmt;
@@ -45,6 +45,7 @@ struct FileRobot {
     gravity: Option<Spanned<Vec<Cell>>>,
     base: Option<Spanned<Vec<Spanned<Vec<Cell>>>>>,
     tool: Option<Spanned<Vec<Spanned<Vec<Cell>>>>>,
+    chain: Option<Spanned<String>>,
     #[serde(default)]
     joint: Vec<Spanned<FileJoint>>,
 }
@@ -157,8 +158,24 @@ pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
             }
         },
     };
-    if raw.joint.is_empty() {
-        return Err(ctx.err(None, "no joints: add one [[joint]] table per DH row".into()));
+    let chain = match &raw.chain {
+        None => None,
+        Some(c) if !raw.joint.is_empty() => {
+            return Err(ctx.err(Some(c.span()), "give either `chain` or [[joint]] rows, not both".into()))
+        }
+        Some(c) => Some(parse_chain(c.get_ref()).map_err(|e| {
+            // point into the string when the file spells it verbatim (no escapes), else at its start
+            let s = c.span();
+            let verbatim = text.get(s.start + 1..s.end.saturating_sub(1)) == Some(c.get_ref().as_str());
+            let at = if verbatim { s.start + 1 + e.offset } else { s.start };
+            ctx.err(Some(at..at), format!("chain: {}", e.message))
+        })?),
+    };
+    if raw.joint.is_empty() && chain.is_none() {
+        return Err(ctx.err(
+            None,
+            "no joints: add one [[joint]] table per DH row, or a `chain = \"Rz(q1) Tz(0.3) ..\"` of elementary motions".into(),
+        ));
     }
     let mut joints = Vec::with_capacity(raw.joint.len());
     for (i, sj) in raw.joint.iter().enumerate() {
@@ -216,5 +233,5 @@ pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
     let name = raw.name.unwrap_or_else(|| {
         std::path::Path::new(file).file_stem().map_or("robot".into(), |s| s.to_string_lossy().into_owned())
     });
-    Ok(Robot { name, description: raw.description.unwrap_or_default(), convention, joints, gravity, base, tool })
+    Ok(Robot { name, description: raw.description.unwrap_or_default(), convention, joints, chain, gravity, base, tool })
 }

@@ -4,9 +4,11 @@
 //! - [`Poly`]: sparse polynomials over any atom; [`TrigPoly`]: the canonical algebra of symbols and `cos`/`sin`
 //!   of single angles with `s^2 + c^2 = 1` applied, whose `==` decides equality exactly.
 //! - [`Expr`]: general expression trees (division, `sqrt`, `atan2`), [`parse`]d from and printed to text.
+//! - [`Matrix`], [`Value`], [`parse_value`]: exact matrices and the expression language of `kingen check`.
 //! - presentation: [`present`] (angle-sum compaction and factoring), [`Program`] (common subexpressions), [`OpCount`].
 
 mod expr;
+mod matrix;
 pub(crate) mod name;
 mod ops;
 mod parse;
@@ -18,6 +20,7 @@ pub(crate) mod trig;
 
 pub use crate::emit::text;
 pub use expr::{Angle, Expr, Func};
+pub use matrix::{parse_value, Matrix, Value};
 pub use name::Name;
 pub use ops::OpCount;
 pub use parse::{parse, ParseError};
