@@ -138,3 +138,115 @@ pub fn eval(name: &str, q: &str, set: Option<&str>) -> CliResult {
     let json = serde_json::json!({ "fk": m });
     Ok(format!("{json}\n"))
 }
+
+/// `kingen rotation NAME` (the matrix of a rotation convention, derived, and the formulas back with their
+/// singular cases) and `kingen rotation --list`.
+///
+/// # Errors
+/// No name and no `--list`, an unknown name, `--format rust` (not available yet).
+pub fn rotation(name: Option<&str>, list: bool, format: Format) -> CliResult {
+    use crate::kinematics::{Derivation, NamedRotation};
+    let mut out = String::new();
+    let name = match (name, list) {
+        (_, true) => {
+            for (n, what) in NamedRotation::list() {
+                let _ = writeln!(out, "{n:<12} {what}");
+            }
+            return Ok(out);
+        }
+        (Some(n), false) => n,
+        (None, false) => return Err("give a rotation NAME (such as rpy or euler-zyz), or --list for the names".into()),
+    };
+    let named = NamedRotation::from_name(name)
+        .ok_or_else(|| format!("unknown rotation `{name}`; `kingen rotation --list` shows the names"))?;
+    let d = Derivation::of(named, name);
+    let entries: Vec<Vec<Expr>> = d.matrix.iter().map(|row| row.iter().map(present).collect()).collect();
+    match format {
+        Format::Text => {
+            let _ = writeln!(out, "# {name}: {}", d.title);
+            if let Some(def) = &d.definition {
+                let _ = writeln!(out, "{def}");
+            }
+            for (i, row) in entries.iter().enumerate() {
+                for (j, e) in row.iter().enumerate() {
+                    let _ = writeln!(out, "r{}{} = {}", i + 1, j + 1, text(e));
+                }
+            }
+            for b in &d.blocks {
+                let _ = writeln!(out, "# {}", b.heading);
+                for (n, e) in &b.formulas {
+                    let _ = writeln!(out, "{n} = {}", text(e));
+                }
+            }
+        }
+        Format::Latex => {
+            let _ = writeln!(out, "% {name}: {}", d.title);
+            let rows: Vec<String> = entries.iter().map(|r| r.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
+            let _ = writeln!(out, "R = \\begin{{bmatrix}}\n  {}\n\\end{{bmatrix}}", rows.join(" \\\\\n  "));
+            for b in &d.blocks {
+                let _ = writeln!(out, "% {}\n\\begin{{aligned}}", b.heading);
+                for (i, (n, e)) in b.formulas.iter().enumerate() {
+                    let end = if i + 1 < b.formulas.len() { " \\\\" } else { "" };
+                    let _ = writeln!(out, "  {} &= {}{end}", crate::emit::latex_name(n.as_str()), latex(e));
+                }
+                out.push_str("\\end{aligned}\n");
+            }
+        }
+        Format::Json => {
+            let cases: Vec<serde_json::Value> = d
+                .blocks
+                .iter()
+                .map(|b| {
+                    let f: Vec<serde_json::Value> =
+                        b.formulas.iter().map(|(n, e)| serde_json::json!({ "name": n.as_str(), "expr": text(e) })).collect();
+                    serde_json::json!({ "when": b.heading, "formulas": f })
+                })
+                .collect();
+            let matrix: Vec<Vec<String>> = entries.iter().map(|r| r.iter().map(text).collect()).collect();
+            let json = serde_json::json!({ "name": name, "title": d.title, "matrix": matrix, "extraction": cases });
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
+        }
+        Format::Rust => {
+            return Err("--format rust: not available yet for rotation; it comes with the Rust emitter".into());
+        }
+    }
+    Ok(out)
+}
+
+/// What `kingen check` found.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CheckOutcome {
+    /// True when the two expressions are equal (exit status 0; 1 otherwise).
+    pub equal: bool,
+    /// `equal`, or the simplified difference.
+    pub text: String,
+}
+
+/// `kingen check EXPR1 EXPR2`: decides exactly whether two scalar or matrix expressions are equal.
+///
+/// # Errors
+/// An expression that does not parse, is outside the exact algebra, or whose shape differs from the other's
+/// (exit status 2).
+pub fn check(first: &str, second: &str) -> Result<CheckOutcome, String> {
+    use crate::kinematics::rotation::check_function;
+    use crate::sym::{parse_value, Value};
+    let read = |s: &str, which: &str| parse_value(s, &check_function).map_err(|e| format!("{which} expression: {e}"));
+    let (a, b) = (read(first, "first")?, read(second, "second")?);
+    let d = a.difference(&b).map_err(|e| format!("cannot compare them: {e}"))?;
+    if d.is_zero() {
+        return Ok(CheckOutcome { equal: true, text: "equal\n".into() });
+    }
+    let shown = match &d {
+        Value::Scalar(p) => text(&present(p)),
+        Value::Matrix(m) => {
+            let rows: Vec<String> = (0..m.rows())
+                .map(|i| {
+                    let row: Vec<String> = (0..m.cols()).map(|j| text(&present(m.get(i, j)))).collect();
+                    format!("[{}]", row.join(", "))
+                })
+                .collect();
+            format!("[{}]", rows.join(",\n "))
+        }
+    };
+    Ok(CheckOutcome { equal: false, text: format!("not equal; first - second =\n{shown}\n") })
+}

@@ -44,6 +44,25 @@ enum Command {
         #[arg(long)]
         set: Option<String>,
     },
+    /// A rotation convention: its matrix, derived, and the formulas back with their singular cases.
+    Rotation {
+        /// rpy, fixed-xyz .. euler-zyz, axis-angle, quaternion, rx ry rz (see --list).
+        name: Option<String>,
+        /// List the names.
+        #[arg(long)]
+        list: bool,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+    },
+    /// Decide whether two expressions (scalars or matrices [[..],[..]]) are equal: exit 0 equal, 1 not, 2 bad input.
+    Check {
+        /// The first expression, e.g. "fixed_xyz(g, b, a)".
+        #[arg(allow_hyphen_values = true)]
+        first: String,
+        /// The second expression, e.g. "euler_zyx(a, b, g)".
+        #[arg(allow_hyphen_values = true)]
+        second: String,
+    },
 }
 
 fn main() -> ExitCode {
@@ -52,6 +71,8 @@ fn main() -> ExitCode {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
         Command::Eval { robot, q, set } => cli::eval(&robot, &q, set.as_deref()),
+        Command::Rotation { name, list, format } => cli::rotation(name.as_deref(), list, cli_format(format)),
+        Command::Check { first, second } => return check(&first, &second),
     };
     match result {
         Ok(out) => {
@@ -71,5 +92,19 @@ fn cli_format(f: Format) -> cli::Format {
         Format::Latex => cli::Format::Latex,
         Format::Rust => cli::Format::Rust,
         Format::Json => cli::Format::Json,
+    }
+}
+
+/// `kingen check` has three outcomes: 0 equal, 1 not equal, 2 bad input.
+fn check(first: &str, second: &str) -> ExitCode {
+    match cli::check(first, second) {
+        Ok(outcome) => {
+            print!("{}", outcome.text);
+            ExitCode::from(if outcome.equal { 0 } else { 1 })
+        }
+        Err(e) => {
+            eprintln!("kingen: error: {e}");
+            ExitCode::from(2)
+        }
     }
 }

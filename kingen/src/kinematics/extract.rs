@@ -238,8 +238,8 @@ impl AngleExtraction {
         let n_true = mul(&first_t, &m);
         let n_of_entries = mul(&first_t, &entry_symbols());
         let (s_hit, c_hit) = find_pair(&n_true, &TrigPoly::one(), g).expect("R_f2(beta) R_f3(gamma) holds ±sin, cos(gamma)");
-        let n_entry = |at: (usize, usize)| present(&n_of_entries[at.0][at.1]);
-        let robust = vec![(b, beta), alpha, angle_formula(s_hit, c_hit, &n_entry)];
+        let n_entry = |h: Hit| present(&n_of_entries[h.at.0][h.at.1].scale(&Q::from(h.sign)));
+        let robust = vec![(b, beta), alpha, (g, atan2(n_entry(s_hit), n_entry(c_hit)))];
         AngleExtraction { convention, pivot, regular, singular, robust }
     }
 
