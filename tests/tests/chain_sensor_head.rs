@@ -91,7 +91,8 @@ fn numeric_jacobian(chain: NumericChain, p: &BTreeMap<&str, f64>, q: &[f64]) -> 
             };
             let (plus, minus) = (at(1.0), at(-1.0));
             let v = (plus.translation.vector - minus.translation.vector) / (2.0 * h);
-            let dr = (plus.rotation.to_rotation_matrix().into_inner() - minus.rotation.to_rotation_matrix().into_inner())
+            let dr = (plus.rotation.to_rotation_matrix().into_inner()
+                - minus.rotation.to_rotation_matrix().into_inner())
                 / (2.0 * h);
             let w = dr * r0.transpose();
             [v.x, v.y, v.z, w[(2, 1)], w[(0, 2)], w[(1, 0)]]
@@ -179,7 +180,9 @@ fn the_commands_work_on_chain_files() {
     let set = "x=0.5,y=-0.25,yaw=0.3,h=1.2,a1=0.1,l=0.2,c=0.05";
     let json: serde_json::Value = serde_json::from_str(&eval(&path, "0.4,-0.7", Some(set)).unwrap()).unwrap();
     let p: BTreeMap<&str, f64> =
-        [("x", 0.5), ("y", -0.25), ("yaw", 0.3), ("h", 1.2), ("a1", 0.1), ("l", 0.2), ("c", 0.05)].into_iter().collect();
+        [("x", 0.5), ("y", -0.25), ("yaw", 0.3), ("h", 1.2), ("a1", 0.1), ("l", 0.2), ("c", 0.05)]
+            .into_iter()
+            .collect();
     let m = sensor_head(&p, &[0.4, -0.7]).1.to_homogeneous();
     for i in 0..4 {
         for j in 0..4 {

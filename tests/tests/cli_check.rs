@@ -68,7 +68,10 @@ fn a_wrong_variant_is_rejected_with_status_1_and_the_difference() {
     assert!(out.contains("-2*sin(alpha)*cos(gamma)"), "{out}");
     // scalars too
     assert_eq!(run(&["check", "c1*c2 - s1*s2", "c12"]), (Some(0), "equal\n".into(), String::new()));
-    assert_eq!(run(&["check", "c1*c2 + s1*s2", "c12"]), (Some(1), "not equal; first - second =\n2*s1*s2\n".into(), String::new()));
+    assert_eq!(
+        run(&["check", "c1*c2 + s1*s2", "c12"]),
+        (Some(1), "not equal; first - second =\n2*s1*s2\n".into(), String::new())
+    );
 }
 
 #[test]
@@ -95,9 +98,11 @@ fn kingen_rotation_from_the_command_line() {
     let (code, out, _) = run(&["rotation", "rpy"]);
     assert_eq!(code, Some(0));
     // the printed entries, read back, are the lecture's matrix
-    let entries: Vec<&str> = out.lines().filter(|l| l.len() > 5 && l.starts_with('r') && &l[3..6] == " = ").map(|l| &l[6..]).collect();
+    let entries: Vec<&str> =
+        out.lines().filter(|l| l.len() > 5 && l.starts_with('r') && &l[3..6] == " = ").map(|l| &l[6..]).collect();
     assert_eq!(entries.len(), 9, "{out}");
-    let printed = format!("[[{}], [{}], [{}]]", entries[0..3].join(", "), entries[3..6].join(", "), entries[6..9].join(", "));
+    let printed =
+        format!("[[{}], [{}], [{}]]", entries[0..3].join(", "), entries[3..6].join(", "), entries[6..9].join(", "));
     assert!(value(&printed).difference(&value(LECTURE_RPY)).unwrap().is_zero());
     let (code, list, _) = run(&["rotation", "--list"]);
     assert_eq!(code, Some(0));

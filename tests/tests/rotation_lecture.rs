@@ -70,7 +70,12 @@ fn the_lectures_elementary_transforms_and_their_product() {
     let lecture_roty = "[[cos(phi),0,sin(phi),0],[0,1,0,0],[-sin(phi),0,cos(phi),0],[0,0,0,1]]";
     let lecture_rotz = "[[cos(psi),-sin(psi),0,0],[sin(psi),cos(psi),0,0],[0,0,1,0],[0,0,0,1]]";
     let lecture_trans = "[[1,0,0,u],[0,1,0,v],[0,0,1,w],[0,0,0,1]]";
-    for (a, b) in [("Rotx(theta)", lecture_rotx), ("Roty(phi)", lecture_roty), ("Rotz(psi)", lecture_rotz), ("Trans(u, v, w)", lecture_trans)] {
+    for (a, b) in [
+        ("Rotx(theta)", lecture_rotx),
+        ("Roty(phi)", lecture_roty),
+        ("Rotz(psi)", lecture_rotz),
+        ("Trans(u, v, w)", lecture_trans),
+    ] {
         assert!(v(a).difference(&v(b)).unwrap().is_zero(), "{a}");
     }
     assert!(v("Trans(u, v, w)").difference(&v("Tx(u) Ty(v) Tz(w)")).unwrap().is_zero());

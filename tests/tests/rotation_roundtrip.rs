@@ -4,7 +4,9 @@
 //! comparing with nalgebra's own conversions.
 
 use kingen::kinematics::rotation::quaternion_symbols;
-use kingen::kinematics::{AngleConvention, AngleExtraction, NamedRotation, QuaternionExtraction, Rot3, RotationVectorExtraction};
+use kingen::kinematics::{
+    AngleConvention, AngleExtraction, NamedRotation, QuaternionExtraction, Rot3, RotationVectorExtraction,
+};
 use kingen::numeric::{angles_from_rotation, rotation_from_angles, rotation_vector, rows};
 use kingen::sym::{present, Name, Program};
 use nalgebra::{Matrix3, Quaternion, Rotation3, Unit, UnitQuaternion, Vector3};
@@ -27,7 +29,12 @@ fn eval(p: &Program, values: &[(&str, f64)]) -> Matrix3<f64> {
 
 fn random_unit_quaternion(rng: &mut ChaCha8Rng) -> UnitQuaternion<f64> {
     loop {
-        let q = Quaternion::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
+        let q = Quaternion::new(
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+        );
         if (0.01..1.0).contains(&q.norm()) {
             return UnitQuaternion::from_quaternion(q);
         }
@@ -67,14 +74,21 @@ fn derived_matrices_equal_nalgebras() {
     // the lecture's fixed X-Y-Z is nalgebra's roll-pitch-yaw
     let rpy = program(&NamedRotation::from_name("rpy").unwrap().matrix(), &[]);
     let (g, b, a) = (0.3, -1.1, 2.5);
-    let d = max_diff(&eval(&rpy, &[("gamma", g), ("beta", b), ("alpha", a)]), Rotation3::from_euler_angles(g, b, a).matrix());
+    let d = max_diff(
+        &eval(&rpy, &[("gamma", g), ("beta", b), ("alpha", a)]),
+        Rotation3::from_euler_angles(g, b, a).matrix(),
+    );
     assert!(d < TOL);
 
     let axis_angle = program(&NamedRotation::AxisAngle.matrix(), &[]);
     let quaternion = program(&NamedRotation::Quaternion.matrix(), &[]);
     let q_names = quaternion_symbols().map(|s| s.to_string());
     for _ in 0..N {
-        let axis = Unit::new_normalize(Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)));
+        let axis = Unit::new_normalize(Vector3::new(
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+        ));
         let theta = rng.gen_range(-PI..PI);
         let values = [("kx", axis.x), ("ky", axis.y), ("kz", axis.z), ("theta", theta)];
         let d = max_diff(&eval(&axis_angle, &values), Rotation3::from_axis_angle(&axis, theta).matrix());
@@ -86,7 +100,9 @@ fn derived_matrices_equal_nalgebras() {
         assert!(d < TOL, "quaternion: {d:e}");
         worst = worst.max(d);
     }
-    eprintln!("matrices: max |symbolic - nalgebra| = {worst:e} over 24 x {N} angle triples, {N} axis-angles, {N} quaternions");
+    eprintln!(
+        "matrices: max |symbolic - nalgebra| = {worst:e} over 24 x {N} angle triples, {N} axis-angles, {N} quaternions"
+    );
 }
 
 #[test]
@@ -97,7 +113,8 @@ fn angle_extraction_round_trips() {
         let x = AngleExtraction::derive(c);
         let names = c.angle_names();
         // product order [alpha, beta, gamma] -> application order
-        let applied = |v: [f64; 3]| names.map(|n| v[["alpha", "beta", "gamma"].iter().position(|p| *p == n.as_str()).unwrap()]);
+        let applied =
+            |v: [f64; 3]| names.map(|n| v[["alpha", "beta", "gamma"].iter().position(|p| *p == n.as_str()).unwrap()]);
         for r in &rotations {
             let m = rows(r.matrix());
             let robust = applied(x.angles(&m));

@@ -33,7 +33,10 @@ fn gimbal_lock_at_and_next_to_it() {
         let applied = |v: [f64; 3]| names.map(|n| v[position(n.as_str())]);
         let singular = if c.is_proper() { [0.0, PI] } else { [FRAC_PI_2, -FRAC_PI_2] };
         for (case, beta_star) in singular.iter().enumerate() {
-            assert_eq!(kingen::emit::text(&x.singular[case].formulas[1].1), ["pi/2", "-pi/2", "0", "pi"][case + 2 * usize::from(c.is_proper())]);
+            assert_eq!(
+                kingen::emit::text(&x.singular[case].formulas[1].1),
+                ["pi/2", "-pi/2", "0", "pi"][case + 2 * usize::from(c.is_proper())]
+            );
             for delta in OFFSETS {
                 for side in [1.0, -1.0] {
                     // both sides: outside the formulas' range of beta they return the equivalent angles

@@ -44,7 +44,6 @@ pub fn chain_fk(robot: &Robot, chain: &[Elementary]) -> Result<Fk, DeriveError> 
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::kinematics::forward_kinematics;
     use crate::robot::{builtin, parse_robot, JointKind};
 

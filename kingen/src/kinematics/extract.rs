@@ -101,8 +101,7 @@ fn angle_formula(sin: Hit, cos: Hit, entry: &dyn Fn((usize, usize)) -> Expr) -> 
 /// The sine and cosine entries of `x` in `m` (both `±factor * trig(x)`): the first sine in reading order, then
 /// a cosine in its column, else its row, else anywhere (the textbook's choice, `atan2(r12, r22)`).
 fn find_pair(m: &Rot3, factor: &TrigPoly, x: Name) -> Option<(Hit, Hit)> {
-    let hits: Vec<Hit> =
-        (0..9).filter_map(|k| recognise(&m[k / 3][k % 3], (k / 3, k % 3), factor, &[x])).collect();
+    let hits: Vec<Hit> = (0..9).filter_map(|k| recognise(&m[k / 3][k % 3], (k / 3, k % 3), factor, &[x])).collect();
     let sin = *hits.iter().find(|h| h.is_sin)?;
     let coss: Vec<&Hit> = hits.iter().filter(|h| !h.is_sin).collect();
     let cos = coss
@@ -187,7 +186,8 @@ impl AngleExtraction {
         };
         let column = others(p).map(|i| (i, q));
         let row = others(q).map(|j| (p, j));
-        let (col_sin, col_cos) = line_angle(&m, column, line_factor, &[a, g]).expect("the pivot's column holds one outer angle");
+        let (col_sin, col_cos) =
+            line_angle(&m, column, line_factor, &[a, g]).expect("the pivot's column holds one outer angle");
         let (row_sin, row_cos) = line_angle(&m, row, line_factor, &[a, g]).expect("the pivot's row holds the other");
         assert!(col_sin.angle == a && row_sin.angle == g, "alpha is read from the column, gamma from the row");
 
@@ -213,17 +213,26 @@ impl AngleExtraction {
             .into_iter()
             .map(|(beta_value, beta_expr)| {
                 let (c, s) = TrigPoly::cos_sin_of(&beta_value).expect("a multiple of pi/2");
-                let value = (if proper { &c } else { &s }).scale(&Q::from(sigma)).as_constant().and_then(|v| v.to_i64());
-                let locked = product(axes, &[TrigPoly::zero(), beta_value.clone(), TrigPoly::sym(g)]).expect("angles expand");
-                let (s_hit, c_hit) = find_pair(&locked, &TrigPoly::one(), g).expect("gamma alone is left at gimbal lock");
-                let full = product(axes, &[TrigPoly::sym(a), beta_value.clone(), TrigPoly::sym(g)]).expect("angles expand");
+                let value =
+                    (if proper { &c } else { &s }).scale(&Q::from(sigma)).as_constant().and_then(|v| v.to_i64());
+                let locked =
+                    product(axes, &[TrigPoly::zero(), beta_value.clone(), TrigPoly::sym(g)]).expect("angles expand");
+                let (s_hit, c_hit) =
+                    find_pair(&locked, &TrigPoly::one(), g).expect("gamma alone is left at gimbal lock");
+                let full =
+                    product(axes, &[TrigPoly::sym(a), beta_value.clone(), TrigPoly::sym(g)]).expect("angles expand");
                 let (ga, gm) = (TrigPoly::sym(g), TrigPoly::sym(a));
-                let determined = if product(axes, &[TrigPoly::zero(), beta_value.clone(), &ga - &gm]).ok() == Some(full.clone()) {
-                    Expr::sub(Expr::Sym(g), Expr::Sym(a))
-                } else {
-                    assert_eq!(product(axes, &[TrigPoly::zero(), beta_value, &ga + &gm]).ok(), Some(full), "gamma ± alpha");
-                    Expr::add(vec![Expr::Sym(g), Expr::Sym(a)])
-                };
+                let determined =
+                    if product(axes, &[TrigPoly::zero(), beta_value.clone(), &ga - &gm]).ok() == Some(full.clone()) {
+                        Expr::sub(Expr::Sym(g), Expr::Sym(a))
+                    } else {
+                        assert_eq!(
+                            product(axes, &[TrigPoly::zero(), beta_value, &ga + &gm]).ok(),
+                            Some(full),
+                            "gamma ± alpha"
+                        );
+                        Expr::add(vec![Expr::Sym(g), Expr::Sym(a)])
+                    };
                 SingularCase {
                     entry: ((p, q), value.expect("±1")),
                     beta: beta_expr.clone(),
@@ -237,7 +246,8 @@ impl AngleExtraction {
         let first_t = transpose(&rotation(axes[0], &TrigPoly::sym(a)).expect("a single angle"));
         let n_true = mul(&first_t, &m);
         let n_of_entries = mul(&first_t, &entry_symbols());
-        let (s_hit, c_hit) = find_pair(&n_true, &TrigPoly::one(), g).expect("R_f2(beta) R_f3(gamma) holds ±sin, cos(gamma)");
+        let (s_hit, c_hit) =
+            find_pair(&n_true, &TrigPoly::one(), g).expect("R_f2(beta) R_f3(gamma) holds ±sin, cos(gamma)");
         let n_entry = |h: Hit| present(&n_of_entries[h.at.0][h.at.1].scale(&Q::from(h.sign)));
         let robust = vec![(b, beta), alpha, (g, atan2(n_entry(s_hit), n_entry(c_hit)))];
         AngleExtraction { convention, pivot, regular, singular, robust }
@@ -354,7 +364,8 @@ impl QuaternionExtraction {
                     let (first, second) = ((c, r(i, j)), (c * s, r(j, i)));
                     let (first, second) = if first.0 < 0 && second.0 > 0 { (second, first) } else { (first, second) };
                     let numerator = sum(vec![signed(first.0, first.1), signed(second.0, second.1)]);
-                    let numerator = if first.0 < 0 && second.0 < 0 { Expr::neg(sum(vec![r(i, j), r(j, i)])) } else { numerator };
+                    let numerator =
+                        if first.0 < 0 && second.0 < 0 { Expr::neg(sum(vec![r(i, j), r(j, i)])) } else { numerator };
                     let denominator = Expr::mul(vec![Expr::int(4), Expr::Sym(names[k])]);
                     formulas.push((names[m], Expr::div(numerator, denominator)));
                 }
@@ -368,11 +379,7 @@ impl QuaternionExtraction {
     #[must_use]
     pub fn quaternion(&self, m: &[[f64; 3]; 3]) -> [f64; 4] {
         let radicand = |b: &QuaternionBranch| evaluate(&[(b.component, b.radicand.clone())], m)[&b.component];
-        let best = self
-            .branches
-            .iter()
-            .max_by(|x, y| radicand(x).total_cmp(&radicand(y)))
-            .expect("four branches");
+        let best = self.branches.iter().max_by(|x, y| radicand(x).total_cmp(&radicand(y))).expect("four branches");
         let v = evaluate(&best.formulas, m);
         ["qw", "qx", "qy", "qz"].map(|n| v[&name(n)])
     }
@@ -394,7 +401,11 @@ impl RotationVectorExtraction {
     /// The formulas.
     #[must_use]
     pub fn new() -> RotationVectorExtraction {
-        let vee = [sum(vec![r(2, 1), Expr::neg(r(1, 2))]), sum(vec![r(0, 2), Expr::neg(r(2, 0))]), sum(vec![r(1, 0), Expr::neg(r(0, 1))])];
+        let vee = [
+            sum(vec![r(2, 1), Expr::neg(r(1, 2))]),
+            sum(vec![r(0, 2), Expr::neg(r(2, 0))]),
+            sum(vec![r(1, 0), Expr::neg(r(0, 1))]),
+        ];
         let trace_minus_one = sum(vec![r(0, 0), r(1, 1), r(2, 2), Expr::int(-1)]);
         let theta = name("theta");
         let k = ["kx", "ky", "kz"].map(name);
@@ -625,12 +636,15 @@ mod tests {
     #[test]
     fn quaternion_branches_are_shepperds() {
         let x = QuaternionExtraction::derive();
-        assert_eq!(show(&x.branches[0].formulas), [
-            "qw = sqrt(1 + r11 + r22 + r33)/2",
-            "qx = (r32 - r23)/(4*qw)",
-            "qy = (r13 - r31)/(4*qw)",
-            "qz = (r21 - r12)/(4*qw)"
-        ]);
+        assert_eq!(
+            show(&x.branches[0].formulas),
+            [
+                "qw = sqrt(1 + r11 + r22 + r33)/2",
+                "qx = (r32 - r23)/(4*qw)",
+                "qy = (r13 - r31)/(4*qw)",
+                "qz = (r21 - r12)/(4*qw)"
+            ]
+        );
         assert_eq!(text(&x.branches[1].radicand), "1 + r11 - r22 - r33");
         assert_eq!(show(&x.branches[1].formulas)[2], "qy = (r12 + r21)/(4*qx)");
     }

@@ -269,8 +269,7 @@ impl AngleConvention {
     /// `Rz(alpha)*Ry(beta)*Rx(gamma)`.
     #[must_use]
     pub fn product_text(&self) -> String {
-        let parts: Vec<String> =
-            self.factors().iter().map(|(axis, n)| format!("R{}({n})", axis.letter())).collect();
+        let parts: Vec<String> = self.factors().iter().map(|(axis, n)| format!("R{}({n})", axis.letter())).collect();
         parts.join("*")
     }
     /// One line saying what the convention does.
@@ -351,14 +350,18 @@ impl NamedRotation {
     /// Every name, in the order `--list` shows them, with a one-line description; aliases come after.
     #[must_use]
     pub fn list() -> Vec<(String, String)> {
-        let mut out = vec![("rpy".to_string(), "fixed angles X-Y-Z (roll, pitch, yaw), the same as fixed-xyz".to_string())];
+        let mut out =
+            vec![("rpy".to_string(), "fixed angles X-Y-Z (roll, pitch, yaw), the same as fixed-xyz".to_string())];
         for c in AngleConvention::all() {
             out.push((c.name(), c.description()));
         }
         out.push(("axis-angle".into(), "the rotation by theta about the unit axis (kx, ky, kz), Rodrigues' formula; also `rodrigues`, `rotation-vector`".into()));
         out.push(("quaternion".into(), "the rotation of the unit quaternion (qw, qx, qy, qz)".into()));
         for a in Axis::ALL {
-            out.push((format!("r{}", a.letter()), format!("the elementary rotation about {} by theta", a.letter().to_ascii_uppercase())));
+            out.push((
+                format!("r{}", a.letter()),
+                format!("the elementary rotation about {} by theta", a.letter().to_ascii_uppercase()),
+            ));
         }
         out
     }
@@ -403,7 +406,9 @@ fn rot3(r: &Rot3) -> Value {
 }
 
 fn transform4(t: &Transform) -> Value {
-    Value::Matrix(Matrix::from_rows(&std::array::from_fn::<[TrigPoly; 4], 4, _>(|i| std::array::from_fn(|j| t.entry(i, j)))))
+    Value::Matrix(Matrix::from_rows(&std::array::from_fn::<[TrigPoly; 4], 4, _>(|i| {
+        std::array::from_fn(|j| t.entry(i, j))
+    })))
 }
 
 /// The matrix functions of `kingen check`: `Rx(t) Ry(t) Rz(t)` (also `Rotx ..`, 3x3), `Tx(d) Ty(d) Tz(d)`
@@ -425,15 +430,14 @@ pub fn check_function(name: &str, args: &[Value]) -> Option<Result<Value, String
             t.p = p;
             transform4(&t)
         }),
-        "rodrigues" | "axis_angle" => {
-            scalars::<4>(name, args, "kx, ky, kz, theta").and_then(|[kx, ky, kz, theta]| {
-                let (c, s) = TrigPoly::cos_sin_of(&theta)?;
-                Ok(rot3(&rodrigues(&[kx, ky, kz], &c, &s)))
-            })
-        }
+        "rodrigues" | "axis_angle" => scalars::<4>(name, args, "kx, ky, kz, theta").and_then(|[kx, ky, kz, theta]| {
+            let (c, s) = TrigPoly::cos_sin_of(&theta)?;
+            Ok(rot3(&rodrigues(&[kx, ky, kz], &c, &s)))
+        }),
         "quat" | "quaternion" => scalars::<4>(name, args, "w, x, y, z").map(|q| rot3(&quaternion_matrix(&q))),
         _ => {
-            let convention = if name == "rpy" { AngleConvention::from_name("fixed-xyz") } else { AngleConvention::from_name(name) };
+            let convention =
+                if name == "rpy" { AngleConvention::from_name("fixed-xyz") } else { AngleConvention::from_name(name) };
             let c = convention?;
             scalars::<3>(name, args, "the angles in the order the rotations are applied")
                 .and_then(|a| c.matrix_of(&a))

@@ -177,8 +177,15 @@ pub fn parse_chain(text: &str) -> Result<Vec<Elementary>, ChainError> {
         }
         let name = &text[start..i];
         let Some((motion, axis)) = elementary_motion(name) else {
-            let found = if name.is_empty() { text[start..].chars().next().map_or(String::new(), String::from) } else { name.to_string() };
-            return Err(err(start, format!("expected an elementary motion Rx Ry Rz Tx Ty Tz (or Rotx .. Transz), found `{found}`")));
+            let found = if name.is_empty() {
+                text[start..].chars().next().map_or(String::new(), String::from)
+            } else {
+                name.to_string()
+            };
+            return Err(err(
+                start,
+                format!("expected an elementary motion Rx Ry Rz Tx Ty Tz (or Rotx .. Transz), found `{found}`"),
+            ));
         };
         if b.get(i) != Some(&b'(') {
             return Err(err(i, format!("expected `(` after {name}")));
@@ -203,9 +210,9 @@ pub fn parse_chain(text: &str) -> Result<Vec<Elementary>, ChainError> {
         let inner = &text[open + 1..close];
         let amount = parse(inner).map_err(|e| err(open + 1 + e.offset, format!("{name}: {}", e.message)))?;
         let motion_text = &text[start..=close];
-        let poly = amount
-            .to_trig()
-            .map_err(|m| err(start, format!("{motion_text}: {m}; an amount must be a polynomial in symbols, cos and sin")))?;
+        let poly = amount.to_trig().map_err(|m| {
+            err(start, format!("{motion_text}: {m}; an amount must be a polynomial in symbols, cos and sin"))
+        })?;
         if motion == Motion::Rotation {
             TrigPoly::cos_sin_of(&poly).map_err(|m| err(start, format!("{motion_text}: {m}")))?;
         }
@@ -215,7 +222,10 @@ pub fn parse_chain(text: &str) -> Result<Vec<Elementary>, ChainError> {
                 let q = Name::joint(*j);
                 let rest = &poly - &TrigPoly::sym(q);
                 if rest.names().contains(&q) {
-                    return Err(err(start, format!("{motion_text}: the joint variable must enter as `{q} + constant`")));
+                    return Err(err(
+                        start,
+                        format!("{motion_text}: the joint variable must enter as `{q} + constant`"),
+                    ));
                 }
                 if *j != next_joint {
                     return Err(err(
@@ -227,7 +237,10 @@ pub fn parse_chain(text: &str) -> Result<Vec<Elementary>, ChainError> {
             }
             many => {
                 let names: Vec<String> = many.iter().map(|j| format!("q{j}")).collect();
-                return Err(err(start, format!("{motion_text}: one motion may carry one joint variable, found {}", names.join(" and "))));
+                return Err(err(
+                    start,
+                    format!("{motion_text}: one motion may carry one joint variable, found {}", names.join(" and ")),
+                ));
             }
         }
         out.push(Elementary { motion, axis, amount });

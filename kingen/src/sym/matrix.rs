@@ -59,7 +59,8 @@ impl Matrix {
     /// The transpose.
     #[must_use]
     pub fn transpose(&self) -> Matrix {
-        let data = (0..self.cols).flat_map(|j| (0..self.rows).map(move |i| (i, j))).map(|(i, j)| self.get(i, j).clone());
+        let data =
+            (0..self.cols).flat_map(|j| (0..self.rows).map(move |i| (i, j))).map(|(i, j)| self.get(i, j).clone());
         Matrix::new(self.cols, self.rows, data.collect())
     }
     /// Every entry times `s`.
@@ -89,7 +90,8 @@ impl Matrix {
         if a.cols != b.rows {
             return Err(format!("cannot multiply a {} by a {}", a.shape(), b.shape()));
         }
-        let entry = |i: usize, j: usize| (0..a.cols).fold(TrigPoly::zero(), |acc, k| &acc + &(a.get(i, k) * b.get(k, j)));
+        let entry =
+            |i: usize, j: usize| (0..a.cols).fold(TrigPoly::zero(), |acc, k| &acc + &(a.get(i, k) * b.get(k, j)));
         Ok(Matrix::new(a.rows, b.cols, (0..a.rows * b.cols).map(|k| entry(k / b.cols, k % b.cols)).collect()))
     }
     /// `self + sign * other`.
@@ -261,9 +263,13 @@ fn constant(v: &Value) -> Option<Q> {
 
 fn power(base: &Value, k: i64) -> Result<Value, String> {
     match base {
-        Value::Scalar(s) if k >= 0 => Ok(Value::Scalar(s.pow(u32::try_from(k).map_err(|_| "the exponent is too large")?))),
+        Value::Scalar(s) if k >= 0 => {
+            Ok(Value::Scalar(s.pow(u32::try_from(k).map_err(|_| "the exponent is too large")?)))
+        }
         Value::Scalar(s) => match s.as_constant() {
-            Some(c) if !c.is_zero() => Ok(Value::Scalar(TrigPoly::constant(c.pow(i32::try_from(k).map_err(|_| "the exponent is too large")?)))),
+            Some(c) if !c.is_zero() => {
+                Ok(Value::Scalar(TrigPoly::constant(c.pow(i32::try_from(k).map_err(|_| "the exponent is too large")?))))
+            }
             _ => Err("a negative power of a non-constant is outside the exact algebra".into()),
         },
         Value::Matrix(m) if k == -1 => Ok(Value::Matrix(m.rigid_inverse()?)),
@@ -332,13 +338,14 @@ fn lex(s: &str) -> Result<Vec<(usize, usize, Tok)>, ParseError> {
     Ok(out)
 }
 
-type Functions<'f> = &'f dyn Fn(&str, &[Value]) -> Option<Result<Value, String>>;
+/// The named matrix functions a caller gives [`parse_value`]: `Some(result)` for a name it knows, `None` otherwise.
+pub type MatrixFunctions<'f> = &'f dyn Fn(&str, &[Value]) -> Option<Result<Value, String>>;
 
 struct Parser<'a> {
     src: &'a str,
     toks: Vec<(usize, usize, Tok)>,
     pos: usize,
-    functions: Functions<'a>,
+    functions: MatrixFunctions<'a>,
 }
 
 impl Parser<'_> {
@@ -402,7 +409,10 @@ impl Parser<'_> {
                     None => {
                         return self.fail(
                             den_at,
-                            format!("division by {}: only constants divide in the exact algebra", rhs.describe().replace("a scalar", "a non-constant")),
+                            format!(
+                                "division by {}: only constants divide in the exact algebra",
+                                rhs.describe().replace("a scalar", "a non-constant")
+                            ),
                         )
                     }
                 };
@@ -560,7 +570,9 @@ impl Parser<'_> {
             let at = self.offset();
             match self.sum()? {
                 Value::Scalar(s) => out.push(s),
-                Value::Matrix(m) => return self.fail(at, format!("a matrix entry must be a scalar, found a {}", m.shape())),
+                Value::Matrix(m) => {
+                    return self.fail(at, format!("a matrix entry must be a scalar, found a {}", m.shape()))
+                }
             }
             if !self.eat(',') {
                 return Ok(out);
@@ -585,7 +597,7 @@ impl Parser<'_> {
 /// let b = parse_value("[[c12, -s12], [s12, c12]]", &none).unwrap();
 /// assert!(a.difference(&b).unwrap().is_zero());
 /// ```
-pub fn parse_value(s: &str, functions: &dyn Fn(&str, &[Value]) -> Option<Result<Value, String>>) -> Result<Value, ParseError> {
+pub fn parse_value(s: &str, functions: MatrixFunctions<'_>) -> Result<Value, ParseError> {
     let toks = lex(s)?;
     let mut p = Parser { src: s, toks, pos: 0, functions };
     if p.toks.is_empty() {

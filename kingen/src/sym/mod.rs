@@ -20,7 +20,7 @@ pub(crate) mod trig;
 
 pub use crate::emit::text;
 pub use expr::{Angle, Expr, Func};
-pub use matrix::{parse_value, Matrix, Value};
+pub use matrix::{parse_value, Matrix, MatrixFunctions, Value};
 pub use name::Name;
 pub use ops::OpCount;
 pub use parse::{parse, ParseError};
