@@ -56,7 +56,8 @@ enum Command {
     },
     /// Decide whether two expressions (scalars or matrices [[..],[..]]) are equal: exit 0 equal, 1 not, 2 bad input.
     Check {
-        /// The first expression, e.g. "fixed_xyz(g, b, a)".
+        /// The first expression, e.g. "fixed_xyz(g, b, a)". Matrices: [[..],[..]], Rx Ry Rz Tx Ty Tz Trans,
+        /// fixed_xyz .. euler_zyz (angles in the order applied), rpy, rodrigues, quat, inv, transpose, ^T.
         #[arg(allow_hyphen_values = true)]
         first: String,
         /// The second expression, e.g. "euler_zyx(a, b, g)".

@@ -7,7 +7,7 @@ use kingen::kinematics::rotation::quaternion_symbols;
 use kingen::kinematics::{
     AngleConvention, AngleExtraction, NamedRotation, QuaternionExtraction, Rot3, RotationVectorExtraction,
 };
-use kingen::numeric::{angles_from_rotation, rotation_from_angles, rotation_vector, rows};
+use kingen::numeric::{angles_from_rotation, rotation_entries, rotation_from_angles, rotation_vector};
 use kingen::sym::{present, Name, Program};
 use nalgebra::{Matrix3, Quaternion, Rotation3, Unit, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
@@ -116,7 +116,7 @@ fn angle_extraction_round_trips() {
         let applied =
             |v: [f64; 3]| names.map(|n| v[["alpha", "beta", "gamma"].iter().position(|p| *p == n.as_str()).unwrap()]);
         for r in &rotations {
-            let m = rows(r.matrix());
+            let m = rotation_entries(r.matrix());
             let robust = applied(x.angles(&m));
             let d = max_diff(rotation_from_angles(&c, robust).matrix(), r.matrix());
             assert!(d < TOL, "{} robust: {d:e}", c.name());
@@ -148,7 +148,7 @@ fn quaternion_and_rotation_vector_round_trip() {
     let rv = RotationVectorExtraction::new();
     let (mut q_err, mut r_err, mut rebuild) = (0.0f64, 0.0f64, 0.0f64);
     for r in &rotations {
-        let m = rows(r.matrix());
+        let m = rotation_entries(r.matrix());
         let [w, x, y, z] = qx.quaternion(&m);
         let theirs = UnitQuaternion::from_rotation_matrix(r);
         let ours = Quaternion::new(w, x, y, z);

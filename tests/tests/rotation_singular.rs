@@ -4,7 +4,7 @@
 //! tests with entrywise noise of one rounding added, as a matrix computed elsewhere carries).
 
 use kingen::kinematics::{AngleConvention, AngleExtraction, QuaternionExtraction, RotationVectorExtraction};
-use kingen::numeric::{rotation_from_angles, rotation_vector, rows};
+use kingen::numeric::{rotation_entries, rotation_from_angles, rotation_vector};
 use nalgebra::{Matrix3, Quaternion, Rotation3, Unit, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -45,7 +45,7 @@ fn gimbal_lock_at_and_next_to_it() {
                         let product = [rng.gen_range(-PI..PI), beta, rng.gen_range(-PI..PI)];
                         let r = rotation_from_angles(&c, applied(product));
                         // entrywise noise of one rounding (2.2e-16), as a matrix computed elsewhere carries
-                        let mut m = rows(r.matrix());
+                        let mut m = rotation_entries(r.matrix());
                         m.iter_mut().flatten().for_each(|e| *e += rng.gen_range(-1.0..1.0) * f64::EPSILON);
                         // the robust formulas: exact to rounding at any distance
                         let d = max_diff(rotation_from_angles(&c, applied(x.angles(&m))).matrix(), r.matrix());
@@ -92,7 +92,7 @@ fn quaternion_at_and_next_to_a_half_turn() {
         for _ in 0..200 {
             // delta = pi: the identity, where the trace branch is best
             let r = Rotation3::from_axis_angle(&random_axis(&mut rng), PI - delta);
-            let [w, x, y, z] = qx.quaternion(&rows(r.matrix()));
+            let [w, x, y, z] = qx.quaternion(&rotation_entries(r.matrix()));
             let ours = Quaternion::new(w, x, y, z);
             let theirs = UnitQuaternion::from_rotation_matrix(&r).into_inner();
             let d = (ours - theirs).norm().min((ours + theirs).norm());
@@ -109,14 +109,14 @@ fn quaternion_at_and_next_to_a_half_turn() {
 fn rotation_vector_at_and_next_to_zero_and_a_half_turn() {
     let mut rng = ChaCha8Rng::seed_from_u64(23);
     let rv = RotationVectorExtraction::new();
-    assert_eq!(rv.rotation_vector(&rows(&Matrix3::identity())), [0.0; 3]);
+    assert_eq!(rv.rotation_vector(&rotation_entries(&Matrix3::identity())), [0.0; 3]);
     let (mut small, mut half) = (0.0f64, 0.0f64);
     for _ in 0..200 {
         let k = random_axis(&mut rng);
         // next to zero: r = theta k with a relative error of rounding
         for theta in [1e-3, 1e-6, 1e-9, 1e-12, 1e-15, 1e-100] {
             let r = Rotation3::from_axis_angle(&k, theta);
-            let v = Vector3::from(rv.rotation_vector(&rows(r.matrix())));
+            let v = Vector3::from(rv.rotation_vector(&rotation_entries(r.matrix())));
             let rel = (v - k.into_inner() * theta).norm() / theta;
             assert!(rel < 1e-12, "theta = {theta:e}: {v:?}, relative error {rel:e}");
             small = small.max(rel);
@@ -125,7 +125,7 @@ fn rotation_vector_at_and_next_to_zero_and_a_half_turn() {
         for delta in OFFSETS {
             let theta = PI - delta;
             let r = Rotation3::from_axis_angle(&k, theta);
-            let v = Vector3::from(rv.rotation_vector(&rows(r.matrix())));
+            let v = Vector3::from(rv.rotation_vector(&rotation_entries(r.matrix())));
             let expected = k.into_inner() * theta;
             let d = if delta == 0.0 { (v - expected).norm().min((v + expected).norm()) } else { (v - expected).norm() };
             assert!(d < TOL, "pi - {delta:e}: {v:?} vs {expected:?}");

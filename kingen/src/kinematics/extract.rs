@@ -273,14 +273,8 @@ impl AngleExtraction {
         if factor >= tol {
             return by_name(&evaluate(&self.regular, m));
         }
-        let value = (sigma as f64) * m[p][q];
-        let case = if self.convention.is_proper() {
-            // value = cos(beta): +1 at beta = 0, -1 at pi
-            &self.singular[usize::from(value < 0.0)]
-        } else {
-            // value = sin(beta): +1 at pi/2, -1 at -pi/2
-            &self.singular[usize::from(value < 0.0)]
-        };
+        // the pivot is sin(beta) = ±1 (Tait–Bryan: pi/2 first) or cos(beta) = ±1 (proper: 0 first)
+        let case = &self.singular[usize::from((sigma as f64) * m[p][q] < 0.0)];
         by_name(&evaluate(&case.formulas, m))
     }
 }
@@ -375,7 +369,8 @@ impl QuaternionExtraction {
         QuaternionExtraction { branches }
     }
 
-    /// `[qw, qx, qy, qz]` of `m` by the branch with the largest radicand (at least 1, so never near zero).
+    /// `[qw, qx, qy, qz]` of `m` by the branch with the largest radicand (at least 1, so never near zero); that
+    /// branch's component comes out positive, so the result is `q` or `-q` (the same rotation).
     #[must_use]
     pub fn quaternion(&self, m: &[[f64; 3]; 3]) -> [f64; 4] {
         let radicand = |b: &QuaternionBranch| evaluate(&[(b.component, b.radicand.clone())], m)[&b.component];

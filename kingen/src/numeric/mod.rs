@@ -20,4 +20,4 @@ pub use dynamics::{coriolis_torques, gravity_torques, mass_matrix, rnea};
 pub use ik::{dls_ik, DlsOptions, DlsResult};
 pub use jacobian::{jacobian, manipulability_det, JacobianFrame};
 pub use model::{NumJoint, NumRobot};
-pub use rotation::{angles_from_rotation, rotation_from_angles, rotation_vector, rows, unit_axis};
+pub use rotation::{angles_from_rotation, rotation_entries, rotation_from_angles, rotation_vector, unit_axis};

@@ -51,6 +51,6 @@ pub fn rotation_vector(r: &Rotation3<f64>) -> Vector3<f64> {
 
 /// The entries of a rotation as rows, the input of the symbolic extraction formulas.
 #[must_use]
-pub fn rows(r: &Matrix3<f64>) -> [[f64; 3]; 3] {
+pub fn rotation_entries(r: &Matrix3<f64>) -> [[f64; 3]; 3] {
     std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)]))
 }
