@@ -1,12 +1,21 @@
 //! Kinematics derived symbolically from a robot: forward kinematics (and, as they land, Jacobians, IK).
 
+mod chain;
+mod extract;
 mod fk;
+pub mod rotation;
 mod transform;
 mod jacobian;
 mod singularities;
 mod statics;
 
+pub use chain::chain_fk;
+pub use extract::{
+    entry_name, entry_symbols, evaluate, AngleExtraction, Block, Derivation, Formula, QuaternionBranch,
+    QuaternionExtraction, RotationVectorExtraction, SingularCase,
+};
 pub use fk::{forward_kinematics, link_transform, DeriveError, Fk, JointAxis};
+pub use rotation::{elementary_transform, AngleConvention, AngleKind, NamedRotation, Rot3};
 pub use transform::Transform;
 pub use jacobian::{jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES};
 pub use singularities::{determinant, inverse_jacobian, measure, singularities, Factor, InverseJacobian, Matrix, Measure, Singularities, MAX_INVERSE};
