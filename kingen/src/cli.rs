@@ -389,6 +389,9 @@ pub fn eval_numeric(name: &str, q: &str, set: Option<&str>) -> CliResult {
     if q.len() != r.dof() {
         return Err(format!("--q: {} has {} joints, but {} values were given", r.name, r.dof(), q.len()));
     }
+    if r.chain.is_some() {
+        return Err(format!("--numeric: {} is a general chain; the numeric path reads DH tables only", r.name));
+    }
     let values = set.map(assignments).transpose()?.unwrap_or_default();
     let num = r
         .numeric(&|n| values.get(&n).copied())

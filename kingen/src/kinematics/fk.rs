@@ -51,7 +51,9 @@ fn cos_sin(e: &TrigPoly, what: &str, joint: usize) -> Result<(TrigPoly, TrigPoly
 /// # Errors
 /// When a parameter is not a polynomial, or an angle not an integer combination of variables.
 pub fn link_transform(robot: &Robot, index: usize) -> Result<Transform, DeriveError> {
-    let j = &robot.joints[index];
+    let Some(j) = robot.joints.get(index) else {
+        return Err(DeriveError(format!("{} has no DH row {}", robot.name, index + 1)));
+    };
     let n = index + 1;
     let q = TrigPoly::sym(crate::sym::Name::joint(n));
     let offset = poly(&j.offset, "offset", n)?;
