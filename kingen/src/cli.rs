@@ -249,7 +249,7 @@ fn jacobian_inverse(r: &Robot, format: Format, frame: JacobianFrame) -> CliResul
         Format::Latex => {
             let _ = writeln!(out, "% the inverse of the rows {} of J (base frame, tool point)", row_names.join(", "));
             let body: Vec<String> =
-                adj.iter().map(|row| row.iter().map(|e| latex(e)).collect::<Vec<_>>().join(" & ")).collect();
+                adj.iter().map(|row| row.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
             let _ = writeln!(
                 out,
                 "J^{{-1}} = {} \\begin{{bmatrix}} {} \\end{{bmatrix}}",

@@ -179,8 +179,8 @@ mod tests {
             let fk = forward_kinematics(&builtin(name).unwrap()).unwrap();
             let j = jacobian(&fk, JacobianFrame::Base);
             for (c, d) in position_jacobian_by_differentiation(&fk).iter().enumerate() {
-                for r in 0..3 {
-                    assert_eq!(j.entry(r, c), d[r], "{name} J{}{}", r + 1, c + 1);
+                for (r, dr) in d.iter().enumerate() {
+                    assert_eq!(j.entry(r, c), *dr, "{name} J{}{}", r + 1, c + 1);
                 }
             }
         }

@@ -295,7 +295,7 @@ fn split_square(fk: &Fk, cols: &[usize]) -> Option<(bool, Vec<Matrix>)> {
             .map(|r| cols.iter().map(|c| j.columns[*c][r].clone()).collect())
             .collect();
         let s = Split::of(&m)?;
-        if best.as_ref().map_or(true, |(_, b)| s.score() > *b) {
+        if best.as_ref().is_none_or(|(_, b)| s.score() > *b) {
             best = Some((m, s.score()));
         }
     }
