@@ -734,6 +734,18 @@ mod tests {
     }
 
     #[test]
+    fn trial_division_splits_a_product_whose_expansion_hides_it() {
+        let (elbow, shoulder) = (tp("a3*s3 - d4*c3"), tp("a2*c2 + a3*c23 + d4*s23"));
+        let det = (&(&elbow * &shoulder) * &tp("s5")).scale(&Q::from(-3));
+        let (constant, mut factors) = factor_poly(&det, &candidate_factors(vec![tp("2*(d4*c3 - a3*s3)")]));
+        factors.sort_by_key(|f| f.poly().len());
+        assert_eq!(factors, vec![tp("s5"), elbow, shoulder]);
+        assert_eq!(constant, Q::from(-3));
+        // without the candidate the product stays one factor
+        assert_eq!(factor_poly(&det, &[]).1.len(), 2);
+    }
+
+    #[test]
     fn split_keeps_the_determinant() {
         // rows 1 and 2 only reach columns 0 and 2
         let m = vec![
