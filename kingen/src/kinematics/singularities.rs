@@ -295,7 +295,7 @@ fn split_square(fk: &Fk, cols: &[usize]) -> Option<(bool, Vec<Matrix>)> {
             .map(|r| cols.iter().map(|c| j.columns[*c][r].clone()).collect())
             .collect();
         let s = Split::of(&m)?;
-        if best.as_ref().map_or(true, |(_, b)| s.score() > *b) {
+        if best.as_ref().is_none_or(|(_, b)| s.score() > *b) {
             best = Some((m, s.score()));
         }
     }
@@ -731,6 +731,18 @@ mod tests {
             vec![tp("5"), tp("6"), tp("0")],
         ];
         assert_eq!(determinant(&m3), tp("-24 + 40 - 15*x"));
+    }
+
+    #[test]
+    fn trial_division_splits_a_product_whose_expansion_hides_it() {
+        let (elbow, shoulder) = (tp("a3*s3 - d4*c3"), tp("a2*c2 + a3*c23 + d4*s23"));
+        let det = (&(&elbow * &shoulder) * &tp("s5")).scale(&Q::from(-3));
+        let (constant, mut factors) = factor_poly(&det, &candidate_factors(vec![tp("2*(d4*c3 - a3*s3)")]));
+        factors.sort_by_key(|f| f.poly().len());
+        assert_eq!(factors, vec![tp("s5"), elbow, shoulder]);
+        assert_eq!(constant, Q::from(-3));
+        // without the candidate the product stays one factor
+        assert_eq!(factor_poly(&det, &[]).1.len(), 2);
     }
 
     #[test]
