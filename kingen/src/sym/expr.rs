@@ -207,12 +207,31 @@ impl Expr {
                     constant = -constant;
                     stack.push(*inner);
                 }
+                // a factor (-a - b) is written -(a + b)
+                Expr::Add(ts) if ts.iter().all(|t| matches!(t, Expr::Neg(_))) => {
+                    constant = -constant;
+                    out.push(Expr::Add(ts.into_iter().map(Expr::neg).collect()));
+                }
                 f => out.push(f),
             }
         }
         if constant.is_zero() {
             return Expr::int(0);
         }
+        // x * x -> x^2 (factoring one atom at a time yields repeats)
+        let mut merged: Vec<Expr> = Vec::with_capacity(out.len());
+        for f in out {
+            let (base, k) = match f {
+                Expr::Pow(b, k) if k > 0 => (*b, k),
+                f => (f, 1),
+            };
+            match merged.iter_mut().find(|m| matches!(m, Expr::Pow(b, _) if **b == base) || **m == base) {
+                Some(Expr::Pow(_, j)) => *j += k,
+                Some(m) => *m = Expr::Pow(Box::new(base), 1 + k),
+                None => merged.push(if k == 1 { base } else { Expr::Pow(Box::new(base), k) }),
+            }
+        }
+        let mut out = merged;
         let neg = constant.is_negative();
         let c = constant.abs();
         if !c.is_one() || out.is_empty() {

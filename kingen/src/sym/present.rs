@@ -278,7 +278,11 @@ fn positive_first(e: Expr) -> Expr {
 /// ```
 #[must_use]
 pub fn present(p: &TrigPoly) -> Expr {
-    factor(&compact(&to_display(p)))
+    match factor(&compact(&to_display(p))) {
+        // a negated sum at the top reads better spread out: -L1*s1 - L2*s12
+        Expr::Neg(inner) if matches!(*inner, Expr::Add(_)) => positive_first(Expr::Add(vec![Expr::Neg(inner)])),
+        e => e,
+    }
 }
 
 #[cfg(test)]
@@ -305,6 +309,8 @@ mod tests {
     #[test]
     fn factors() {
         assert_eq!(show("a*x + a*y"), "a*(x + y)");
-        assert_eq!(show("-a - b"), "-(a + b)");
+        assert_eq!(show("-a - b"), "-a - b");
+        assert_eq!(show("-a*x - a*y"), "-a*(x + y)");
+        assert_eq!(show("c5^2*x + c5^2*y*c4"), "c5^2*(x + y*c4)");
     }
 }
