@@ -4,3 +4,4 @@ pub mod precedence;
 mod print;
 
 pub use print::{latex, latex_name, text, Notation, Printer};
+pub mod latex_layout;
