@@ -138,3 +138,55 @@ pub fn eval(name: &str, q: &str, set: Option<&str>) -> CliResult {
     let json = serde_json::json!({ "fk": m });
     Ok(format!("{json}\n"))
 }
+
+/// Writes `text` to `path`, or returns it to be printed when there is no path.
+fn write_or_print(path: Option<&str>, text: String) -> CliResult {
+    match path {
+        None => Ok(text),
+        Some(p) => {
+            std::fs::write(p, text).map_err(|e| format!("-o {p}: cannot write the file: {e}"))?;
+            Ok(String::new())
+        }
+    }
+}
+
+/// `kingen notes ROBOT [-o FILE.tex] [--set ..] [--q ..] [--tikz] [--no-figure]`: the lecture notes.
+///
+/// # Errors
+/// An unknown robot, a derivation that fails, a malformed `--set` or `--q`, an unwritable output file.
+pub fn notes(
+    name: &str,
+    output: Option<&str>,
+    set: Option<&str>,
+    q: Option<&str>,
+    tikz: bool,
+    no_figure: bool,
+) -> CliResult {
+    use crate::emit::notes::{Figure, NotesOptions};
+    let r = robot(name)?;
+    let options = NotesOptions {
+        values: set.map(assignments).transpose()?.unwrap_or_default(),
+        q: q.map(|q| numbers(q, "--q")).transpose()?,
+        figure: match (no_figure, tikz) {
+            (true, _) => Figure::None,
+            (false, true) => Figure::Tikz,
+            (false, false) => Figure::Picture,
+        },
+    };
+    write_or_print(output, crate::emit::notes::notes(&r, &options)?)
+}
+
+/// `kingen draw ROBOT [--q ..] [--set ..] [--view ..] [-o arm.svg]`: a picture of the arm and its DH frames.
+///
+/// # Errors
+/// An unknown robot, a wrong number of joint values, a malformed option, an unwritable output file.
+pub fn draw(name: &str, q: Option<&str>, set: Option<&str>, view: Option<&str>, output: Option<&str>) -> CliResult {
+    use crate::emit::draw::{drawing, View};
+    let r = robot(name)?;
+    let values = set.map(assignments).transpose()?.unwrap_or_default();
+    let q = q.map(|q| numbers(q, "--q")).transpose()?;
+    let view = view.map(View::parse).transpose()?.unwrap_or_else(View::isometric);
+    let (picture, _) = drawing(&r, &values, q.as_deref(), &view)?;
+    let tikz = output.is_some_and(|p| p.ends_with(".tex") || p.ends_with(".tikz"));
+    write_or_print(output, if tikz { picture.tikz(340.0, 480.0) } else { picture.svg(640.0) })
+}

@@ -5,3 +5,5 @@ mod print;
 
 pub use print::{latex, latex_name, text, Notation, Printer};
 pub mod latex_layout;
+pub mod draw;
+pub mod notes;
