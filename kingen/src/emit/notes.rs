@@ -227,7 +227,8 @@ fn dh_table(robot: &Robot) -> Option<String> {
         Convention::Standard => "$i$ & joint & $\\theta_i$ & $d_i$ & $a_i$ & $\\alpha_i$",
         Convention::Modified => "$i$ & joint & $a_{i-1}$ & $\\alpha_{i-1}$ & $d_i$ & $\\theta_i$",
     };
-    let mut tabular = String::from("\\begin{tabular}{cccccc}\n    \\toprule\n");
+    let mut tabular =
+        String::from("\\setlength{\\tabcolsep}{4pt}%\n  \\begin{tabular}{cccccc}\n    \\toprule\n");
     let _ = writeln!(tabular, "    {header} \\\\\n    \\midrule");
     let mut widest = [0.0f64; 4];
     let page = PAGE();
@@ -253,7 +254,7 @@ fn dh_table(robot: &Robot) -> Option<String> {
         );
     }
     tabular.push_str("    \\bottomrule\n  \\end{tabular}");
-    // columns: i, joint, four parameters (at least as wide as their headings), 6pt \tabcolsep each side
+    // columns: i, joint, four parameters (at least as wide as their headings), 4pt \tabcolsep each side
     let headings = match robot.convention {
         Convention::Standard => ["\\theta_i", "d_i", "a_i", "\\alpha_i"],
         Convention::Modified => ["a_{i-1}", "\\alpha_{i-1}", "d_i", "\\theta_i"],
@@ -263,7 +264,7 @@ fn dh_table(robot: &Robot) -> Option<String> {
         .zip(headings)
         .map(|(w, h)| w.max(page.text_style_width(h)))
         .sum();
-    let table_width = page.text_style_width("00") + 26.0 + params + 12.0 * 6.0;
+    let table_width = page.text_style_width("00") + 26.0 + params + 8.0 * 6.0;
     let caption = format!(
         "\\captionof{{table}}{{Denavit--Hartenberg parameters of the \\texttt{{{}}} ({} convention).}}\\label{{tab:dh}}",
         tex_escape(&robot.name),
@@ -272,25 +273,23 @@ fn dh_table(robot: &Robot) -> Option<String> {
             Convention::Modified => "modified",
         }
     );
-    let table_share = TABLE_SHARE * page.text_width;
-    let beside = table_width <= table_share - 6.0;
-    out.push_str("\\begin{center}\n\\ifdefined\\kingenarm\n");
+    let beside = table_width <= TABLE_SHARE * page.text_width - 6.0;
     if beside {
         let _ = writeln!(
             out,
-            "\\begin{{minipage}}[c]{{{TABLE_SHARE}\\textwidth}}\n  \\centering\n  {tabular}\n  {caption}\n\\end{{minipage}}\\hfill\n\
-             \\begin{{minipage}}[c]{{{FIGURE_SHARE}\\textwidth}}\n  \\centering\n  \\kingenarm\n  \\captionof{{figure}}{{\\kingenarmcaption}}\\label{{fig:arm}}\n\\end{{minipage}}"
+            "\\begin{{center}}\n\\ifdefined\\kingenarm\n\
+             \\begin{{minipage}}[c]{{{TABLE_SHARE}\\textwidth}}\n  \\centering\n  {tabular}\n  {caption}\n\\end{{minipage}}\\hfill\n\
+             \\begin{{minipage}}[c]{{{FIGURE_SHARE}\\textwidth}}\n  \\centering\n  \\kingenarm\n  \\captionof{{figure}}{{\\kingenarmcaption}}\\label{{fig:arm}}\n\\end{{minipage}}\n\
+             \\else\n  {tabular}\n  {caption}\n\\fi\n\\end{{center}}"
         );
     } else {
+        // too wide to share the line: the table in place, the picture a float (so that no gap is left)
         let _ = writeln!(
             out,
-            "  {tabular}\n  {caption}\n\n  \\bigskip\n  \\kingenarm\n  \\captionof{{figure}}{{\\kingenarmcaption}}\\label{{fig:arm}}"
+            "\\begin{{center}}\n  {tabular}\n  {caption}\n\\end{{center}}\n\
+             \\ifdefined\\kingenarm\n\\begin{{figure}}[htbp]\n  \\centering\n  \\begin{{minipage}}{{{FIGURE_SHARE}\\textwidth}}\n  \\centering\n  \\kingenarm\n  \\caption{{\\kingenarmcaption}}\\label{{fig:arm}}\n  \\end{{minipage}}\n\\end{{figure}}\n\\fi"
         );
     }
-    let _ = writeln!(
-        out,
-        "\\else\n  {tabular}\n  {caption}\n\\fi\n\\end{{center}}"
-    );
     let fixed = fixed_transforms(robot);
     if !fixed.is_empty() {
         out.push_str(&fixed);
@@ -331,11 +330,24 @@ fn fixed_transforms(robot: &Robot) -> String {
     )
 }
 
-/// A parameter of the table: `\pi/2` rather than `\frac{1}{2} \pi`.
+/// A parameter of the table: `\pi/2` rather than `\frac{1}{2} \pi`, `q_{2} + \pi/2` rather than
+/// `\frac{1}{2} (\pi + 2 q_{2})`.
 fn cell(e: &Expr) -> String {
     let Ok(p) = e.to_trig() else { return latex(e) };
     if let Some(text) = pi_multiple(&p) {
         return text;
+    }
+    // a constant multiple of pi added to the rest is written after it
+    if let Some(k) = p.diff(pi_name()).as_constant().filter(|k| !k.is_zero()) {
+        let turn = TrigPoly::sym(pi_name()).scale(&k);
+        let rest = &p - &turn;
+        if let (false, Some(pi_text)) = (rest.names().contains(&pi_name()), pi_multiple(&turn)) {
+            let rest = latex(&present(&rest));
+            return match pi_text.strip_prefix('-') {
+                Some(magnitude) => format!("{rest} - {magnitude}"),
+                None => format!("{rest} + {pi_text}"),
+            };
+        }
     }
     latex(&present(&p))
 }
@@ -832,7 +844,7 @@ fn figure_caption(robot: &Robot, options: &NotesOptions) -> String {
             .collect();
         let _ = write!(
             text,
-            " Lengths not given are drawn as 1: ${} = 1$.",
+            " Parameters not given are drawn as 1: ${} = 1$.",
             names.join(" = ")
         );
     }
@@ -915,6 +927,8 @@ mod tests {
         assert_eq!(p("3*pi/4"), "3\\pi/4");
         assert_eq!(p("a2"), "a_{2}");
         assert_eq!(p("0"), "0");
+        assert_eq!(p("q2 + pi/2"), "q_{2} + \\pi/2");
+        assert_eq!(p("q2 - pi/2"), "q_{2} - \\pi/2");
     }
 
     #[test]
