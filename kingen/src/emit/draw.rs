@@ -246,7 +246,7 @@ enum Item {
     },
     /// The origin of frame `frame` (0 is the base).
     Origin { frame: usize, at: [f64; 2] },
-    /// The ground under frame 0.
+    /// The floor under frame 0.
     Ground { at: [f64; 2] },
 }
 
@@ -302,7 +302,10 @@ impl Drawing {
         let arrow = if extent > 1e-9 { 0.2 * extent } else { 1.0 };
 
         let mut items = Vec::new();
-        items.push(Item::Ground { at: pr(&points[0]) });
+        // the floor, under the base where the first joint's axis line ends
+        items.push(Item::Ground {
+            at: pr(&(points[0] - column(&poses[0], 2) * (0.9 * arrow))),
+        });
 
         // links along the DH construction: the common normal of consecutive axes
         let mut path = vec![pr(&points[0])];
@@ -341,16 +344,20 @@ impl Drawing {
             });
         }
 
-        // frames: x and z of each, shorter where several frames share an origin so that the labels separate
+        // frames: x and z of each; shorter near a neighbouring origin (a wrist), and shorter again where several
+        // frames share one origin, so that arrows and labels separate
+        let same = |a: &Vector3<f64>, b: &Vector3<f64>| (a - b).norm() < 1e-6 * extent.max(1.0);
         let mut seen: Vec<Vector3<f64>> = Vec::new();
         for (k, pose) in poses.iter().enumerate() {
             let o = origin(pose);
-            let repeats = seen
-                .iter()
-                .filter(|p| (*p - o).norm() < 1e-6 * extent.max(1.0))
-                .count();
+            let repeats = seen.iter().filter(|p| same(p, &o)).count();
             seen.push(o);
-            let len = arrow * 0.62f64.powi(repeats as i32);
+            let nearest = points
+                .iter()
+                .filter(|p| !same(p, &o))
+                .map(|p| (p - o).norm())
+                .fold(f64::INFINITY, f64::min);
+            let len = arrow.min((0.8 * nearest).max(0.45 * arrow)) * 0.62f64.powi(repeats as i32);
             let name = if has_tool && k == poses.len() - 1 {
                 "t".to_string()
             } else {
@@ -464,18 +471,18 @@ impl Drawing {
                          <line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\"/>{}</g>",
                         1.2 * u,
                         p[0] - w / 2.0,
-                        p[1] + 6.0 * u,
+                        p[1],
                         p[0] + w / 2.0,
-                        p[1] + 6.0 * u,
+                        p[1],
                         (0..6)
                             .map(|k| {
                                 let x = p[0] - w / 2.0 + (k as f64 + 0.5) * w / 6.0;
                                 format!(
                                     "<line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\"/>",
                                     x,
-                                    p[1] + 6.0 * u,
+                                    p[1],
                                     x - 4.0 * u,
-                                    p[1] + 11.0 * u
+                                    p[1] + 5.0 * u
                                 )
                             })
                             .collect::<String>()
@@ -627,7 +634,7 @@ impl Drawing {
                         "  \\draw[gray,line width={:.2}bp] ({:.2},{:.2}) -- ++({:.2},0);",
                         1.2 * u,
                         p[0] - w / 2.0,
-                        p[1] - 6.0 * u,
+                        p[1],
                         w
                     );
                 }
@@ -720,7 +727,7 @@ impl Drawing {
                 Item::Ground { at } => {
                     let p = y((c.map)(at));
                     let w = 26.0 * u;
-                    let (x0, yy) = (p[0] - w / 2.0, p[1] - 6.0 * u);
+                    let (x0, yy) = (p[0] - w / 2.0, p[1]);
                     let _ = write!(
                         pdf,
                         "0.33 0.33 0.33 RG {:.2} w {x0:.2} {yy:.2} m {:.2} {yy:.2} l S ",
