@@ -18,6 +18,9 @@ use nalgebra::{Matrix4, Vector3};
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
+/// Parameter symbols with the values they are drawn with.
+pub type Values = Vec<(Name, f64)>;
+
 /// The value a length symbol without a given value is drawn with.
 pub const DEFAULT_LENGTH: f64 = 1.0;
 
@@ -41,10 +44,7 @@ pub fn default_configuration(robot: &Robot) -> Vec<f64> {
 /// The kinematic parameters of `robot` (those of the table, base and tool, not the inertial ones) split into
 /// those `values` gives and those drawn as [`DEFAULT_LENGTH`], each with the value used.
 #[must_use]
-pub fn drawn_values(
-    robot: &Robot,
-    values: &BTreeMap<Name, f64>,
-) -> (Vec<(Name, f64)>, Vec<(Name, f64)>) {
+pub fn drawn_values(robot: &Robot, values: &BTreeMap<Name, f64>) -> (Values, Values) {
     let mut geometry = robot.clone();
     for j in &mut geometry.joints {
         j.inertial = None;
@@ -62,6 +62,15 @@ pub fn drawn_values(
 
 /// Binds `robot` to numbers for drawing (given `values`, [`DEFAULT_LENGTH`] for the rest) and draws it at `q`
 /// (default [`default_configuration`]); returns the drawing and the numeric robot it was drawn from.
+///
+/// # Example
+/// ```
+/// use kingen::emit::draw::{drawing, View};
+/// let robot = kingen::robot::builtin("planar2r").unwrap();
+/// let (picture, _) = drawing(&robot, &Default::default(), Some(&[0.3, 0.6]), &View::top()).unwrap();
+/// let svg = picture.svg(480.0);
+/// assert!(svg.starts_with("<svg") && svg.contains("L1 = L2 = 1 (not given)"));
+/// ```
 ///
 /// # Errors
 /// A wrong number of joint values.
@@ -421,16 +430,11 @@ impl Drawing {
         let scale = scale.min((height - 2.0 * margin) / (hi[1] - lo[1]));
         // centre the drawing when the height limit made it narrower than the canvas
         let dx = (width - 2.0 * margin - (hi[0] - lo[0]) * scale) / 2.0;
-        let map = move |p: &[f64; 2]| {
-            [
-                margin + dx + (p[0] - lo[0]) * scale,
-                margin + (hi[1] - p[1]) * scale,
-            ]
-        };
         Canvas {
             width,
             height,
-            map: Box::new(map),
+            origin: [margin + dx - lo[0] * scale, margin + hi[1] * scale],
+            scale,
             unit: width / 480.0,
         }
     }
@@ -463,7 +467,7 @@ impl Drawing {
         for item in &self.items {
             match item {
                 Item::Ground { at } => {
-                    let p = (c.map)(at);
+                    let p = c.at(at);
                     let w = 26.0 * u;
                     let _ = writeln!(
                         out,
@@ -491,7 +495,7 @@ impl Drawing {
                 Item::Links(ps) => {
                     let pts: Vec<String> = ps
                         .iter()
-                        .map(|p| (c.map)(p))
+                        .map(|p| c.at(p))
                         .map(|p| format!("{:.3},{:.3}", p[0], p[1]))
                         .collect();
                     let _ = writeln!(
@@ -503,7 +507,7 @@ impl Drawing {
                     );
                 }
                 Item::Axis { from, to } => {
-                    let (a, b) = ((c.map)(from), (c.map)(to));
+                    let (a, b) = (c.at(from), c.at(to));
                     let _ = writeln!(
                         out,
                         "  <line class=\"joint-axis\" x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"#888\" \
@@ -523,7 +527,7 @@ impl Drawing {
                     at,
                     half,
                 } => {
-                    let p = (c.map)(at);
+                    let p = c.at(at);
                     let h = c.vector(half);
                     let (fill, stroke) = match kind {
                         JointKind::Revolute => ("#9aa4b1", "#4a5260"),
@@ -555,7 +559,7 @@ impl Drawing {
                     axis,
                     frame,
                 } => {
-                    let (a, b) = ((c.map)(from), (c.map)(to));
+                    let (a, b) = (c.at(from), c.at(to));
                     let [r, g, bl] = axis.rgb().map(|v| (v * 255.0).round() as u8);
                     let colour = format!("#{r:02x}{g:02x}{bl:02x}");
                     let _ = writeln!(
@@ -586,7 +590,7 @@ impl Drawing {
                     );
                 }
                 Item::Origin { frame, at } => {
-                    let p = (c.map)(at);
+                    let p = c.at(at);
                     let _ = writeln!(
                         out,
                         "  <circle class=\"frame-origin\" data-frame=\"{frame}\" cx=\"{:.3}\" cy=\"{:.3}\" r=\"{:.2}\" \
@@ -627,7 +631,7 @@ impl Drawing {
         for item in &self.items {
             match item {
                 Item::Ground { at } => {
-                    let p = y((c.map)(at));
+                    let p = y(c.at(at));
                     let w = 26.0 * u;
                     let _ = writeln!(
                         out,
@@ -639,7 +643,7 @@ impl Drawing {
                     );
                 }
                 Item::Links(ps) => {
-                    let pts: Vec<String> = ps.iter().map(|p| pt(y((c.map)(p)))).collect();
+                    let pts: Vec<String> = ps.iter().map(|p| pt(y(c.at(p)))).collect();
                     let _ = writeln!(
                         out,
                         "  \\draw[line width={:.2}bp,line join=round,line cap=round,black!80] {};",
@@ -652,12 +656,12 @@ impl Drawing {
                         out,
                         "  \\draw[gray,dashed,line width={:.2}bp] {} -- {};",
                         0.9 * u,
-                        pt(y((c.map)(from))),
-                        pt(y((c.map)(to)))
+                        pt(y(c.at(from))),
+                        pt(y(c.at(to)))
                     );
                 }
                 Item::Joint { kind, at, half, .. } => {
-                    let p = (c.map)(at);
+                    let p = c.at(at);
                     let h = c.vector(half);
                     let (a, b) = (y([p[0] - h[0], p[1] - h[1]]), y([p[0] + h[0], p[1] + h[1]]));
                     let colour = if *kind == JointKind::Revolute {
@@ -686,11 +690,11 @@ impl Drawing {
                     let l = y(c.label_at(from, to));
                     let _ = writeln!(
                         out,
-                        "  \\draw[-latex,line width={:.2}bp,color={{rgb,1:red,{r};green,{g};blue,{b}}}] {} -- {} \
-                         node[at end] {{}}; \\node[text={{rgb,1:red,{r};green,{g};blue,{b}}}] at {} {{${}_{{{}}}$}};",
+                        "  \\draw[-latex,line width={:.2}bp,color={{rgb,1:red,{r};green,{g};blue,{b}}}] {} -- {}; \
+                         \\node[fill=white,inner sep=0.6pt,text={{rgb,1:red,{r};green,{g};blue,{b}}}] at {} {{${}_{{{}}}$}};",
                         1.6 * u,
-                        pt(y((c.map)(from))),
-                        pt(y((c.map)(to))),
+                        pt(y(c.at(from))),
+                        pt(y(c.at(to))),
                         pt(l),
                         axis.letter(),
                         latex_frame(frame)
@@ -701,7 +705,7 @@ impl Drawing {
                         out,
                         "  \\filldraw[fill=white,draw=black,line width={:.2}bp] {} circle ({:.2}bp);",
                         1.1 * u,
-                        pt(y((c.map)(at))),
+                        pt(y(c.at(at))),
                         2.6 * u
                     );
                 }
@@ -725,7 +729,7 @@ impl Drawing {
         for item in &self.items {
             match item {
                 Item::Ground { at } => {
-                    let p = y((c.map)(at));
+                    let p = y(c.at(at));
                     let w = 26.0 * u;
                     let (x0, yy) = (p[0] - w / 2.0, p[1]);
                     let _ = write!(
@@ -747,7 +751,7 @@ impl Drawing {
                 Item::Links(ps) => {
                     let _ = write!(pdf, "0.2 0.2 0.2 RG {:.2} w 1 J 1 j ", 3.2 * u);
                     for (k, p) in ps.iter().enumerate() {
-                        let p = y((c.map)(p));
+                        let p = y(c.at(p));
                         let _ = write!(
                             pdf,
                             "{:.2} {:.2} {} ",
@@ -759,7 +763,7 @@ impl Drawing {
                     pdf.push_str("S 0 J 0 j ");
                 }
                 Item::Axis { from, to } => {
-                    let (a, b) = (y((c.map)(from)), y((c.map)(to)));
+                    let (a, b) = (y(c.at(from)), y(c.at(to)));
                     let _ = write!(
                         pdf,
                         "0.53 0.53 0.53 RG {:.2} w [{:.1} {:.1}] 0 d {:.2} {:.2} m {:.2} {:.2} l S [] 0 d ",
@@ -773,7 +777,7 @@ impl Drawing {
                     );
                 }
                 Item::Joint { kind, at, half, .. } => {
-                    let p = (c.map)(at);
+                    let p = c.at(at);
                     let h = c.vector(half);
                     let (a, b) = (y([p[0] - h[0], p[1] - h[1]]), y([p[0] + h[0], p[1] + h[1]]));
                     let (outer, inner) = match kind {
@@ -794,7 +798,7 @@ impl Drawing {
                     axis,
                     frame,
                 } => {
-                    let (a, b) = (y((c.map)(from)), y((c.map)(to)));
+                    let (a, b) = (y(c.at(from)), y(c.at(to)));
                     let colour = rg(axis.rgb());
                     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
                     let len = dx.hypot(dy);
@@ -832,7 +836,7 @@ impl Drawing {
                     );
                 }
                 Item::Origin { at, .. } => {
-                    let p = y((c.map)(at));
+                    let p = y(c.at(at));
                     let _ = write!(
                         pdf,
                         "1 1 1 rg 0.13 0.13 0.13 RG {:.2} w {} b ",
@@ -876,25 +880,36 @@ fn circle_path(c: [f64; 2], r: f64) -> String {
     )
 }
 
-/// A placed drawing: the canvas size and the map from model units to canvas units (`y` down).
+/// A placed drawing: the canvas size and the map from model units to canvas units (`y` down):
+/// `[origin_x + scale u, origin_y - scale v]`.
 struct Canvas {
     width: f64,
     height: f64,
-    map: Box<dyn Fn(&[f64; 2]) -> [f64; 2]>,
+    /// Where the model point `[0, 0]` lands.
+    origin: [f64; 2],
+    /// Canvas units per model unit.
+    scale: f64,
     /// Canvas units per nominal pixel of a 480-unit-wide picture: line widths and fonts scale with it.
     unit: f64,
 }
 
 impl Canvas {
+    /// A model point on the canvas.
+    fn at(&self, p: &[f64; 2]) -> [f64; 2] {
+        [
+            self.origin[0] + self.scale * p[0],
+            self.origin[1] - self.scale * p[1],
+        ]
+    }
     /// A direction in model units as a canvas vector.
     fn vector(&self, v: &[f64; 2]) -> [f64; 2] {
-        let a = (self.map)(&[0.0, 0.0]);
-        let b = (self.map)(v);
+        let a = self.at(&[0.0, 0.0]);
+        let b = self.at(v);
         [b[0] - a[0], b[1] - a[1]]
     }
     /// Where the label of an arrow goes: a little beyond its tip.
     fn label_at(&self, from: &[f64; 2], to: &[f64; 2]) -> [f64; 2] {
-        let (a, b) = ((self.map)(from), (self.map)(to));
+        let (a, b) = (self.at(from), self.at(to));
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         let len = dx.hypot(dy);
         let gap = 9.0 * self.unit;

@@ -421,6 +421,15 @@ pub fn break_points(latex: &str) -> Vec<BreakPoint> {
 /// `rest` pt. Breaks go at the shallowest depth that makes every piece fit, lines are filled greedily, and each
 /// continuation line starts with its sign (`+ ...`, `- ...`). A piece that fits nowhere is left whole (TeX will
 /// report it; the notes test looks for that).
+///
+/// # Example
+/// ```
+/// use kingen::emit::latex_layout::{break_lines, Page};
+/// let page = Page::a4();
+/// let rhs = ["a_{2} c_{1} c_{2}"; 12].join(" + ");
+/// let lines = break_lines(&page, &rhs, 300.0, 280.0);
+/// assert!(lines.len() > 1 && lines[1].starts_with("+ "));
+/// ```
 #[must_use]
 pub fn break_lines(page: &Page, latex: &str, first: f64, rest: f64) -> Vec<String> {
     if page.width(latex) <= first {

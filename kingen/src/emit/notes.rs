@@ -86,6 +86,14 @@ const FIGURE_SHARE: f64 = 0.56;
 
 /// The whole document.
 ///
+/// # Example
+/// ```
+/// use kingen::emit::notes::{notes, NotesOptions};
+/// let tex = notes(&kingen::robot::builtin("planar2r").unwrap(), &NotesOptions::default()).unwrap();
+/// assert!(tex.contains("\\section{Forward kinematics}"));
+/// assert!(tex.contains("L_{1} c_{1} + L_{2} c_{12}")); // p_x, derived from the table
+/// ```
+///
 /// # Errors
 /// When the forward kinematics cannot be derived (a parameter outside the algebra), or the picture cannot be
 /// drawn (a wrong number of joint values).
