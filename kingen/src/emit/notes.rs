@@ -150,6 +150,11 @@ fn preamble(robot: &Robot, tikz: bool) -> String {
     out.push_str("\\usepackage[font=small,labelfont=bf]{caption}\n");
     if tikz {
         out.push_str("\\usepackage{tikz}\n");
+    } else {
+        // the picture's strokes are pdfTeX literals; LuaTeX spells the primitive differently
+        out.push_str(
+            "\\ifdefined\\pdfliteral\\else\\ifdefined\\pdfextension\\protected\\def\\pdfliteral{\\pdfextension literal}\\fi\\fi\n",
+        );
     }
     // long derivations may continue on the next page
     out.push_str("\\allowdisplaybreaks\n\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{0.6ex plus 0.3ex}\n");
