@@ -43,6 +43,10 @@ pub const SECTIONS: &[Section] = &[
         title: "The Jacobian, column by column",
         body: jacobian_section,
     },
+    Section {
+        title: "Singular configurations",
+        body: singularities_section,
+    },
 ];
 
 /// How the picture of the arm is included.
@@ -547,35 +551,7 @@ fn join_words(items: &[String]) -> String {
 ///
 /// A private stand-in until the Jacobian module lands (issue 3); the notes then read that module instead.
 fn jacobian_columns(fk: &Fk) -> Vec<[TrigPoly; 6]> {
-    let p = &fk.tool.p;
-    fk.joints
-        .iter()
-        .map(|j| {
-            let z = &j.axis;
-            match j.kind {
-                JointKind::Revolute => {
-                    let r: [TrigPoly; 3] = std::array::from_fn(|k| &p[k] - &j.origin[k]);
-                    let cross = |a: usize, b: usize| &(&z[a] * &r[b]) - &(&z[b] * &r[a]);
-                    [
-                        cross(1, 2),
-                        cross(2, 0),
-                        cross(0, 1),
-                        z[0].clone(),
-                        z[1].clone(),
-                        z[2].clone(),
-                    ]
-                }
-                JointKind::Prismatic => [
-                    z[0].clone(),
-                    z[1].clone(),
-                    z[2].clone(),
-                    TrigPoly::zero(),
-                    TrigPoly::zero(),
-                    TrigPoly::zero(),
-                ],
-            }
-        })
-        .collect()
+    crate::kinematics::jacobian(fk, crate::numeric::JacobianFrame::Base).columns
 }
 
 fn jacobian_section(robot: &Robot) -> Option<String> {
@@ -891,6 +867,61 @@ fn tex_escape(s: &str) -> String {
         }
     }
     out
+}
+
+/// `det J` factored, each factor that involves a joint a singular configuration.
+fn singularities_section(robot: &Robot) -> Option<String> {
+    use crate::kinematics::{singularities, Measure};
+    let fk = forward_kinematics(robot).ok()?;
+    let s = singularities(&fk);
+    if s.det.is_zero() {
+        return None;
+    }
+    let page = PAGE();
+    let which = match &s.measure {
+        Measure::Det => "the determinant of the Jacobian".to_string(),
+        m => format!("the determinant of {}", m.describe()),
+    };
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "The arm loses a degree of freedom where the Jacobian is singular. Factoring {which} gives"
+    );
+    let det = latex(&s.present());
+    let conditions: Vec<Expr> = s.conditions().map(|f| f.present()).collect();
+    // a product does not break across lines: when it is too wide, name the factors and break each one
+    let fits = page.width(&det) + 3.0 * page.em() <= page.usable()
+        && conditions.iter().all(|c| page.width(&latex(c)) + 3.0 * page.em() <= page.usable());
+    if conditions.is_empty() {
+        out.push_str(&align(&page, &[Equation::new("\\det J", det)]));
+        out.push_str("\nNo factor depends on the joint variables: the arm has no singular configuration.\n");
+        return Some(out);
+    }
+    if fits {
+        out.push_str(&align(&page, &[Equation::new("\\det J", det)]));
+        let _ = writeln!(out, "\nso the singular configurations are those where one of these factors vanishes:");
+        let equations: Vec<Equation> = conditions.iter().map(|c| Equation::new(latex(c), "0")).collect();
+        out.push_str(&align(&page, &equations));
+        return Some(out);
+    }
+    let mut product = vec![Expr::Num(s.constant.clone())];
+    let mut equations = Vec::new();
+    let mut k = 0;
+    for f in &s.factors {
+        let e = if f.is_condition() {
+            k += 1;
+            equations.push(Equation::new(format!("F_{{{k}}}"), latex(&f.present())));
+            Expr::Sym(Name::new(&format!("F{k}")).expect("a valid name"))
+        } else {
+            f.present()
+        };
+        product.push(Expr::pow(e, f.exponent as i32));
+    }
+    let _ = writeln!(out, "\n$\\det J = {}$, with", latex(&Expr::mul(product)));
+    out.push_str(&align(&page, &equations));
+    let names: Vec<String> = (1..=k).map(|i| format!("$F_{{{i}}} = 0$")).collect();
+    let _ = writeln!(out, "\nso the singular configurations are those where {}.", names.join(" or "));
+    Some(out)
 }
 
 #[cfg(test)]
