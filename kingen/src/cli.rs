@@ -138,3 +138,70 @@ pub fn eval(name: &str, q: &str, set: Option<&str>) -> CliResult {
     let json = serde_json::json!({ "fk": m });
     Ok(format!("{json}\n"))
 }
+
+/// `kingen ik ROBOT [--format ..] [--pose ..] [--set ..]`: the derivation of the closed-form inverse kinematics,
+/// or with `--pose` (the top 12 entries of the 4x4, row-major) every branch as JSON
+/// `{"solutions": [{"q": [..], "valid": true}, ..]}` in branch order (see [`crate::ik`]). A robot outside the
+/// closed-form classes gets the reason, and with `--pose` the numeric damped-least-squares solutions instead
+/// (`"method": "numeric"`, one per distinct converged seed).
+///
+/// # Errors
+/// An unknown robot, a pose that is not 12 numbers, a parameter without a value, a robot outside the classes
+/// (without `--pose`).
+pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> CliResult {
+    use crate::ik::{derive, IkError};
+    let r = robot(name)?;
+    let derived = derive(&r);
+    let Some(pose) = pose else {
+        let ik = derived.map_err(|e| match e {
+            IkError::NotSolvable(n) => format!("{n}. With --pose the numeric (damped least squares) solution is given instead"),
+            IkError::Derive(m) => m,
+        })?;
+        return match format {
+            Format::Text => Ok(ik.to_text()),
+            Format::Latex => Ok(ik.to_latex()),
+            Format::Rust => Err("--format rust: not available yet for ik; it comes with the Rust emitter".into()),
+            Format::Json => Err("--format json: the derivation prints as text or latex; JSON is what --pose prints".into()),
+        };
+    };
+    let p = numbers(pose, "--pose")?;
+    let p: [f64; 12] = p.try_into().map_err(|v: Vec<f64>| {
+        format!("--pose: expected the 12 entries r11,r12,r13,px,r21,r22,r23,py,r31,r32,r33,pz, found {}", v.len())
+    })?;
+    let values = set.map(assignments).transpose()?.unwrap_or_default();
+    let missing = |n: Name| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE");
+    match derived {
+        Ok(ik) => {
+            let solutions = ik.solve(&p, &|n| values.get(&n).copied()).map_err(missing)?;
+            let list: Vec<serde_json::Value> =
+                solutions.iter().map(|s| serde_json::json!({ "q": s.q, "valid": s.valid })).collect();
+            Ok(format!("{}\n", serde_json::json!({ "solutions": list })))
+        }
+        Err(IkError::NotSolvable(why)) => {
+            let num = r.numeric(&|n| values.get(&n).copied()).map_err(missing)?;
+            let mut target = nalgebra::Matrix4::identity();
+            for i in 0..3 {
+                for j in 0..4 {
+                    target[(i, j)] = p[4 * i + j];
+                }
+            }
+            let mut found: Vec<Vec<f64>> = Vec::new();
+            let mut list = Vec::new();
+            for seed in 0..8u32 {
+                // seeds spread over the joint space, deterministic
+                let q0: Vec<f64> = (0..r.dof()).map(|j| ((seed as f64 + 1.0) * (0.9 + 0.61 * j as f64)).sin() * 2.5).collect();
+                let out = crate::numeric::dls_ik(&num, &target, &q0, &crate::numeric::DlsOptions::default());
+                if !out.converged {
+                    continue;
+                }
+                let wrapped: Vec<f64> = out.q.iter().map(|q| (q + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).collect();
+                if found.iter().all(|f| f.iter().zip(&wrapped).any(|(a, b)| (a - b).abs() > 1e-6)) {
+                    found.push(wrapped);
+                    list.push(serde_json::json!({ "q": out.q, "valid": true }));
+                }
+            }
+            Ok(format!("{}\n", serde_json::json!({ "method": "numeric", "note": why.to_string(), "solutions": list })))
+        }
+        Err(IkError::Derive(m)) => Err(m),
+    }
+}

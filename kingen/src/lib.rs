@@ -8,6 +8,7 @@
 
 pub mod emit;
 pub mod fastmath;
+pub mod ik;
 pub mod kinematics;
 pub mod numeric;
 pub mod robot;

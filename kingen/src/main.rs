@@ -44,6 +44,19 @@ enum Command {
         #[arg(long)]
         set: Option<String>,
     },
+    /// Inverse kinematics: the closed-form derivation, or with --pose every branch as JSON.
+    Ik {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// The pose: the top 12 entries of the 4x4, row-major (r11,r12,r13,px,r21,...,pz).
+        #[arg(long, allow_hyphen_values = true)]
+        pose: Option<String>,
+        /// Values of symbolic parameters: a2=0.43,d4=0.43
+        #[arg(long)]
+        set: Option<String>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -52,6 +65,7 @@ fn main() -> ExitCode {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
         Command::Eval { robot, q, set } => cli::eval(&robot, &q, set.as_deref()),
+        Command::Ik { robot, format, pose, set } => cli::ik(&robot, cli_format(format), pose.as_deref(), set.as_deref()),
     };
     match result {
         Ok(out) => {

@@ -154,6 +154,8 @@ impl Printer<'_> {
                     (true, Func::Abs) => format!("\\left|{}\\right|", args_text[0]),
                     (true, Func::Atan2) => format!("\\operatorname{{atan2}}\\left({}\\right)", args_text.join(", ")),
                     (true, Func::Cos | Func::Sin) => format!("\\{}\\left({}\\right)", f.name(), args_text[0]),
+                    (true, Func::Max | Func::Min) => format!("\\{}\\left({}\\right)", f.name(), args_text.join(", ")),
+                    (true, Func::Ge) => format!("\\left[{} \\ge {}\\right]", args_text[0], args_text[1]),
                 }
             }
         }

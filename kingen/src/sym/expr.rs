@@ -100,6 +100,12 @@ pub enum Func {
     Atan2,
     /// Absolute value.
     Abs,
+    /// The larger of two values, `max(a, b)` (clamps a radicand: `sqrt(max(0, x))`).
+    Max,
+    /// The smaller of two values, `min(a, b)`.
+    Min,
+    /// The step `ge(a, b)`: 1 when `a >= b`, else 0 (a branch-free flag; products of flags are their `and`).
+    Ge,
 }
 
 impl Func {
@@ -112,15 +118,17 @@ impl Func {
             Func::Sqrt => "sqrt",
             Func::Atan2 => "atan2",
             Func::Abs => "abs",
+            Func::Max => "max",
+            Func::Min => "min",
+            Func::Ge => "ge",
         }
     }
     /// How many arguments it takes.
     #[must_use]
     pub fn arity(self) -> usize {
-        if self == Func::Atan2 {
-            2
-        } else {
-            1
+        match self {
+            Func::Atan2 | Func::Max | Func::Min | Func::Ge => 2,
+            Func::Cos | Func::Sin | Func::Sqrt | Func::Abs => 1,
         }
     }
 }
@@ -318,6 +326,9 @@ impl Expr {
                     Func::Sqrt => x.sqrt(),
                     Func::Abs => x.abs(),
                     Func::Atan2 => x.atan2(ev(&args[1])?),
+                    Func::Max => x.max(ev(&args[1])?),
+                    Func::Min => x.min(ev(&args[1])?),
+                    Func::Ge => f64::from(u8::from(x >= ev(&args[1])?)),
                 }
             }
             Expr::Var(i) => vars[*i],

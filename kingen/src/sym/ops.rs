@@ -18,7 +18,7 @@ pub struct OpCount {
     pub negs: usize,
     /// Calls of `sin`, `cos` or a combined `sin_cos`.
     pub trig: usize,
-    /// Square roots, `atan2`, `abs`.
+    /// Square roots, `atan2`, `abs`, `max`, `min`, `ge`.
     pub other: usize,
 }
 

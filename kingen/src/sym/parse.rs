@@ -179,7 +179,10 @@ impl Parser {
                         "sqrt" => Func::Sqrt,
                         "atan2" => Func::Atan2,
                         "abs" => Func::Abs,
-                        _ => return Err(ParseError { offset: at, message: format!("unknown function `{id}` (known: cos, sin, sqrt, atan2, abs)") }),
+                        "max" => Func::Max,
+                        "min" => Func::Min,
+                        "ge" => Func::Ge,
+                        _ => return Err(ParseError { offset: at, message: format!("unknown function `{id}` (known: cos, sin, sqrt, atan2, abs, max, min, ge)") }),
                     };
                     self.pos += 1;
                     let mut args = vec![self.sum()?];

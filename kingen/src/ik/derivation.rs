@@ -1,0 +1,178 @@
+//! A derivation as a list of steps, printed in text and LaTeX the way a model answer to a homework problem reads:
+//! which equation is used, which unknown it gives, the formula, which sign choice makes which branch.
+
+use super::Ik;
+use crate::emit::{latex, latex_name, text};
+use crate::sym::{Expr, Name};
+use std::fmt::Write;
+
+/// One step of a derivation.
+#[derive(Clone, Debug)]
+pub struct Step {
+    /// A short heading: `q1`, `the wrist centre`.
+    pub title: String,
+    /// What the step determines: one joint variable, or named intermediate quantities (`wx`, `wy`, `wz`).
+    pub unknown: Vec<Name>,
+    /// Where its equations come from, in text and in LaTeX, e.g. `entry z of inv(A1)*w = A2*A3*v`.
+    pub source: (String, String),
+    /// The equations used, `lhs = rhs`, as the forward kinematics gives them.
+    pub equations: Vec<(Expr, Expr)>,
+    /// The pattern recognised in them, written with the abbreviations of `given`: `A_1*c1 + B_1*s1 = D_1`.
+    pub pattern: Option<(Expr, Expr)>,
+    /// The abbreviations the formula uses, in order.
+    pub given: Vec<(Name, Expr)>,
+    /// The result: each unknown's closed form, in terms of `given`, the inputs and earlier unknowns.
+    pub formula: Vec<(Name, Expr)>,
+    /// Which sign choice makes which branch and what a solution needs (text notation).
+    pub branch_note: Option<String>,
+    /// The sign symbol of a branching step (`sigma1`), `None` for a step with one solution.
+    pub sign: Option<Name>,
+    /// How the program computes the step.
+    pub(crate) eval: Eval,
+}
+
+/// What the program computes for a step: bindings in order (the formula with every root clamped, `sqrt(max(0,
+/// x))`, and singular guards) and the conditions (each 1 or 0) a branch needs to be valid.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Eval {
+    pub lets: Vec<(Name, Expr)>,
+    pub conditions: Vec<Expr>,
+}
+
+impl Step {
+    /// A step defining named quantities (no branch, no condition).
+    pub(crate) fn define(title: &str, source: (String, String), entries: Vec<(Name, Expr)>) -> Step {
+        Step {
+            title: title.to_string(),
+            unknown: entries.iter().map(|(n, _)| *n).collect(),
+            source,
+            equations: Vec::new(),
+            pattern: None,
+            given: Vec::new(),
+            formula: entries.clone(),
+            branch_note: None,
+            sign: None,
+            eval: Eval { lets: entries, conditions: Vec::new() },
+        }
+    }
+}
+
+/// The derivation in the text notation.
+#[must_use]
+pub fn to_text(ik: &Ik) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "Inverse kinematics of {}", ik.robot);
+    let _ = writeln!(out, "Class: {}", ik.class_note);
+    let _ = writeln!(out, "Inputs: the pose [r11 r12 r13 px; r21 r22 r23 py; r31 r32 r33 pz; 0 0 0 1]{}.", params_note(ik, false));
+    let _ = writeln!(out, "{}", branches_note(ik, false));
+    for (i, s) in ik.steps.iter().enumerate() {
+        let _ = writeln!(out, "\nStep {}: {}", i + 1, s.title);
+        if s.equations.is_empty() {
+            let _ = writeln!(out, "  {}:", s.source.0);
+        } else {
+            let _ = writeln!(out, "  From {}:", s.source.0);
+            for (l, r) in &s.equations {
+                let _ = writeln!(out, "    {} = {}", text(l), text(r));
+            }
+        }
+        if let Some((l, r)) = &s.pattern {
+            let _ = writeln!(out, "  This is {} = {}{}", text(l), text(r), if s.given.is_empty() { "." } else { "" });
+        }
+        if !s.given.is_empty() {
+            let _ = writeln!(out, "  with");
+            for (n, e) in &s.given {
+                let _ = writeln!(out, "    {n} = {}", text(e));
+            }
+        }
+        if !s.equations.is_empty() {
+            let _ = writeln!(out, "  so");
+        }
+        for (n, e) in &s.formula {
+            let _ = writeln!(out, "    {n} = {}", text(e));
+        }
+        if let Some(note) = &s.branch_note {
+            let _ = writeln!(out, "  Note: {note}.");
+        }
+    }
+    out
+}
+
+/// The derivation in LaTeX (a document body for amsmath).
+#[must_use]
+pub fn to_latex(ik: &Ik) -> String {
+    let mut out = String::new();
+    let name = |n: &Name| latex_name(n.as_str());
+    let align = |out: &mut String, rows: &[(String, String)]| {
+        out.push_str("\\begin{align*}\n");
+        for (i, (l, r)) in rows.iter().enumerate() {
+            let end = if i + 1 < rows.len() { " \\\\" } else { "" };
+            let _ = writeln!(out, "  {l} &= {r}{end}");
+        }
+        out.push_str("\\end{align*}\n");
+    };
+    let _ = writeln!(out, "\\section*{{Inverse kinematics of {}}}", ik.robot.replace('_', "\\_"));
+    let _ = writeln!(out, "Class: {}\n", ik.class_note);
+    let _ = writeln!(
+        out,
+        "Inputs: the pose $T = \\begin{{bmatrix}} r_{{11}} & r_{{12}} & r_{{13}} & p_{{x}} \\\\ r_{{21}} & r_{{22}} & r_{{23}} & p_{{y}} \\\\ r_{{31}} & r_{{32}} & r_{{33}} & p_{{z}} \\\\ 0 & 0 & 0 & 1 \\end{{bmatrix}}${}.\n",
+        params_note(ik, true)
+    );
+    let _ = writeln!(out, "{}\n", branches_note(ik, true));
+    for (i, s) in ik.steps.iter().enumerate() {
+        let title = match s.unknown.as_slice() {
+            [n] if s.title == n.as_str() => format!("${}$", name(n)),
+            _ => s.title.clone(),
+        };
+        let _ = writeln!(out, "\\paragraph{{Step {}: {title}.}}", i + 1);
+        if s.equations.is_empty() {
+            let _ = writeln!(out, "{}:", s.source.1);
+        } else {
+            let _ = writeln!(out, "From {}:", s.source.1);
+            let rows: Vec<(String, String)> = s.equations.iter().map(|(l, r)| (latex(l), latex(r))).collect();
+            align(&mut out, &rows);
+        }
+        if let Some((l, r)) = &s.pattern {
+            let _ = writeln!(out, "This is ${} = {}${}", latex(l), latex(r), if s.given.is_empty() { "." } else { " with" });
+        } else if !s.given.is_empty() {
+            out.push_str("With\n");
+        }
+        if !s.given.is_empty() {
+            let rows: Vec<(String, String)> = s.given.iter().map(|(n, e)| (name(n), latex(e))).collect();
+            align(&mut out, &rows);
+        }
+        if !s.equations.is_empty() {
+            out.push_str("so\n");
+        }
+        let rows: Vec<(String, String)> = s.formula.iter().map(|(n, e)| (name(n), latex(e))).collect();
+        align(&mut out, &rows);
+        if let Some(note) = &s.branch_note {
+            let _ = writeln!(out, "Note: \\texttt{{{}}}.", note.replace('_', "\\_").replace('^', "\\^{}"));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+fn params_note(ik: &Ik, tex: bool) -> String {
+    if ik.parameters.is_empty() {
+        return String::new();
+    }
+    let list: Vec<String> =
+        ik.parameters.iter().map(|p| if tex { format!("${}$", latex_name(p.as_str())) } else { p.to_string() }).collect();
+    format!(" and the parameters {}", list.join(", "))
+}
+
+fn branches_note(ik: &Ik, tex: bool) -> String {
+    let signs: Vec<String> =
+        ik.signs.iter().map(|s| if tex { format!("${}$", latex_name(s.as_str())) } else { s.to_string() }).collect();
+    if signs.is_empty() {
+        return "One solution (no sign choices).".to_string();
+    }
+    format!(
+        "Branches: {}, one per choice of the signs {}; branch b has the binary digits of b as the signs \
+         (0 = +1, 1 = -1), {} the most significant.",
+        ik.branches,
+        signs.join(", "),
+        signs[0]
+    )
+}

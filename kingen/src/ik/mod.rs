@@ -1,0 +1,243 @@
+//! Closed-form inverse kinematics with every solution branch, derived from the robot's own forward kinematics.
+//!
+//! [`derive`] recognises the arm's kinematic class from its joint axes ([`classify`], tolerances stated there),
+//! writes down the matrix equations of its forward kinematics (Paul's inverse-transform method, plus squared
+//! lengths), and solves them by the classical algebraic steps (`a c + b s = d`, a 2x2 linear system in `c`, `s`,
+//! a factor shared by two equations; see the solver's table), one unknown at a time:
+//!
+//! - **parallel axes** (planar 2R and 3R, the lecture's RRP, the SCARA): the position gives the joints in the
+//!   plane (the distance equation, then a linear system) and the slide; the orientation about the common axis,
+//!   when one joint is left, the last turning joint.
+//! - **spherical wrist** (PUMA 560, Stanford arm): the wrist centre `w = p + R u` (where `u` is the wrist centre
+//!   in the tool frame, derived and checked exactly), whose equations give q1..q3; then `M = R_03^T R = R_36`
+//!   gives q4..q6.
+//!
+//! The result is a list of [`Step`]s (printed as text or LaTeX, [`Ik::to_text`], [`Ik::to_latex`]) and one
+//! straight-line [`Program`] over the inputs `r11 .. r33, px, py, pz` (the pose) and the robot's parameters,
+//! with outputs `q{b}_{j}` (branch `b` from 0, joint `j` from 1) and `valid{b}` (1 or 0) for every branch.
+//!
+//! **Branches.** Each step with two roots carries a sign `sigma_j` (for the joint it solves); branch `b` takes the
+//! binary digits of `b` as the signs (digit 0 is `+1`, 1 is `-1`), the first branching step the most significant.
+//! For the PUMA that is `sigma1` (shoulder), `sigma3` (elbow), `sigma4` (wrist flip): 8 branches.
+//!
+//! **Validity** is computed without branches: every square root is taken of `max(0, radicand)` and the branch is
+//! valid when each radicand is at least `-1e-12` times the size of its terms (roundoff at the workspace boundary
+//! is not a miss); an unreachable pose gives `valid = 0` and finite values. An arm with fewer than six joints
+//! cannot choose every pose entry: its branch is valid only when it also reproduces the whole pose, each entry
+//! within `1e-9 (1 + |entry|)`. Branches with the same joint values (at a singularity) are all reported.
+//!
+//! **Singularities.** Where two equations share a factor of later unknowns that vanishes (the PUMA's wrist at
+//! `s5 = 0`, the Stanford arm's `d3 = 0`) the angle is undetermined: the program sets it to 0 (when `|(y, x)|`
+//! of its `atan2` is below `1e-12`) and the later joints take the whole rotation, so the branch is still valid.
+//! Where an `atan2(0, 0)` remains (a shoulder singularity) it gives 0 as well.
+//!
+//! A robot outside the classes gets [`IkError::NotSolvable`], naming the axes that are neither parallel nor
+//! intersecting; [`crate::numeric::dls_ik`] is the fallback.
+
+mod classify;
+mod derivation;
+mod equation;
+mod pattern;
+mod pieper;
+mod planar;
+mod program;
+mod solver;
+
+pub use classify::{axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, PARALLEL_TOLERANCE};
+pub use derivation::{to_latex, to_text, Step};
+
+use crate::kinematics::{forward_kinematics, Transform};
+use crate::robot::Robot;
+use crate::sym::{Expr, Name, Program, TrigPoly};
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt;
+
+/// The closed-form inverse kinematics of one robot.
+#[derive(Clone, Debug)]
+pub struct Ik {
+    /// The robot's name.
+    pub robot: String,
+    /// Its kinematic class.
+    pub class: Class,
+    /// The class in words, with how it is solved.
+    pub class_note: String,
+    /// The robot's parameter symbols (inputs of the program after the pose).
+    pub parameters: Vec<Name>,
+    /// The derivation.
+    pub steps: Vec<Step>,
+    /// The sign symbols of the branching steps, most significant first.
+    pub signs: Vec<Name>,
+    /// The number of branches, `2^signs.len()`.
+    pub branches: usize,
+    /// The number of joints.
+    pub dof: usize,
+    /// The straight-line program: inputs [`pose_names`] then [`Ik::parameters`]; outputs `q{b}_{j}` and
+    /// `valid{b}` for each branch `b`, joints `j` in order.
+    pub program: Program,
+}
+
+/// One branch of a solution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution {
+    /// The joint values (radians for revolute joints, wrapped to `(-pi, pi]` where an `atan2` gives them).
+    pub q: Vec<f64>,
+    /// Whether this branch reaches the pose.
+    pub valid: bool,
+}
+
+/// Why there is no closed form.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum IkError {
+    /// The arm is outside every class (the numeric fallback applies).
+    NotSolvable(NotSolvable),
+    /// The forward kinematics could not be derived, or a class's assumption failed in the algebra.
+    Derive(String),
+}
+
+impl fmt::Display for IkError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            IkError::NotSolvable(n) => n.fmt(f),
+            IkError::Derive(m) => f.write_str(m),
+        }
+    }
+}
+impl std::error::Error for IkError {}
+
+/// The pose inputs `r11 r12 r13 r21 .. r33 px py pz`.
+#[must_use]
+pub fn pose_names() -> Vec<Name> {
+    let mut out: Vec<Name> = Vec::with_capacity(12);
+    for i in 1..=3 {
+        for j in 1..=3 {
+            out.push(Name::new(&format!("r{i}{j}")).expect("valid name"));
+        }
+    }
+    out.extend(["px", "py", "pz"].iter().map(|s| Name::new(s).expect("valid name")));
+    out
+}
+
+/// The pose as a symbolic transform of the inputs.
+pub(crate) fn pose_transform() -> Transform {
+    let n = pose_names();
+    Transform {
+        r: std::array::from_fn(|i| std::array::from_fn(|j| TrigPoly::sym(n[3 * i + j]))),
+        p: std::array::from_fn(|i| TrigPoly::sym(n[9 + i])),
+    }
+}
+
+/// A fixed base or tool transform of a robot file.
+pub(crate) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Option<Transform>, IkError> {
+    let Some(m) = m else { return Ok(None) };
+    let mut rows: [[TrigPoly; 4]; 3] = Default::default();
+    for (i, row) in rows.iter_mut().enumerate() {
+        for (j, cell) in row.iter_mut().enumerate() {
+            *cell = m[i][j].to_trig().map_err(|e| IkError::Derive(format!("{what} [{}][{}]: {e}", i + 1, j + 1)))?;
+        }
+    }
+    Ok(Some(Transform::from_rows(&rows)))
+}
+
+/// Derives the inverse kinematics of `robot`.
+///
+/// # Errors
+/// [`IkError::NotSolvable`] for an arm outside the classes; [`IkError::Derive`] when its forward kinematics
+/// cannot be derived.
+///
+/// # Example
+/// ```
+/// let robot = kingen::robot::builtin("planar2r").unwrap();
+/// let ik = kingen::ik::derive(&robot).unwrap();
+/// assert_eq!(ik.branches, 2); // elbow up and down
+/// ```
+pub fn derive(robot: &Robot) -> Result<Ik, IkError> {
+    let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
+    let class = classify(robot, &fk).map_err(IkError::NotSolvable)?;
+    let parameters = robot.parameters();
+    let joints: Vec<Name> = robot.joint_names();
+    let mut taken: BTreeSet<Name> = parameters.iter().copied().collect();
+    taken.extend(pose_names());
+    taken.extend(joints.iter().copied());
+    let mut ctx = solver::Context {
+        params: parameters.iter().copied().collect(),
+        joints: joints.iter().copied().collect(),
+        taken,
+        sample: generic_point(&parameters, &joints, &fk)?,
+    };
+    let (steps, check) = match class {
+        Class::ParallelAxes { revolute, .. } => planar::derive(robot, &fk, revolute, &ctx)?,
+        Class::SphericalWrist => (pieper::derive(robot, &fk, &mut ctx)?, Vec::new()),
+    };
+    let mut inputs = pose_names();
+    inputs.extend(parameters.iter().copied());
+    let (program, branches) = program::build(&steps, &joints, inputs, &check);
+    Ok(Ik {
+        robot: robot.name.clone(),
+        class,
+        class_note: class.describe(),
+        parameters,
+        signs: steps.iter().filter_map(|s| s.sign).collect(),
+        steps,
+        branches,
+        dof: robot.dof(),
+        program,
+    })
+}
+
+/// Generic values for the parameters and joints, and the pose they give.
+fn generic_point(parameters: &[Name], joints: &[Name], fk: &crate::kinematics::Fk) -> Result<BTreeMap<Name, f64>, IkError> {
+    const JOINTS: [f64; 8] = [0.61, -0.93, 1.27, -0.42, 0.88, -1.31, 0.53, -0.71];
+    let mut sample = BTreeMap::new();
+    for (k, p) in parameters.iter().enumerate() {
+        sample.insert(*p, 0.37 + 0.61 * ((7 * k + 3) % 11) as f64 / 11.0);
+    }
+    for (i, q) in joints.iter().enumerate() {
+        sample.insert(*q, JOINTS[i % JOINTS.len()] * (1.0 + 0.1 * (i / JOINTS.len()) as f64));
+    }
+    let names = pose_names();
+    for i in 0..3 {
+        for j in 0..3 {
+            let v = fk.tool.r[i][j].eval(&|n| sample.get(&n).copied());
+            sample.insert(names[3 * i + j], v.map_err(|n| IkError::Derive(format!("the pose uses `{n}`, which is not a parameter")))?);
+        }
+        let v = fk.tool.p[i].eval(&|n| sample.get(&n).copied());
+        sample.insert(names[9 + i], v.map_err(|n| IkError::Derive(format!("the pose uses `{n}`, which is not a parameter")))?);
+    }
+    Ok(sample)
+}
+
+impl Ik {
+    /// Every branch at a pose given as the top three rows of the 4x4 matrix, row-major (`r11 r12 r13 px r21 ..
+    /// pz`), with the robot's parameters from `params`.
+    ///
+    /// # Errors
+    /// The first parameter without a value.
+    pub fn solve(&self, pose: &[f64; 12], params: &dyn Fn(Name) -> Option<f64>) -> Result<Vec<Solution>, Name> {
+        let names = pose_names();
+        let value = |n: Name| -> Option<f64> {
+            // pose_names is r11..r33 then px py pz; the pose is row-major with p in column 4
+            if let Some(k) = names.iter().position(|m| *m == n) {
+                let (row, col) = if k < 9 { (k / 3, k % 3) } else { (k - 9, 3) };
+                return Some(pose[4 * row + col]);
+            }
+            params(n)
+        };
+        let out = self.program.eval(&value)?;
+        let per = self.dof + 1;
+        Ok((0..self.branches)
+            .map(|b| Solution { q: out[b * per..b * per + self.dof].to_vec(), valid: out[b * per + self.dof] > 0.5 })
+            .collect())
+    }
+
+    /// The derivation in the text notation.
+    #[must_use]
+    pub fn to_text(&self) -> String {
+        to_text(self)
+    }
+
+    /// The derivation in LaTeX.
+    #[must_use]
+    pub fn to_latex(&self) -> String {
+        to_latex(self)
+    }
+}

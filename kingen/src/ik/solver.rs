@@ -1,0 +1,525 @@
+//! The algebraic steps: given the equations of a sub-problem, repeatedly find the unknown that some equation (or
+//! pair of equations of one matrix equation) gives in closed form, the way a textbook solution proceeds.
+//!
+//! The patterns, from the most to the least preferred (a unique solution before two branches, a constant
+//! determinant before one that may vanish):
+//!
+//! | rank | pattern | solution |
+//! |---|---|---|
+//! | 0-2 | `A1 c + B1 s = P1`, `A2 c + B2 s = P2` | Cramer: `q = atan2(A1 P2 - A2 P1, P1 B2 - P2 B1)` (times the determinant `D` unless it is a number) |
+//! | 0-1 | `a u + b = 0` (slide) | `u = -b / a` |
+//! | 3 | `F (A1 c + B1 s) = P1`, `F (A2 c + B2 s) = P2`, `F` a product of later unknowns | `q = atan2(sigma Y, sigma X)`, `sigma = sign F` |
+//! | 4 | `A c + B s = D` | `q = atan2(B D + sigma A R, A D - sigma B R)`, `R = sqrt(A^2 + B^2 - D^2)` |
+//! | 5 | `a u^2 + b u + c = 0` (slide) | `u = (-b + sigma sqrt(b^2 - 4 a c)) / (2 a)` |
+//!
+//! Ranks 0, 1, 2 are the determinant (or slope) being a number, a function of the robot's parameters only, or
+//! of the pose. Ties go to position equations before rotation ones, then to `c = d` before `a c + b s = d`, then to
+//! fewer earlier joints used, then to
+//! smaller formulas, then to the lower joint.
+
+use super::derivation::{Eval, Step};
+use super::equation::{Equation, EquationSet};
+use super::pattern::{div_monomial, free_of, monomial_poly, names_among, shared_factor, size, split_cos_sin, split_powers};
+use crate::robot::JointKind;
+use crate::sym::{present, Angle, Expr, Func, Name, TrigPoly, Q};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// A joint variable the sub-problem solves for.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Unknown {
+    /// `q{index}`.
+    pub name: Name,
+    /// Revolute (solved through its cosine and sine) or prismatic (a plain symbol).
+    pub kind: JointKind,
+    /// 1-based joint number.
+    pub index: usize,
+}
+
+/// What the solver needs to know about the robot.
+pub(crate) struct Context {
+    /// The robot's parameter symbols: a determinant in these alone is taken as non-zero.
+    pub params: BTreeSet<Name>,
+    /// Every joint variable of the robot.
+    pub joints: BTreeSet<Name>,
+    /// Names already in use (parameters, inputs, intermediates), which abbreviations must avoid.
+    pub taken: BTreeSet<Name>,
+    /// A generic point: values for the parameters, every joint, the pose they give and the intermediates. A
+    /// coefficient that vanishes there vanishes on every pose the arm reaches (such as `r13` of a planar arm),
+    /// so an equation needing it non-zero is not used.
+    pub sample: BTreeMap<Name, f64>,
+}
+
+impl Context {
+    /// True unless every polynomial of `ps` vanishes at the generic point (relative to the size of its terms).
+    pub(crate) fn generic_nonzero(&self, ps: &[&TrigPoly]) -> bool {
+        let get = |n: Name| self.sample.get(&n).copied();
+        ps.iter().any(|p| match super::pattern::eval_with_scale(p, &get) {
+            Some((v, scale)) => v.abs() > 1e-9 * scale,
+            None => true,
+        })
+    }
+    fn fresh(&self, base: &str, j: usize) -> Name {
+        let plain = Name::new(&format!("{base}_{j}")).expect("valid name");
+        if self.taken.contains(&plain) {
+            Name::new(&format!("{base}{base}_{j}")).expect("valid name")
+        } else {
+            plain
+        }
+    }
+}
+
+/// How far a determinant (or slope) can be trusted to be non-zero; `None` when it is zero, or zero at the
+/// generic point.
+fn det_rank(d: &TrigPoly, ctx: &Context) -> Option<u8> {
+    if d.is_zero() || !ctx.generic_nonzero(&[d]) {
+        return None;
+    }
+    if d.as_constant().is_some() {
+        Some(0)
+    } else if d.names().iter().all(|n| ctx.params.contains(n)) {
+        Some(1)
+    } else {
+        Some(2)
+    }
+}
+
+enum Kind {
+    /// `A c + B s = D`.
+    CosSin { a: TrigPoly, b: TrigPoly, d: TrigPoly },
+    /// `s = y / det`, `c = x / det` (`det` `None` once a number has been divided out).
+    Pair { y: TrigPoly, x: TrigPoly, det: Option<TrigPoly> },
+    /// `F s = y / det`, `F c = x / det`.
+    Shared { factor: TrigPoly, y: TrigPoly, x: TrigPoly, det: Option<TrigPoly> },
+    /// `u = num / den`.
+    Linear { num: TrigPoly, den: Option<TrigPoly> },
+    /// `a u^2 + b u + c = 0`.
+    Quadratic { a: TrigPoly, b: TrigPoly, c: TrigPoly },
+}
+
+impl Kind {
+    fn polys(&self) -> Vec<&TrigPoly> {
+        match self {
+            Kind::CosSin { a, b, d } => vec![a, b, d],
+            Kind::Pair { y, x, det } | Kind::Shared { y, x, det, .. } => [Some(y), Some(x), det.as_ref()].into_iter().flatten().collect(),
+            Kind::Linear { num, den } => [Some(num), den.as_ref()].into_iter().flatten().collect(),
+            Kind::Quadratic { a, b, c } => vec![a, b, c],
+        }
+    }
+}
+
+struct Candidate {
+    key: (u8, usize, bool, bool, usize, usize, usize),
+    unknown: Unknown,
+    set: usize,
+    eqs: Vec<usize>,
+    kind: Kind,
+}
+
+/// `A1 c + B1 s + C1 = 0`, `A2 c + B2 s + C2 = 0` -> `(y, x, det)` with `s = y / det`, `c = x / det`.
+fn cramer(e1: &[TrigPoly; 3], e2: &[TrigPoly; 3]) -> (TrigPoly, TrigPoly, TrigPoly) {
+    let (p1, p2) = (-e1[2].clone(), -e2[2].clone());
+    let det = &(&e1[0] * &e2[1]) - &(&e2[0] * &e1[1]);
+    let y = &(&e1[0] * &p2) - &(&e2[0] * &p1);
+    let x = &(&p1 * &e2[1]) - &(&p2 * &e1[1]);
+    (y, x, det)
+}
+
+/// Divides a numeric determinant out; `None` for a zero determinant.
+fn fold_det(y: TrigPoly, x: TrigPoly, det: TrigPoly, ctx: &Context) -> Option<(u8, TrigPoly, TrigPoly, Option<TrigPoly>)> {
+    let rank = det_rank(&det, ctx)?;
+    if let Some(c) = det.as_constant() {
+        let inv = Q::one() / c;
+        return Some((rank, y.scale(&inv), x.scale(&inv), None));
+    }
+    let (y, x, det) = cancel(y, x, det);
+    Some((rank, y, x, det))
+}
+
+/// Divides the factor shared by `y`, `x` and `det` out (it cancels in `atan2(det y, det x)` as a square), and
+/// drops a determinant that is then a sum of squares such as `L1^2` or `px^2 + py^2` (its sign is known).
+fn cancel(y: TrigPoly, x: TrigPoly, det: TrigPoly) -> (TrigPoly, TrigPoly, Option<TrigPoly>) {
+    let mut g: Option<(Q, crate::sym::Mono<crate::sym::Atom>)> = None;
+    for p in [&y, &x, &det].into_iter().filter(|p| !p.is_zero()) {
+        let (c, m) = p.poly().content();
+        g = Some(match g {
+            None => (c, m),
+            Some((gc, gm)) => (gc.gcd(&c), gm.gcd(&m)),
+        });
+    }
+    let (gc, gm) = g.expect("det is not zero");
+    let div = |p: &TrigPoly| TrigPoly::reduce(p.poly().div_term(&gc, &gm));
+    let (y, x, det) = (div(&y), div(&x), div(&det));
+    // a sum of squares (every exponent even, every coefficient of one sign) has a known sign
+    let square = {
+        let even = det.poly().terms().all(|(m, _)| m.pairs().iter().all(|(_, e)| e % 2 == 0));
+        let negative = det.poly().terms().filter(|(_, c)| c.is_negative()).count();
+        match (even, negative) {
+            (true, 0) => Some(false),
+            (true, n) if n == det.poly().len() => Some(true),
+            _ => None,
+        }
+    };
+    match square {
+        Some(true) => (-y, -x, None),
+        Some(false) => (y, x, None),
+        None => (y, x, Some(det)),
+    }
+}
+
+/// Solves the unknowns of one sub-problem from its equation sets; `first_step` numbers the steps.
+///
+/// # Errors
+/// The unknowns no pattern reaches, when the algebra runs out.
+pub(crate) fn solve(sets: &[EquationSet], unknowns: &[Unknown], ctx: &Context) -> Result<Vec<Step>, Vec<Unknown>> {
+    let mut unsolved: Vec<Unknown> = unknowns.to_vec();
+    let mut steps = Vec::new();
+    while !unsolved.is_empty() {
+        let open: BTreeSet<Name> = unsolved.iter().map(|u| u.name).collect();
+        let solved: BTreeSet<Name> = ctx.joints.iter().filter(|n| !open.contains(n)).copied().collect();
+        let mut best: Option<Candidate> = None;
+        for (si, set) in sets.iter().enumerate() {
+            for c in candidates(si, set, &unsolved, &open, &solved, ctx) {
+                if best.as_ref().is_none_or(|b| c.key < b.key) {
+                    best = Some(c);
+                }
+            }
+        }
+        let Some(best) = best else { return Err(unsolved) };
+        steps.push(make_step(&best, &sets[best.set], ctx));
+        unsolved.retain(|u| u.name != best.unknown.name);
+    }
+    Ok(steps)
+}
+
+fn candidates(
+    si: usize,
+    set: &EquationSet,
+    unsolved: &[Unknown],
+    open: &BTreeSet<Name>,
+    solved: &BTreeSet<Name>,
+    ctx: &Context,
+) -> Vec<Candidate> {
+    let mut out = Vec::new();
+    let unknowns_of: Vec<BTreeSet<Name>> = set.equations.iter().map(|e| names_among(&e.zero, open)).collect();
+    let rotation = |eqs: &[usize]| eqs.iter().all(|&i| set.equations[i].rotation);
+    let key = |rank: u8, eqs: &[usize], kind: &Kind, u: &Unknown| {
+        let polys = kind.polys();
+        let deps: BTreeSet<Name> = polys.iter().flat_map(|p| names_among(p, solved)).collect();
+        // `c = d` (or `s = d`) reads simpler than `a c + b s = d`: the elbow before the shoulder
+        let two_terms = matches!(kind, Kind::CosSin { a, b, .. } if !a.is_zero() && !b.is_zero());
+        // a determinant in fewer joints vanishes in fewer places (`-c1 (..)` would make q1 = 90 degrees singular)
+        let det_joints = match kind {
+            Kind::Pair { det: Some(d), .. } | Kind::Shared { det: Some(d), .. } => names_among(d, &ctx.joints).len(),
+            _ => 0,
+        };
+        (rank, det_joints, rotation(eqs), two_terms, deps.len(), polys.iter().map(|p| size(p)).sum(), u.index)
+    };
+    for u in unsolved {
+        let alone: Vec<usize> = (0..set.equations.len()).filter(|&i| unknowns_of[i].len() == 1 && unknowns_of[i].contains(&u.name)).collect();
+        match u.kind {
+            JointKind::Revolute => {
+                let split: Vec<(usize, [TrigPoly; 3])> = alone
+                    .iter()
+                    .filter_map(|&i| split_cos_sin(&set.equations[i].zero, u.name).map(|s| (i, s)))
+                    .filter(|(_, s)| ctx.generic_nonzero(&[&s[0], &s[1]]))
+                    .collect();
+                for (i, [a, b, c]) in &split {
+                    // written with the unknown's side positive: `c1 wy - s1 wx = d2`, not `-c1 wy + s1 wx = -d2`
+                    let e = &set.equations[*i];
+                    let flip = e.lhs.names().contains(&u.name) && !e.rhs.names().contains(&u.name);
+                    let (a, b, d) = if flip { (-a.clone(), -b.clone(), c.clone()) } else { (a.clone(), b.clone(), -c.clone()) };
+                    let kind = Kind::CosSin { a, b, d };
+                    out.push(Candidate { key: key(4, &[*i], &kind, u), unknown: *u, set: si, eqs: vec![*i], kind });
+                }
+                for (k, (i, e1)) in split.iter().enumerate() {
+                    for (j, e2) in &split[k + 1..] {
+                        let (y, x, det) = cramer(e1, e2);
+                        if let Some((rank, y, x, det)) = fold_det(y, x, det, ctx) {
+                            let kind = Kind::Pair { y, x, det };
+                            out.push(Candidate { key: key(rank, &[*i, *j], &kind, u), unknown: *u, set: si, eqs: vec![*i, *j], kind });
+                        }
+                    }
+                }
+                out.extend(shared(si, set, u, &unknowns_of, open, ctx, &key));
+            }
+            JointKind::Prismatic => {
+                for &i in &alone {
+                    let Some(k) = split_powers(&set.equations[i].zero, u.name) else { continue };
+                    match k.len() {
+                        2 => {
+                            let Some(rank) = det_rank(&k[1], ctx).filter(|r| *r < 2) else { continue };
+                            let (num, den) = match k[1].as_constant() {
+                                Some(c) => ((-k[0].clone()).scale(&(Q::one() / c)), None),
+                                None => (-k[0].clone(), Some(k[1].clone())),
+                            };
+                            let kind = Kind::Linear { num, den };
+                            out.push(Candidate { key: key(rank, &[i], &kind, u), unknown: *u, set: si, eqs: vec![i], kind });
+                        }
+                        3 => {
+                            if det_rank(&k[2], ctx).is_none_or(|r| r == 2) {
+                                continue;
+                            }
+                            let kind = Kind::Quadratic { a: k[2].clone(), b: k[1].clone(), c: k[0].clone() };
+                            out.push(Candidate { key: key(5, &[i], &kind, u), unknown: *u, set: si, eqs: vec![i], kind });
+                        }
+                        _ => {}
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Pairs `F (A c + B s) + C = 0` sharing the factor `F`, a monomial in other unknowns.
+fn shared(
+    si: usize,
+    set: &EquationSet,
+    u: &Unknown,
+    unknowns_of: &[BTreeSet<Name>],
+    open: &BTreeSet<Name>,
+    ctx: &Context,
+    key: &dyn Fn(u8, &[usize], &Kind, &Unknown) -> (u8, usize, bool, bool, usize, usize, usize),
+) -> Vec<Candidate> {
+    let others: BTreeSet<Name> = open.iter().filter(|n| **n != u.name).copied().collect();
+    let mut found: Vec<(usize, TrigPoly, [TrigPoly; 3])> = Vec::new();
+    for (i, e) in set.equations.iter().enumerate() {
+        if unknowns_of[i].len() < 2 || !unknowns_of[i].contains(&u.name) {
+            continue;
+        }
+        let Some([a, b, c]) = split_cos_sin(&e.zero, u.name) else { continue };
+        if !free_of(&c, &others) {
+            continue;
+        }
+        let Some(f) = shared_factor(&[&a, &b], &others) else { continue };
+        if f.is_one() {
+            continue;
+        }
+        let (a, b) = (div_monomial(&a, &f), div_monomial(&b, &f));
+        if !free_of(&a, &others) || !free_of(&b, &others) {
+            continue;
+        }
+        found.push((i, monomial_poly(&f), [a, b, c]));
+    }
+    let mut out = Vec::new();
+    for (k, (i, f1, e1)) in found.iter().enumerate() {
+        for (j, f2, e2) in &found[k + 1..] {
+            if f1 != f2 {
+                continue;
+            }
+            let (y, x, det) = cramer(e1, e2);
+            if let Some((_, y, x, det)) = fold_det(y, x, det, ctx) {
+                let kind = Kind::Shared { factor: f1.clone(), y, x, det };
+                out.push(Candidate { key: key(3, &[*i, *j], &kind, u), unknown: *u, set: si, eqs: vec![*i, *j], kind });
+            }
+        }
+    }
+    out
+}
+
+/// Tolerance of a radicand, relative to the size of its terms: roundoff at the workspace boundary is not a miss.
+pub(crate) fn radicand_tolerance() -> Expr {
+    Expr::Num(Q::new(1, 1_000_000_000_000))
+}
+
+/// Below this `|(x, y)|^2` the angle of a shared-factor pair is undetermined and set to 0.
+fn singular_tolerance() -> Expr {
+    Expr::Num(Q::new(1, 1_000_000_000_000).pow(2))
+}
+
+pub(crate) fn sq(e: &Expr) -> Expr {
+    match e {
+        Expr::Num(q) => Expr::Num(q.clone() * q.clone()),
+        Expr::Neg(x) => sq(x),
+        e => Expr::pow(e.clone(), 2),
+    }
+}
+
+fn mul(fs: Vec<Expr>) -> Expr {
+    Expr::mul(fs)
+}
+
+fn trivial(e: &Expr) -> bool {
+    match e {
+        Expr::Num(_) | Expr::Sym(_) | Expr::Cos(_) | Expr::Sin(_) => true,
+        Expr::Neg(x) => trivial(x),
+        Expr::Mul(fs) => fs.len() <= 3 && fs.iter().all(trivial),
+        _ => false,
+    }
+}
+
+/// The abbreviation `name` for `e`, unless `e` is short enough to write in place.
+fn abbreviate(name: Name, e: Expr, given: &mut Vec<(Name, Expr)>) -> Expr {
+    if trivial(&e) {
+        e
+    } else {
+        given.push((name, e));
+        Expr::Sym(name)
+    }
+}
+
+fn ge(a: Expr, b: Expr) -> Expr {
+    Expr::call(Func::Ge, vec![a, b])
+}
+
+fn clamped_sqrt(x: Expr) -> Expr {
+    Expr::call(Func::Sqrt, vec![Expr::call(Func::Max, vec![Expr::int(0), x])])
+}
+
+fn atan2(y: Expr, x: Expr) -> Expr {
+    Expr::call(Func::Atan2, vec![y, x])
+}
+
+fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
+    let u = c.unknown;
+    let j = u.index;
+    let eqs: Vec<&Equation> = c.eqs.iter().map(|&i| &set.equations[i]).collect();
+    let entries: Vec<&str> = eqs.iter().map(|e| e.entry.as_str()).collect();
+    let which = if entries.len() == 1 { format!("entry {}", entries[0]) } else { format!("entries {}", entries.join(" and ")) };
+    let source = (format!("{which} of {}", set.text), format!("{which} of ${}$", set.latex));
+    let equations: Vec<(Expr, Expr)> = eqs.iter().map(|e| (present(&e.lhs), present(&e.rhs))).collect();
+    let sigma = Name::new(&format!("sigma{j}")).expect("valid name");
+    let cos = Expr::Cos(Angle::single(u.name));
+    let sin = Expr::Sin(Angle::single(u.name));
+    let mut given = Vec::new();
+    let mut lets: Vec<(Name, Expr)> = Vec::new();
+    let mut conditions = Vec::new();
+    let mut sign = None;
+    let mut pattern = None;
+    let (formula, note) = match &c.kind {
+        Kind::CosSin { a, b, d } => {
+            let (mut a, mut b, mut d) = (a.clone(), b.clone(), d.clone());
+            // one coefficient zero, the other a number: divide it out (c = d / a reads better)
+            for k in [a.as_constant(), b.as_constant()].into_iter().flatten() {
+                if (a.is_zero() || b.is_zero()) && !k.is_zero() {
+                    let s = Q::one() / k.abs();
+                    (a, b, d) = (a.scale(&s), b.scale(&s), d.scale(&s));
+                }
+            }
+            // one coefficient zero, the other a product of parameters: divide by it (c2 = D / (2 L1 L2))
+            let monomial_param = |p: &TrigPoly| p.poly().len() == 1 && p.names().iter().all(|n| ctx.params.contains(n));
+            let (ae, be, de) = if b.is_zero() && monomial_param(&a) && a.as_constant().is_none() {
+                (Expr::int(1), Expr::int(0), abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&a)), &mut given))
+            } else if a.is_zero() && monomial_param(&b) && b.as_constant().is_none() {
+                (Expr::int(0), Expr::int(1), abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&b)), &mut given))
+            } else {
+                (
+                    abbreviate(ctx.fresh("A", j), present(&a), &mut given),
+                    abbreviate(ctx.fresh("B", j), present(&b), &mut given),
+                    abbreviate(ctx.fresh("D", j), present(&d), &mut given),
+                )
+            };
+            pattern = Some((Expr::add(vec![mul(vec![ae.clone(), cos.clone()]), mul(vec![be.clone(), sin.clone()])]), de.clone()));
+            let radicand = Expr::add(vec![sq(&ae), sq(&be), Expr::neg(sq(&de))]);
+            let r = ctx.fresh("R", j);
+            given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
+            let (re, s) = (Expr::Sym(r), Expr::Sym(sigma));
+            let y = Expr::add(vec![mul(vec![be.clone(), de.clone()]), mul(vec![s.clone(), ae.clone(), re.clone()])]);
+            let x = Expr::sub(mul(vec![ae.clone(), de.clone()]), mul(vec![s.clone(), be.clone(), re.clone()]));
+            let formula = atan2(y, x);
+            lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
+            lets.push((r, clamped_sqrt(radicand.clone())));
+            conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), Expr::add(vec![sq(&ae), sq(&be)])]))));
+            sign = Some(sigma);
+            let note = format!(
+                "{sigma} = +1 or -1 picks one of the two roots of {} = {}; a solution needs {} >= 0",
+                crate::emit::text(&pattern.as_ref().expect("set").0),
+                crate::emit::text(&de),
+                crate::emit::text(&radicand)
+            );
+            (formula, Some(note))
+        }
+        Kind::Pair { y, x, det } => {
+            let ye = abbreviate(ctx.fresh("Y", j), present(y), &mut given);
+            let xe = abbreviate(ctx.fresh("X", j), present(x), &mut given);
+            let (ye, xe) = match det {
+                None => (ye, xe),
+                Some(d) => {
+                    let de = abbreviate(ctx.fresh("D", j), present(d), &mut given);
+                    (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
+                }
+            };
+            lets.extend(given.iter().cloned());
+            let note = det.as_ref().map(|d| {
+                format!("a linear system in c{j}, s{j} solved by Cramer's rule; its determinant {} keeps the signs right", crate::emit::text(&present(d)))
+            });
+            (atan2(ye, xe), note)
+        }
+        Kind::Shared { factor, y, x, det } => {
+            let ye = abbreviate(ctx.fresh("Y", j), present(y), &mut given);
+            let xe = abbreviate(ctx.fresh("X", j), present(x), &mut given);
+            let (ye, xe) = match det {
+                None => (ye, xe),
+                Some(d) => {
+                    let de = abbreviate(ctx.fresh("D", j), present(d), &mut given);
+                    (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
+                }
+            };
+            lets.extend(given.iter().cloned());
+            let s = Expr::Sym(sigma);
+            let formula = atan2(mul(vec![s.clone(), ye.clone()]), mul(vec![s.clone(), xe.clone()]));
+            let guard = ge(singular_tolerance(), Expr::add(vec![sq(&ye), sq(&xe)]));
+            lets.push((u.name, atan2(mul(vec![s.clone(), ye]), Expr::add(vec![mul(vec![s, xe]), guard]))));
+            sign = Some(sigma);
+            let f = crate::emit::text(&present(factor));
+            let note = format!(
+                "both equations carry the factor {f} of later unknowns: {sigma} = +1 or -1 is the sign of {f}; \
+                 where {f} = 0 the angle is undetermined and set to {} = 0 (the later joints take the whole rotation)",
+                u.name
+            );
+            (formula, Some(note))
+        }
+        Kind::Linear { num, den } => {
+            let formula = match den {
+                None => present(num),
+                Some(d) => Expr::div(present(num), present(d)),
+            };
+            (formula, None)
+        }
+        Kind::Quadratic { a, b, c: c0 } => {
+            let s = Expr::Sym(sigma);
+            let r = ctx.fresh("R", j);
+            let (radicand, formula, scale) = if b.is_zero() && a.as_constant().is_some() {
+                let k = a.as_constant().expect("number");
+                let rad = (-c0.clone()).scale(&(Q::one() / k));
+                let re = abbreviate(ctx.fresh("D", j), present(&rad), &mut given);
+                pattern = Some((Expr::pow(Expr::Sym(u.name), 2), re.clone()));
+                (re.clone(), mul(vec![s.clone(), Expr::Sym(r)]), Expr::call(Func::Abs, vec![re]))
+            } else {
+                let ae = abbreviate(ctx.fresh("A", j), present(a), &mut given);
+                let be = abbreviate(ctx.fresh("B", j), present(b), &mut given);
+                let ce = abbreviate(ctx.fresh("C", j), present(c0), &mut given);
+                pattern = Some((
+                    Expr::add(vec![mul(vec![ae.clone(), Expr::pow(Expr::Sym(u.name), 2)]), mul(vec![be.clone(), Expr::Sym(u.name)]), ce.clone()]),
+                    Expr::int(0),
+                ));
+                let four_ac = mul(vec![Expr::int(4), ae.clone(), ce.clone()]);
+                let rad = Expr::sub(sq(&be), four_ac.clone());
+                let formula = Expr::div(Expr::add(vec![Expr::neg(be.clone()), mul(vec![s.clone(), Expr::Sym(r)])]), mul(vec![Expr::int(2), ae]));
+                (rad, formula, Expr::add(vec![sq(&be), Expr::call(Func::Abs, vec![four_ac])]))
+            };
+            given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
+            lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
+            lets.push((r, clamped_sqrt(radicand.clone())));
+            conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), scale]))));
+            sign = Some(sigma);
+            let note = format!("{sigma} = +1 or -1 picks one of the two roots; a solution needs {} >= 0", crate::emit::text(&radicand));
+            (formula, Some(note))
+        }
+    };
+    if lets.last().is_none_or(|(n, _)| *n != u.name) {
+        lets.push((u.name, formula.clone()));
+    }
+    Step {
+        title: format!("{}", u.name),
+        unknown: vec![u.name],
+        source,
+        equations,
+        pattern,
+        given,
+        formula: vec![(u.name, formula)],
+        branch_note: note,
+        sign,
+        eval: Eval { lets, conditions },
+    }
+}
