@@ -1,7 +1,8 @@
 //! The closed-form inverse kinematics of every solvable built-in robot, checked against the numeric forward
 //! kinematics (nalgebra) on random configurations and random parameter values: every valid branch reproduces the
-//! pose, one branch is the configuration the pose came from, the PUMA has 8 distinct valid branches, unreachable
-//! poses have no valid branch, and nothing is ever NaN.
+//! pose, one branch is the configuration the pose came from (to 1e-7, or to what the Jacobian's smallest singular
+//! value allows near a singularity), the PUMA has 8 distinct valid branches, unreachable poses have no valid
+//! branch, and nothing is ever NaN.
 
 use kingen::ik::{derive, Ik, Solution};
 use kingen::numeric::{self, NumRobot};
@@ -83,7 +84,11 @@ fn round_trip(name: &str, configurations: usize, seed: u64) {
                 nearest = nearest.min(joint_distance(&a, &s.q, &q));
             }
         }
-        assert!(nearest < 1e-7, "{name}: no branch is q = {q:?} (nearest {nearest:e}); branches {sols:?}");
+        // Near a singularity the joints are only as well determined as the Jacobian allows: a pose known to
+        // 1e-9 fixes them to 1e-9 / sigma_min.
+        let sigma_min = numeric::jacobian(&a.num, &q, numeric::JacobianFrame::Base).svd(false, false).singular_values.min();
+        let tolerance = 1e-7_f64.max(1e-9 / sigma_min);
+        assert!(nearest < tolerance, "{name}: no branch is q = {q:?} (nearest {nearest:e}, sigma_min {sigma_min:e}); branches {sols:?}");
         if name == "puma560" {
             let valid: Vec<&Solution> = sols.iter().filter(|s| s.valid).collect();
             assert_eq!(valid.len(), 8, "{name}: {sols:?}");
@@ -96,17 +101,9 @@ fn round_trip(name: &str, configurations: usize, seed: u64) {
     }
 }
 
+/// The issue's 10,000 configurations per robot (about 2 s for all six in the test profile).
 #[test]
 fn every_valid_branch_reproduces_the_pose_and_one_is_the_configuration() {
-    for (k, name) in SOLVABLE.iter().enumerate() {
-        round_trip(name, 1000, 100 + k as u64);
-    }
-}
-
-/// The full 10,000 configurations per robot of the issue (run with `--ignored`; a few seconds in release).
-#[test]
-#[ignore]
-fn ten_thousand_configurations_per_robot() {
     for (k, name) in SOLVABLE.iter().enumerate() {
         round_trip(name, 10_000, 200 + k as u64);
     }

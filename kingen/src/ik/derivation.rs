@@ -23,12 +23,78 @@ pub struct Step {
     pub given: Vec<(Name, Expr)>,
     /// The result: each unknown's closed form, in terms of `given`, the inputs and earlier unknowns.
     pub formula: Vec<(Name, Expr)>,
-    /// Which sign choice makes which branch and what a solution needs (text notation).
-    pub branch_note: Option<String>,
+    /// Which sign choice makes which branch, what a solution needs, the convention where it is undetermined.
+    pub branch_note: Option<Note>,
     /// The sign symbol of a branching step (`sigma1`), `None` for a step with one solution.
     pub sign: Option<Name>,
     /// How the program computes the step.
     pub(crate) eval: Eval,
+}
+
+/// A remark mixing words and formulas, printable in both notations.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Note(pub Vec<Piece>);
+
+/// A part of a [`Note`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Piece {
+    /// Plain words.
+    Words(String),
+    /// A formula.
+    Math(Expr),
+    /// `lhs = rhs` (`false`) or `lhs >= rhs` (`true`).
+    Relation(Expr, bool, Expr),
+}
+
+impl Note {
+    /// Appends words.
+    #[must_use]
+    pub fn words(mut self, w: &str) -> Note {
+        self.0.push(Piece::Words(w.to_string()));
+        self
+    }
+    /// Appends a formula.
+    #[must_use]
+    pub fn math(mut self, e: Expr) -> Note {
+        self.0.push(Piece::Math(e));
+        self
+    }
+    /// Appends `lhs = rhs`.
+    #[must_use]
+    pub fn equals(mut self, lhs: Expr, rhs: Expr) -> Note {
+        self.0.push(Piece::Relation(lhs, false, rhs));
+        self
+    }
+    /// Appends `lhs >= rhs`.
+    #[must_use]
+    pub fn at_least(mut self, lhs: Expr, rhs: Expr) -> Note {
+        self.0.push(Piece::Relation(lhs, true, rhs));
+        self
+    }
+    /// The note in the text notation.
+    #[must_use]
+    pub fn text(&self) -> String {
+        self.0
+            .iter()
+            .map(|p| match p {
+                Piece::Words(w) => w.clone(),
+                Piece::Math(e) => text(e),
+                Piece::Relation(l, ge, r) => format!("{} {} {}", text(l), if *ge { ">=" } else { "=" }, text(r)),
+            })
+            .collect()
+    }
+    /// The note in LaTeX (formulas in `$..$`).
+    #[must_use]
+    pub fn latex(&self) -> String {
+        self.0
+            .iter()
+            .map(|p| match p {
+                Piece::Words(w) => w.replace('_', "\\_"),
+                Piece::Math(e) => format!("${}$", latex(e)),
+                Piece::Relation(l, ge, r) => format!("${} {} {}$", latex(l), if *ge { "\\ge" } else { "=" }, latex(r)),
+            })
+            .collect()
+    }
 }
 
 /// What the program computes for a step: bindings in order (the formula with every root clamped, `sqrt(max(0,
@@ -91,7 +157,7 @@ pub fn to_text(ik: &Ik) -> String {
             let _ = writeln!(out, "    {n} = {}", text(e));
         }
         if let Some(note) = &s.branch_note {
-            let _ = writeln!(out, "  Note: {note}.");
+            let _ = writeln!(out, "  Note: {}.", note.text());
         }
     }
     out
@@ -146,7 +212,7 @@ pub fn to_latex(ik: &Ik) -> String {
         let rows: Vec<(String, String)> = s.formula.iter().map(|(n, e)| (name(n), latex(e))).collect();
         align(&mut out, &rows);
         if let Some(note) = &s.branch_note {
-            let _ = writeln!(out, "Note: \\texttt{{{}}}.", note.replace('_', "\\_").replace('^', "\\^{}"));
+            let _ = writeln!(out, "Note: {}.", note.latex());
         }
         out.push('\n');
     }

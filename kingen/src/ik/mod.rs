@@ -44,7 +44,7 @@ mod program;
 mod solver;
 
 pub use classify::{axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, PARALLEL_TOLERANCE};
-pub use derivation::{to_latex, to_text, Step};
+pub use derivation::{to_latex, to_text, Note, Piece, Step};
 
 use crate::kinematics::{forward_kinematics, Transform};
 use crate::robot::Robot;

@@ -104,10 +104,21 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
     }
     let w: V = std::array::from_fn(|i| TrigPoly::sym(w_names[i]));
     let sets = point_sets(&chain, &v, &w);
-    let position = solve(&sets, &unknowns(robot, 0..3), ctx).map_err(|left| {
+    let mut position = solve(&sets, &unknowns(robot, 0..3), ctx).map_err(|left| {
         let names: Vec<Name> = left.iter().map(|u| u.name).collect();
         IkError::Derive(format!("{}: {}", robot.name, position_failure(robot, &axis_relations(robot, fk), &names)))
     })?;
+    for (k, step) in position.iter_mut().filter(|s| s.sign.is_some()).enumerate() {
+        // a root of `a c + b s = d` (pattern shown) or the sign of a shared factor (the slide's sign)
+        let meaning = match (k, step.pattern.is_some()) {
+            (0, _) => "the shoulder left or right",
+            (_, true) => "the elbow up or down",
+            (_, false) => "the arm reaching forward or back over the shoulder",
+        };
+        if let Some(note) = step.branch_note.take() {
+            step.branch_note = Some(note.words(&format!("; for this arm: {meaning}")));
+        }
+    }
     steps.extend(position);
 
     // the orientation of the wrist: q4, q5, q6
@@ -135,10 +146,15 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
         p: std::array::from_fn(|_| TrigPoly::zero()),
     };
     let sets = matrix_sets(&chain, &target, ("M", "M"), true);
-    let wrist = solve(&sets, &unknowns(robot, 3..6), ctx).map_err(|left| {
+    let mut wrist = solve(&sets, &unknowns(robot, 3..6), ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
         IkError::Derive(format!("{}: the wrist's rotation does not give {} by the algebraic steps", robot.name, names.join(", ")))
     })?;
+    for step in wrist.iter_mut().filter(|s| s.sign.is_some()) {
+        if let Some(note) = step.branch_note.take() {
+            step.branch_note = Some(note.words("; the two are the wrist flipped or not"));
+        }
+    }
     steps.extend(wrist);
     Ok(steps)
 }

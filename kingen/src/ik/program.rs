@@ -3,41 +3,129 @@
 //! elimination), roots are clamped and validity is a product of 0/1 flags.
 
 use super::derivation::Step;
-use crate::sym::{Angle, Expr, Func, Name, Program, Q};
+use crate::sym::{Angle, Expr, Func, Name, Output, Program, Q};
 use std::collections::HashMap;
-
-/// Replaces symbols by their values in `env`; `cos`/`sin` of an angle with a replaced name become calls on the
-/// value of the angle.
-pub(crate) fn subst(e: &Expr, env: &HashMap<Name, Expr>) -> Expr {
-    let angle = |a: &Angle| -> Option<Expr> {
-        if a.terms().iter().all(|(n, _)| !env.contains_key(n)) {
-            return None;
-        }
-        let terms = a
-            .terms()
-            .iter()
-            .map(|(n, k)| Expr::mul(vec![Expr::int(*k), env.get(n).cloned().unwrap_or(Expr::Sym(*n))]))
-            .collect();
-        Some(Expr::add(terms))
-    };
-    match e {
-        Expr::Sym(n) => env.get(n).cloned().unwrap_or_else(|| e.clone()),
-        Expr::Cos(a) => angle(a).map_or_else(|| e.clone(), |x| Expr::call(Func::Cos, vec![x])),
-        Expr::Sin(a) => angle(a).map_or_else(|| e.clone(), |x| Expr::call(Func::Sin, vec![x])),
-        Expr::Num(_) | Expr::Var(_) => e.clone(),
-        Expr::Add(ts) => Expr::add(ts.iter().map(|t| subst(t, env)).collect()),
-        Expr::Mul(fs) => Expr::mul(fs.iter().map(|f| subst(f, env)).collect()),
-        Expr::Neg(x) => Expr::neg(subst(x, env)),
-        Expr::Pow(b, k) => Expr::pow(subst(b, env), *k),
-        Expr::Div(a, b) => Expr::div(subst(a, env), subst(b, env)),
-        Expr::Call(f, args) => Expr::call(*f, args.iter().map(|a| subst(a, env)).collect()),
-    }
-}
 
 /// The signs of branch `b` for `k` branching steps: digit `k-1-i` of `b` is step `i`'s sign (0 = +1, 1 = -1).
 #[must_use]
 pub(crate) fn signs_of(b: usize, k: usize) -> Vec<i64> {
     (0..k).map(|i| if (b >> (k - 1 - i)) & 1 == 1 { -1 } else { 1 }).collect()
+}
+
+/// A program under construction: every node is a binding, equal nodes are one binding (hash-consing), so a
+/// value used by many branches (the wrist centre, q1 of four branches) is computed once.
+#[derive(Default)]
+struct Dag {
+    lets: Vec<Expr>,
+    table: HashMap<Expr, usize>,
+}
+
+impl Dag {
+    fn push(&mut self, e: Expr) -> Expr {
+        if let Some(i) = self.table.get(&e) {
+            return Expr::Var(*i);
+        }
+        self.lets.push(e.clone());
+        self.table.insert(e, self.lets.len() - 1);
+        Expr::Var(self.lets.len() - 1)
+    }
+
+    /// `e` with every inner node a binding; `env` gives bound names (joints, intermediates, signs) as bindings
+    /// or numbers.
+    fn number(&mut self, e: &Expr, env: &HashMap<Name, Expr>) -> Expr {
+        let angle = |dag: &mut Dag, a: &Angle| -> Expr {
+            let terms = a
+                .terms()
+                .iter()
+                .map(|(n, k)| Expr::mul(vec![Expr::int(*k), env.get(n).cloned().unwrap_or(Expr::Sym(*n))]))
+                .collect();
+            let sum = Expr::add(terms);
+            dag.number(&sum, &HashMap::new())
+        };
+        let node = match e {
+            Expr::Sym(n) => return env.get(n).cloned().unwrap_or_else(|| e.clone()),
+            Expr::Num(_) | Expr::Var(_) => return e.clone(),
+            Expr::Cos(a) => Expr::call(Func::Cos, vec![angle(self, a)]),
+            Expr::Sin(a) => Expr::call(Func::Sin, vec![angle(self, a)]),
+            Expr::Add(ts) => Expr::add(ts.iter().map(|t| self.number(t, env)).collect()),
+            Expr::Mul(fs) => Expr::mul(fs.iter().map(|f| self.number(f, env)).collect()),
+            Expr::Neg(x) => Expr::neg(self.number(x, env)),
+            Expr::Pow(b, k) => Expr::pow(self.number(b, env), *k),
+            Expr::Div(a, b) => Expr::div(self.number(a, env), self.number(b, env)),
+            Expr::Call(f, args) => Expr::call(*f, args.iter().map(|a| self.number(a, env)).collect()),
+        };
+        match node {
+            // folding may leave a leaf (`1*x`, `0 + x`)
+            Expr::Num(_) | Expr::Sym(_) | Expr::Var(_) => node,
+            Expr::Neg(ref x) if matches!(**x, Expr::Num(_)) => node,
+            node => self.push(node),
+        }
+    }
+
+    /// The program: bindings used once are written into their user (except `sin`/`cos` calls, kept so an
+    /// emitter can pair them), unused ones dropped, the rest renumbered in order.
+    fn finish(self, inputs: Vec<Name>, outputs: Vec<(String, Expr)>) -> Program {
+        let n = self.lets.len();
+        let mut uses = vec![0usize; n];
+        let mut live = vec![false; n];
+        let mut stack: Vec<usize> = Vec::new();
+        for (_, e) in &outputs {
+            vars(e, &mut stack);
+        }
+        for &i in &stack {
+            uses[i] += 1;
+        }
+        while let Some(i) = stack.pop() {
+            if !live[i] {
+                live[i] = true;
+                let mut inner = Vec::new();
+                vars(&self.lets[i], &mut inner);
+                for &j in &inner {
+                    uses[j] += 1;
+                }
+                stack.extend(inner);
+            }
+        }
+        let mut resolved: Vec<Expr> = Vec::with_capacity(n);
+        let mut lets = Vec::new();
+        for (i, l) in self.lets.iter().enumerate() {
+            if !live[i] {
+                resolved.push(Expr::int(0));
+                continue;
+            }
+            let body = map_vars(l, &resolved);
+            let trig = matches!(l, Expr::Call(Func::Sin | Func::Cos, _));
+            if uses[i] >= 2 || trig {
+                lets.push(body);
+                resolved.push(Expr::Var(lets.len() - 1));
+            } else {
+                resolved.push(body);
+            }
+        }
+        let outputs = outputs.into_iter().map(|(name, e)| Output { name, expr: map_vars(&e, &resolved) }).collect();
+        Program { inputs, lets, outputs }
+    }
+}
+
+fn vars(e: &Expr, out: &mut Vec<usize>) {
+    e.visit(&mut |x| {
+        if let Expr::Var(i) = x {
+            out.push(*i);
+        }
+    });
+}
+
+fn map_vars(e: &Expr, resolved: &[Expr]) -> Expr {
+    match e {
+        Expr::Var(i) => resolved[*i].clone(),
+        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Neg(x) => Expr::neg(map_vars(x, resolved)),
+        Expr::Pow(x, k) => Expr::Pow(Box::new(map_vars(x, resolved)), *k),
+        Expr::Div(a, b) => Expr::Div(Box::new(map_vars(a, resolved)), Box::new(map_vars(b, resolved))),
+        leaf => leaf.clone(),
+    }
 }
 
 /// Builds the program: outputs `q{b}_{j}` (branch `b` from 0, joint `j` from 1) and `valid{b}` (1 or 0), for
@@ -46,6 +134,7 @@ pub(crate) fn signs_of(b: usize, k: usize) -> Vec<i64> {
 pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &[(Expr, Expr)]) -> (Program, usize) {
     let signs: Vec<Name> = steps.iter().filter_map(|s| s.sign).collect();
     let branches = 1usize << signs.len();
+    let mut dag = Dag::default();
     let mut outputs = Vec::new();
     for b in 0..branches {
         let mut env: HashMap<Name, Expr> = HashMap::new();
@@ -55,23 +144,23 @@ pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &
         let mut flags = Vec::new();
         for step in steps {
             for (n, e) in &step.eval.lets {
-                let v = subst(e, &env);
+                let v = dag.number(e, &env);
                 env.insert(*n, v);
             }
-            flags.extend(step.eval.conditions.iter().map(|c| subst(c, &env)));
+            flags.extend(step.eval.conditions.iter().map(|c| dag.number(c, &env)));
         }
         for (closed, input) in check {
-            let error = Expr::call(Func::Abs, vec![Expr::sub(subst(closed, &env), input.clone())]);
+            let error = Expr::call(Func::Abs, vec![Expr::sub(closed.clone(), input.clone())]);
             let allowed = Expr::mul(vec![check_tolerance(), Expr::add(vec![Expr::int(1), Expr::call(Func::Abs, vec![input.clone()])])]);
-            flags.push(Expr::call(Func::Ge, vec![allowed, error]));
+            flags.push(dag.number(&Expr::call(Func::Ge, vec![allowed, error]), &env));
         }
         for (j, q) in joints.iter().enumerate() {
             outputs.push((format!("q{b}_{}", j + 1), env.get(q).cloned().unwrap_or(Expr::int(0))));
         }
-        let valid = if flags.is_empty() { Expr::int(1) } else { Expr::mul(flags) };
+        let valid = if flags.is_empty() { Expr::int(1) } else { dag.number(&Expr::mul(flags), &HashMap::new()) };
         outputs.push((format!("valid{b}"), valid));
     }
-    (Program::build(inputs, outputs), branches)
+    (dag.finish(inputs, outputs), branches)
 }
 
 /// How closely a branch of an arm with fewer than six joints must reproduce the pose entries it cannot choose:

@@ -17,7 +17,7 @@
 //! fewer earlier joints used, then to
 //! smaller formulas, then to the lower joint.
 
-use super::derivation::{Eval, Step};
+use super::derivation::{Eval, Note, Step};
 use super::equation::{Equation, EquationSet};
 use super::pattern::{div_monomial, free_of, monomial_poly, names_among, shared_factor, size, split_cos_sin, split_powers};
 use crate::robot::JointKind;
@@ -421,12 +421,12 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             lets.push((r, clamped_sqrt(radicand.clone())));
             conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), Expr::add(vec![sq(&ae), sq(&be)])]))));
             sign = Some(sigma);
-            let note = format!(
-                "{sigma} = +1 or -1 picks one of the two roots of {} = {}; a solution needs {} >= 0",
-                crate::emit::text(&pattern.as_ref().expect("set").0),
-                crate::emit::text(&de),
-                crate::emit::text(&radicand)
-            );
+            let note = Note::default()
+                .math(Expr::Sym(sigma))
+                .words(" = +1 or -1 picks one of the two roots of ")
+                .equals(pattern.as_ref().expect("set").0.clone(), de.clone())
+                .words("; a solution needs ")
+                .at_least(radicand.clone(), Expr::int(0));
             (formula, Some(note))
         }
         Kind::Pair { y, x, det } => {
@@ -441,7 +441,14 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             };
             lets.extend(given.iter().cloned());
             let note = det.as_ref().map(|d| {
-                format!("a linear system in c{j}, s{j} solved by Cramer's rule; its determinant {} keeps the signs right", crate::emit::text(&present(d)))
+                Note::default()
+                    .words("a linear system in ")
+                    .math(cos.clone())
+                    .words(", ")
+                    .math(sin.clone())
+                    .words(" solved by Cramer's rule; both arguments of atan2 carry its determinant ")
+                    .math(present(d))
+                    .words(", whose sign the quadrant needs")
             });
             (atan2(ye, xe), note)
         }
@@ -461,12 +468,19 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             let guard = ge(singular_tolerance(), Expr::add(vec![sq(&ye), sq(&xe)]));
             lets.push((u.name, atan2(mul(vec![s.clone(), ye]), Expr::add(vec![mul(vec![s, xe]), guard]))));
             sign = Some(sigma);
-            let f = crate::emit::text(&present(factor));
-            let note = format!(
-                "both equations carry the factor {f} of later unknowns: {sigma} = +1 or -1 is the sign of {f}; \
-                 where {f} = 0 the angle is undetermined and set to {} = 0 (the later joints take the whole rotation)",
-                u.name
-            );
+            let f = present(factor);
+            let note = Note::default()
+                .words("both equations carry the factor ")
+                .math(f.clone())
+                .words(" of later unknowns: ")
+                .math(Expr::Sym(sigma))
+                .words(" = +1 or -1 is the sign of ")
+                .math(f.clone())
+                .words("; where ")
+                .equals(f, Expr::int(0))
+                .words(" the angle is undetermined and the program sets ")
+                .equals(Expr::Sym(u.name), Expr::int(0))
+                .words(" (the later joints take the whole rotation)");
             (formula, Some(note))
         }
         Kind::Linear { num, den } => {
@@ -503,7 +517,10 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             lets.push((r, clamped_sqrt(radicand.clone())));
             conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), scale]))));
             sign = Some(sigma);
-            let note = format!("{sigma} = +1 or -1 picks one of the two roots; a solution needs {} >= 0", crate::emit::text(&radicand));
+            let note = Note::default()
+                .math(Expr::Sym(sigma))
+                .words(" = +1 or -1 picks one of the two roots; a solution needs ")
+                .at_least(radicand.clone(), Expr::int(0));
             (formula, Some(note))
         }
     };
