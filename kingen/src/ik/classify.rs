@@ -90,11 +90,11 @@ pub fn skew_pairs(relations: &[Relation]) -> Vec<(usize, usize)> {
 }
 
 fn skew_text(pairs: &[(usize, usize)]) -> String {
-    let list: Vec<String> = pairs.iter().map(|(a, b)| format!("{a} and {b}")).collect();
+    let list: Vec<String> = pairs.iter().map(|(a, b)| format!("axes {a} and {b}")).collect();
     match list.len() {
         0 => String::new(),
-        1 => format!("axes {} are neither parallel nor intersecting", list[0]),
-        _ => format!("axes {} are neither parallel nor intersecting", list.join(", ")),
+        1 => format!("{} are neither parallel nor intersecting", list[0]),
+        _ => format!("{}, are neither parallel nor intersecting", list.join(", and ")),
     }
 }
 
@@ -213,6 +213,18 @@ pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
         return Ok(Class::SphericalWrist);
     }
     let skew = skew_pairs(&relations);
+    if robot.dof() == 6 {
+        // a six-joint arm needs a spherical wrist: say what is wrong with axes 4, 5, 6
+        let wrist: Vec<(usize, usize)> = skew.iter().copied().filter(|(a, _)| *a >= 4).collect();
+        let why = if !kinds[3..].iter().all(|k| *k == JointKind::Revolute) {
+            "joints 4, 5, 6 are not all revolute, so there is no spherical wrist".to_string()
+        } else if wrist.is_empty() {
+            "axes 4, 5, 6 meet pairwise (or are parallel) but not in one point, so there is no spherical wrist".to_string()
+        } else {
+            format!("the last three axes do not meet in one point: {}", skew_text(&wrist))
+        };
+        return Err(fail(format!("{why}; {classes}")));
+    }
     let why = if skew.is_empty() {
         format!("{} joints whose axes fit no class; {classes}", robot.dof())
     } else {

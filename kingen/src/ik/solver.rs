@@ -375,8 +375,18 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
     let j = u.index;
     let eqs: Vec<&Equation> = c.eqs.iter().map(|&i| &set.equations[i]).collect();
     let entries: Vec<&str> = eqs.iter().map(|e| e.entry.as_str()).collect();
-    let which = if entries.len() == 1 { format!("entry {}", entries[0]) } else { format!("entries {}", entries.join(" and ")) };
-    let source = (format!("{which} of {}", set.text), format!("{which} of ${}$", set.latex));
+    let which = |latex: bool| {
+        let shown: Vec<String> = entries
+            .iter()
+            .map(|e| match (e.starts_with('|'), latex) {
+                (true, false) => format!("the squared length {e}"),
+                (true, true) => format!("the squared length ${e}$"),
+                _ => format!("entry {e}"),
+            })
+            .collect();
+        shown.join(" and ")
+    };
+    let source = (format!("{} of {}", which(false), set.text), format!("{} of ${}$", which(true), set.latex));
     let equations: Vec<(Expr, Expr)> = eqs.iter().map(|e| (present(&e.lhs), present(&e.rhs))).collect();
     let sigma = Name::new(&format!("sigma{j}")).expect("valid name");
     let cos = Expr::Cos(Angle::single(u.name));
