@@ -31,35 +31,76 @@ impl Dag {
     }
 
     /// `e` with every inner node a binding; `env` gives bound names (joints, intermediates, signs) as bindings
-    /// or numbers.
-    fn number(&mut self, e: &Expr, env: &HashMap<Name, Expr>) -> Expr {
-        let angle = |dag: &mut Dag, a: &Angle| -> Expr {
-            let terms = a
-                .terms()
-                .iter()
-                .map(|(n, k)| Expr::mul(vec![Expr::int(*k), env.get(n).cloned().unwrap_or(Expr::Sym(*n))]))
-                .collect();
-            let sum = Expr::add(terms);
-            dag.number(&sum, &HashMap::new())
-        };
+    /// or numbers, `trig` the cosine and sine of solved joints.
+    fn number(&mut self, e: &Expr, env: &HashMap<Name, Expr>, trig: &HashMap<Name, (Expr, Expr)>) -> Expr {
         let node = match e {
             Expr::Sym(n) => return env.get(n).cloned().unwrap_or_else(|| e.clone()),
             Expr::Num(_) | Expr::Var(_) => return e.clone(),
-            Expr::Cos(a) => Expr::call(Func::Cos, vec![angle(self, a)]),
-            Expr::Sin(a) => Expr::call(Func::Sin, vec![angle(self, a)]),
-            Expr::Add(ts) => Expr::add(ts.iter().map(|t| self.number(t, env)).collect()),
-            Expr::Mul(fs) => Expr::mul(fs.iter().map(|f| self.number(f, env)).collect()),
-            Expr::Neg(x) => Expr::neg(self.number(x, env)),
-            Expr::Pow(b, k) => Expr::pow(self.number(b, env), *k),
-            Expr::Div(a, b) => Expr::div(self.number(a, env), self.number(b, env)),
-            Expr::Call(f, args) => Expr::call(*f, args.iter().map(|a| self.number(a, env)).collect()),
+            Expr::Cos(a) => return self.cos_sin(a, env, trig).0,
+            Expr::Sin(a) => return self.cos_sin(a, env, trig).1,
+            Expr::Add(ts) => Expr::add(ts.iter().map(|t| self.number(t, env, trig)).collect()),
+            Expr::Mul(fs) => Expr::mul(fs.iter().map(|f| self.number(f, env, trig)).collect()),
+            Expr::Neg(x) => Expr::neg(self.number(x, env, trig)),
+            Expr::Pow(b, k) => Expr::pow(self.number(b, env, trig), *k),
+            Expr::Div(a, b) => Expr::div(self.number(a, env, trig), self.number(b, env, trig)),
+            Expr::Call(f, args) => Expr::call(*f, args.iter().map(|a| self.number(a, env, trig)).collect()),
         };
+        self.leaf_or_push(node)
+    }
+
+    fn leaf_or_push(&mut self, node: Expr) -> Expr {
         match node {
             // folding may leave a leaf (`1*x`, `0 + x`)
             Expr::Num(_) | Expr::Sym(_) | Expr::Var(_) => node,
             Expr::Neg(ref x) if matches!(**x, Expr::Num(_)) => node,
             node => self.push(node),
         }
+    }
+
+    /// `(cos, sin)` of an integer combination of angles by the addition theorems, from the solved joints'
+    /// cosines and sines (no trigonometric call) or, for any other angle, from `cos`/`sin` calls.
+    fn cos_sin(&mut self, a: &Angle, env: &HashMap<Name, Expr>, trig: &HashMap<Name, (Expr, Expr)>) -> (Expr, Expr) {
+        let mut acc: Option<(Expr, Expr)> = None;
+        for (n, k) in a.terms() {
+            let base = match trig.get(n) {
+                Some(p) => p.clone(),
+                None => {
+                    let x = env.get(n).cloned().unwrap_or(Expr::Sym(*n));
+                    (self.push(Expr::call(Func::Cos, vec![x.clone()])), self.push(Expr::call(Func::Sin, vec![x])))
+                }
+            };
+            let (c, s) = (base.0, if *k < 0 { self.leaf_or_push(Expr::neg(base.1)) } else { base.1 });
+            for _ in 0..k.unsigned_abs() {
+                acc = Some(match acc.take() {
+                    None => (c.clone(), s.clone()),
+                    Some((ca, sa)) => {
+                        let prod = |d: &mut Dag, x: &Expr, y: &Expr| d.leaf_or_push(Expr::mul(vec![x.clone(), y.clone()]));
+                        let (cc, ss, sc, cs) = (prod(self, &ca, &c), prod(self, &sa, &s), prod(self, &sa, &c), prod(self, &ca, &s));
+                        (self.leaf_or_push(Expr::sub(cc, ss)), self.leaf_or_push(Expr::add(vec![sc, cs])))
+                    }
+                });
+            }
+        }
+        acc.unwrap_or((Expr::int(1), Expr::int(0)))
+    }
+
+    /// A joint angle `atan2(y, x)` with its cosine and sine `x/h`, `y/h` (`h = |(x, y)|`): one root and one
+    /// division instead of two trigonometric calls. Where `x = y = 0` the angle is 0 (`x` is taken as 1), so the
+    /// three always agree.
+    fn angle(&mut self, y: &Expr, x: &Expr, env: &HashMap<Name, Expr>, trig: &HashMap<Name, (Expr, Expr)>) -> (Expr, Expr, Expr) {
+        let y = self.number(y, env, trig);
+        let x = self.number(x, env, trig);
+        let sq = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::pow(e.clone(), 2));
+        let (yy, xx) = (sq(self, &y), sq(self, &x));
+        let h2 = self.leaf_or_push(Expr::add(vec![yy, xx]));
+        let zero = self.leaf_or_push(Expr::call(Func::Ge, vec![Expr::int(0), h2.clone()]));
+        let x = self.leaf_or_push(Expr::add(vec![x, zero.clone()]));
+        let h = self.leaf_or_push(Expr::call(Func::Sqrt, vec![Expr::add(vec![h2, zero])]));
+        let inv = self.leaf_or_push(Expr::div(Expr::int(1), h));
+        let q = self.leaf_or_push(Expr::call(Func::Atan2, vec![y.clone(), x.clone()]));
+        let c = self.leaf_or_push(Expr::mul(vec![x, inv.clone()]));
+        let s = self.leaf_or_push(Expr::mul(vec![y, inv]));
+        (q, c, s)
     }
 
     /// The program: bindings used once are written into their user (except `sin`/`cos` calls, kept so an
@@ -141,23 +182,31 @@ pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &
         for (s, v) in signs.iter().zip(signs_of(b, signs.len())) {
             env.insert(*s, Expr::int(v));
         }
+        let mut trig: HashMap<Name, (Expr, Expr)> = HashMap::new();
         let mut flags = Vec::new();
         for step in steps {
             for (n, e) in &step.eval.lets {
-                let v = dag.number(e, &env);
+                let v = match e {
+                    Expr::Call(Func::Atan2, args) if joints.contains(n) => {
+                        let (q, c, s) = dag.angle(&args[0], &args[1], &env, &trig);
+                        trig.insert(*n, (c, s));
+                        q
+                    }
+                    e => dag.number(e, &env, &trig),
+                };
                 env.insert(*n, v);
             }
-            flags.extend(step.eval.conditions.iter().map(|c| dag.number(c, &env)));
+            flags.extend(step.eval.conditions.iter().map(|c| dag.number(c, &env, &trig)));
         }
         for (closed, input) in check {
             let error = Expr::call(Func::Abs, vec![Expr::sub(closed.clone(), input.clone())]);
             let allowed = Expr::mul(vec![check_tolerance(), Expr::add(vec![Expr::int(1), Expr::call(Func::Abs, vec![input.clone()])])]);
-            flags.push(dag.number(&Expr::call(Func::Ge, vec![allowed, error]), &env));
+            flags.push(dag.number(&Expr::call(Func::Ge, vec![allowed, error]), &env, &trig));
         }
         for (j, q) in joints.iter().enumerate() {
             outputs.push((format!("q{b}_{}", j + 1), env.get(q).cloned().unwrap_or(Expr::int(0))));
         }
-        let valid = if flags.is_empty() { Expr::int(1) } else { dag.number(&Expr::mul(flags), &HashMap::new()) };
+        let valid = if flags.is_empty() { Expr::int(1) } else { dag.number(&Expr::mul(flags), &HashMap::new(), &HashMap::new()) };
         outputs.push((format!("valid{b}"), valid));
     }
     (dag.finish(inputs, outputs), branches)
