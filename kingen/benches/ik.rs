@@ -14,7 +14,9 @@ pub fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("ik");
     for name in ["puma560", "planar2r", "planar3r", "rrp", "scara", "stanford"] {
         let robot = builtin(name).expect("built-in");
-        g.bench_with_input(BenchmarkId::new("derive", name), &robot, |b, r| b.iter(|| derive(black_box(r)).expect("solvable")));
+        g.bench_with_input(BenchmarkId::new("derive", name), &robot, |b, r| {
+            b.iter(|| derive(black_box(r)).expect("solvable"))
+        });
     }
     let robot = builtin("puma560").expect("built-in");
     let ik = derive(&robot).expect("solvable");

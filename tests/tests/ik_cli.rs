@@ -11,10 +11,13 @@ use std::collections::BTreeMap;
 const PUMA_SET: &str = "a2=0.4318,a3=0.0203,d2=0.1501,d4=0.4318,d6=0.0563";
 
 fn values(set: &str) -> BTreeMap<Name, f64> {
-    set.split(',').filter(|kv| !kv.is_empty()).map(|kv| {
-        let (k, v) = kv.split_once('=').unwrap();
-        (Name::new(k).unwrap(), v.parse().unwrap())
-    }).collect()
+    set.split(',')
+        .filter(|kv| !kv.is_empty())
+        .map(|kv| {
+            let (k, v) = kv.split_once('=').unwrap();
+            (Name::new(k).unwrap(), v.parse().unwrap())
+        })
+        .collect()
 }
 
 fn pose_arg(p: &[f64; 12]) -> String {
@@ -31,7 +34,14 @@ fn pose_of(robot: &str, set: &str, q: &[f64]) -> [f64; 12] {
 #[test]
 fn derivation_prints_every_step_in_text_and_latex() {
     let t = ik("puma560", Format::Text, None, None).unwrap();
-    for needle in ["Step 1: the wrist centre", "wx = px - d6*r13", "Step 2: q1", "sigma1", "Step 8: q6", "atan2("] {
+    for needle in [
+        "Step 1: the wrist centre",
+        "wx = px - d6*r13",
+        "Step 2: q1",
+        "sigma1",
+        "Step 8: q6",
+        "atan2(",
+    ] {
         assert!(t.contains(needle), "missing {needle:?} in\n{t}");
     }
     let l = ik("puma560", Format::Latex, None, None).unwrap();
@@ -54,7 +64,10 @@ fn printed_formulas_parse_back_to_the_same_values() {
             for (n, e) in step.given.iter().chain(&step.formula) {
                 let back = parse(&text(e)).unwrap_or_else(|err| panic!("{name} {n}: {err:?} in {}", text(e)));
                 let (a, b) = (e.eval(&point, &[]).unwrap(), back.eval(&point, &[]).unwrap());
-                assert!((a - b).abs() <= 1e-12 * (1.0 + a.abs()) || (a.is_nan() && b.is_nan()), "{name} {n}: {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 1e-12 * (1.0 + a.abs()) || (a.is_nan() && b.is_nan()),
+                    "{name} {n}: {a} vs {b}"
+                );
             }
         }
         // the program's bindings (with max, ge) print parseably too (`t3` reads back as a symbol)
@@ -83,10 +96,19 @@ fn pose_prints_every_branch_as_json() {
 #[test]
 fn bad_pose_and_missing_values_are_clear_messages() {
     let err = ik("puma560", Format::Text, Some("1,0,0,0.5,0,1,0,0,0,0,1"), Some(PUMA_SET)).unwrap_err();
-    assert!(err.contains("expected the 12 entries") && err.contains("found 11"), "{err}");
+    assert!(
+        err.contains("expected the 12 entries") && err.contains("found 11"),
+        "{err}"
+    );
     let err = ik("puma560", Format::Text, Some("1,0,0,0.5,0,1,0,0,0,0,1,0.2"), None).unwrap_err();
     assert!(err.contains("has no value; give it with --set"), "{err}");
-    let err = ik("puma560", Format::Text, Some("1,0,0,x,0,1,0,0,0,0,1,0.2"), Some(PUMA_SET)).unwrap_err();
+    let err = ik(
+        "puma560",
+        Format::Text,
+        Some("1,0,0,x,0,1,0,0,0,0,1,0.2"),
+        Some(PUMA_SET),
+    )
+    .unwrap_err();
     assert!(err.contains("`x` is not a number"), "{err}");
 }
 
@@ -124,7 +146,10 @@ fn outside_the_classes_names_the_skew_axes_and_falls_back_to_numeric() {
     std::fs::write(&path, OFFSET_WRIST).unwrap();
     let file = path.to_str().unwrap();
     let err = ik(file, Format::Text, None, None).unwrap_err();
-    assert!(err.contains("axes 4 and 5 are neither parallel nor intersecting"), "{err}");
+    assert!(
+        err.contains("axes 4 and 5 are neither parallel nor intersecting"),
+        "{err}"
+    );
     assert!(err.contains("numeric"), "{err}");
     let q = [0.2, -0.5, 0.7, 0.4, -0.9, 0.3];
     let pose = pose_of(file, "", &q);

@@ -118,7 +118,10 @@ impl Step {
             formula: entries.clone(),
             branch_note: None,
             sign: None,
-            eval: Eval { lets: entries, conditions: Vec::new() },
+            eval: Eval {
+                lets: entries,
+                conditions: Vec::new(),
+            },
         }
     }
 }
@@ -129,7 +132,11 @@ pub fn to_text(ik: &Ik) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "Inverse kinematics of {}", ik.robot);
     let _ = writeln!(out, "Class: {}", ik.class_note);
-    let _ = writeln!(out, "Inputs: the pose [r11 r12 r13 px; r21 r22 r23 py; r31 r32 r33 pz; 0 0 0 1]{}.", params_note(ik, false));
+    let _ = writeln!(
+        out,
+        "Inputs: the pose [r11 r12 r13 px; r21 r22 r23 py; r31 r32 r33 pz; 0 0 0 1]{}.",
+        params_note(ik, false)
+    );
     let _ = writeln!(out, "{}", branches_note(ik, false));
     for (i, s) in ik.steps.iter().enumerate() {
         let _ = writeln!(out, "\nStep {}: {}", i + 1, s.title);
@@ -142,7 +149,13 @@ pub fn to_text(ik: &Ik) -> String {
             }
         }
         if let Some((l, r)) = &s.pattern {
-            let _ = writeln!(out, "  This is {} = {}{}", text(l), text(r), if s.given.is_empty() { "." } else { "" });
+            let _ = writeln!(
+                out,
+                "  This is {} = {}{}",
+                text(l),
+                text(r),
+                if s.given.is_empty() { "." } else { "" }
+            );
         }
         if !s.given.is_empty() {
             let _ = writeln!(out, "  with");
@@ -176,7 +189,11 @@ pub fn to_latex(ik: &Ik) -> String {
         }
         out.push_str("\\end{align*}\n");
     };
-    let _ = writeln!(out, "\\section*{{Inverse kinematics of {}}}", ik.robot.replace('_', "\\_"));
+    let _ = writeln!(
+        out,
+        "\\section*{{Inverse kinematics of {}}}",
+        ik.robot.replace('_', "\\_")
+    );
     let _ = writeln!(out, "Class: {}\n", ik.class_note);
     let _ = writeln!(
         out,
@@ -198,7 +215,13 @@ pub fn to_latex(ik: &Ik) -> String {
             align(&mut out, &rows);
         }
         if let Some((l, r)) = &s.pattern {
-            let _ = writeln!(out, "This is ${} = {}${}", latex(l), latex(r), if s.given.is_empty() { "." } else { " with" });
+            let _ = writeln!(
+                out,
+                "This is ${} = {}${}",
+                latex(l),
+                latex(r),
+                if s.given.is_empty() { "." } else { " with" }
+            );
         } else if !s.given.is_empty() {
             out.push_str("With\n");
         }
@@ -223,14 +246,32 @@ fn params_note(ik: &Ik, tex: bool) -> String {
     if ik.parameters.is_empty() {
         return String::new();
     }
-    let list: Vec<String> =
-        ik.parameters.iter().map(|p| if tex { format!("${}$", latex_name(p.as_str())) } else { p.to_string() }).collect();
+    let list: Vec<String> = ik
+        .parameters
+        .iter()
+        .map(|p| {
+            if tex {
+                format!("${}$", latex_name(p.as_str()))
+            } else {
+                p.to_string()
+            }
+        })
+        .collect();
     format!(" and the parameters {}", list.join(", "))
 }
 
 fn branches_note(ik: &Ik, tex: bool) -> String {
-    let signs: Vec<String> =
-        ik.signs.iter().map(|s| if tex { format!("${}$", latex_name(s.as_str())) } else { s.to_string() }).collect();
+    let signs: Vec<String> = ik
+        .signs
+        .iter()
+        .map(|s| {
+            if tex {
+                format!("${}$", latex_name(s.as_str()))
+            } else {
+                s.to_string()
+            }
+        })
+        .collect();
     if signs.is_empty() {
         return "One solution (no sign choices).".to_string();
     }

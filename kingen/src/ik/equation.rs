@@ -60,7 +60,10 @@ fn product(fs: &[Factor]) -> Transform {
 }
 
 fn names(fs: &[Factor], latex: bool) -> String {
-    fs.iter().map(|f| if latex { f.latex.as_str() } else { f.text.as_str() }).collect::<Vec<_>>().join(if latex { " " } else { "*" })
+    fs.iter()
+        .map(|f| if latex { f.latex.as_str() } else { f.text.as_str() })
+        .collect::<Vec<_>>()
+        .join(if latex { " " } else { "*" })
 }
 
 fn inverse_name(fs: &[Factor], latex: bool) -> String {
@@ -73,7 +76,12 @@ fn inverse_name(fs: &[Factor], latex: bool) -> String {
 }
 
 fn side(parts: &[String], latex: bool) -> String {
-    parts.iter().filter(|s| !s.is_empty()).cloned().collect::<Vec<_>>().join(if latex { " " } else { "*" })
+    parts
+        .iter()
+        .filter(|s| !s.is_empty())
+        .cloned()
+        .collect::<Vec<_>>()
+        .join(if latex { " " } else { "*" })
 }
 
 const AXES: [&str; 3] = ["x", "y", "z"];
@@ -90,7 +98,13 @@ fn push(out: &mut Vec<Equation>, lhs: TrigPoly, rhs: TrigPoly, entry: String, ro
     let zero = &rhs - &lhs;
     if !zero.is_zero() {
         let rotation = rotation || uses_orientation(&lhs);
-        out.push(Equation { lhs, rhs, zero, entry, rotation });
+        out.push(Equation {
+            lhs,
+            rhs,
+            zero,
+            entry,
+            rotation,
+        });
     }
 }
 
@@ -115,11 +129,25 @@ pub(crate) fn point_sets(chain: &[Factor], v: &[TrigPoly; 3], w: &[TrigPoly; 3])
         let right = apply(&product(&chain[k..]), v);
         let mut equations = Vec::new();
         for i in 0..3 {
-            push(&mut equations, left[i].clone(), right[i].clone(), AXES[i].to_string(), false);
+            push(
+                &mut equations,
+                left[i].clone(),
+                right[i].clone(),
+                AXES[i].to_string(),
+                false,
+            );
         }
         norms(&mut equations, &left, &right);
-        let lt = if k == 0 { "w".to_string() } else { format!("{}*w", inverse_name(&chain[..k], false)) };
-        let ll = if k == 0 { "w".to_string() } else { format!("{} w", inverse_name(&chain[..k], true)) };
+        let lt = if k == 0 {
+            "w".to_string()
+        } else {
+            format!("{}*w", inverse_name(&chain[..k], false))
+        };
+        let ll = if k == 0 {
+            "w".to_string()
+        } else {
+            format!("{} w", inverse_name(&chain[..k], true))
+        };
         out.push(EquationSet {
             text: format!("{lt} = {}*v", names(&chain[k..], false)),
             latex: format!("{ll} = {} v", names(&chain[k..], true)),
@@ -132,7 +160,12 @@ pub(crate) fn point_sets(chain: &[Factor], v: &[TrigPoly; 3], w: &[TrigPoly; 3])
 /// The equations of `chain = target`: for every split `k` known factors on the left and `j` on the right (at
 /// least one factor left on the right side), the entries of the rotation and, unless `rotation_only`, of the
 /// position with their squared lengths.
-pub(crate) fn matrix_sets(chain: &[Factor], target: &Transform, target_name: (&str, &str), rotation_only: bool) -> Vec<EquationSet> {
+pub(crate) fn matrix_sets(
+    chain: &[Factor],
+    target: &Transform,
+    target_name: (&str, &str),
+    rotation_only: bool,
+) -> Vec<EquationSet> {
     let l = chain.len();
     let mut out = Vec::new();
     let mut pre = target.clone();
@@ -149,24 +182,52 @@ pub(crate) fn matrix_sets(chain: &[Factor], target: &Transform, target_name: (&s
             let mut equations = Vec::new();
             for r in 0..3 {
                 for c in 0..3 {
-                    push(&mut equations, left.r[r][c].clone(), right.r[r][c].clone(), format!("({},{})", r + 1, c + 1), true);
+                    push(
+                        &mut equations,
+                        left.r[r][c].clone(),
+                        right.r[r][c].clone(),
+                        format!("({},{})", r + 1, c + 1),
+                        true,
+                    );
                 }
             }
             if !rotation_only {
                 for i in 0..3 {
-                    push(&mut equations, left.p[i].clone(), right.p[i].clone(), format!("({},4)", i + 1), false);
+                    push(
+                        &mut equations,
+                        left.p[i].clone(),
+                        right.p[i].clone(),
+                        format!("({},4)", i + 1),
+                        false,
+                    );
                 }
                 norms(&mut equations, &left.p, &right.p);
             }
             let text_parts = [
-                if k > 0 { inverse_name(&chain[..k], false) } else { String::new() },
+                if k > 0 {
+                    inverse_name(&chain[..k], false)
+                } else {
+                    String::new()
+                },
                 target_name.0.to_string(),
-                if j > 0 { inverse_name(&chain[l - j..], false) } else { String::new() },
+                if j > 0 {
+                    inverse_name(&chain[l - j..], false)
+                } else {
+                    String::new()
+                },
             ];
             let latex_parts = [
-                if k > 0 { inverse_name(&chain[..k], true) } else { String::new() },
+                if k > 0 {
+                    inverse_name(&chain[..k], true)
+                } else {
+                    String::new()
+                },
                 target_name.1.to_string(),
-                if j > 0 { inverse_name(&chain[l - j..], true) } else { String::new() },
+                if j > 0 {
+                    inverse_name(&chain[l - j..], true)
+                } else {
+                    String::new()
+                },
             ];
             out.push(EquationSet {
                 text: format!("{} = {}", side(&text_parts, false), names(&chain[k..l - j], false)),

@@ -43,7 +43,9 @@ mod planar;
 mod program;
 mod solver;
 
-pub use classify::{axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, PARALLEL_TOLERANCE};
+pub use classify::{
+    axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, PARALLEL_TOLERANCE,
+};
 pub use derivation::{to_latex, to_text, Note, Piece, Step};
 
 use crate::kinematics::{forward_kinematics, Transform};
@@ -132,7 +134,9 @@ pub(crate) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Option<Tra
     let mut rows: [[TrigPoly; 4]; 3] = Default::default();
     for (i, row) in rows.iter_mut().enumerate() {
         for (j, cell) in row.iter_mut().enumerate() {
-            *cell = m[i][j].to_trig().map_err(|e| IkError::Derive(format!("{what} [{}][{}]: {e}", i + 1, j + 1)))?;
+            *cell = m[i][j]
+                .to_trig()
+                .map_err(|e| IkError::Derive(format!("{what} [{}][{}]: {e}", i + 1, j + 1)))?;
         }
     }
     Ok(Some(Transform::from_rows(&rows)))
@@ -185,7 +189,11 @@ pub fn derive(robot: &Robot) -> Result<Ik, IkError> {
 }
 
 /// Generic values for the parameters and joints, and the pose they give.
-fn generic_point(parameters: &[Name], joints: &[Name], fk: &crate::kinematics::Fk) -> Result<BTreeMap<Name, f64>, IkError> {
+fn generic_point(
+    parameters: &[Name],
+    joints: &[Name],
+    fk: &crate::kinematics::Fk,
+) -> Result<BTreeMap<Name, f64>, IkError> {
     const JOINTS: [f64; 8] = [0.61, -0.93, 1.27, -0.42, 0.88, -1.31, 0.53, -0.71];
     let mut sample = BTreeMap::new();
     for (k, p) in parameters.iter().enumerate() {
@@ -198,10 +206,16 @@ fn generic_point(parameters: &[Name], joints: &[Name], fk: &crate::kinematics::F
     for i in 0..3 {
         for j in 0..3 {
             let v = fk.tool.r[i][j].eval(&|n| sample.get(&n).copied());
-            sample.insert(names[3 * i + j], v.map_err(|n| IkError::Derive(format!("the pose uses `{n}`, which is not a parameter")))?);
+            sample.insert(
+                names[3 * i + j],
+                v.map_err(|n| IkError::Derive(format!("the pose uses `{n}`, which is not a parameter")))?,
+            );
         }
         let v = fk.tool.p[i].eval(&|n| sample.get(&n).copied());
-        sample.insert(names[9 + i], v.map_err(|n| IkError::Derive(format!("the pose uses `{n}`, which is not a parameter")))?);
+        sample.insert(
+            names[9 + i],
+            v.map_err(|n| IkError::Derive(format!("the pose uses `{n}`, which is not a parameter")))?,
+        );
     }
     Ok(sample)
 }
@@ -225,7 +239,10 @@ impl Ik {
         let out = self.program.eval(&value)?;
         let per = self.dof + 1;
         Ok((0..self.branches)
-            .map(|b| Solution { q: out[b * per..b * per + self.dof].to_vec(), valid: out[b * per + self.dof] > 0.5 })
+            .map(|b| Solution {
+                q: out[b * per..b * per + self.dof].to_vec(),
+                valid: out[b * per + self.dof] > 0.5,
+            })
             .collect())
     }
 

@@ -19,18 +19,35 @@ use crate::sym::{present, Expr, Name};
 
 /// The steps, and the pose entries a branch must reproduce (`(closed form, input)`), for an arm of the
 /// parallel-axes class with `revolute` turning joints.
-pub(crate) fn derive(robot: &Robot, fk: &Fk, revolute: usize, ctx: &Context) -> Result<(Vec<Step>, Vec<(Expr, Expr)>), IkError> {
+pub(crate) fn derive(
+    robot: &Robot,
+    fk: &Fk,
+    revolute: usize,
+    ctx: &Context,
+) -> Result<(Vec<Step>, PoseCheck), IkError> {
     let derive_err = |e: crate::kinematics::DeriveError| IkError::Derive(format!("{}: {e}", robot.name));
     let mut chain: Vec<Factor> = Vec::new();
     if let Some(base) = fixed(&robot.base, "base")? {
-        chain.push(Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t: base });
+        chain.push(Factor {
+            text: "Base".into(),
+            latex: "T_{\\mathrm{base}}".into(),
+            t: base,
+        });
     }
     for i in 0..robot.dof() {
         let t = link_transform(robot, i).map_err(derive_err)?;
-        chain.push(Factor { text: format!("A{}", i + 1), latex: format!("A_{{{}}}", i + 1), t });
+        chain.push(Factor {
+            text: format!("A{}", i + 1),
+            latex: format!("A_{{{}}}", i + 1),
+            t,
+        });
     }
     if let Some(tool) = fixed(&robot.tool, "tool")? {
-        chain.push(Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t: tool });
+        chain.push(Factor {
+            text: "Tool".into(),
+            latex: "T_{\\mathrm{tool}}".into(),
+            t: tool,
+        });
     }
     let target = pose_transform();
     let name = ("T".to_string(), "T".to_string());
@@ -44,14 +61,25 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, revolute: usize, ctx: &Context) -> 
         .joints
         .iter()
         .enumerate()
-        .map(|(i, j)| Unknown { name: Name::joint(i + 1), kind: j.kind, index: i + 1 })
+        .map(|(i, j)| Unknown {
+            name: Name::joint(i + 1),
+            kind: j.kind,
+            index: i + 1,
+        })
         .collect();
     let steps = solve(&sets, &unknowns, ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
-        IkError::Derive(format!("{}: the algebraic steps do not reach {}", robot.name, names.join(", ")))
+        IkError::Derive(format!(
+            "{}: the algebraic steps do not reach {}",
+            robot.name,
+            names.join(", ")
+        ))
     })?;
     Ok((steps, pose_check(&fk.tool)))
 }
+
+/// `(closed form, pose input)` of pose entries a branch must reproduce.
+pub(crate) type PoseCheck = Vec<(Expr, Expr)>;
 
 /// Every entry of the pose against its closed form.
 pub(crate) fn pose_check(tool: &Transform) -> Vec<(Expr, Expr)> {

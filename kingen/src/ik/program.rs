@@ -9,7 +9,9 @@ use std::collections::HashMap;
 /// The signs of branch `b` for `k` branching steps: digit `k-1-i` of `b` is step `i`'s sign (0 = +1, 1 = -1).
 #[must_use]
 pub(crate) fn signs_of(b: usize, k: usize) -> Vec<i64> {
-    (0..k).map(|i| if (b >> (k - 1 - i)) & 1 == 1 { -1 } else { 1 }).collect()
+    (0..k)
+        .map(|i| if (b >> (k - 1 - i)) & 1 == 1 { -1 } else { 1 })
+        .collect()
 }
 
 /// A program under construction: every node is a binding, equal nodes are one binding (hash-consing), so a
@@ -66,17 +68,36 @@ impl Dag {
                 Some(p) => p.clone(),
                 None => {
                     let x = env.get(n).cloned().unwrap_or(Expr::Sym(*n));
-                    (self.push(Expr::call(Func::Cos, vec![x.clone()])), self.push(Expr::call(Func::Sin, vec![x])))
+                    (
+                        self.push(Expr::call(Func::Cos, vec![x.clone()])),
+                        self.push(Expr::call(Func::Sin, vec![x])),
+                    )
                 }
             };
-            let (c, s) = (base.0, if *k < 0 { self.leaf_or_push(Expr::neg(base.1)) } else { base.1 });
+            let (c, s) = (
+                base.0,
+                if *k < 0 {
+                    self.leaf_or_push(Expr::neg(base.1))
+                } else {
+                    base.1
+                },
+            );
             for _ in 0..k.unsigned_abs() {
                 acc = Some(match acc.take() {
                     None => (c.clone(), s.clone()),
                     Some((ca, sa)) => {
-                        let prod = |d: &mut Dag, x: &Expr, y: &Expr| d.leaf_or_push(Expr::mul(vec![x.clone(), y.clone()]));
-                        let (cc, ss, sc, cs) = (prod(self, &ca, &c), prod(self, &sa, &s), prod(self, &sa, &c), prod(self, &ca, &s));
-                        (self.leaf_or_push(Expr::sub(cc, ss)), self.leaf_or_push(Expr::add(vec![sc, cs])))
+                        let prod =
+                            |d: &mut Dag, x: &Expr, y: &Expr| d.leaf_or_push(Expr::mul(vec![x.clone(), y.clone()]));
+                        let (cc, ss, sc, cs) = (
+                            prod(self, &ca, &c),
+                            prod(self, &sa, &s),
+                            prod(self, &sa, &c),
+                            prod(self, &ca, &s),
+                        );
+                        (
+                            self.leaf_or_push(Expr::sub(cc, ss)),
+                            self.leaf_or_push(Expr::add(vec![sc, cs])),
+                        )
                     }
                 });
             }
@@ -87,7 +108,13 @@ impl Dag {
     /// A joint angle `atan2(y, x)` with its cosine and sine `x/h`, `y/h` (`h = |(x, y)|`): one root and one
     /// division instead of two trigonometric calls. Where `x = y = 0` the angle is 0 (`x` is taken as 1), so the
     /// three always agree.
-    fn angle(&mut self, y: &Expr, x: &Expr, env: &HashMap<Name, Expr>, trig: &HashMap<Name, (Expr, Expr)>) -> (Expr, Expr, Expr) {
+    fn angle(
+        &mut self,
+        y: &Expr,
+        x: &Expr,
+        env: &HashMap<Name, Expr>,
+        trig: &HashMap<Name, (Expr, Expr)>,
+    ) -> (Expr, Expr, Expr) {
         let y = self.number(y, env, trig);
         let x = self.number(x, env, trig);
         let sq = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::pow(e.clone(), 2));
@@ -143,7 +170,13 @@ impl Dag {
                 resolved.push(body);
             }
         }
-        let outputs = outputs.into_iter().map(|(name, e)| Output { name, expr: map_vars(&e, &resolved) }).collect();
+        let outputs = outputs
+            .into_iter()
+            .map(|(name, e)| Output {
+                name,
+                expr: map_vars(&e, &resolved),
+            })
+            .collect();
         Program { inputs, lets, outputs }
     }
 }
@@ -200,13 +233,20 @@ pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &
         }
         for (closed, input) in check {
             let error = Expr::call(Func::Abs, vec![Expr::sub(closed.clone(), input.clone())]);
-            let allowed = Expr::mul(vec![check_tolerance(), Expr::add(vec![Expr::int(1), Expr::call(Func::Abs, vec![input.clone()])])]);
+            let allowed = Expr::mul(vec![
+                check_tolerance(),
+                Expr::add(vec![Expr::int(1), Expr::call(Func::Abs, vec![input.clone()])]),
+            ]);
             flags.push(dag.number(&Expr::call(Func::Ge, vec![allowed, error]), &env, &trig));
         }
         for (j, q) in joints.iter().enumerate() {
             outputs.push((format!("q{b}_{}", j + 1), env.get(q).cloned().unwrap_or(Expr::int(0))));
         }
-        let valid = if flags.is_empty() { Expr::int(1) } else { dag.number(&Expr::mul(flags), &HashMap::new(), &HashMap::new()) };
+        let valid = if flags.is_empty() {
+            Expr::int(1)
+        } else {
+            dag.number(&Expr::mul(flags), &HashMap::new(), &HashMap::new())
+        };
         outputs.push((format!("valid{b}"), valid));
     }
     (dag.finish(inputs, outputs), branches)

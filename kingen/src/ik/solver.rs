@@ -19,7 +19,9 @@
 
 use super::derivation::{Eval, Note, Step};
 use super::equation::{Equation, EquationSet};
-use super::pattern::{div_monomial, free_of, monomial_poly, names_among, shared_factor, size, split_cos_sin, split_powers};
+use super::pattern::{
+    div_monomial, free_of, monomial_poly, names_among, shared_factor, size, split_cos_sin, split_powers,
+};
 use crate::robot::JointKind;
 use crate::sym::{present, Angle, Expr, Func, Name, TrigPoly, Q};
 use std::collections::{BTreeMap, BTreeSet};
@@ -87,9 +89,18 @@ enum Kind {
     /// `A c + B s = D`.
     CosSin { a: TrigPoly, b: TrigPoly, d: TrigPoly },
     /// `s = y / det`, `c = x / det` (`det` `None` once a number has been divided out).
-    Pair { y: TrigPoly, x: TrigPoly, det: Option<TrigPoly> },
+    Pair {
+        y: TrigPoly,
+        x: TrigPoly,
+        det: Option<TrigPoly>,
+    },
     /// `F s = y / det`, `F c = x / det`.
-    Shared { factor: TrigPoly, y: TrigPoly, x: TrigPoly, det: Option<TrigPoly> },
+    Shared {
+        factor: TrigPoly,
+        y: TrigPoly,
+        x: TrigPoly,
+        det: Option<TrigPoly>,
+    },
     /// `u = num / den`.
     Linear { num: TrigPoly, den: Option<TrigPoly> },
     /// `a u^2 + b u + c = 0`.
@@ -100,15 +111,22 @@ impl Kind {
     fn polys(&self) -> Vec<&TrigPoly> {
         match self {
             Kind::CosSin { a, b, d } => vec![a, b, d],
-            Kind::Pair { y, x, det } | Kind::Shared { y, x, det, .. } => [Some(y), Some(x), det.as_ref()].into_iter().flatten().collect(),
+            Kind::Pair { y, x, det } | Kind::Shared { y, x, det, .. } => {
+                [Some(y), Some(x), det.as_ref()].into_iter().flatten().collect()
+            }
             Kind::Linear { num, den } => [Some(num), den.as_ref()].into_iter().flatten().collect(),
             Kind::Quadratic { a, b, c } => vec![a, b, c],
         }
     }
 }
 
+/// The ranking of a candidate, smallest first: pattern rank, joints in the determinant, uses the orientation,
+/// `a c + b s` with both terms, earlier joints used, formula size, joint number.
+type Key = (u8, usize, bool, bool, usize, usize, usize);
+type KeyOf = dyn Fn(u8, &[usize], &Kind, &Unknown) -> Key;
+
 struct Candidate {
-    key: (u8, usize, bool, bool, usize, usize, usize),
+    key: Key,
     unknown: Unknown,
     set: usize,
     eqs: Vec<usize>,
@@ -125,7 +143,12 @@ fn cramer(e1: &[TrigPoly; 3], e2: &[TrigPoly; 3]) -> (TrigPoly, TrigPoly, TrigPo
 }
 
 /// Divides a numeric determinant out; `None` for a zero determinant.
-fn fold_det(y: TrigPoly, x: TrigPoly, det: TrigPoly, ctx: &Context) -> Option<(u8, TrigPoly, TrigPoly, Option<TrigPoly>)> {
+fn fold_det(
+    y: TrigPoly,
+    x: TrigPoly,
+    det: TrigPoly,
+    ctx: &Context,
+) -> Option<(u8, TrigPoly, TrigPoly, Option<TrigPoly>)> {
     let rank = det_rank(&det, ctx)?;
     if let Some(c) = det.as_constant() {
         let inv = Q::one() / c;
@@ -151,7 +174,10 @@ fn cancel(y: TrigPoly, x: TrigPoly, det: TrigPoly) -> (TrigPoly, TrigPoly, Optio
     let (y, x, det) = (div(&y), div(&x), div(&det));
     // a sum of squares (every exponent even, every coefficient of one sign) has a known sign
     let square = {
-        let even = det.poly().terms().all(|(m, _)| m.pairs().iter().all(|(_, e)| e % 2 == 0));
+        let even = det
+            .poly()
+            .terms()
+            .all(|(m, _)| m.pairs().iter().all(|(_, e)| e % 2 == 0));
         let negative = det.poly().terms().filter(|(_, c)| c.is_negative()).count();
         match (even, negative) {
             (true, 0) => Some(false),
@@ -212,10 +238,20 @@ fn candidates(
             Kind::Pair { det: Some(d), .. } | Kind::Shared { det: Some(d), .. } => names_among(d, &ctx.joints).len(),
             _ => 0,
         };
-        (rank, det_joints, rotation(eqs), two_terms, deps.len(), polys.iter().map(|p| size(p)).sum(), u.index)
+        (
+            rank,
+            det_joints,
+            rotation(eqs),
+            two_terms,
+            deps.len(),
+            polys.iter().map(|p| size(p)).sum(),
+            u.index,
+        )
     };
     for u in unsolved {
-        let alone: Vec<usize> = (0..set.equations.len()).filter(|&i| unknowns_of[i].len() == 1 && unknowns_of[i].contains(&u.name)).collect();
+        let alone: Vec<usize> = (0..set.equations.len())
+            .filter(|&i| unknowns_of[i].len() == 1 && unknowns_of[i].contains(&u.name))
+            .collect();
         match u.kind {
             JointKind::Revolute => {
                 let split: Vec<(usize, [TrigPoly; 3])> = alone
@@ -227,16 +263,32 @@ fn candidates(
                     // written with the unknown's side positive: `c1 wy - s1 wx = d2`, not `-c1 wy + s1 wx = -d2`
                     let e = &set.equations[*i];
                     let flip = e.lhs.names().contains(&u.name) && !e.rhs.names().contains(&u.name);
-                    let (a, b, d) = if flip { (-a.clone(), -b.clone(), c.clone()) } else { (a.clone(), b.clone(), -c.clone()) };
+                    let (a, b, d) = if flip {
+                        (-a.clone(), -b.clone(), c.clone())
+                    } else {
+                        (a.clone(), b.clone(), -c.clone())
+                    };
                     let kind = Kind::CosSin { a, b, d };
-                    out.push(Candidate { key: key(4, &[*i], &kind, u), unknown: *u, set: si, eqs: vec![*i], kind });
+                    out.push(Candidate {
+                        key: key(4, &[*i], &kind, u),
+                        unknown: *u,
+                        set: si,
+                        eqs: vec![*i],
+                        kind,
+                    });
                 }
                 for (k, (i, e1)) in split.iter().enumerate() {
                     for (j, e2) in &split[k + 1..] {
                         let (y, x, det) = cramer(e1, e2);
                         if let Some((rank, y, x, det)) = fold_det(y, x, det, ctx) {
                             let kind = Kind::Pair { y, x, det };
-                            out.push(Candidate { key: key(rank, &[*i, *j], &kind, u), unknown: *u, set: si, eqs: vec![*i, *j], kind });
+                            out.push(Candidate {
+                                key: key(rank, &[*i, *j], &kind, u),
+                                unknown: *u,
+                                set: si,
+                                eqs: vec![*i, *j],
+                                kind,
+                            });
                         }
                     }
                 }
@@ -244,23 +296,43 @@ fn candidates(
             }
             JointKind::Prismatic => {
                 for &i in &alone {
-                    let Some(k) = split_powers(&set.equations[i].zero, u.name) else { continue };
+                    let Some(k) = split_powers(&set.equations[i].zero, u.name) else {
+                        continue;
+                    };
                     match k.len() {
                         2 => {
-                            let Some(rank) = det_rank(&k[1], ctx).filter(|r| *r < 2) else { continue };
+                            let Some(rank) = det_rank(&k[1], ctx).filter(|r| *r < 2) else {
+                                continue;
+                            };
                             let (num, den) = match k[1].as_constant() {
                                 Some(c) => ((-k[0].clone()).scale(&(Q::one() / c)), None),
                                 None => (-k[0].clone(), Some(k[1].clone())),
                             };
                             let kind = Kind::Linear { num, den };
-                            out.push(Candidate { key: key(rank, &[i], &kind, u), unknown: *u, set: si, eqs: vec![i], kind });
+                            out.push(Candidate {
+                                key: key(rank, &[i], &kind, u),
+                                unknown: *u,
+                                set: si,
+                                eqs: vec![i],
+                                kind,
+                            });
                         }
                         3 => {
                             if det_rank(&k[2], ctx).is_none_or(|r| r == 2) {
                                 continue;
                             }
-                            let kind = Kind::Quadratic { a: k[2].clone(), b: k[1].clone(), c: k[0].clone() };
-                            out.push(Candidate { key: key(5, &[i], &kind, u), unknown: *u, set: si, eqs: vec![i], kind });
+                            let kind = Kind::Quadratic {
+                                a: k[2].clone(),
+                                b: k[1].clone(),
+                                c: k[0].clone(),
+                            };
+                            out.push(Candidate {
+                                key: key(5, &[i], &kind, u),
+                                unknown: *u,
+                                set: si,
+                                eqs: vec![i],
+                                kind,
+                            });
                         }
                         _ => {}
                     }
@@ -279,7 +351,7 @@ fn shared(
     unknowns_of: &[BTreeSet<Name>],
     open: &BTreeSet<Name>,
     ctx: &Context,
-    key: &dyn Fn(u8, &[usize], &Kind, &Unknown) -> (u8, usize, bool, bool, usize, usize, usize),
+    key: &KeyOf,
 ) -> Vec<Candidate> {
     let others: BTreeSet<Name> = open.iter().filter(|n| **n != u.name).copied().collect();
     let mut found: Vec<(usize, TrigPoly, [TrigPoly; 3])> = Vec::new();
@@ -287,11 +359,15 @@ fn shared(
         if unknowns_of[i].len() < 2 || !unknowns_of[i].contains(&u.name) {
             continue;
         }
-        let Some([a, b, c]) = split_cos_sin(&e.zero, u.name) else { continue };
+        let Some([a, b, c]) = split_cos_sin(&e.zero, u.name) else {
+            continue;
+        };
         if !free_of(&c, &others) {
             continue;
         }
-        let Some(f) = shared_factor(&[&a, &b], &others) else { continue };
+        let Some(f) = shared_factor(&[&a, &b], &others) else {
+            continue;
+        };
         if f.is_one() {
             continue;
         }
@@ -309,8 +385,19 @@ fn shared(
             }
             let (y, x, det) = cramer(e1, e2);
             if let Some((_, y, x, det)) = fold_det(y, x, det, ctx) {
-                let kind = Kind::Shared { factor: f1.clone(), y, x, det };
-                out.push(Candidate { key: key(3, &[*i, *j], &kind, u), unknown: *u, set: si, eqs: vec![*i, *j], kind });
+                let kind = Kind::Shared {
+                    factor: f1.clone(),
+                    y,
+                    x,
+                    det,
+                };
+                out.push(Candidate {
+                    key: key(3, &[*i, *j], &kind, u),
+                    unknown: *u,
+                    set: si,
+                    eqs: vec![*i, *j],
+                    kind,
+                });
             }
         }
     }
@@ -386,7 +473,10 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             .collect();
         shown.join(" and ")
     };
-    let source = (format!("{} of {}", which(false), set.text), format!("{} of ${}$", which(true), set.latex));
+    let source = (
+        format!("{} of {}", which(false), set.text),
+        format!("{} of ${}$", which(true), set.latex),
+    );
     let equations: Vec<(Expr, Expr)> = eqs.iter().map(|e| (present(&e.lhs), present(&e.rhs))).collect();
     let sigma = Name::new(&format!("sigma{j}")).expect("valid name");
     let cos = Expr::Cos(Angle::single(u.name));
@@ -409,9 +499,17 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             // one coefficient zero, the other a product of parameters: divide by it (c2 = D / (2 L1 L2))
             let monomial_param = |p: &TrigPoly| p.poly().len() == 1 && p.names().iter().all(|n| ctx.params.contains(n));
             let (ae, be, de) = if b.is_zero() && monomial_param(&a) && a.as_constant().is_none() {
-                (Expr::int(1), Expr::int(0), abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&a)), &mut given))
+                (
+                    Expr::int(1),
+                    Expr::int(0),
+                    abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&a)), &mut given),
+                )
             } else if a.is_zero() && monomial_param(&b) && b.as_constant().is_none() {
-                (Expr::int(0), Expr::int(1), abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&b)), &mut given))
+                (
+                    Expr::int(0),
+                    Expr::int(1),
+                    abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&b)), &mut given),
+                )
             } else {
                 (
                     abbreviate(ctx.fresh("A", j), present(&a), &mut given),
@@ -419,17 +517,32 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                     abbreviate(ctx.fresh("D", j), present(&d), &mut given),
                 )
             };
-            pattern = Some((Expr::add(vec![mul(vec![ae.clone(), cos.clone()]), mul(vec![be.clone(), sin.clone()])]), de.clone()));
+            pattern = Some((
+                Expr::add(vec![
+                    mul(vec![ae.clone(), cos.clone()]),
+                    mul(vec![be.clone(), sin.clone()]),
+                ]),
+                de.clone(),
+            ));
             let radicand = Expr::add(vec![sq(&ae), sq(&be), Expr::neg(sq(&de))]);
             let r = ctx.fresh("R", j);
             given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
             let (re, s) = (Expr::Sym(r), Expr::Sym(sigma));
-            let y = Expr::add(vec![mul(vec![be.clone(), de.clone()]), mul(vec![s.clone(), ae.clone(), re.clone()])]);
-            let x = Expr::sub(mul(vec![ae.clone(), de.clone()]), mul(vec![s.clone(), be.clone(), re.clone()]));
+            let y = Expr::add(vec![
+                mul(vec![be.clone(), de.clone()]),
+                mul(vec![s.clone(), ae.clone(), re.clone()]),
+            ]);
+            let x = Expr::sub(
+                mul(vec![ae.clone(), de.clone()]),
+                mul(vec![s.clone(), be.clone(), re.clone()]),
+            );
             let formula = atan2(y, x);
             lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
             lets.push((r, clamped_sqrt(radicand.clone())));
-            conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), Expr::add(vec![sq(&ae), sq(&be)])]))));
+            conditions.push(ge(
+                radicand.clone(),
+                Expr::neg(mul(vec![radicand_tolerance(), Expr::add(vec![sq(&ae), sq(&be)])])),
+            ));
             sign = Some(sigma);
             let note = Note::default()
                 .math(Expr::Sym(sigma))
@@ -476,7 +589,10 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             let s = Expr::Sym(sigma);
             let formula = atan2(mul(vec![s.clone(), ye.clone()]), mul(vec![s.clone(), xe.clone()]));
             let guard = ge(singular_tolerance(), Expr::add(vec![sq(&ye), sq(&xe)]));
-            lets.push((u.name, atan2(mul(vec![s.clone(), ye]), Expr::add(vec![mul(vec![s, xe]), guard]))));
+            lets.push((
+                u.name,
+                atan2(mul(vec![s.clone(), ye]), Expr::add(vec![mul(vec![s, xe]), guard])),
+            ));
             sign = Some(sigma);
             let f = present(factor);
             let note = Note::default()
@@ -508,19 +624,34 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 let rad = (-c0.clone()).scale(&(Q::one() / k));
                 let re = abbreviate(ctx.fresh("D", j), present(&rad), &mut given);
                 pattern = Some((Expr::pow(Expr::Sym(u.name), 2), re.clone()));
-                (re.clone(), mul(vec![s.clone(), Expr::Sym(r)]), Expr::call(Func::Abs, vec![re]))
+                (
+                    re.clone(),
+                    mul(vec![s.clone(), Expr::Sym(r)]),
+                    Expr::call(Func::Abs, vec![re]),
+                )
             } else {
                 let ae = abbreviate(ctx.fresh("A", j), present(a), &mut given);
                 let be = abbreviate(ctx.fresh("B", j), present(b), &mut given);
                 let ce = abbreviate(ctx.fresh("C", j), present(c0), &mut given);
                 pattern = Some((
-                    Expr::add(vec![mul(vec![ae.clone(), Expr::pow(Expr::Sym(u.name), 2)]), mul(vec![be.clone(), Expr::Sym(u.name)]), ce.clone()]),
+                    Expr::add(vec![
+                        mul(vec![ae.clone(), Expr::pow(Expr::Sym(u.name), 2)]),
+                        mul(vec![be.clone(), Expr::Sym(u.name)]),
+                        ce.clone(),
+                    ]),
                     Expr::int(0),
                 ));
                 let four_ac = mul(vec![Expr::int(4), ae.clone(), ce.clone()]);
                 let rad = Expr::sub(sq(&be), four_ac.clone());
-                let formula = Expr::div(Expr::add(vec![Expr::neg(be.clone()), mul(vec![s.clone(), Expr::Sym(r)])]), mul(vec![Expr::int(2), ae]));
-                (rad, formula, Expr::add(vec![sq(&be), Expr::call(Func::Abs, vec![four_ac])]))
+                let formula = Expr::div(
+                    Expr::add(vec![Expr::neg(be.clone()), mul(vec![s.clone(), Expr::Sym(r)])]),
+                    mul(vec![Expr::int(2), ae]),
+                );
+                (
+                    rad,
+                    formula,
+                    Expr::add(vec![sq(&be), Expr::call(Func::Abs, vec![four_ac])]),
+                )
             };
             given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
             lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
