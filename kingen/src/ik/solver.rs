@@ -123,7 +123,7 @@ impl Kind {
 /// The ranking of a candidate, smallest first: pattern rank, joints in the determinant, uses the orientation,
 /// `a c + b s` with both terms, earlier joints used, formula size, joint number.
 type Key = (u8, usize, bool, bool, usize, usize, usize);
-type KeyOf = dyn Fn(u8, &[usize], &Kind, &Unknown) -> Key;
+type KeyOf<'a> = dyn Fn(u8, &[usize], &Kind, &Unknown) -> Key + 'a;
 
 struct Candidate {
     key: Key,
@@ -351,7 +351,7 @@ fn shared(
     unknowns_of: &[BTreeSet<Name>],
     open: &BTreeSet<Name>,
     ctx: &Context,
-    key: &KeyOf,
+    key: &KeyOf<'_>,
 ) -> Vec<Candidate> {
     let others: BTreeSet<Name> = open.iter().filter(|n| **n != u.name).copied().collect();
     let mut found: Vec<(usize, TrigPoly, [TrigPoly; 3])> = Vec::new();
