@@ -463,6 +463,13 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
     let eqs: Vec<&Equation> = c.eqs.iter().map(|&i| &set.equations[i]).collect();
     let entries: Vec<&str> = eqs.iter().map(|e| e.entry.as_str()).collect();
     let which = |latex: bool| {
+        if entries.iter().all(|e| !e.starts_with('|')) {
+            return if entries.len() == 1 {
+                format!("entry {}", entries[0])
+            } else {
+                format!("entries {}", entries.join(" and "))
+            };
+        }
         let shown: Vec<String> = entries
             .iter()
             .map(|e| match (e.starts_with('|'), latex) {
@@ -524,7 +531,11 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 ]),
                 de.clone(),
             ));
-            let radicand = Expr::add(vec![sq(&ae), sq(&be), Expr::neg(sq(&de))]);
+            let radicand = match Expr::add(vec![sq(&ae), sq(&be)]) {
+                // `1 - D^2` as a textbook writes it (the sum constructor would put the number last)
+                Expr::Num(k) => Expr::Add(vec![Expr::Num(k), Expr::neg(sq(&de))]),
+                sum => Expr::add(vec![sum, Expr::neg(sq(&de))]),
+            };
             let r = ctx.fresh("R", j);
             given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
             let (re, s) = (Expr::Sym(r), Expr::Sym(sigma));
