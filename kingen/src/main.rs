@@ -134,6 +134,19 @@ enum Command {
         #[arg(short, long)]
         output: Option<String>,
     },
+    /// Inverse kinematics: the closed-form derivation, or with --pose every branch as JSON.
+    Ik {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// The pose: the top 12 entries of the 4x4, row-major (r11,r12,r13,px,r21,...,pz).
+        #[arg(long, allow_hyphen_values = true)]
+        pose: Option<String>,
+        /// Values of symbolic parameters: a2=0.43,d4=0.43
+        #[arg(long)]
+        set: Option<String>,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -156,6 +169,7 @@ fn main() -> ExitCode {
         Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format), jacobian_frame(frame)),
         Command::Rotation { name, list, format } => cli::rotation(name.as_deref(), list, cli_format(format)),
         Command::Check { first, second } => return check(&first, &second),
+        Command::Ik { robot, format, pose, set } => cli::ik(&robot, cli_format(format), pose.as_deref(), set.as_deref()),
         Command::Notes { robot, output, set, q, tikz, no_figure } => {
             cli::notes(&robot, output.as_deref(), set.as_deref(), q.as_deref(), tikz, no_figure)
         }

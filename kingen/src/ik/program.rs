@@ -1,0 +1,259 @@
+//! From the steps to one straight-line program computing every branch without a branch: each step is
+//! instantiated once per sign choice (the common prefixes are shared by the program's common-subexpression
+//! elimination), roots are clamped and validity is a product of 0/1 flags.
+
+use super::derivation::Step;
+use crate::sym::{Angle, Expr, Func, Name, Output, Program, Q};
+use std::collections::HashMap;
+
+/// The signs of branch `b` for `k` branching steps: digit `k-1-i` of `b` is step `i`'s sign (0 = +1, 1 = -1).
+#[must_use]
+pub(crate) fn signs_of(b: usize, k: usize) -> Vec<i64> {
+    (0..k)
+        .map(|i| if (b >> (k - 1 - i)) & 1 == 1 { -1 } else { 1 })
+        .collect()
+}
+
+/// A program under construction: every node is a binding, equal nodes are one binding (hash-consing), so a
+/// value used by many branches (the wrist centre, q1 of four branches) is computed once.
+#[derive(Default)]
+struct Dag {
+    lets: Vec<Expr>,
+    table: HashMap<Expr, usize>,
+}
+
+impl Dag {
+    fn push(&mut self, e: Expr) -> Expr {
+        if let Some(i) = self.table.get(&e) {
+            return Expr::Var(*i);
+        }
+        self.lets.push(e.clone());
+        self.table.insert(e, self.lets.len() - 1);
+        Expr::Var(self.lets.len() - 1)
+    }
+
+    /// `e` with every inner node a binding; `env` gives bound names (joints, intermediates, signs) as bindings
+    /// or numbers, `trig` the cosine and sine of solved joints.
+    fn number(&mut self, e: &Expr, env: &HashMap<Name, Expr>, trig: &HashMap<Name, (Expr, Expr)>) -> Expr {
+        let node = match e {
+            Expr::Sym(n) => return env.get(n).cloned().unwrap_or_else(|| e.clone()),
+            Expr::Num(_) | Expr::Var(_) => return e.clone(),
+            Expr::Cos(a) => return self.cos_sin(a, env, trig).0,
+            Expr::Sin(a) => return self.cos_sin(a, env, trig).1,
+            Expr::Add(ts) => Expr::add(ts.iter().map(|t| self.number(t, env, trig)).collect()),
+            Expr::Mul(fs) => Expr::mul(fs.iter().map(|f| self.number(f, env, trig)).collect()),
+            Expr::Neg(x) => Expr::neg(self.number(x, env, trig)),
+            Expr::Pow(b, k) => Expr::pow(self.number(b, env, trig), *k),
+            Expr::Div(a, b) => Expr::div(self.number(a, env, trig), self.number(b, env, trig)),
+            Expr::Call(f, args) => Expr::call(*f, args.iter().map(|a| self.number(a, env, trig)).collect()),
+        };
+        self.leaf_or_push(node)
+    }
+
+    fn leaf_or_push(&mut self, node: Expr) -> Expr {
+        match node {
+            // folding may leave a leaf (`1*x`, `0 + x`)
+            Expr::Num(_) | Expr::Sym(_) | Expr::Var(_) => node,
+            Expr::Neg(ref x) if matches!(**x, Expr::Num(_)) => node,
+            node => self.push(node),
+        }
+    }
+
+    /// `(cos, sin)` of an integer combination of angles by the addition theorems, from the solved joints'
+    /// cosines and sines (no trigonometric call) or, for any other angle, from `cos`/`sin` calls.
+    fn cos_sin(&mut self, a: &Angle, env: &HashMap<Name, Expr>, trig: &HashMap<Name, (Expr, Expr)>) -> (Expr, Expr) {
+        let mut acc: Option<(Expr, Expr)> = None;
+        for (n, k) in a.terms() {
+            let base = match trig.get(n) {
+                Some(p) => p.clone(),
+                None => {
+                    let x = env.get(n).cloned().unwrap_or(Expr::Sym(*n));
+                    (
+                        self.push(Expr::call(Func::Cos, vec![x.clone()])),
+                        self.push(Expr::call(Func::Sin, vec![x])),
+                    )
+                }
+            };
+            let (c, s) = (
+                base.0,
+                if *k < 0 {
+                    self.leaf_or_push(Expr::neg(base.1))
+                } else {
+                    base.1
+                },
+            );
+            for _ in 0..k.unsigned_abs() {
+                acc = Some(match acc.take() {
+                    None => (c.clone(), s.clone()),
+                    Some((ca, sa)) => {
+                        let prod =
+                            |d: &mut Dag, x: &Expr, y: &Expr| d.leaf_or_push(Expr::mul(vec![x.clone(), y.clone()]));
+                        let (cc, ss, sc, cs) = (
+                            prod(self, &ca, &c),
+                            prod(self, &sa, &s),
+                            prod(self, &sa, &c),
+                            prod(self, &ca, &s),
+                        );
+                        (
+                            self.leaf_or_push(Expr::sub(cc, ss)),
+                            self.leaf_or_push(Expr::add(vec![sc, cs])),
+                        )
+                    }
+                });
+            }
+        }
+        acc.unwrap_or((Expr::int(1), Expr::int(0)))
+    }
+
+    /// A joint angle `atan2(y, x)` with its cosine and sine `x/h`, `y/h` (`h = |(x, y)|`): one root and one
+    /// division instead of two trigonometric calls. Where `x = y = 0` the angle is 0 (`x` is taken as 1), so the
+    /// three always agree.
+    fn angle(
+        &mut self,
+        y: &Expr,
+        x: &Expr,
+        env: &HashMap<Name, Expr>,
+        trig: &HashMap<Name, (Expr, Expr)>,
+    ) -> (Expr, Expr, Expr) {
+        let y = self.number(y, env, trig);
+        let x = self.number(x, env, trig);
+        let sq = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::pow(e.clone(), 2));
+        let (yy, xx) = (sq(self, &y), sq(self, &x));
+        let h2 = self.leaf_or_push(Expr::add(vec![yy, xx]));
+        let zero = self.leaf_or_push(Expr::call(Func::Ge, vec![Expr::int(0), h2.clone()]));
+        let x = self.leaf_or_push(Expr::add(vec![x, zero.clone()]));
+        let h = self.leaf_or_push(Expr::call(Func::Sqrt, vec![Expr::add(vec![h2, zero])]));
+        let inv = self.leaf_or_push(Expr::div(Expr::int(1), h));
+        let q = self.leaf_or_push(Expr::call(Func::Atan2, vec![y.clone(), x.clone()]));
+        let c = self.leaf_or_push(Expr::mul(vec![x, inv.clone()]));
+        let s = self.leaf_or_push(Expr::mul(vec![y, inv]));
+        (q, c, s)
+    }
+
+    /// The program: bindings used once are written into their user (except `sin`/`cos` calls, kept so an
+    /// emitter can pair them), unused ones dropped, the rest renumbered in order.
+    fn finish(self, inputs: Vec<Name>, outputs: Vec<(String, Expr)>) -> Program {
+        let n = self.lets.len();
+        let mut uses = vec![0usize; n];
+        let mut live = vec![false; n];
+        let mut stack: Vec<usize> = Vec::new();
+        for (_, e) in &outputs {
+            vars(e, &mut stack);
+        }
+        for &i in &stack {
+            uses[i] += 1;
+        }
+        while let Some(i) = stack.pop() {
+            if !live[i] {
+                live[i] = true;
+                let mut inner = Vec::new();
+                vars(&self.lets[i], &mut inner);
+                for &j in &inner {
+                    uses[j] += 1;
+                }
+                stack.extend(inner);
+            }
+        }
+        let mut resolved: Vec<Expr> = Vec::with_capacity(n);
+        let mut lets = Vec::new();
+        for (i, l) in self.lets.iter().enumerate() {
+            if !live[i] {
+                resolved.push(Expr::int(0));
+                continue;
+            }
+            let body = map_vars(l, &resolved);
+            let trig = matches!(l, Expr::Call(Func::Sin | Func::Cos, _));
+            if uses[i] >= 2 || trig {
+                lets.push(body);
+                resolved.push(Expr::Var(lets.len() - 1));
+            } else {
+                resolved.push(body);
+            }
+        }
+        let outputs = outputs
+            .into_iter()
+            .map(|(name, e)| Output {
+                name,
+                expr: map_vars(&e, &resolved),
+            })
+            .collect();
+        Program { inputs, lets, outputs }
+    }
+}
+
+fn vars(e: &Expr, out: &mut Vec<usize>) {
+    e.visit(&mut |x| {
+        if let Expr::Var(i) = x {
+            out.push(*i);
+        }
+    });
+}
+
+fn map_vars(e: &Expr, resolved: &[Expr]) -> Expr {
+    match e {
+        Expr::Var(i) => resolved[*i].clone(),
+        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Neg(x) => Expr::neg(map_vars(x, resolved)),
+        Expr::Pow(x, k) => Expr::Pow(Box::new(map_vars(x, resolved)), *k),
+        Expr::Div(a, b) => Expr::Div(Box::new(map_vars(a, resolved)), Box::new(map_vars(b, resolved))),
+        leaf => leaf.clone(),
+    }
+}
+
+/// Builds the program: outputs `q{b}_{j}` (branch `b` from 0, joint `j` from 1) and `valid{b}` (1 or 0), for
+/// every branch. `check` lists `(closed form of a pose entry in the joints, the pose input)` pairs a branch must
+/// also reproduce (for arms with fewer than six joints, whose pose has entries the joints cannot choose).
+pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &[(Expr, Expr)]) -> (Program, usize) {
+    let signs: Vec<Name> = steps.iter().filter_map(|s| s.sign).collect();
+    let branches = 1usize << signs.len();
+    let mut dag = Dag::default();
+    let mut outputs = Vec::new();
+    for b in 0..branches {
+        let mut env: HashMap<Name, Expr> = HashMap::new();
+        for (s, v) in signs.iter().zip(signs_of(b, signs.len())) {
+            env.insert(*s, Expr::int(v));
+        }
+        let mut trig: HashMap<Name, (Expr, Expr)> = HashMap::new();
+        let mut flags = Vec::new();
+        for step in steps {
+            for (n, e) in &step.eval.lets {
+                let v = match e {
+                    Expr::Call(Func::Atan2, args) if joints.contains(n) => {
+                        let (q, c, s) = dag.angle(&args[0], &args[1], &env, &trig);
+                        trig.insert(*n, (c, s));
+                        q
+                    }
+                    e => dag.number(e, &env, &trig),
+                };
+                env.insert(*n, v);
+            }
+            flags.extend(step.eval.conditions.iter().map(|c| dag.number(c, &env, &trig)));
+        }
+        for (closed, input) in check {
+            let error = Expr::call(Func::Abs, vec![Expr::sub(closed.clone(), input.clone())]);
+            let allowed = Expr::mul(vec![
+                check_tolerance(),
+                Expr::add(vec![Expr::int(1), Expr::call(Func::Abs, vec![input.clone()])]),
+            ]);
+            flags.push(dag.number(&Expr::call(Func::Ge, vec![allowed, error]), &env, &trig));
+        }
+        for (j, q) in joints.iter().enumerate() {
+            outputs.push((format!("q{b}_{}", j + 1), env.get(q).cloned().unwrap_or(Expr::int(0))));
+        }
+        let valid = if flags.is_empty() {
+            Expr::int(1)
+        } else {
+            dag.number(&Expr::mul(flags), &HashMap::new(), &HashMap::new())
+        };
+        outputs.push((format!("valid{b}"), valid));
+    }
+    (dag.finish(inputs, outputs), branches)
+}
+
+/// How closely a branch of an arm with fewer than six joints must reproduce the pose entries it cannot choose:
+/// `1e-9 (1 + |entry|)`.
+fn check_tolerance() -> Expr {
+    Expr::Num(Q::new(1, 1_000_000_000))
+}
