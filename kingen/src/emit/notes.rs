@@ -47,6 +47,10 @@ pub const SECTIONS: &[Section] = &[
         title: "Singular configurations",
         body: singularities_section,
     },
+    Section {
+        title: "Inverse kinematics",
+        body: inverse_kinematics_section,
+    },
 ];
 
 /// How the picture of the arm is included.
@@ -922,6 +926,15 @@ fn singularities_section(robot: &Robot) -> Option<String> {
     let names: Vec<String> = (1..=k).map(|i| format!("$F_{{{i}}} = 0$")).collect();
     let _ = writeln!(out, "\nso the singular configurations are those where {}.", names.join(" or "));
     Some(out)
+}
+
+/// The closed-form IK derivation, step by step, where the arm is in a solvable class.
+fn inverse_kinematics_section(robot: &Robot) -> Option<String> {
+    let ik = crate::ik::derive(robot).ok()?;
+    let latex = ik.to_latex();
+    // the derivation's own heading is replaced by the section's
+    let body = latex.split_once('\n').map_or(latex.as_str(), |(_, rest)| rest);
+    Some(body.to_string())
 }
 
 #[cfg(test)]

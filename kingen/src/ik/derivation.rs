@@ -194,7 +194,7 @@ pub fn to_latex(ik: &Ik) -> String {
         "\\section*{{Inverse kinematics of {}}}",
         ik.robot.replace('_', "\\_")
     );
-    let _ = writeln!(out, "Class: {}\n", ik.class_note);
+    let _ = writeln!(out, "Class: {}\n", text_with_math(&ik.class_note));
     let _ = writeln!(
         out,
         "Inputs: the pose $T = \\begin{{bmatrix}} r_{{11}} & r_{{12}} & r_{{13}} & p_{{x}} \\\\ r_{{21}} & r_{{22}} & r_{{23}} & p_{{y}} \\\\ r_{{31}} & r_{{32}} & r_{{33}} & p_{{z}} \\\\ 0 & 0 & 0 & 1 \\end{{bmatrix}}${}.\n",
@@ -282,4 +282,41 @@ fn branches_note(ik: &Ik, tex: bool) -> String {
         signs.join(", "),
         signs[0]
     )
+}
+
+/// Plain prose for LaTeX: words such as `q1`, `R_36`, `R_03^T` become math (`$q_{1}$`, `$R_{36}$`,
+/// `$R_{03}^{T}$`) and any other `_`, `^`, `&`, `%`, `#` is escaped, so the class note compiles.
+fn text_with_math(s: &str) -> String {
+    s.split(' ')
+        .map(|word| {
+            let core = word.trim_end_matches([',', '.', ':', ';', ')']);
+            let punct = &word[core.len()..];
+            let (core, open) = match core.strip_prefix('(') {
+                Some(c) => (c, "("),
+                None => (core, ""),
+            };
+            let (body, transpose) = match core.strip_suffix("^T") {
+                Some(b) => (b, "^{T}"),
+                None => (core, ""),
+            };
+            let head = body.trim_end_matches(|c: char| c.is_ascii_digit());
+            let digits = &body[head.len()..];
+            let head_clean = head.trim_end_matches('_');
+            let is_symbol = !digits.is_empty()
+                && !head_clean.is_empty()
+                && head_clean.len() <= 2
+                && head_clean.chars().all(|c| c.is_ascii_alphabetic());
+            if is_symbol {
+                format!("{open}${head_clean}_{{{digits}}}{transpose}${punct}")
+            } else {
+                word.replace('\\', "\\textbackslash{}")
+                    .replace('_', "\\_")
+                    .replace('^', "\\^{}")
+                    .replace('&', "\\&")
+                    .replace('%', "\\%")
+                    .replace('#', "\\#")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
 }
