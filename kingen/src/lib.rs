@@ -6,6 +6,7 @@
 //! emitters ([`emit`]: text, LaTeX, Rust) and the evaluator. [`numeric`] is the independent reference path.
 #![warn(missing_docs)]
 
+pub mod dynamics;
 pub mod emit;
 pub mod fastmath;
 pub mod kinematics;

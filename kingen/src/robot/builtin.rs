@@ -11,6 +11,8 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("rrp", include_str!("../../robots/rrp.toml")),
     ("stanford", include_str!("../../robots/stanford.toml")),
     ("scara", include_str!("../../robots/scara.toml")),
+    ("planar2r-dyn", include_str!("../../robots/planar2r-dyn.toml")),
+    ("puma560-dyn", include_str!("../../robots/puma560-dyn.toml")),
 ];
 
 /// The names of the built-in robots.

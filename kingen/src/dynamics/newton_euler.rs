@@ -1,0 +1,195 @@
+//! The recursive Newton–Euler derivation (Craig, eqs 6.45–6.53; Luh, Walker and Paul): velocities and
+//! accelerations outward from the base, forces and moments inward from the tip, as one straight-line program
+//! whose every intermediate is a temporary of a [`Recorder`].
+//!
+//! Each body's quantities are kept in its own frame about a reference point `B_i` on its joint's axis (the frame
+//! origin in the modified convention, the previous origin in the standard one). Only the relative pose of each
+//! frame and the joint axes of the forward kinematics are used, so the convention is never consulted.
+
+use super::model::{model, Model};
+use super::recorder::Recorder;
+use super::vec3::{self, V3};
+use super::{entry_name, qd, qdd, Quantity};
+use crate::kinematics::DeriveError;
+use crate::robot::{JointKind, Robot};
+use crate::sym::{Name, Program, TrigPoly, Q};
+
+/// The Newton–Euler derivation of the chosen quantities: named outputs over shared temporaries.
+#[derive(Clone, Debug)]
+pub struct NewtonEuler {
+    recorder: Recorder,
+    outputs: Vec<(String, TrigPoly)>,
+    inputs: Vec<Name>,
+}
+
+impl NewtonEuler {
+    /// The output names (`M11 .. Mnn`, `C1 ..`, `G1 ..`, `tau1 ..`), in order.
+    #[must_use]
+    pub fn names(&self) -> Vec<&str> {
+        self.outputs.iter().map(|(n, _)| n.as_str()).collect()
+    }
+
+    /// The straight-line program: inputs `q`, `qd`, `qdd` (those used), parameters as free symbols.
+    #[must_use]
+    pub fn program(&self) -> Program {
+        self.recorder.program(self.inputs.clone(), &self.outputs)
+    }
+
+    /// The exact closed form of every output, the temporaries substituted back and expanded.
+    #[must_use]
+    pub fn expand(&self) -> Vec<(String, TrigPoly)> {
+        let polys: Vec<TrigPoly> = self.outputs.iter().map(|(_, p)| p.clone()).collect();
+        self.outputs.iter().map(|(n, _)| n.clone()).zip(self.recorder.expand(&polys)).collect()
+    }
+
+    /// The number of temporaries recorded (before unused ones are dropped).
+    #[must_use]
+    pub fn temporaries(&self) -> usize {
+        self.recorder.len()
+    }
+}
+
+/// Derives `what` by recursive Newton–Euler: `tau` directly; `G` with `qd = qdd = 0`; `C qd` with `qdd = 0` and
+/// no gravity; column `j` of `M` with `qdd = e_j`, `qd = 0` and no gravity.
+///
+/// # Errors
+/// When a kinematic or inertial parameter is not a polynomial.
+pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, DeriveError> {
+    let model = model(robot)?;
+    let n = robot.dof();
+    let mut rec = Recorder::default();
+    let mut outputs = Vec::new();
+    let symbols = |f: fn(usize) -> Name| (1..=n).map(|i| TrigPoly::sym(f(i))).collect::<Vec<_>>();
+    let zeros = vec![TrigPoly::zero(); n];
+    let no_gravity = vec3::zero();
+    let (mut uses_qd, mut uses_qdd) = (false, false);
+    for quantity in what {
+        match quantity {
+            Quantity::Mass => {
+                let mut columns = Vec::with_capacity(n);
+                for j in 0..n {
+                    let mut unit = zeros.clone();
+                    unit[j] = TrigPoly::one();
+                    columns.push(torques(&model, &mut rec, &zeros, &unit, &no_gravity));
+                }
+                for i in 0..n {
+                    for j in 0..n {
+                        // the lower triangle, mirrored: M is symmetric
+                        let (r, c) = if i >= j { (i, j) } else { (j, i) };
+                        outputs.push((entry_name(*quantity, i, Some(j), n), columns[c][r].clone()));
+                    }
+                }
+            }
+            Quantity::Coriolis => {
+                uses_qd = true;
+                let v = torques(&model, &mut rec, &symbols(qd), &zeros, &no_gravity);
+                outputs.extend(v.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
+            }
+            Quantity::Gravity => {
+                let g = torques(&model, &mut rec, &zeros, &zeros, &model.gravity);
+                outputs.extend(g.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
+            }
+            Quantity::Torque => {
+                uses_qd = true;
+                uses_qdd = true;
+                let t = torques(&model, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity);
+                outputs.extend(t.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
+            }
+        }
+    }
+    let mut inputs: Vec<Name> = robot.joint_names();
+    if uses_qd {
+        inputs.extend((1..=n).map(qd));
+    }
+    if uses_qdd {
+        inputs.extend((1..=n).map(qdd));
+    }
+    Ok(NewtonEuler { recorder: rec, outputs, inputs })
+}
+
+/// What the outward pass leaves for the inward one, per body.
+struct Outward {
+    /// Net force on the body.
+    force: V3,
+    /// Net moment about the centre of mass.
+    moment: V3,
+    /// From `B_i` to the centre of mass.
+    com: V3,
+    /// From `B_{i-1}` to `B_i`, in frame `i-1`.
+    span: V3,
+}
+
+/// One Newton–Euler pass: the joint torques for the given rates, accelerations and gravity.
+fn torques(model: &Model, rec: &mut Recorder, qd: &[TrigPoly], qdd: &[TrigPoly], gravity: &V3) -> Vec<TrigPoly> {
+    let bodies = &model.bodies;
+    // The world as body 0: at rest, its reference point at the origin, accelerating upward at -g so that
+    // gravity acts on every link at once.
+    let mut omega = vec3::zero();
+    let mut omega_dot = vec3::zero();
+    let mut accel = vec3::neg(gravity);
+    let mut prev_point = vec3::zero();
+    let mut out: Vec<Outward> = Vec::with_capacity(bodies.len());
+    for (i, body) in bodies.iter().enumerate() {
+        let span = rec.bind3(vec3::sub(&vec3::add(&vec3::mul(&body.rot, &body.point), &body.pos), &prev_point));
+        // acceleration of B_i as a point of body i-1, in frame i-1
+        let omega_span = rec.bind3(vec3::cross(&omega, &span));
+        let at_b = rec.bind3(vec3::add(
+            &vec3::add(&accel, &vec3::cross(&omega_dot, &span)),
+            &vec3::cross(&omega, &omega_span),
+        ));
+        let a = &body.axis;
+        let carried = rec.bind3(vec3::mul_t(&body.rot, &omega));
+        let carried_dot = vec3::mul_t(&body.rot, &omega_dot);
+        let at_b = vec3::mul_t(&body.rot, &at_b);
+        match body.kind {
+            JointKind::Revolute => {
+                omega = rec.bind3(vec3::add(&carried, &vec3::times(&qd[i], a)));
+                let spin = vec3::times(&qd[i], &vec3::cross(&carried, a));
+                omega_dot = rec.bind3(vec3::add(&vec3::add(&carried_dot, &spin), &vec3::times(&qdd[i], a)));
+                accel = rec.bind3(at_b);
+            }
+            JointKind::Prismatic => {
+                omega = carried;
+                omega_dot = rec.bind3(carried_dot);
+                let coriolis = vec3::scale(&Q::from(2), &vec3::times(&qd[i], &vec3::cross(&omega, a)));
+                accel = rec.bind3(vec3::add(&vec3::add(&at_b, &coriolis), &vec3::times(&qdd[i], a)));
+            }
+        }
+        let com = vec3::sub(&body.com, &body.point);
+        let omega_com = rec.bind3(vec3::cross(&omega, &com));
+        let com_accel = vec3::add(
+            &vec3::add(&accel, &vec3::cross(&omega_dot, &com)),
+            &vec3::cross(&omega, &omega_com),
+        );
+        let com_accel = rec.bind3(com_accel);
+        let force = rec.bind3(vec3::times(&body.mass, &com_accel));
+        let spin = rec.bind3(vec3::mul(&body.inertia, &omega));
+        let moment =
+            rec.bind3(vec3::add(&vec3::mul(&body.inertia, &omega_dot), &vec3::cross(&omega, &spin)));
+        out.push(Outward { force, moment, com, span });
+        prev_point = body.point.clone();
+    }
+    // Inward: f_i, n_i (about B_i) that body i-1 exerts on body i.
+    let mut tau = vec![TrigPoly::zero(); bodies.len()];
+    let mut f = vec3::zero();
+    let mut nm = vec3::zero();
+    for i in (0..bodies.len()).rev() {
+        let (rf, rn, span) = match bodies.get(i + 1) {
+            Some(next) => (
+                rec.bind3(vec3::mul(&next.rot, &f)),
+                rec.bind3(vec3::mul(&next.rot, &nm)),
+                out[i + 1].span.clone(),
+            ),
+            None => (vec3::zero(), vec3::zero(), vec3::zero()),
+        };
+        let o = &out[i];
+        f = rec.bind3(vec3::add(&o.force, &rf));
+        let lever = vec3::add(&vec3::cross(&o.com, &o.force), &vec3::cross(&span, &rf));
+        nm = rec.bind3(vec3::add(&vec3::add(&o.moment, &rn), &lever));
+        tau[i] = match bodies[i].kind {
+            JointKind::Revolute => vec3::dot(&bodies[i].axis, &nm),
+            JointKind::Prismatic => vec3::dot(&bodies[i].axis, &f),
+        };
+    }
+    tau
+}

@@ -1,0 +1,252 @@
+//! Straight-line derivation in the canonical algebra: every intermediate quantity that is more than a single
+//! atom is bound to a temporary, itself an atom of the algebra, so a recursive algorithm such as Newton–Euler
+//! stays small (nothing is ever expanded) while each step is still simplified exactly (zeros, constants, `s^2 +
+//! c^2 = 1` within a step). The bindings become a [`Program`]; substituting them back gives the exact expanded
+//! closed form.
+//!
+//! Invariant, kept by [`Recorder::bind`]: binding `k` uses only temporaries `j < k`.
+
+use super::vec3::V3;
+use crate::sym::{factor, to_display, Atom, Expr, Func, Name, Program, TrigPoly, Q};
+use std::collections::{BTreeSet, HashMap};
+
+/// The name of temporary `k`; `$` keeps it apart from every symbol a robot file can hold.
+fn temp_name(k: usize) -> Name {
+    Name::raw(&format!("${k}"))
+}
+
+fn temp_index(n: Name) -> Option<usize> {
+    n.as_str().strip_prefix('$')?.parse().ok()
+}
+
+/// The bindings of one derivation.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Recorder {
+    bindings: Vec<TrigPoly>,
+    /// Each binding, normalised (first coefficient one), to its index: equal quantities share one temporary.
+    table: HashMap<TrigPoly, usize>,
+}
+
+/// True when a polynomial costs nothing to use again: zero, a constant, or a multiple of one atom.
+fn trivial(p: &TrigPoly) -> bool {
+    match p.poly().len() {
+        0 => true,
+        1 => p.poly().terms().next().is_some_and(|(m, _)| m.degree() <= 1),
+        _ => false,
+    }
+}
+
+impl Recorder {
+    /// `p` itself when it is trivial, else `k * t` for a temporary `t` bound to `p / k`.
+    pub(crate) fn bind(&mut self, p: TrigPoly) -> TrigPoly {
+        if trivial(&p) {
+            return p;
+        }
+        let lead = p.poly().terms().next().map(|(_, c)| c.clone()).expect("non-trivial is non-zero");
+        let normal = p.scale(&(Q::one() / lead.clone()));
+        let k = match self.table.get(&normal) {
+            Some(k) => *k,
+            None => {
+                self.bindings.push(normal.clone());
+                self.table.insert(normal, self.bindings.len() - 1);
+                self.bindings.len() - 1
+            }
+        };
+        TrigPoly::sym(temp_name(k)).scale(&lead)
+    }
+
+    /// Binds each component.
+    pub(crate) fn bind3(&mut self, v: V3) -> V3 {
+        let [x, y, z] = v;
+        [self.bind(x), self.bind(y), self.bind(z)]
+    }
+
+    /// The number of bindings.
+    pub(crate) fn len(&self) -> usize {
+        self.bindings.len()
+    }
+
+    /// The exact closed forms of `outputs`: every temporary substituted back, in order.
+    pub(crate) fn expand(&self, outputs: &[TrigPoly]) -> Vec<TrigPoly> {
+        let needed = self.needed(outputs);
+        let mut expanded: Vec<Option<TrigPoly>> = vec![None; self.bindings.len()];
+        for k in 0..self.bindings.len() {
+            if needed[k] {
+                let e = substitute(&self.bindings[k], &expanded);
+                expanded[k] = Some(e);
+            }
+        }
+        outputs.iter().map(|p| substitute(p, &expanded)).collect()
+    }
+
+    /// Which bindings the outputs use, directly or through other bindings.
+    fn needed(&self, outputs: &[TrigPoly]) -> Vec<bool> {
+        let mut needed = vec![false; self.bindings.len()];
+        let mut stack: Vec<usize> = outputs.iter().flat_map(temps_of).collect();
+        while let Some(k) = stack.pop() {
+            if !needed[k] {
+                needed[k] = true;
+                stack.extend(temps_of(&self.bindings[k]));
+            }
+        }
+        needed
+    }
+
+    /// The straight-line program computing `outputs` from `inputs` (the parameters are free symbols): one
+    /// `cos`/`sin` binding per angle used, then the temporaries, each factored; temporaries used once are
+    /// inlined and unused ones dropped.
+    pub(crate) fn program(&self, inputs: Vec<Name>, outputs: &[(String, TrigPoly)]) -> Program {
+        let polys: Vec<TrigPoly> = outputs.iter().map(|(_, p)| p.clone()).collect();
+        let needed = self.needed(&polys);
+        // slots: trig calls first, then the needed temporaries in order
+        let mut angles: BTreeSet<(Name, bool)> = BTreeSet::new();
+        for p in self.bindings.iter().zip(&needed).filter(|(_, n)| **n).map(|(p, _)| p).chain(&polys) {
+            for a in p.poly().atoms() {
+                match a {
+                    Atom::Cos(n) => {
+                        angles.insert((n, false));
+                    }
+                    Atom::Sin(n) => {
+                        angles.insert((n, true));
+                    }
+                    Atom::Sym(_) => {}
+                }
+            }
+        }
+        let mut angles: Vec<(Name, bool)> = angles.into_iter().collect();
+        angles.sort_by(|a, b| a.0.natural_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let mut slot_of_angle: HashMap<(Name, bool), usize> = HashMap::new();
+        let mut slots: Vec<Expr> = Vec::new();
+        for (n, sin) in &angles {
+            slot_of_angle.insert((*n, *sin), slots.len());
+            let f = if *sin { Func::Sin } else { Func::Cos };
+            slots.push(Expr::call(f, vec![Expr::Sym(*n)]));
+        }
+        let first_temp = slots.len();
+        let mut slot_of_temp: Vec<usize> = vec![usize::MAX; self.bindings.len()];
+        let leaf = |d: &Expr, slot_of_temp: &[usize]| -> Option<Expr> {
+            match d {
+                Expr::Sym(n) => temp_index(*n).map(|k| Expr::Var(slot_of_temp[k])),
+                Expr::Cos(a) | Expr::Sin(a) => {
+                    let [(n, 1)] = a.terms() else { unreachable!("canonical atoms are single angles") };
+                    Some(Expr::Var(slot_of_angle[&(*n, matches!(d, Expr::Sin(_)))]))
+                }
+                _ => None,
+            }
+        };
+        for (k, p) in self.bindings.iter().enumerate() {
+            if needed[k] {
+                let e = map_leaves(&factor(&to_display(p)), &|d| leaf(d, &slot_of_temp));
+                slot_of_temp[k] = slots.len();
+                slots.push(e);
+            }
+        }
+        let outs: Vec<(String, Expr)> = outputs
+            .iter()
+            .map(|(name, p)| (name.clone(), map_leaves(&factor(&to_display(p)), &|d| leaf(d, &slot_of_temp))))
+            .collect();
+        inline_and_number(inputs, slots, first_temp, outs)
+    }
+}
+
+fn temps_of(p: &TrigPoly) -> Vec<usize> {
+    p.poly()
+        .atoms()
+        .into_iter()
+        .filter_map(|a| match a {
+            Atom::Sym(n) => temp_index(n),
+            _ => None,
+        })
+        .collect()
+}
+
+fn substitute(p: &TrigPoly, expanded: &[Option<TrigPoly>]) -> TrigPoly {
+    if temps_of(p).is_empty() {
+        return p.clone();
+    }
+    p.substitute(
+        &|n| temp_index(n).map(|k| expanded[k].clone().expect("a binding uses only earlier, expanded ones")),
+        &|_| None,
+    )
+}
+
+/// Replaces leaves (`Sym`, `Cos`, `Sin`) for which `f` gives a replacement, rebuilding with the smart
+/// constructors.
+fn map_leaves(e: &Expr, f: &dyn Fn(&Expr) -> Option<Expr>) -> Expr {
+    match e {
+        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_leaves(x, f)).collect()),
+        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_leaves(x, f)).collect()),
+        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_leaves(x, f)).collect()),
+        Expr::Neg(x) => Expr::neg(map_leaves(x, f)),
+        Expr::Pow(x, k) => Expr::Pow(Box::new(map_leaves(x, f)), *k),
+        Expr::Div(a, b) => Expr::Div(Box::new(map_leaves(a, f)), Box::new(map_leaves(b, f))),
+        leaf => f(leaf).unwrap_or_else(|| leaf.clone()),
+    }
+}
+
+fn direct_vars(e: &Expr, out: &mut Vec<usize>) {
+    e.visit(&mut |x| {
+        if let Expr::Var(i) = x {
+            out.push(*i);
+        }
+    });
+}
+
+/// Numbers the slots as program bindings: a temporary (slot `>= first_temp`) used exactly once is inlined into
+/// its user, a slot nothing uses is dropped; `sin`/`cos` calls always stay bindings (an emitter pairs them).
+fn inline_and_number(inputs: Vec<Name>, slots: Vec<Expr>, first_temp: usize, outputs: Vec<(String, Expr)>) -> Program {
+    let mut uses = vec![0usize; slots.len()];
+    let mut vars = Vec::new();
+    for e in slots.iter().chain(outputs.iter().map(|(_, e)| e)) {
+        vars.clear();
+        direct_vars(e, &mut vars);
+        for &v in &vars {
+            uses[v] += 1;
+        }
+    }
+    // Walk backwards so that a slot's uses are known to be final: a slot inlined into an unused slot is unused.
+    let mut live = vec![false; slots.len()];
+    for (_, e) in &outputs {
+        vars.clear();
+        direct_vars(e, &mut vars);
+        vars.iter().for_each(|&v| live[v] = true);
+    }
+    for i in (0..slots.len()).rev() {
+        if live[i] {
+            vars.clear();
+            direct_vars(&slots[i], &mut vars);
+            vars.iter().for_each(|&v| live[v] = true);
+        }
+    }
+    let mut resolved: Vec<Expr> = Vec::with_capacity(slots.len());
+    let mut lets = Vec::new();
+    for (i, e) in slots.iter().enumerate() {
+        let body = map_vars(e, &resolved);
+        if !live[i] {
+            resolved.push(Expr::int(0)); // never read
+        } else if i >= first_temp && uses[i] == 1 {
+            resolved.push(body);
+        } else {
+            lets.push(body);
+            resolved.push(Expr::Var(lets.len() - 1));
+        }
+    }
+    let outputs = outputs
+        .into_iter()
+        .map(|(name, e)| crate::sym::Output { name, expr: map_vars(&e, &resolved) })
+        .collect();
+    Program { inputs, lets, outputs }
+}
+
+fn map_vars(e: &Expr, resolved: &[Expr]) -> Expr {
+    match e {
+        Expr::Var(i) => resolved[*i].clone(),
+        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_vars(x, resolved)).collect()),
+        Expr::Neg(x) => Expr::neg(map_vars(x, resolved)),
+        Expr::Pow(x, k) => Expr::Pow(Box::new(map_vars(x, resolved)), *k),
+        Expr::Div(a, b) => Expr::Div(Box::new(map_vars(a, resolved)), Box::new(map_vars(b, resolved))),
+        leaf => leaf.clone(),
+    }
+}
