@@ -43,7 +43,36 @@ enum Command {
         /// Values of symbolic parameters: a2=0.43,d4=0.43
         #[arg(long)]
         set: Option<String>,
+        /// Joint rates, comma-separated (default zero; robots with inertial data).
+        #[arg(long, allow_hyphen_values = true)]
+        qd: Option<String>,
+        /// Joint accelerations, comma-separated (default zero; robots with inertial data).
+        #[arg(long, allow_hyphen_values = true)]
+        qdd: Option<String>,
     },
+    /// Equations of motion tau = M(q) qdd + C(q, qd) qd + G(q), by Lagrange or Newton-Euler.
+    Dynamics {
+        /// A built-in robot name or a path to a robot file (with inertial data).
+        robot: String,
+        /// lagrange: closed forms in textbook form; newton-euler: one straight-line program.
+        #[arg(long, value_enum, default_value = "lagrange")]
+        method: Method,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// Which terms, comma-separated: mass,coriolis,gravity,torque (default: mass,coriolis,gravity for
+        /// lagrange, torque for newton-euler).
+        #[arg(long)]
+        what: Option<String>,
+        /// Print the operation count of the program (mul, add, trig).
+        #[arg(long)]
+        stats: bool,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Method {
+    Lagrange,
+    NewtonEuler,
 }
 
 fn main() -> ExitCode {
@@ -51,7 +80,14 @@ fn main() -> ExitCode {
     let result = match args.command {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
-        Command::Eval { robot, q, set } => cli::eval(&robot, &q, set.as_deref()),
+        Command::Eval { robot, q, set, qd, qdd } => cli::eval(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref()),
+        Command::Dynamics { robot, method, format, what, stats } => {
+            let method = match method {
+                Method::Lagrange => cli::Method::Lagrange,
+                Method::NewtonEuler => cli::Method::NewtonEuler,
+            };
+            cli::dynamics(&robot, method, cli_format(format), what.as_deref(), stats)
+        }
     };
     match result {
         Ok(out) => {

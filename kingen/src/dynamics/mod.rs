@@ -8,12 +8,14 @@
 //! Joint rates are the symbols `qd1 .. qdn`, accelerations `qdd1 .. qddn`. Both derivations read the arm from
 //! its forward kinematics (frames and joint axes), never from the DH convention.
 
+mod display;
 mod lagrange;
 mod model;
 mod newton_euler;
 mod recorder;
 mod vec3;
 
+pub use display::present_by_rates;
 pub use lagrange::{lagrange, Lagrange};
 pub use newton_euler::{newton_euler, NewtonEuler};
 
