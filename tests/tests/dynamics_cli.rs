@@ -1,0 +1,85 @@
+//! `kingen dynamics` and the dynamics keys of `kingen eval`, called as library functions.
+
+use kingen::cli::{self, Format, Method};
+use kingen::numeric::{coriolis_torques, gravity_torques, mass_matrix, rnea};
+use kingen::robot::builtin;
+use serde_json::Value;
+
+fn vector(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+#[test]
+fn eval_prints_mass_coriolis_gravity_and_torque() {
+    let (q, qd, qdd) = ([0.3, -1.1, 0.7, 0.2, -0.5, 1.3], [0.5, 1.0, -0.7, 2.0, 0.1, -1.5], [1.0, -2.0, 0.5, 0.0, 3.0, -1.0]);
+    let join = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+    let out = cli::eval("puma560-dyn", &join(&q), None, Some(&join(&qd)), Some(&join(&qdd))).unwrap();
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let robot = builtin("puma560-dyn").unwrap().numeric(&|_| None).unwrap();
+    let m = mass_matrix(&robot, &q);
+    for (i, row) in v["mass"].as_array().unwrap().iter().enumerate() {
+        for (j, x) in vector(row).into_iter().enumerate() {
+            assert!((x - m[(i, j)]).abs() < 1e-9, "M{}{}", i + 1, j + 1);
+        }
+    }
+    let close = |key: &str, want: Vec<f64>| {
+        let got = vector(&v[key]);
+        assert_eq!(got.len(), want.len(), "{key}");
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).abs() < 1e-9, "{key}: {got:?} vs {want:?}");
+        }
+    };
+    close("coriolis", coriolis_torques(&robot, &q, &qd).iter().copied().collect());
+    close("gravity", gravity_torques(&robot, &q).iter().copied().collect());
+    close("torque", rnea(&robot, &q, &qd, &qdd).iter().copied().collect());
+    assert!(v["fk"].is_array(), "the FK key stays");
+}
+
+#[test]
+fn eval_rates_default_to_zero_and_symbols_come_from_set() {
+    let set = "L1=1,L2=0.8,m1=2,m2=1.5,lc1=0.5,lc2=0.4,I1=0.1,I2=0.05,g=9.81";
+    let v: Value = serde_json::from_str(&cli::eval("planar2r-dyn", "0.3,0.5", Some(set), None, None).unwrap()).unwrap();
+    let (c, g, tau) = (vector(&v["coriolis"]), vector(&v["gravity"]), vector(&v["torque"]));
+    assert_eq!(c, vec![0.0, 0.0]);
+    for k in 0..2 {
+        assert!((tau[k] - g[k]).abs() < 1e-12, "at rest the torque holds gravity");
+    }
+    // textbook G2 = m2*lc2*g*c12
+    assert!((g[1] - 1.5 * 0.4 * 9.81 * (0.8_f64).cos()).abs() < 1e-12);
+    let missing = cli::eval("planar2r-dyn", "0.3,0.5", Some("L1=1"), None, None).unwrap_err();
+    assert!(missing.contains("has no value"), "{missing}");
+}
+
+#[test]
+fn eval_without_inertial_data_has_no_dynamics_keys() {
+    let v: Value = serde_json::from_str(&cli::eval("planar2r", "0.3,0.5", Some("L1=1,L2=1"), None, None).unwrap()).unwrap();
+    assert!(v.get("mass").is_none() && v.get("fk").is_some());
+    let e = cli::eval("planar2r", "0.3,0.5", Some("L1=1,L2=1"), Some("1,2"), None).unwrap_err();
+    assert!(e.contains("no inertial data"), "{e}");
+    let e = cli::eval("puma560-dyn", "0,0,0,0,0,0", None, Some("1,2"), None).unwrap_err();
+    assert!(e.contains("6 joints, but 2 values"), "{e}");
+}
+
+#[test]
+fn dynamics_errors_are_one_clear_line() {
+    let errors = [
+        (cli::dynamics("puma560", Method::Lagrange, Format::Text, None, false).unwrap_err(), "no inertial data"),
+        (
+            cli::dynamics("planar2r-dyn", Method::Lagrange, Format::Text, Some("mass,inertia"), false).unwrap_err(),
+            "--what: expected mass, coriolis, gravity or torque, found `inertia`",
+        ),
+        (cli::dynamics("planar2r-dyn", Method::NewtonEuler, Format::Rust, None, false).unwrap_err(), "not available yet"),
+        (cli::dynamics("nosuchrobot", Method::Lagrange, Format::Text, None, false).unwrap_err(), "unknown robot"),
+    ];
+    for (e, want) in errors {
+        assert!(e.contains(want) && !e.contains('\n'), "{e}");
+    }
+}
+
+#[test]
+fn newton_euler_stats_count_the_torque_program() {
+    let out = cli::dynamics("puma560-dyn", Method::NewtonEuler, Format::Text, Some("torque"), true).unwrap();
+    let stats = out.lines().last().unwrap();
+    assert!(stats.starts_with("# ops: ") && stats.contains(" trig"), "{stats}");
+    assert_eq!(out.lines().filter(|l| l.starts_with("tau")).count(), 6);
+}
