@@ -199,9 +199,21 @@ fn latex_entry(name: &str) -> String {
 /// # Errors
 /// An unknown robot, one without inertial data, a bad `--what` list, `--format rust` (not available yet).
 pub fn dynamics(name: &str, method: Method, format: Format, what: Option<&str>, stats: bool) -> CliResult {
+    dynamics_of(dynamics_robot(name)?, method, format, what, stats)
+}
+
+/// `kingen dynamics ROBOT --symbolic-inertia ..`: as [`dynamics`] with every inertial parameter a symbol
+/// (`m1`, `rx1 ry1 rz1`, `Ixx1 .. Ixz1`, ...), the robot's own inertial data ignored.
+///
+/// # Errors
+/// As [`dynamics`], except that the robot needs no inertial data.
+pub fn dynamics_symbolic_inertia(name: &str, method: Method, format: Format, what: Option<&str>, stats: bool) -> CliResult {
+    dynamics_of(crate::dynamics::with_symbolic_inertia(&robot(name)?), method, format, what, stats)
+}
+
+fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, stats: bool) -> CliResult {
     use crate::dynamics::{lagrange, newton_euler, present_by_rates};
     use crate::emit::{Notation, Printer};
-    let r = dynamics_robot(name)?;
     let what = quantities(what, method)?;
     if format == Format::Rust {
         return Err("--format rust: not available yet for dynamics; it comes with the Rust emitter".into());

@@ -66,6 +66,9 @@ enum Command {
         /// Print the operation count of the program (mul, add, trig).
         #[arg(long)]
         stats: bool,
+        /// Make every inertial parameter a symbol (m1, rx1 ry1 rz1, Ixx1 Iyy1 Izz1 Ixy1 Iyz1 Ixz1, ...).
+        #[arg(long)]
+        symbolic_inertia: bool,
     },
 }
 
@@ -81,12 +84,13 @@ fn main() -> ExitCode {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
         Command::Eval { robot, q, set, qd, qdd } => cli::eval(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref()),
-        Command::Dynamics { robot, method, format, what, stats } => {
+        Command::Dynamics { robot, method, format, what, stats, symbolic_inertia } => {
             let method = match method {
                 Method::Lagrange => cli::Method::Lagrange,
                 Method::NewtonEuler => cli::Method::NewtonEuler,
             };
-            cli::dynamics(&robot, method, cli_format(format), what.as_deref(), stats)
+            let run = if symbolic_inertia { cli::dynamics_symbolic_inertia } else { cli::dynamics };
+            run(&robot, method, cli_format(format), what.as_deref(), stats)
         }
     };
     match result {

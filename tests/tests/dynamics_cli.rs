@@ -11,7 +11,8 @@ fn vector(v: &Value) -> Vec<f64> {
 
 #[test]
 fn eval_prints_mass_coriolis_gravity_and_torque() {
-    let (q, qd, qdd) = ([0.3, -1.1, 0.7, 0.2, -0.5, 1.3], [0.5, 1.0, -0.7, 2.0, 0.1, -1.5], [1.0, -2.0, 0.5, 0.0, 3.0, -1.0]);
+    let (q, qd, qdd) =
+        ([0.3, -1.1, 0.7, 0.2, -0.5, 1.3], [0.5, 1.0, -0.7, 2.0, 0.1, -1.5], [1.0, -2.0, 0.5, 0.0, 3.0, -1.0]);
     let join = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
     let out = cli::eval("puma560-dyn", &join(&q), None, Some(&join(&qd)), Some(&join(&qdd))).unwrap();
     let v: Value = serde_json::from_str(&out).unwrap();
@@ -52,7 +53,8 @@ fn eval_rates_default_to_zero_and_symbols_come_from_set() {
 
 #[test]
 fn eval_without_inertial_data_has_no_dynamics_keys() {
-    let v: Value = serde_json::from_str(&cli::eval("planar2r", "0.3,0.5", Some("L1=1,L2=1"), None, None).unwrap()).unwrap();
+    let v: Value =
+        serde_json::from_str(&cli::eval("planar2r", "0.3,0.5", Some("L1=1,L2=1"), None, None).unwrap()).unwrap();
     assert!(v.get("mass").is_none() && v.get("fk").is_some());
     let e = cli::eval("planar2r", "0.3,0.5", Some("L1=1,L2=1"), Some("1,2"), None).unwrap_err();
     assert!(e.contains("no inertial data"), "{e}");
@@ -68,7 +70,10 @@ fn dynamics_errors_are_one_clear_line() {
             cli::dynamics("planar2r-dyn", Method::Lagrange, Format::Text, Some("mass,inertia"), false).unwrap_err(),
             "--what: expected mass, coriolis, gravity or torque, found `inertia`",
         ),
-        (cli::dynamics("planar2r-dyn", Method::NewtonEuler, Format::Rust, None, false).unwrap_err(), "not available yet"),
+        (
+            cli::dynamics("planar2r-dyn", Method::NewtonEuler, Format::Rust, None, false).unwrap_err(),
+            "not available yet",
+        ),
         (cli::dynamics("nosuchrobot", Method::Lagrange, Format::Text, None, false).unwrap_err(), "unknown robot"),
     ];
     for (e, want) in errors {

@@ -74,6 +74,7 @@ fn a_wrong_inertia_is_caught() {
     let mut heavier = robot.clone();
     heavier.joints[1].inertial.as_mut().unwrap().mass = kingen::sym::parse("m2 + 1").unwrap();
     let lhs = lagrange(&heavier).unwrap().torque();
-    let rhs: Vec<TrigPoly> = newton_euler(&robot, &[Quantity::Torque]).unwrap().expand().into_iter().map(|(_, p)| p).collect();
+    let rhs: Vec<TrigPoly> =
+        newton_euler(&robot, &[Quantity::Torque]).unwrap().expand().into_iter().map(|(_, p)| p).collect();
     assert_ne!(lhs, rhs);
 }

@@ -2,7 +2,9 @@
 //! for `M`) within 1e-9: on 1000 random `(q, qd, qdd)` for every built-in robot with inertial data, and on fewer
 //! points for every built-in arm given random values of ten symbolic inertial parameters per link.
 
-use kingen::dynamics::{has_inertia, lagrange, newton_euler, present_by_rates, qd, qdd, with_symbolic_inertia, Quantity};
+use kingen::dynamics::{
+    has_inertia, lagrange, newton_euler, present_by_rates, qd, qdd, with_symbolic_inertia, Quantity,
+};
 use kingen::numeric::{coriolis_torques, gravity_torques, mass_matrix, rnea};
 use kingen::robot::{builtin, builtin_names, Robot};
 use kingen::sym::{Name, Program};
@@ -36,9 +38,8 @@ fn check(robot: &Robot, points: usize, seed: u64, with_presentation: bool) {
     let mut inputs = robot.joint_names();
     inputs.extend((1..=n).map(qd));
     inputs.extend((1..=n).map(qdd));
-    let presented = with_presentation.then(|| {
-        Program::build(inputs, closed.iter().map(|(name, p)| (name.clone(), present_by_rates(p))).collect())
-    });
+    let presented = with_presentation
+        .then(|| Program::build(inputs, closed.iter().map(|(name, p)| (name.clone(), present_by_rates(p))).collect()));
     for _ in 0..points {
         let mut v = values.clone();
         let draw = |f: fn(usize) -> Name, v: &mut BTreeMap<Name, f64>, rng: &mut ChaCha8Rng| -> Vec<f64> {

@@ -75,9 +75,7 @@ pub fn lagrange(robot: &Robot) -> Result<Lagrange, DeriveError> {
     let coriolis_matrix = christoffel(&mass);
     let n = mass.len();
     let coriolis = (0..n)
-        .map(|k| {
-            (0..n).fold(TrigPoly::zero(), |acc, j| acc + &coriolis_matrix[k][j] * &TrigPoly::sym(qd(j + 1)))
-        })
+        .map(|k| (0..n).fold(TrigPoly::zero(), |acc, j| acc + &coriolis_matrix[k][j] * &TrigPoly::sym(qd(j + 1))))
         .collect();
     let gravity = gravity(&model);
     Ok(Lagrange { mass, coriolis_matrix, coriolis, gravity })
@@ -108,14 +106,12 @@ fn mass_matrix(model: &Model) -> Vec<Vec<TrigPoly>> {
                 JointKind::Prismatic => w.clone(),
             })
             .collect();
-        let angular: Vec<Option<&V3>> = axes
-            .iter()
-            .zip(&kinds)
-            .map(|((w, _), kind)| (*kind == JointKind::Revolute).then_some(w))
-            .collect();
+        let angular: Vec<Option<&V3>> =
+            axes.iter().zip(&kinds).map(|((w, _), kind)| (*kind == JointKind::Revolute).then_some(w)).collect();
         let inertia_times: Vec<Option<V3>> = angular.iter().map(|w| w.map(|w| vec3::mul(&body.inertia, w))).collect();
+        // every entry, both triangles: that M comes out symmetric is a check of the derivation, not an assumption
         for j in 0..=i {
-            for k in j..=i {
+            for k in 0..=i {
                 let mut e = &body.mass * &vec3::dot(&linear[j], &linear[k]);
                 if let (Some(wj), Some(iwk)) = (angular[j], &inertia_times[k]) {
                     e = e + vec3::dot(wj, iwk);
@@ -124,26 +120,20 @@ fn mass_matrix(model: &Model) -> Vec<Vec<TrigPoly>> {
             }
         }
     }
-    for j in 0..n {
-        for k in 0..j {
-            m[j][k] = m[k][j].clone();
-        }
-    }
     m
 }
 
 /// `C_kj = 1/2 sum_i (D_i[k][j] + D_j[k][i] - D_k[i][j]) qd_i` with `D_i = dM/dq_i`.
 fn christoffel(m: &[Vec<TrigPoly>]) -> Vec<Vec<TrigPoly>> {
     let n = m.len();
-    // d[i][k][j] = dM_kj / dq_i (symmetric in k, j)
+    // d[i][k][j] = dM_kj / dq_i
     let d: Vec<Vec<Vec<TrigPoly>>> = (0..n)
         .map(|i| {
             let q = Name::joint(i + 1);
             let mut di = vec![vec![TrigPoly::zero(); n]; n];
-            for k in 0..n {
-                for j in k..n {
-                    di[k][j] = m[k][j].diff(q);
-                    di[j][k] = di[k][j].clone();
+            for (row, m_row) in di.iter_mut().zip(m) {
+                for (d, entry) in row.iter_mut().zip(m_row) {
+                    *d = entry.diff(q);
                 }
             }
             di

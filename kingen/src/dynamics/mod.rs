@@ -120,7 +120,7 @@ pub fn with_symbolic_inertia(robot: &Robot) -> Robot {
 }
 
 impl Lagrange {
-    /// The named entries of `what`, in the order of [`Quantity::ALL`] within each quantity row by row.
+    /// The named entries of `what`, in the order given (a matrix row by row).
     #[must_use]
     pub fn entries(&self, what: &[Quantity]) -> Vec<(String, crate::sym::TrigPoly)> {
         let n = self.mass.len();

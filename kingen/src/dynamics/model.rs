@@ -76,11 +76,7 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
                 }
                 // [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]
                 let [xx, yy, zz, xy, yz, xz] = t;
-                let inertia = [
-                    [xx, xy.clone(), xz.clone()],
-                    [xy, yy, yz.clone()],
-                    [xz, yz, zz],
-                ];
+                let inertia = [[xx, xy.clone(), xz.clone()], [xy, yy, yz.clone()], [xz, yz, zz]];
                 (mass, com, inertia)
             }
         };

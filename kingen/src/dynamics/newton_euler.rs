@@ -133,10 +133,8 @@ fn torques(model: &Model, rec: &mut Recorder, qd: &[TrigPoly], qdd: &[TrigPoly],
         let span = rec.bind3(vec3::sub(&vec3::add(&vec3::mul(&body.rot, &body.point), &body.pos), &prev_point));
         // acceleration of B_i as a point of body i-1, in frame i-1
         let omega_span = rec.bind3(vec3::cross(&omega, &span));
-        let at_b = rec.bind3(vec3::add(
-            &vec3::add(&accel, &vec3::cross(&omega_dot, &span)),
-            &vec3::cross(&omega, &omega_span),
-        ));
+        let at_b = rec
+            .bind3(vec3::add(&vec3::add(&accel, &vec3::cross(&omega_dot, &span)), &vec3::cross(&omega, &omega_span)));
         let a = &body.axis;
         let carried = rec.bind3(vec3::mul_t(&body.rot, &omega));
         let carried_dot = vec3::mul_t(&body.rot, &omega_dot);
@@ -157,15 +155,11 @@ fn torques(model: &Model, rec: &mut Recorder, qd: &[TrigPoly], qdd: &[TrigPoly],
         }
         let com = vec3::sub(&body.com, &body.point);
         let omega_com = rec.bind3(vec3::cross(&omega, &com));
-        let com_accel = vec3::add(
-            &vec3::add(&accel, &vec3::cross(&omega_dot, &com)),
-            &vec3::cross(&omega, &omega_com),
-        );
+        let com_accel = vec3::add(&vec3::add(&accel, &vec3::cross(&omega_dot, &com)), &vec3::cross(&omega, &omega_com));
         let com_accel = rec.bind3(com_accel);
         let force = rec.bind3(vec3::times(&body.mass, &com_accel));
         let spin = rec.bind3(vec3::mul(&body.inertia, &omega));
-        let moment =
-            rec.bind3(vec3::add(&vec3::mul(&body.inertia, &omega_dot), &vec3::cross(&omega, &spin)));
+        let moment = rec.bind3(vec3::add(&vec3::mul(&body.inertia, &omega_dot), &vec3::cross(&omega, &spin)));
         out.push(Outward { force, moment, com, span });
         prev_point = body.point.clone();
     }
@@ -175,11 +169,9 @@ fn torques(model: &Model, rec: &mut Recorder, qd: &[TrigPoly], qdd: &[TrigPoly],
     let mut nm = vec3::zero();
     for i in (0..bodies.len()).rev() {
         let (rf, rn, span) = match bodies.get(i + 1) {
-            Some(next) => (
-                rec.bind3(vec3::mul(&next.rot, &f)),
-                rec.bind3(vec3::mul(&next.rot, &nm)),
-                out[i + 1].span.clone(),
-            ),
+            Some(next) => {
+                (rec.bind3(vec3::mul(&next.rot, &f)), rec.bind3(vec3::mul(&next.rot, &nm)), out[i + 1].span.clone())
+            }
             None => (vec3::zero(), vec3::zero(), vec3::zero()),
         };
         let o = &out[i];

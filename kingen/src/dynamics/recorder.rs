@@ -7,7 +7,7 @@
 //! Invariant, kept by [`Recorder::bind`]: binding `k` uses only temporaries `j < k`.
 
 use super::vec3::V3;
-use crate::sym::{factor, to_display, Atom, Expr, Func, Name, Program, TrigPoly, Q};
+use crate::sym::{Atom, Expr, Func, Mono, Name, OpCount, Poly, Program, TrigPoly, Q};
 use std::collections::{BTreeSet, HashMap};
 
 /// The name of temporary `k`; `$` keeps it apart from every symbol a robot file can hold.
@@ -124,27 +124,22 @@ impl Recorder {
         }
         let first_temp = slots.len();
         let mut slot_of_temp: Vec<usize> = vec![usize::MAX; self.bindings.len()];
-        let leaf = |d: &Expr, slot_of_temp: &[usize]| -> Option<Expr> {
-            match d {
-                Expr::Sym(n) => temp_index(*n).map(|k| Expr::Var(slot_of_temp[k])),
-                Expr::Cos(a) | Expr::Sin(a) => {
-                    let [(n, 1)] = a.terms() else { unreachable!("canonical atoms are single angles") };
-                    Some(Expr::Var(slot_of_angle[&(*n, matches!(d, Expr::Sin(_)))]))
-                }
-                _ => None,
+        let leaf = |a: &Atom, slot_of_temp: &[usize]| -> Expr {
+            match *a {
+                Atom::Sym(n) => temp_index(n).map_or(Expr::Sym(n), |k| Expr::Var(slot_of_temp[k])),
+                Atom::Cos(n) => Expr::Var(slot_of_angle[&(n, false)]),
+                Atom::Sin(n) => Expr::Var(slot_of_angle[&(n, true)]),
             }
         };
         for (k, p) in self.bindings.iter().enumerate() {
             if needed[k] {
-                let e = map_leaves(&factor(&to_display(p)), &|d| leaf(d, &slot_of_temp));
+                let e = horner(p.poly(), &|a| leaf(a, &slot_of_temp));
                 slot_of_temp[k] = slots.len();
                 slots.push(e);
             }
         }
-        let outs: Vec<(String, Expr)> = outputs
-            .iter()
-            .map(|(name, p)| (name.clone(), map_leaves(&factor(&to_display(p)), &|d| leaf(d, &slot_of_temp))))
-            .collect();
+        let outs: Vec<(String, Expr)> =
+            outputs.iter().map(|(name, p)| (name.clone(), horner(p.poly(), &|a| leaf(a, &slot_of_temp)))).collect();
         inline_and_number(inputs, slots, first_temp, outs)
     }
 }
@@ -170,17 +165,56 @@ fn substitute(p: &TrigPoly, expanded: &[Option<TrigPoly>]) -> TrigPoly {
     )
 }
 
-/// Replaces leaves (`Sym`, `Cos`, `Sin`) for which `f` gives a replacement, rebuilding with the smart
-/// constructors.
-fn map_leaves(e: &Expr, f: &dyn Fn(&Expr) -> Option<Expr>) -> Expr {
-    match e {
-        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_leaves(x, f)).collect()),
-        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_leaves(x, f)).collect()),
-        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_leaves(x, f)).collect()),
-        Expr::Neg(x) => Expr::neg(map_leaves(x, f)),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(map_leaves(x, f)), *k),
-        Expr::Div(a, b) => Expr::Div(Box::new(map_leaves(a, f)), Box::new(map_leaves(b, f))),
-        leaf => f(leaf).unwrap_or_else(|| leaf.clone()),
+fn monomial(c: &Q, m: &Mono<Atom>, leaf: &dyn Fn(&Atom) -> Expr) -> Expr {
+    let mut factors = vec![Expr::Num(c.clone())];
+    factors.extend(m.pairs().iter().map(|(a, e)| Expr::pow(leaf(a), *e as i32)));
+    Expr::mul(factors)
+}
+
+fn cost(e: &Expr) -> usize {
+    let c = OpCount::of(e);
+    c.arithmetic() + c.negs
+}
+
+/// A cheap form of a small polynomial for a program: greedy multivariate Horner (pull out the atom most terms
+/// share, then a coefficient all terms share), kept only where it saves operations. Unlike the presentation's
+/// [`crate::sym::factor`] it never pulls out a rational content (`(1/455)*(455*x - 12*y)`), which reads well
+/// but costs a multiplication.
+fn horner(p: &Poly<Atom>, leaf: &dyn Fn(&Atom) -> Expr) -> Expr {
+    let flat = || Expr::add(p.terms().map(|(m, c)| monomial(c, m, leaf)).collect());
+    if p.len() <= 1 {
+        return flat();
+    }
+    let mut counts: HashMap<Atom, usize> = HashMap::new();
+    for (m, _) in p.terms() {
+        for (a, _) in m.pairs() {
+            *counts.entry(*a).or_default() += 1;
+        }
+    }
+    let best = counts.into_iter().filter(|(_, k)| *k >= 2).max_by(|x, y| x.1.cmp(&y.1).then(y.0.cmp(&x.0)));
+    let factored = if let Some((x, _)) = best {
+        let unit = Mono::atom(x);
+        let (mut with, mut without) = (Poly::zero(), Poly::zero());
+        for (m, c) in p.terms() {
+            match m.div(&unit) {
+                Some(q) => with.add_term(c.clone(), q),
+                None => without.add_term(c.clone(), m.clone()),
+            }
+        }
+        Expr::add(vec![Expr::mul(vec![leaf(&x), horner(&with, leaf)]), horner(&without, leaf)])
+    } else {
+        // no shared atom: a coefficient shared by every term (up to sign) is multiplied once
+        let first = p.terms().next().map(|(_, c)| c.abs()).expect("two terms or more");
+        if first.is_one() || p.terms().any(|(_, c)| c.abs() != first) {
+            return flat();
+        }
+        Expr::mul(vec![Expr::Num(first.clone()), horner(&p.scale(&(Q::one() / first)), leaf)])
+    };
+    let plain = flat();
+    if cost(&factored) < cost(&plain) {
+        factored
+    } else {
+        plain
     }
 }
 
@@ -221,7 +255,7 @@ fn inline_and_number(inputs: Vec<Name>, slots: Vec<Expr>, first_temp: usize, out
     let mut resolved: Vec<Expr> = Vec::with_capacity(slots.len());
     let mut lets = Vec::new();
     for (i, e) in slots.iter().enumerate() {
-        let body = map_vars(e, &resolved);
+        let body = distribute(&map_vars(e, &resolved));
         if !live[i] {
             resolved.push(Expr::int(0)); // never read
         } else if i >= first_temp && uses[i] == 1 {
@@ -233,9 +267,31 @@ fn inline_and_number(inputs: Vec<Name>, slots: Vec<Expr>, first_temp: usize, out
     }
     let outputs = outputs
         .into_iter()
-        .map(|(name, e)| crate::sym::Output { name, expr: map_vars(&e, &resolved) })
+        .map(|(name, e)| crate::sym::Output { name, expr: distribute(&map_vars(&e, &resolved)) })
         .collect();
     Program { inputs, lets, outputs }
+}
+
+/// `k*(a + b) -> k*a + k*b` wherever that is cheaper: an inlined temporary brings its scale factor with it
+/// (temporaries are bound with a leading coefficient of one), which its terms' own coefficients can absorb.
+fn distribute(e: &Expr) -> Expr {
+    match e {
+        Expr::Add(xs) => Expr::add(xs.iter().map(distribute).collect()),
+        Expr::Mul(xs) => {
+            let xs: Vec<Expr> = xs.iter().map(distribute).collect();
+            if let [Expr::Num(k), Expr::Add(ts)] = xs.as_slice() {
+                let spread = Expr::add(ts.iter().map(|t| Expr::mul(vec![Expr::Num(k.clone()), t.clone()])).collect());
+                let kept = Expr::mul(xs.clone());
+                return if cost(&spread) < cost(&kept) { spread } else { kept };
+            }
+            Expr::mul(xs)
+        }
+        Expr::Neg(x) => Expr::neg(distribute(x)),
+        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(distribute).collect()),
+        Expr::Pow(x, k) => Expr::Pow(Box::new(distribute(x)), *k),
+        Expr::Div(a, b) => Expr::Div(Box::new(distribute(a)), Box::new(distribute(b))),
+        leaf => leaf.clone(),
+    }
 }
 
 fn map_vars(e: &Expr, resolved: &[Expr]) -> Expr {
