@@ -6,6 +6,7 @@ use kingen::dynamics::{lagrange, newton_euler, with_symbolic_inertia, Lagrange, 
 use kingen::robot::{builtin, builtin_names, Robot};
 use kingen::sym::TrigPoly;
 
+#[allow(clippy::needless_range_loop)] // M[k][j] against M[j][k]
 fn check_structure(name: &str, eom: &Lagrange) {
     let n = eom.mass.len();
     let mdot = eom.mass_dot();

@@ -6,6 +6,8 @@
 use crate::sym::{present, Atom, Expr, Mono, Name, Poly, TrigPoly};
 use std::collections::BTreeMap;
 
+type Pairs = Vec<(Atom, u32)>;
+
 fn is_rate(n: Name) -> bool {
     let s = n.as_str();
     let digits = s.strip_prefix("qdd").or_else(|| s.strip_prefix("qd"));
@@ -22,7 +24,7 @@ fn is_acceleration(n: Name) -> bool {
 pub fn present_by_rates(p: &TrigPoly) -> Expr {
     let mut groups: BTreeMap<(u8, Mono<Atom>), Poly<Atom>> = BTreeMap::new();
     for (m, c) in p.poly().terms() {
-        let (rates, rest): (Vec<(Atom, u32)>, Vec<(Atom, u32)>) =
+        let (rates, rest): (Pairs, Pairs) =
             m.pairs().iter().partition(|(a, _)| matches!(a, Atom::Sym(n) if is_rate(*n)));
         let rank = match rates.first() {
             None => 2,

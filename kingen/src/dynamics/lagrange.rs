@@ -124,6 +124,7 @@ fn mass_matrix(model: &Model) -> Vec<Vec<TrigPoly>> {
 }
 
 /// `C_kj = 1/2 sum_i (D_i[k][j] + D_j[k][i] - D_k[i][j]) qd_i` with `D_i = dM/dq_i`.
+#[allow(clippy::needless_range_loop)] // the indices are the formula's
 fn christoffel(m: &[Vec<TrigPoly>]) -> Vec<Vec<TrigPoly>> {
     let n = m.len();
     // d[i][k][j] = dM_kj / dq_i

@@ -306,3 +306,37 @@ fn map_vars(e: &Expr, resolved: &[Expr]) -> Expr {
         leaf => leaf.clone(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::parse;
+
+    fn poly(s: &str) -> TrigPoly {
+        parse(s).unwrap().to_trig().unwrap()
+    }
+
+    #[test]
+    fn equal_quantities_share_one_temporary_and_expand_back() {
+        let mut rec = Recorder::default();
+        let a = rec.bind(poly("x*c1 + y*s1"));
+        let b = rec.bind(poly("3*x*c1 + 3*y*s1"));
+        assert_eq!(b, a.scale(&Q::from(3)), "a multiple reuses the binding");
+        assert_eq!(rec.bind(poly("2*x")), poly("2*x"), "a multiple of an atom is not bound");
+        let c = rec.bind(&a * &a - poly("x^2"));
+        assert_eq!(rec.len(), 2);
+        let expanded = rec.expand(&[c.clone()]);
+        assert_eq!(expanded[0], &poly("(x*c1 + y*s1)^2") - &poly("x^2"));
+        let program = rec.program(vec![Name::joint(1)], &[("out".into(), c)]);
+        let values = |n: Name| match n.as_str() {
+            "q1" => Some(0.4),
+            "x" => Some(1.5),
+            "y" => Some(-0.7),
+            _ => None,
+        };
+        let want = expanded[0].eval(&values).unwrap();
+        assert!((program.eval(&values).unwrap()[0] - want).abs() < 1e-14);
+        // the temporary used once is inlined: only cos q1, sin q1 remain as bindings
+        assert_eq!(program.lets.len(), 2, "{program:?}");
+    }
+}
