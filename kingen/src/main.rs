@@ -46,6 +46,12 @@ enum Command {
         /// Compute everything by the numeric reference path (nalgebra) instead of the closed forms.
         #[arg(long)]
         numeric: bool,
+        /// Joint rates, comma-separated (default zero; robots with inertial data).
+        #[arg(long, allow_hyphen_values = true)]
+        qd: Option<String>,
+        /// Joint accelerations, comma-separated (default zero; robots with inertial data).
+        #[arg(long, allow_hyphen_values = true)]
+        qdd: Option<String>,
     },
     /// The geometric Jacobian J11 .. J6n (rows vx vy vz wx wy wz), or the inverse of its square part.
     Jacobian {
@@ -147,6 +153,32 @@ enum Command {
         #[arg(long)]
         set: Option<String>,
     },
+    /// Equations of motion tau = M(q) qdd + C(q, qd) qd + G(q), by Lagrange or Newton-Euler.
+    Dynamics {
+        /// A built-in robot name or a path to a robot file (with inertial data).
+        robot: String,
+        /// lagrange: closed forms in textbook form; newton-euler: one straight-line program.
+        #[arg(long, value_enum, default_value = "lagrange")]
+        method: Method,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// Which terms, comma-separated: mass,coriolis,gravity,torque (default: mass,coriolis,gravity for
+        /// lagrange, torque for newton-euler).
+        #[arg(long)]
+        what: Option<String>,
+        /// Print the operation count of the program (mul, add, trig).
+        #[arg(long)]
+        stats: bool,
+        /// Make every inertial parameter a symbol (m1, rx1 ry1 rz1, Ixx1 Iyy1 Izz1 Ixy1 Iyz1 Ixz1, ...).
+        #[arg(long)]
+        symbolic_inertia: bool,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Method {
+    Lagrange,
+    NewtonEuler,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -160,8 +192,20 @@ fn main() -> ExitCode {
     let result = match args.command {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
-        Command::Eval { robot, q, set, numeric: false } => cli::eval(&robot, &q, set.as_deref()),
-        Command::Eval { robot, q, set, numeric: true } => cli::eval_numeric(&robot, &q, set.as_deref()),
+        Command::Eval { robot, q, set, numeric: false, qd, qdd } => {
+            cli::eval(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref())
+        }
+        Command::Eval { robot, q, set, numeric: true, qd, qdd } => {
+            cli::eval_numeric(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref())
+        }
+        Command::Dynamics { robot, method, format, what, stats, symbolic_inertia } => {
+            let method = match method {
+                Method::Lagrange => cli::Method::Lagrange,
+                Method::NewtonEuler => cli::Method::NewtonEuler,
+            };
+            let run = if symbolic_inertia { cli::dynamics_symbolic_inertia } else { cli::dynamics };
+            run(&robot, method, cli_format(format), what.as_deref(), stats)
+        }
         Command::Jacobian { robot, format, frame, inverse } => {
             cli::jacobian(&robot, cli_format(format), jacobian_frame(frame), inverse)
         }

@@ -95,8 +95,8 @@ fn eval_closed_form_and_numeric_agree() {
         "0.1,-0.7,1.2,0.4,-2.0,0.6",
         Some("a2=0.4318,a3=0.0203,d2=0.1501,d4=0.4318,d6=0.056"),
     );
-    let closed: serde_json::Value = serde_json::from_str(&cli::eval("puma560", q, set).unwrap()).unwrap();
-    let numeric: serde_json::Value = serde_json::from_str(&cli::eval_numeric("puma560", q, set).unwrap()).unwrap();
+    let closed: serde_json::Value = serde_json::from_str(&cli::eval("puma560", q, set, None, None).unwrap()).unwrap();
+    let numeric: serde_json::Value = serde_json::from_str(&cli::eval_numeric("puma560", q, set, None, None).unwrap()).unwrap();
     for key in ["fk", "jacobian"] {
         let (a, b) = (closed[key].as_array().unwrap(), numeric[key].as_array().unwrap());
         assert_eq!(a.len(), if key == "fk" { 4 } else { 6 });
@@ -126,11 +126,11 @@ fn bad_input_is_refused_with_a_message() {
     assert!(err.contains("--inverse"), "{err}");
     let err = cli::singularities("puma560", Format::Rust).unwrap_err();
     assert!(err.contains("--format rust"), "{err}");
-    let err = cli::eval_numeric("puma560", "0,0,0", None).unwrap_err();
+    let err = cli::eval_numeric("puma560", "0,0,0", None, None, None).unwrap_err();
     assert!(err.contains("6 joints, but 3 values"), "{err}");
-    let err = cli::eval_numeric("puma560", "0,0,0,0,0,x", None).unwrap_err();
+    let err = cli::eval_numeric("puma560", "0,0,0,0,0,x", None, None, None).unwrap_err();
     assert!(err.contains("`x` is not a number"), "{err}");
-    let err = cli::eval_numeric("puma560", "0,0,0,0,0,0", Some("a2=1")).unwrap_err();
+    let err = cli::eval_numeric("puma560", "0,0,0,0,0,0", Some("a2=1"), None, None).unwrap_err();
     assert!(err.contains("has no value; give it with --set"), "{err}");
 
     let file = std::env::temp_dir().join(format!("kingen-wrench-{}.toml", std::process::id()));
