@@ -80,7 +80,10 @@ pub fn fk(name: &str, format: Format, frame: Option<usize>) -> CliResult {
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
         }
         Format::Rust => {
-            return Err("--format rust: not available yet for fk; it comes with the Rust emitter".into());
+            if frame.is_some() {
+                return Err("--format rust: generates the tool pose `fk`; for every frame use `kingen rust ROBOT --what fk_all`".into());
+            }
+            return rust(name, &RustArgs { what: Some("fk"), ..RustArgs::default() });
         }
     }
     Ok(out)
@@ -137,4 +140,69 @@ pub fn eval(name: &str, q: &str, set: Option<&str>) -> CliResult {
     }
     let json = serde_json::json!({ "fk": m });
     Ok(format!("{json}\n"))
+}
+
+/// The options of `kingen rust`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RustArgs<'a> {
+    /// Functions to generate, comma-separated; `None` for every available one.
+    pub what: Option<&'a str>,
+    /// `f64` (default) or `f32`.
+    pub scalar: Option<&'a str>,
+    /// `fast` (default), `std` or `libm`.
+    pub trig: Option<&'a str>,
+    /// Generate code for `no_std` (math through `libm`).
+    pub no_std: bool,
+    /// Parameter values, `a2=0.4318,d4=0.4318`; parameters left out become run-time `Params`.
+    pub set: Option<&'a str>,
+    /// Write the module to this file instead of printing it.
+    pub output: Option<&'a str>,
+}
+
+/// `kingen rust ROBOT`: the module `kingen_macros::robot!` would generate, as a formatted file.
+///
+/// # Errors
+/// An unknown robot or function, a function not derivable yet, a bad option or `--set` value, an unwritable file.
+pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
+    use crate::emit::module::{available_functions, bind, kernels, RustOptions, Scalar, Trig};
+    let r = robot(name)?;
+    let scalar = match args.scalar.unwrap_or("f64") {
+        "f64" => Scalar::F64,
+        "f32" => Scalar::F32,
+        other => return Err(format!("--scalar: expected f64 or f32, found `{other}`")),
+    };
+    let trig = match args.trig.unwrap_or("fast") {
+        "fast" => Trig::Fast,
+        "std" => Trig::Std,
+        "libm" => Trig::Libm,
+        other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
+    };
+    let params = r.parameters();
+    let mut values = Vec::new();
+    for item in args.set.unwrap_or("").split(',').filter(|s| !s.trim().is_empty()) {
+        let (k, v) = item.split_once('=').ok_or_else(|| format!("--set: expected NAME=VALUE, found `{item}`"))?;
+        let k = k.trim();
+        let n = params.iter().copied().find(|p| p.as_str() == k).ok_or_else(|| {
+            let known: Vec<&str> = params.iter().map(Name::as_str).collect();
+            format!("--set {k}: {} has no parameter `{k}`; its parameters are {}", r.name, known.join(", "))
+        })?;
+        let e = crate::sym::parse(v.trim()).map_err(|e| format!("--set {k}: {e}"))?;
+        values.push((n, e));
+    }
+    let r = bind(&r, &values);
+    let all = available_functions();
+    let names: Vec<&str> = match args.what {
+        None => all,
+        Some(list) => list.split(',').map(str::trim).filter(|s| !s.is_empty()).collect(),
+    };
+    let ks = kernels(&r, &names).map_err(|e| format!("--what: {e}"))?;
+    let opts = RustOptions { scalar, trig, no_std: args.no_std, source_consts: false };
+    let file = crate::emit::rust::module_file(&r, &ks, &opts)?;
+    match args.output {
+        None => Ok(file),
+        Some(path) => {
+            std::fs::write(path, &file).map_err(|e| format!("-o {path}: {e}"))?;
+            Ok(format!("wrote {path} ({} lines)\n", file.lines().count()))
+        }
+    }
 }

@@ -44,6 +44,29 @@ enum Command {
         #[arg(long)]
         set: Option<String>,
     },
+    /// Rust source: the module `kingen_macros::robot!` would generate, formatted, as a file.
+    Rust {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
+        #[arg(long)]
+        what: Option<String>,
+        /// Scalar type: f64 or f32.
+        #[arg(long)]
+        scalar: Option<String>,
+        /// Sine and cosine: fast (kingen's, copied in), std or libm.
+        #[arg(long)]
+        trig: Option<String>,
+        /// Generate code for no_std (math through libm).
+        #[arg(long)]
+        no_std: bool,
+        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become run-time `Params`.
+        #[arg(long)]
+        set: Option<String>,
+        /// Write the module to FILE instead of printing it.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -52,6 +75,17 @@ fn main() -> ExitCode {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
         Command::Eval { robot, q, set } => cli::eval(&robot, &q, set.as_deref()),
+        Command::Rust { robot, what, scalar, trig, no_std, set, output } => cli::rust(
+            &robot,
+            &cli::RustArgs {
+                what: what.as_deref(),
+                scalar: scalar.as_deref(),
+                trig: trig.as_deref(),
+                no_std,
+                set: set.as_deref(),
+                output: output.as_deref(),
+            },
+        ),
     };
     match result {
         Ok(out) => {

@@ -1,6 +1,8 @@
 //! Emitters: text and LaTeX printing of expressions and programs, Rust source.
 
+pub mod module;
 pub mod precedence;
 mod print;
+pub mod rust;
 
 pub use print::{latex, latex_name, text, Notation, Printer};

@@ -1,0 +1,664 @@
+//! What a generated module holds: the table of functions that can be generated, each derived into a [`Kernel`]
+//! (name, argument arrays, output shape, closed forms, straight-line program), and the options of the Rust
+//! emitter ([`RustOptions`]).
+//!
+//! Adding a derivation to the generated code is one row of [`FUNCTIONS`]: a name, a summary and a function that
+//! turns the shared derivations of an arm ([`Derived`]) into a [`Kernel`]. The Rust emitter
+//! ([`crate::emit::rust`]), the LaTeX listing ([`latex`]) and the tests only ever see kernels.
+
+use crate::kinematics::{forward_kinematics, DeriveError, Fk, Transform};
+use crate::robot::{Inertial, Joint, JointKind, Robot};
+use crate::sym::{present, Angle, Expr, Func, Name, Program, TrigPoly, Q};
+use std::cell::OnceCell;
+use std::fmt::Write;
+
+/// The scalar type the generated code computes in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Scalar {
+    /// `f64`.
+    #[default]
+    F64,
+    /// `f32`.
+    F32,
+}
+
+impl Scalar {
+    /// The Rust type name.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Scalar::F64 => "f64",
+            Scalar::F32 => "f32",
+        }
+    }
+}
+
+/// Where the generated code takes sine and cosine from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Trig {
+    /// kingen's branch-free sincos ([`crate::fastmath`]), emitted into the module: no dependency, `no_std`.
+    #[default]
+    Fast,
+    /// `std`'s `sin_cos` (needs `std`).
+    Std,
+    /// `libm::sincos` (the using crate depends on `libm`).
+    Libm,
+}
+
+/// Options of the Rust emitter.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RustOptions {
+    /// `f64` or `f32`.
+    pub scalar: Scalar,
+    /// The sine and cosine backend.
+    pub trig: Trig,
+    /// Only `core` (and `libm` for square roots and arctangents): no `std` method is called.
+    pub no_std: bool,
+    /// Also emit `SOURCE` (the module's formatted source) and `LATEX` (its closed forms) as string constants.
+    pub source_consts: bool,
+}
+
+impl RustOptions {
+    /// A message when the options contradict each other.
+    #[must_use]
+    pub fn conflict(&self) -> Option<String> {
+        (self.no_std && self.trig == Trig::Std)
+            .then(|| "`trig: std` calls std's sin_cos, which a no_std build does not have; use `fast` or `libm`".into())
+    }
+}
+
+/// An argument of a generated function: a fixed-size array of named scalars.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KernelArg {
+    /// The argument's name, such as `q`.
+    pub name: String,
+    /// The array's dimensions (`[6]` for joint values, `[4, 4]` for a pose).
+    pub shape: Vec<usize>,
+    /// The symbol of each element, in row-major order (`q1 .. q6`).
+    pub elements: Vec<Name>,
+}
+
+/// One closed form shown in the documentation and the LaTeX listing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    /// The name in text, such as `n_x` or `J23`.
+    pub name: String,
+    /// The name in LaTeX, such as `n_x` or `J_{23}`.
+    pub latex: String,
+    /// The presented closed form.
+    pub expr: Expr,
+}
+
+/// A function ready for an emitter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Kernel {
+    /// The Rust name, such as `fk`.
+    pub name: String,
+    /// What it computes, one paragraph of Markdown (the first line of its documentation).
+    pub summary: String,
+    /// Its arguments, in order.
+    pub args: Vec<KernelArg>,
+    /// Dimensions of the returned array (`[4, 4]`, `[n, 4, 4]`, `[6, n]`).
+    pub shape: Vec<usize>,
+    /// The closed forms that are not constant, for documentation.
+    pub entries: Vec<Entry>,
+    /// Computes the returned array's elements in row-major order.
+    pub program: Program,
+}
+
+/// Derives a kernel from the derivations of one arm.
+pub type DeriveKernel = fn(&Derived<'_>) -> Result<Kernel, DeriveError>;
+
+/// A function that can be asked for: its name and how it is derived, or why it cannot be yet.
+#[derive(Clone, Copy, Debug)]
+pub struct FunctionInfo {
+    /// The name users write (`fk`, `jacobian`) and the generated function's name.
+    pub name: &'static str,
+    /// One line for help texts.
+    pub summary: &'static str,
+    /// The derivation, or `Err(reason)` while it does not exist.
+    pub derive: Result<DeriveKernel, &'static str>,
+}
+
+/// Every function a generated module can hold, in the order they are emitted.
+pub const FUNCTIONS: &[FunctionInfo] = &[
+    FunctionInfo {
+        name: "fk",
+        summary: "the tool pose, a 4x4 matrix",
+        derive: Ok(fk_kernel),
+    },
+    FunctionInfo {
+        name: "fk_all",
+        summary: "the pose of every link frame 0T1 .. 0Tn",
+        derive: Ok(fk_all_kernel),
+    },
+    FunctionInfo {
+        name: "jacobian",
+        summary: "the 6 x n geometric Jacobian [v; omega] in the base frame",
+        derive: Ok(jacobian_kernel),
+    },
+    FunctionInfo {
+        name: "mass_matrix",
+        summary: "the joint-space mass matrix M(q)",
+        derive: Err(DYNAMICS_MISSING),
+    },
+    FunctionInfo {
+        name: "gravity",
+        summary: "the gravity torques G(q)",
+        derive: Err(DYNAMICS_MISSING),
+    },
+    FunctionInfo {
+        name: "coriolis",
+        summary: "the Coriolis and centrifugal torques V(q, qd)",
+        derive: Err(DYNAMICS_MISSING),
+    },
+    FunctionInfo {
+        name: "inverse_dynamics",
+        summary: "the joint torques tau(q, qd, qdd)",
+        derive: Err(DYNAMICS_MISSING),
+    },
+    FunctionInfo {
+        name: "ik",
+        summary: "closed-form inverse kinematics, every branch",
+        derive: Err("the closed-form inverse kinematics derivation is not available for now"),
+    },
+];
+
+const DYNAMICS_MISSING: &str = "the symbolic dynamics derivation is not available for now";
+
+/// The row of [`FUNCTIONS`] named `name`.
+#[must_use]
+pub fn function(name: &str) -> Option<&'static FunctionInfo> {
+    FUNCTIONS.iter().find(|f| f.name == name)
+}
+
+/// The names of every function in [`FUNCTIONS`] that can be derived today.
+#[must_use]
+pub fn available_functions() -> Vec<&'static str> {
+    FUNCTIONS.iter().filter(|f| f.derive.is_ok()).map(|f| f.name).collect()
+}
+
+/// The derivations of one arm, each computed the first time a kernel asks for it.
+pub struct Derived<'a> {
+    /// The arm.
+    pub robot: &'a Robot,
+    fk: OnceCell<Result<Fk, DeriveError>>,
+}
+
+impl<'a> Derived<'a> {
+    /// Nothing derived yet.
+    #[must_use]
+    pub fn new(robot: &'a Robot) -> Self {
+        Derived {
+            robot,
+            fk: OnceCell::new(),
+        }
+    }
+    /// Forward kinematics.
+    ///
+    /// # Errors
+    /// When a parameter cannot be handled.
+    pub fn fk(&self) -> Result<&Fk, DeriveError> {
+        self.fk
+            .get_or_init(|| forward_kinematics(self.robot))
+            .as_ref()
+            .map_err(Clone::clone)
+    }
+}
+
+/// Derives the kernels named in `names` (in the order of [`FUNCTIONS`], each once).
+///
+/// # Errors
+/// An unknown name, a function whose derivation does not exist yet, or a failed derivation.
+pub fn kernels(robot: &Robot, names: &[&str]) -> Result<Vec<Kernel>, String> {
+    for n in names {
+        match function(n) {
+            None => return Err(unknown_function(n)),
+            Some(FunctionInfo { derive: Err(why), .. }) => return Err(format!("`{n}`: {why}")),
+            Some(_) => {}
+        }
+    }
+    let derived = Derived::new(robot);
+    FUNCTIONS
+        .iter()
+        .filter(|f| names.contains(&f.name))
+        .map(|f| {
+            let derive = f.derive.expect("checked above");
+            derive(&derived).map_err(|e| format!("{}: {e}", robot.name))
+        })
+        .collect()
+}
+
+/// The message for a function name not in [`FUNCTIONS`].
+#[must_use]
+pub fn unknown_function(name: &str) -> String {
+    let all: Vec<&str> = FUNCTIONS.iter().map(|f| f.name).collect();
+    format!("unknown function `{name}`: expected one of {}", all.join(", "))
+}
+
+fn joint_arg(robot: &Robot) -> KernelArg {
+    KernelArg {
+        name: "q".into(),
+        shape: vec![robot.dof()],
+        elements: robot.joint_names(),
+    }
+}
+
+/// A program over the joint values and the doc entries of the non-constant outputs.
+fn kernel(
+    robot: &Robot,
+    name: &str,
+    summary: String,
+    shape: Vec<usize>,
+    outputs: Vec<(String, String, TrigPoly)>,
+) -> Kernel {
+    let presented: Vec<(String, String, Expr)> = outputs
+        .into_iter()
+        .map(|(n, l, p)| (n, l, distribute_fractions(&present(&p))))
+        .collect();
+    let entries = presented
+        .iter()
+        .filter(|(_, _, e)| !matches!(e, Expr::Num(_)))
+        .map(|(n, l, e)| Entry {
+            name: n.clone(),
+            latex: l.clone(),
+            expr: e.clone(),
+        })
+        .collect();
+    let program = Program::build(
+        robot.joint_names(),
+        presented.into_iter().map(|(n, _, e)| (n, e)).collect(),
+    );
+    Kernel {
+        name: name.into(),
+        summary,
+        args: vec![joint_arg(robot)],
+        shape,
+        entries,
+        program,
+    }
+}
+
+/// The 16 entries of a 4x4 transform, row-major, named `n_x .. p_z` (and `r4c1 .. r4c4` for the last row).
+fn matrix_outputs(t: &Transform, prefix: &str, latex_prefix: &str) -> Vec<(String, String, TrigPoly)> {
+    let cols = ["n", "s", "a", "p"];
+    let axes = ["x", "y", "z"];
+    let mut out = Vec::with_capacity(16);
+    for i in 0..4 {
+        for (j, col) in cols.iter().enumerate() {
+            let (n, l) = match axes.get(i) {
+                Some(axis) => (format!("{prefix}{col}_{axis}"), format!("{latex_prefix}{col}_{axis}")),
+                None => (
+                    format!("{prefix}r4c{}", j + 1),
+                    format!("{latex_prefix}r_{{4{}}}", j + 1),
+                ),
+            };
+            out.push((n, l, t.entry(i, j)));
+        }
+    }
+    out
+}
+
+fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let fk = d.fk()?;
+    let n = d.robot.dof();
+    let summary = format!(
+        "Forward kinematics: the tool pose `0T{n}` as a row-major 4x4 matrix `[[n s a p]; [0 0 0 1]]` (base and tool \
+         transforms included)."
+    );
+    Ok(kernel(
+        d.robot,
+        "fk",
+        summary,
+        vec![4, 4],
+        matrix_outputs(&fk.tool, "", ""),
+    ))
+}
+
+fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let fk = d.fk()?;
+    let n = d.robot.dof();
+    let mut outputs = Vec::with_capacity(16 * n);
+    for (k, t) in fk.frames.iter().enumerate() {
+        outputs.extend(matrix_outputs(
+            t,
+            &format!("T{}.", k + 1),
+            &format!("{{}}^{{0}}T_{{{}}}: ", k + 1),
+        ));
+    }
+    let summary = format!(
+        "Every link frame: element `k` is `0T(k+1)`, the pose of frame `k + 1` (`0T1 .. 0T{n}`, base transform \
+         included, tool not), each a row-major 4x4 matrix."
+    );
+    Ok(kernel(d.robot, "fk_all", summary, vec![n, 4, 4], outputs))
+}
+
+/// The geometric Jacobian from the joint axes and the tool origin: column `i` is `[z x (p - o); z]` for a
+/// revolute joint, `[z; 0]` for a prismatic one (the same construction as `numeric::jacobian`).
+fn geometric_jacobian(fk: &Fk) -> Vec<[TrigPoly; 6]> {
+    let p = &fk.tool.p;
+    fk.joints
+        .iter()
+        .map(|j| {
+            let z = &j.axis;
+            match j.kind {
+                JointKind::Revolute => {
+                    let r: [TrigPoly; 3] = std::array::from_fn(|k| &p[k] - &j.origin[k]);
+                    let cross = |a: usize, b: usize| &(&z[a] * &r[b]) - &(&z[b] * &r[a]);
+                    [
+                        cross(1, 2),
+                        cross(2, 0),
+                        cross(0, 1),
+                        z[0].clone(),
+                        z[1].clone(),
+                        z[2].clone(),
+                    ]
+                }
+                JointKind::Prismatic => [
+                    z[0].clone(),
+                    z[1].clone(),
+                    z[2].clone(),
+                    TrigPoly::zero(),
+                    TrigPoly::zero(),
+                    TrigPoly::zero(),
+                ],
+            }
+        })
+        .collect()
+}
+
+fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let fk = d.fk()?;
+    let n = d.robot.dof();
+    let columns = geometric_jacobian(fk);
+    let sep = if n > 9 { "," } else { "" };
+    let mut outputs = Vec::with_capacity(6 * n);
+    for row in 0..6 {
+        for (col, c) in columns.iter().enumerate() {
+            let (r, k) = (row + 1, col + 1);
+            outputs.push((format!("J{r}{sep}{k}"), format!("J_{{{r}{sep}{k}}}"), c[row].clone()));
+        }
+    }
+    let summary = format!(
+        "The geometric Jacobian, 6 x {n}: rows `[v; omega]`, the linear velocity of the tool origin and the angular \
+         velocity, in the base frame; column `i` is `[z x (p - o); z]` for a revolute joint, `[z; 0]` for a \
+         prismatic one."
+    );
+    Ok(kernel(d.robot, "jacobian", summary, vec![6, n], outputs))
+}
+
+/// Pushes fractional factors into the sums they multiply, `1/20000*(8636*c2 + 406*c23) -> 0.4318*c2 + 0.0203*c23`
+/// (exact): factoring pulls the content of a sum out, which with decimal geometry gives a tiny common fraction
+/// in front of large integers; this gives back the arm's own numbers.
+#[must_use]
+pub fn distribute_fractions(e: &Expr) -> Expr {
+    let map = |x: &Expr| distribute_fractions(x);
+    match e {
+        Expr::Mul(fs) => {
+            let fs: Vec<Expr> = fs.iter().map(map).collect();
+            match fs.first() {
+                Some(Expr::Num(c))
+                    if !c.is_integer() && fs[1..].iter().any(|f| matches!(f, Expr::Add(_)) && has_integer(f)) =>
+                {
+                    scale(&Expr::mul(fs[1..].to_vec()), c)
+                }
+                _ => Expr::mul(fs),
+            }
+        }
+        Expr::Add(xs) => Expr::add(xs.iter().map(map).collect()),
+        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(map).collect()),
+        Expr::Neg(x) => Expr::neg(map(x)),
+        Expr::Pow(x, k) => Expr::pow(map(x), *k),
+        Expr::Div(a, b) => Expr::div(map(a), map(b)),
+        leaf => leaf.clone(),
+    }
+}
+
+/// True when an integer coefficient other than 1 occurs in `e` (what a pulled-out fraction leaves behind).
+fn has_integer(e: &Expr) -> bool {
+    let mut found = false;
+    e.visit(&mut |x| found |= matches!(x, Expr::Num(q) if q.is_integer() && !q.is_one()));
+    found
+}
+
+/// `c * e`, with `c` multiplied into a leading number or pushed into the first sum of a product.
+fn scale(e: &Expr, c: &Q) -> Expr {
+    match e {
+        Expr::Num(k) => Expr::Num(k.clone() * c.clone()),
+        Expr::Add(ts) => Expr::add(ts.iter().map(|t| scale(t, c)).collect()),
+        Expr::Neg(x) => Expr::neg(scale(x, c)),
+        Expr::Mul(fs) => {
+            let mut fs = fs.clone();
+            if let Some(Expr::Num(k)) = fs.first() {
+                let k = k.clone() * c.clone();
+                fs[0] = Expr::Num(k);
+                return distribute_fractions(&Expr::mul(fs));
+            }
+            match fs.iter().position(|f| matches!(f, Expr::Add(_))) {
+                Some(i) => {
+                    fs[i] = scale(&fs[i], c);
+                    Expr::mul(fs)
+                }
+                None => Expr::mul([vec![Expr::Num(c.clone())], fs].concat()),
+            }
+        }
+        other => Expr::mul(vec![Expr::Num(c.clone()), other.clone()]),
+    }
+}
+
+/// `e` with every number that has a short exact decimal form shown in it (`0.4318` rather than `2159/5000`),
+/// for documentation only: the numbers become display-only names.
+#[must_use]
+pub fn decimal_display(e: &Expr) -> Expr {
+    let map = |x: &Expr| decimal_display(x);
+    match e {
+        Expr::Num(q) if !q.is_integer() => match decimal(&q.abs()) {
+            Some(text) if text.len() < crate::sym::name::MAX_NAME_LEN => {
+                let shown = Expr::Sym(Name::raw(&format!("#{text}")));
+                if q.is_negative() {
+                    Expr::Neg(Box::new(shown))
+                } else {
+                    shown
+                }
+            }
+            _ => e.clone(),
+        },
+        Expr::Add(xs) => Expr::Add(xs.iter().map(map).collect()),
+        Expr::Mul(xs) => Expr::Mul(xs.iter().map(map).collect()),
+        Expr::Call(f, xs) => Expr::Call(*f, xs.iter().map(map).collect()),
+        Expr::Neg(x) => Expr::Neg(Box::new(map(x))),
+        Expr::Pow(x, k) => Expr::Pow(Box::new(map(x)), *k),
+        Expr::Div(a, b) => Expr::Div(Box::new(map(a)), Box::new(map(b))),
+        leaf => leaf.clone(),
+    }
+}
+
+/// The exact decimal expansion of a positive rational whose denominator is `2^a 5^b`.
+fn decimal(q: &Q) -> Option<String> {
+    use num_bigint::BigInt;
+    let (_, mut d) = q.parts();
+    let (two, five) = (BigInt::from(2), BigInt::from(5));
+    let zero = BigInt::from(0);
+    let (mut twos, mut fives) = (0u32, 0u32);
+    while &d % &two == zero {
+        d /= &two;
+        twos += 1;
+    }
+    while &d % &five == zero {
+        d /= &five;
+        fives += 1;
+    }
+    if d != BigInt::from(1) {
+        return None;
+    }
+    let digits = twos.max(fives);
+    let scaled = q.clone() * Q::from(10).pow(i32::try_from(digits).ok()?);
+    let (num, _) = scaled.parts();
+    let s = num.to_string();
+    let width = digits as usize;
+    let padded = format!("{s:0>w$}", w = width + 1);
+    let (int, frac) = padded.split_at(padded.len() - width);
+    Some(format!("{int}.{frac}"))
+}
+
+/// The closed forms of every kernel as LaTeX: one `aligned` block per function, for lecture notes.
+#[must_use]
+pub fn latex(robot: &Robot, kernels: &[Kernel]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "% {}: closed forms generated by kingen", robot.name);
+    for k in kernels {
+        let _ = writeln!(out, "% {} ({})", k.name, k.program.op_count());
+        out.push_str("\\begin{aligned}\n");
+        for (i, e) in k.entries.iter().enumerate() {
+            let end = if i + 1 < k.entries.len() { " \\\\" } else { "" };
+            let _ = writeln!(out, "  {} &= {}{end}", e.latex, super::latex(&decimal_display(&e.expr)));
+        }
+        out.push_str("\\end{aligned}\n");
+    }
+    out
+}
+
+/// The robot with the parameters in `values` replaced by their values (numbers or expressions), everywhere:
+/// the table, the fixed transforms, gravity and the inertial data. The parameters left are those
+/// [`Robot::parameters`] still lists; generated code takes them at run time.
+#[must_use]
+pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
+    let f = |n: Name| values.iter().find(|(m, _)| *m == n).map(|(_, v)| v.clone());
+    let s = |e: &Expr| substitute(e, &f);
+    let joint = |j: &Joint| Joint {
+        kind: j.kind,
+        a: s(&j.a),
+        alpha: s(&j.alpha),
+        d: s(&j.d),
+        theta: s(&j.theta),
+        offset: s(&j.offset),
+        inertial: j.inertial.as_ref().map(|i| Inertial {
+            mass: s(&i.mass),
+            com: std::array::from_fn(|k| s(&i.com[k])),
+            inertia: std::array::from_fn(|k| s(&i.inertia[k])),
+        }),
+    };
+    let matrix = |m: &Option<[[Expr; 4]; 4]>| {
+        m.as_ref()
+            .map(|m| std::array::from_fn(|i| std::array::from_fn(|k| s(&m[i][k]))))
+    };
+    Robot {
+        name: robot.name.clone(),
+        description: robot.description.clone(),
+        convention: robot.convention,
+        joints: robot.joints.iter().map(joint).collect(),
+        gravity: std::array::from_fn(|k| s(&robot.gravity[k])),
+        base: matrix(&robot.base),
+        tool: matrix(&robot.tool),
+    }
+}
+
+/// Replaces symbols; an angle atom that mentions a replaced symbol becomes a `cos`/`sin` call of the sum.
+fn substitute(e: &Expr, f: &dyn Fn(Name) -> Option<Expr>) -> Expr {
+    let map = |x: &Expr| substitute(x, f);
+    let angle = |func: Func, a: &Angle, orig: &Expr| {
+        if a.terms().iter().all(|(n, _)| f(*n).is_none()) {
+            return orig.clone();
+        }
+        let sum = Expr::add(
+            a.terms()
+                .iter()
+                .map(|(n, k)| Expr::mul(vec![Expr::int(*k), f(*n).unwrap_or(Expr::Sym(*n))]))
+                .collect(),
+        );
+        Expr::call(func, vec![sum])
+    };
+    match e {
+        Expr::Sym(n) => f(*n).unwrap_or_else(|| e.clone()),
+        Expr::Cos(a) => angle(Func::Cos, a, e),
+        Expr::Sin(a) => angle(Func::Sin, a, e),
+        Expr::Add(xs) => Expr::add(xs.iter().map(map).collect()),
+        Expr::Mul(xs) => Expr::mul(xs.iter().map(map).collect()),
+        Expr::Call(g, xs) => Expr::call(*g, xs.iter().map(map).collect()),
+        Expr::Neg(x) => Expr::neg(map(x)),
+        Expr::Pow(x, k) => Expr::pow(map(x), *k),
+        Expr::Div(a, b) => Expr::div(map(a), map(b)),
+        leaf => leaf.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::builtin;
+
+    #[test]
+    fn fractions_are_pushed_into_sums_exactly() {
+        let p = |s: &str| crate::sym::parse(s).unwrap();
+        let num = |a, b| Expr::Num(Q::new(a, b));
+        let e = Expr::add(vec![
+            Expr::mul(vec![num(1, 20000), p("c1"), p("8636*c2 + 406*c23")]),
+            Expr::neg(Expr::mul(vec![num(3, 2), p("a + b")])),
+            Expr::mul(vec![num(1, 2), p("2*a + b")]),
+        ]);
+        let d = distribute_fractions(&e);
+        assert_eq!(d.to_trig().unwrap(), e.to_trig().unwrap());
+        assert_eq!(
+            crate::emit::text(&decimal_display(&d)),
+            "c1*(0.4318*c2 + 0.0203*c23) - 1.5*(a + b) + a + 0.5*b"
+        );
+    }
+
+    #[test]
+    fn decimals_are_exact() {
+        assert_eq!(decimal(&Q::new(2159, 5000)).as_deref(), Some("0.4318"));
+        assert_eq!(decimal(&Q::new(3, 2)).as_deref(), Some("1.5"));
+        assert_eq!(decimal(&Q::new(1, 3)), None);
+        assert_eq!(decimal(&Q::new(1, 400)).as_deref(), Some("0.0025"));
+    }
+
+    #[test]
+    fn binding_leaves_only_the_unbound_parameters() {
+        let r = builtin("puma560").unwrap();
+        let bound = bind(&r, &[(Name::new("a2").unwrap(), Expr::Num(Q::new(2159, 5000)))]);
+        let left: Vec<String> = bound.parameters().iter().map(ToString::to_string).collect();
+        assert_eq!(left, ["a3", "d2", "d4", "d6"]);
+    }
+
+    #[test]
+    fn the_table_names_every_function_once_and_ik_is_not_available() {
+        let mut names: Vec<&str> = FUNCTIONS.iter().map(|f| f.name).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), FUNCTIONS.len());
+        let r = builtin("planar2r").unwrap();
+        assert!(kernels(&r, &["ik"]).unwrap_err().contains("not available"));
+        assert!(kernels(&r, &["fkk"]).unwrap_err().contains("unknown function `fkk`"));
+    }
+
+    #[test]
+    fn kernels_evaluate_to_the_numeric_path() {
+        let r = builtin("rrp").unwrap();
+        let ks = kernels(&r, &["jacobian", "fk"]).unwrap();
+        assert_eq!(
+            ks.iter().map(|k| k.name.as_str()).collect::<Vec<_>>(),
+            ["fk", "jacobian"]
+        );
+        let values = |n: Name| match n.as_str() {
+            "L1" => Some(0.7),
+            "L2" => Some(0.4),
+            "L3" => Some(0.2),
+            "q1" => Some(0.3),
+            "q2" => Some(-1.2),
+            "q3" => Some(0.25),
+            _ => None,
+        };
+        let num = r.numeric(&values).unwrap();
+        let q = [0.3, -1.2, 0.25];
+        let t = crate::numeric::fk(&num, &q);
+        let fk = ks[0].program.eval(&values).unwrap();
+        for (k, v) in fk.iter().enumerate() {
+            assert!((v - t[(k / 4, k % 4)]).abs() < 1e-12, "fk[{k}]");
+        }
+        let j = crate::numeric::jacobian(&num, &q, crate::numeric::JacobianFrame::Base);
+        let jac = ks[1].program.eval(&values).unwrap();
+        for (k, v) in jac.iter().enumerate() {
+            assert!((v - j[(k / 3, k % 3)]).abs() < 1e-12, "J[{k}]");
+        }
+    }
+}
