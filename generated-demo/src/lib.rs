@@ -1,1 +1,85 @@
-//! Kernels generated at compile time by `kingen-macros`.
+//! Kernels generated at compile time by `kingen-macros` for several arms: the demo, and what the tests compare
+//! with kingen's numeric path and the benchmarks time against it.
+//!
+//! Each module is one `kingen_macros::robot!` call: from a robot file with numeric geometry (`puma560`,
+//! `stanford`), from an inline table (`planar3r` with named constants, `scara` in DH columns), a modified-DH arm
+//! with a prismatic joint and its parameters left symbolic (`rrp`, which takes a `Params`), an `f32` build and a
+//! build on std's `sin_cos` for comparison. The `no_std` build is the crate in `no-std/`.
+#![warn(missing_docs)]
+
+kingen_macros::robot! {
+    /// The PUMA 560 with its usual geometry (metres): the lecture's 6R arm.
+    pub mod puma560 {
+        file: "../kingen/robots/puma560.toml",
+        params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
+        description: "PUMA 560 (standard DH), a2 = 0.4318, a3 = 0.0203, d2 = 0.15005, d4 = 0.4318, d6 = 0.05625",
+        source: true,
+    }
+}
+
+kingen_macros::robot! {
+    /// The PUMA 560 in `f32`.
+    pub mod puma560_f32 {
+        file: "../kingen/robots/puma560.toml",
+        params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
+        scalar: f32,
+        source: true,
+    }
+}
+
+kingen_macros::robot! {
+    /// The PUMA 560 on std's `sin_cos`, to measure what the fast sincos saves.
+    pub mod puma560_std_trig {
+        file: "../kingen/robots/puma560.toml",
+        params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
+        functions: [fk, jacobian],
+        trig: std,
+    }
+}
+
+kingen_macros::robot! {
+    /// The Stanford arm (RRPRRR).
+    pub mod stanford {
+        file: "../kingen/robots/stanford.toml",
+        params: { d2: 0.154, d6: 0.263 },
+        description: "Stanford arm, RRPRRR (standard DH after Spong), d2 = 0.154, d6 = 0.263",
+        source: true,
+    }
+}
+
+kingen_macros::robot! {
+    /// A planar three-link arm, its link lengths as named constants.
+    pub mod planar3r {
+        convention: standard,
+        joints: [
+            revolute { a: L1 },
+            revolute { a: L2 },
+            revolute { a: L3 },
+        ],
+        params: { L1: 0.5, L2: 0.4, L3: 0.25 },
+        source: true,
+    }
+}
+
+kingen_macros::robot! {
+    /// A SCARA (RRPR), written as DH columns.
+    pub mod scara {
+        convention: standard,
+        joints: [
+            //         a      alpha  d     theta
+            revolute(  0.35,  0,     0.4,  0),
+            revolute(  0.3,   pi,    0,    0),
+            prismatic( 0,     0,     0,    0),
+            revolute(  0,     0,     0.1,  0),
+        ],
+        source: true,
+    }
+}
+
+kingen_macros::robot! {
+    /// The lecture's RRP arm in the modified convention, lengths `L1 L2 L3` given at run time.
+    pub mod rrp {
+        file: "../kingen/robots/rrp.toml",
+        source: true,
+    }
+}

@@ -1,0 +1,290 @@
+//! Every generated function equals kingen's numeric path (nalgebra) on 10,000 seeded random inputs: within
+//! 1e-12 in `f64`, 1e-4 in `f32`. The references are built from kingen's robot files with the same values the
+//! demo gives, independently of the macro's parsing (so the inline tables are checked against the files too),
+//! and the generated `DH` consts are checked against them.
+
+use generated_demo::{planar3r, puma560, puma560_f32, puma560_std_trig, rrp, scara, stanford};
+use generated_demo_no_std as no_std;
+use kingen::numeric::{self, JacobianFrame, NumRobot};
+use kingen::robot::{builtin, JointKind};
+use kingen::sym::Name;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+const SAMPLES: usize = 10_000;
+
+fn reference(name: &str, values: &[(&str, f64)]) -> NumRobot {
+    let r = builtin(name).unwrap();
+    r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n.as_str()).map(|(_, v)| *v))
+        .unwrap()
+}
+
+const PUMA: &[(&str, f64)] = &[
+    ("a2", 0.4318),
+    ("a3", 0.0203),
+    ("d2", 0.15005),
+    ("d4", 0.4318),
+    ("d6", 0.05625),
+];
+
+fn random_q<const N: usize>(rng: &mut ChaCha8Rng, num: &NumRobot) -> [f64; N] {
+    std::array::from_fn(|i| match num.joints[i].kind {
+        JointKind::Revolute => rng.gen_range(-std::f64::consts::PI..std::f64::consts::PI),
+        JointKind::Prismatic => rng.gen_range(-0.5..0.5),
+    })
+}
+
+fn close(what: &str, got: f64, want: f64, tol: f64, q: &[f64]) {
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: generated {got} vs numeric {want} (|diff| {:e}) at q = {q:?}",
+        (got - want).abs()
+    );
+}
+
+/// fk, fk_all and jacobian of one f64 arm against the numeric path.
+macro_rules! check_arm {
+    ($m:ident, $num:expr, $seed:expr $(, $p:expr)?) => {{
+        let num: NumRobot = $num;
+        let mut rng = ChaCha8Rng::seed_from_u64($seed);
+        for _ in 0..SAMPLES {
+            let q: [f64; $m::DOF] = random_q(&mut rng, &num);
+            let t = $m::fk(&q $(, $p)?);
+            let r = numeric::fk(&num, &q);
+            for i in 0..4 {
+                for j in 0..4 {
+                    close(&format!("{} fk[{i}][{j}]", stringify!($m)), t[i][j], r[(i, j)], 1e-12, &q);
+                }
+            }
+            let all = $m::fk_all(&q $(, $p)?);
+            for (k, frame) in numeric::fk_all(&num, &q).iter().enumerate() {
+                for i in 0..4 {
+                    for j in 0..4 {
+                        close(&format!("{} fk_all[{k}][{i}][{j}]", stringify!($m)), all[k][i][j], frame[(i, j)], 1e-12, &q);
+                    }
+                }
+            }
+            let jac = $m::jacobian(&q $(, $p)?);
+            let r = numeric::jacobian(&num, &q, JacobianFrame::Base);
+            for i in 0..6 {
+                for j in 0..$m::DOF {
+                    close(&format!("{} jacobian[{i}][{j}]", stringify!($m)), jac[i][j], r[(i, j)], 1e-12, &q);
+                }
+            }
+        }
+    }};
+}
+
+/// The generated DH table holds the reference's numbers.
+macro_rules! check_table {
+    ($m:ident, $num:expr) => {{
+        let num: NumRobot = $num;
+        assert_eq!($m::DH.len(), num.dof());
+        for (row, j) in $m::DH.iter().zip(&num.joints) {
+            let kind = match row.kind {
+                $m::JointKind::Revolute => JointKind::Revolute,
+                $m::JointKind::Prismatic => JointKind::Prismatic,
+            };
+            assert_eq!(kind, j.kind);
+            for (got, want) in [
+                (row.a, j.a),
+                (row.alpha, j.alpha),
+                (row.d, j.d),
+                (row.theta, j.theta),
+                (row.offset, j.offset),
+            ] {
+                assert!(
+                    (f64::from(got) - want).abs() < 1e-6,
+                    "{} DH {row:?} vs {j:?}",
+                    stringify!($m)
+                );
+            }
+        }
+    }};
+}
+
+#[test]
+fn puma560() {
+    check_table!(puma560, reference("puma560", PUMA));
+    check_arm!(puma560, reference("puma560", PUMA), 1);
+}
+
+#[test]
+fn stanford() {
+    let values = [("d2", 0.154), ("d6", 0.263)];
+    check_table!(stanford, reference("stanford", &values));
+    check_arm!(stanford, reference("stanford", &values), 2);
+}
+
+#[test]
+fn planar3r_inline_table_equals_the_robot_file() {
+    let values = [("L1", 0.5), ("L2", 0.4), ("L3", 0.25)];
+    check_table!(planar3r, reference("planar3r", &values));
+    check_arm!(planar3r, reference("planar3r", &values), 3);
+}
+
+#[test]
+fn scara_dh_columns_equal_the_robot_file() {
+    let values = [("a1", 0.35), ("a2", 0.3), ("d1", 0.4), ("d4", 0.1)];
+    check_table!(scara, reference("scara", &values));
+    check_arm!(scara, reference("scara", &values), 4);
+}
+
+#[test]
+fn rrp_modified_dh_with_run_time_parameters() {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..20 {
+        let p = rrp::Params {
+            L1: rng.gen_range(0.1..1.0),
+            L2: rng.gen_range(0.1..1.0),
+            L3: rng.gen_range(0.1..1.0),
+        };
+        let num = reference("rrp", &[("L1", p.L1), ("L2", p.L2), ("L3", p.L3)]);
+        let dh = rrp::dh(&p);
+        assert_eq!(dh[1].a, p.L1);
+        assert_eq!(dh[2].kind, rrp::JointKind::Prismatic);
+        assert_eq!(rrp::CONVENTION, rrp::Convention::Modified);
+        let mut q_rng = ChaCha8Rng::seed_from_u64(rng.gen());
+        for _ in 0..SAMPLES / 20 {
+            let q: [f64; 3] = random_q(&mut q_rng, &num);
+            let t = rrp::fk(&q, &p);
+            let r = numeric::fk(&num, &q);
+            let jac = rrp::jacobian(&q, &p);
+            let rj = numeric::jacobian(&num, &q, JacobianFrame::Base);
+            for i in 0..4 {
+                for j in 0..4 {
+                    close(&format!("rrp fk[{i}][{j}]"), t[i][j], r[(i, j)], 1e-12, &q);
+                }
+            }
+            for i in 0..6 {
+                for j in 0..3 {
+                    close(&format!("rrp jacobian[{i}][{j}]"), jac[i][j], rj[(i, j)], 1e-12, &q);
+                }
+            }
+            let all = rrp::fk_all(&q, &p);
+            for (k, frame) in numeric::fk_all(&num, &q).iter().enumerate() {
+                for i in 0..4 {
+                    for j in 0..4 {
+                        close(
+                            &format!("rrp fk_all[{k}][{i}][{j}]"),
+                            all[k][i][j],
+                            frame[(i, j)],
+                            1e-12,
+                            &q,
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn puma560_on_std_trig() {
+    let num = reference("puma560", PUMA);
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    for _ in 0..SAMPLES {
+        let q: [f64; 6] = random_q(&mut rng, &num);
+        let (t, r) = (puma560_std_trig::fk(&q), numeric::fk(&num, &q));
+        let (jac, rj) = (
+            puma560_std_trig::jacobian(&q),
+            numeric::jacobian(&num, &q, JacobianFrame::Base),
+        );
+        for i in 0..4 {
+            for j in 0..4 {
+                close("std-trig fk", t[i][j], r[(i, j)], 1e-12, &q);
+            }
+        }
+        for i in 0..6 {
+            for j in 0..6 {
+                close("std-trig jacobian", jac[i][j], rj[(i, j)], 1e-12, &q);
+            }
+        }
+    }
+}
+
+/// `f32` kernels (fast sincos, and libm's in the no_std crate) within 1e-4 of the `f64` numeric path.
+fn check_f32(
+    name: &str,
+    seed: u64,
+    fk: fn(&[f32; 6]) -> [[f32; 4]; 4],
+    fk_all: Option<fn(&[f32; 6]) -> [[[f32; 4]; 4]; 6]>,
+    jacobian: fn(&[f32; 6]) -> [[f32; 6]; 6],
+) {
+    let num = reference("puma560", PUMA);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    for _ in 0..SAMPLES {
+        let q64: [f64; 6] = random_q(&mut rng, &num);
+        let q = q64.map(|x| x as f32);
+        // compare at the f32 input actually used
+        let q64 = q.map(f64::from);
+        let (t, r) = (fk(&q), numeric::fk(&num, &q64));
+        let (jac, rj) = (jacobian(&q), numeric::jacobian(&num, &q64, JacobianFrame::Base));
+        for i in 0..4 {
+            for j in 0..4 {
+                close(&format!("{name} fk"), f64::from(t[i][j]), r[(i, j)], 1e-4, &q64);
+            }
+        }
+        for i in 0..6 {
+            for j in 0..6 {
+                close(
+                    &format!("{name} jacobian"),
+                    f64::from(jac[i][j]),
+                    rj[(i, j)],
+                    1e-4,
+                    &q64,
+                );
+            }
+        }
+        if let Some(fk_all) = fk_all {
+            let all = fk_all(&q);
+            for (k, frame) in numeric::fk_all(&num, &q64).iter().enumerate() {
+                for i in 0..4 {
+                    for j in 0..4 {
+                        close(
+                            &format!("{name} fk_all"),
+                            f64::from(all[k][i][j]),
+                            frame[(i, j)],
+                            1e-4,
+                            &q64,
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn puma560_f32() {
+    check_table!(puma560_f32, reference("puma560", PUMA));
+    check_f32(
+        "f32",
+        7,
+        puma560_f32::fk,
+        Some(puma560_f32::fk_all),
+        puma560_f32::jacobian,
+    );
+}
+
+#[test]
+fn no_std_builds() {
+    check_f32(
+        "no_std libm f32",
+        8,
+        no_std::puma560_libm_f32::fk,
+        Some(no_std::puma560_libm_f32::fk_all),
+        no_std::puma560_libm_f32::jacobian,
+    );
+    let num = reference("puma560", PUMA);
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    for _ in 0..SAMPLES {
+        let q: [f64; 6] = random_q(&mut rng, &num);
+        let (t, r) = (no_std::puma560::fk(&q), numeric::fk(&num, &q));
+        for i in 0..4 {
+            for j in 0..4 {
+                close("no_std fk", t[i][j], r[(i, j)], 1e-12, &q);
+            }
+        }
+    }
+}
