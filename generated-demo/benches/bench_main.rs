@@ -1,4 +1,7 @@
 use criterion::{criterion_group, criterion_main};
 
-criterion_group!(benches);
+mod groups;
+mod inputs;
+
+criterion_group!(benches, groups::fk, groups::fk_all, groups::jacobian);
 criterion_main!(benches);

@@ -227,7 +227,7 @@ fn table_items(robot: &Robot, opts: &RustOptions, params: &[Name]) -> Result<Tok
         return Ok(out);
     }
     let fields: Vec<Ident> = params.iter().map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
-    let docs: Vec<String> = params.iter().map(|p| format!("`{p}`")).collect();
+    let docs: Vec<String> = params.iter().map(|p| format!(" The parameter `{p}`.")).collect();
     let used: Vec<Ident> = params
         .iter()
         .filter(|p| symbolic.contains(*p))
