@@ -52,8 +52,9 @@ kingen_macros::robot! {
     pub mod planar3r {
         convention: standard,
         joints: [
-            revolute { a: L1 },
-            revolute { a: L2 },
+            // inertial data is read (for the dynamics, once derived) and does not change the kinematics
+            revolute { a: L1, mass: 2.0, com: [-L1 / 2, 0, 0], inertia: [0.001, 0.04, 0.04, 0, 0, 0] },
+            revolute { a: L2, mass: 1.5, com: [-L2 / 2, 0, 0], inertia: [0.001, 0.02, 0.02, 0, 0, 0] },
             revolute { a: L3 },
         ],
         params: { L1: 0.5, L2: 0.4, L3: 0.25 },
