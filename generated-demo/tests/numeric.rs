@@ -15,17 +15,10 @@ const SAMPLES: usize = 10_000;
 
 fn reference(name: &str, values: &[(&str, f64)]) -> NumRobot {
     let r = builtin(name).unwrap();
-    r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n.as_str()).map(|(_, v)| *v))
-        .unwrap()
+    r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n.as_str()).map(|(_, v)| *v)).unwrap()
 }
 
-const PUMA: &[(&str, f64)] = &[
-    ("a2", 0.4318),
-    ("a3", 0.0203),
-    ("d2", 0.15005),
-    ("d4", 0.4318),
-    ("d6", 0.05625),
-];
+const PUMA: &[(&str, f64)] = &[("a2", 0.4318), ("a3", 0.0203), ("d2", 0.15005), ("d4", 0.4318), ("d6", 0.05625)];
 
 fn random_q<const N: usize>(rng: &mut ChaCha8Rng, num: &NumRobot) -> [f64; N] {
     std::array::from_fn(|i| match num.joints[i].kind {
@@ -86,18 +79,10 @@ macro_rules! check_table {
                 $m::JointKind::Prismatic => JointKind::Prismatic,
             };
             assert_eq!(kind, j.kind);
-            for (got, want) in [
-                (row.a, j.a),
-                (row.alpha, j.alpha),
-                (row.d, j.d),
-                (row.theta, j.theta),
-                (row.offset, j.offset),
-            ] {
-                assert!(
-                    (f64::from(got) - want).abs() < 1e-6,
-                    "{} DH {row:?} vs {j:?}",
-                    stringify!($m)
-                );
+            for (got, want) in
+                [(row.a, j.a), (row.alpha, j.alpha), (row.d, j.d), (row.theta, j.theta), (row.offset, j.offset)]
+            {
+                assert!((f64::from(got) - want).abs() < 1e-6, "{} DH {row:?} vs {j:?}", stringify!($m));
             }
         }
     }};
@@ -134,11 +119,7 @@ fn scara_dh_columns_equal_the_robot_file() {
 fn rrp_modified_dh_with_run_time_parameters() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for _ in 0..20 {
-        let p = rrp::Params {
-            L1: rng.gen_range(0.1..1.0),
-            L2: rng.gen_range(0.1..1.0),
-            L3: rng.gen_range(0.1..1.0),
-        };
+        let p = rrp::Params { L1: rng.gen_range(0.1..1.0), L2: rng.gen_range(0.1..1.0), L3: rng.gen_range(0.1..1.0) };
         let num = reference("rrp", &[("L1", p.L1), ("L2", p.L2), ("L3", p.L3)]);
         let dh = rrp::dh(&p);
         assert_eq!(dh[1].a, p.L1);
@@ -165,13 +146,7 @@ fn rrp_modified_dh_with_run_time_parameters() {
             for (k, frame) in numeric::fk_all(&num, &q).iter().enumerate() {
                 for i in 0..4 {
                     for j in 0..4 {
-                        close(
-                            &format!("rrp fk_all[{k}][{i}][{j}]"),
-                            all[k][i][j],
-                            frame[(i, j)],
-                            1e-12,
-                            &q,
-                        );
+                        close(&format!("rrp fk_all[{k}][{i}][{j}]"), all[k][i][j], frame[(i, j)], 1e-12, &q);
                     }
                 }
             }
@@ -186,10 +161,7 @@ fn puma560_on_std_trig() {
     for _ in 0..SAMPLES {
         let q: [f64; 6] = random_q(&mut rng, &num);
         let (t, r) = (puma560_std_trig::fk(&q), numeric::fk(&num, &q));
-        let (jac, rj) = (
-            puma560_std_trig::jacobian(&q),
-            numeric::jacobian(&num, &q, JacobianFrame::Base),
-        );
+        let (jac, rj) = (puma560_std_trig::jacobian(&q), numeric::jacobian(&num, &q, JacobianFrame::Base));
         for i in 0..4 {
             for j in 0..4 {
                 close("std-trig fk", t[i][j], r[(i, j)], 1e-12, &q);
@@ -227,13 +199,7 @@ fn check_f32(
         }
         for i in 0..6 {
             for j in 0..6 {
-                close(
-                    &format!("{name} jacobian"),
-                    f64::from(jac[i][j]),
-                    rj[(i, j)],
-                    1e-4,
-                    &q64,
-                );
+                close(&format!("{name} jacobian"), f64::from(jac[i][j]), rj[(i, j)], 1e-4, &q64);
             }
         }
         if let Some(fk_all) = fk_all {
@@ -241,13 +207,7 @@ fn check_f32(
             for (k, frame) in numeric::fk_all(&num, &q64).iter().enumerate() {
                 for i in 0..4 {
                     for j in 0..4 {
-                        close(
-                            &format!("{name} fk_all"),
-                            f64::from(all[k][i][j]),
-                            frame[(i, j)],
-                            1e-4,
-                            &q64,
-                        );
+                        close(&format!("{name} fk_all"), f64::from(all[k][i][j]), frame[(i, j)], 1e-4, &q64);
                     }
                 }
             }
@@ -258,13 +218,7 @@ fn check_f32(
 #[test]
 fn puma560_f32() {
     check_table!(puma560_f32, reference("puma560", PUMA));
-    check_f32(
-        "f32",
-        7,
-        puma560_f32::fk,
-        Some(puma560_f32::fk_all),
-        puma560_f32::jacobian,
-    );
+    check_f32("f32", 7, puma560_f32::fk, Some(puma560_f32::fk_all), puma560_f32::jacobian);
 }
 
 #[test]

@@ -34,7 +34,10 @@ fn bodies_are_straight_line() {
         assert!(code.iter().any(|l| l.contains("pub fn fk(")), "{name}: no fk");
         for line in &code {
             let padded = format!(" {} ", line.trim());
-            for banned in [" if ", " else ", " match ", " loop ", " while ", " for ", "panic!", "unwrap(", "expect(", "Vec", "Box", "unsafe"] {
+            for banned in [
+                " if ", " else ", " match ", " loop ", " while ", " for ", "panic!", "unwrap(", "expect(", "Vec",
+                "Box", "unsafe",
+            ] {
                 assert!(!padded.contains(banned), "{name}: `{banned}` in `{line}`");
             }
         }
@@ -46,7 +49,11 @@ fn bodies_are_straight_line() {
 fn kingen_rust_prints_what_the_macro_generates() {
     let printed = kingen::cli::rust("rrp", &kingen::cli::RustArgs::default()).unwrap();
     assert_eq!(printed, rrp::SOURCE);
-    let args = kingen::cli::RustArgs { scalar: Some("f32"), set: Some("a2=0.4318,a3=0.0203,d2=0.15005,d4=0.4318,d6=0.05625"), ..Default::default() };
+    let args = kingen::cli::RustArgs {
+        scalar: Some("f32"),
+        set: Some("a2=0.4318,a3=0.0203,d2=0.15005,d4=0.4318,d6=0.05625"),
+        ..Default::default()
+    };
     let printed = kingen::cli::rust("puma560", &args).unwrap();
     assert_eq!(printed, puma560_f32::SOURCE);
 }

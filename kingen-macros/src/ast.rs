@@ -60,12 +60,7 @@ impl Parse for RobotInput {
             }
             options.push(RawOption { key, value });
         }
-        Ok(RobotInput {
-            attrs,
-            vis,
-            ident,
-            options,
-        })
+        Ok(RobotInput { attrs, vis, ident, options })
     }
 }
 
@@ -77,12 +72,7 @@ pub fn list(tokens: &TokenStream, what: &str) -> syn::Result<Vec<TokenStream>> {
     let mut iter = tokens.clone().into_iter();
     let group = match (iter.next(), iter.next()) {
         (Some(TokenTree::Group(g)), None) if g.delimiter() == Delimiter::Bracket => g,
-        _ => {
-            return Err(syn::Error::new(
-                tokens.span(),
-                format!("{what}: expected a list in brackets, `[..., ...]`"),
-            ))
-        }
+        _ => return Err(syn::Error::new(tokens.span(), format!("{what}: expected a list in brackets, `[..., ...]`"))),
     };
     Ok(split_commas(group.stream()))
 }
@@ -152,18 +142,12 @@ impl Parse for JointRow {
             let content;
             let brace = braced!(content in input);
             let fields = Punctuated::<Field, Token![,]>::parse_terminated(&content)?;
-            RowBody::Fields {
-                span: brace.span.join(),
-                fields: fields.into_iter().collect(),
-            }
+            RowBody::Fields { span: brace.span.join(), fields: fields.into_iter().collect() }
         } else if input.peek(syn::token::Paren) {
             let content;
             let paren = syn::parenthesized!(content in input);
             let cells = Punctuated::<syn::Expr, Token![,]>::parse_terminated(&content)?;
-            RowBody::Columns {
-                span: paren.span.join(),
-                cells: cells.into_iter().collect(),
-            }
+            RowBody::Columns { span: paren.span.join(), cells: cells.into_iter().collect() }
         } else {
             return Err(input.error(
                 "expected the row's cells after the joint type: `revolute { a: .., alpha: .., d: .. }` or `revolute(a, alpha, d, theta)`",
@@ -187,8 +171,6 @@ impl Parse for ParamsBlock {
         let content;
         braced!(content in input);
         let fields = Punctuated::<Field, Token![,]>::parse_terminated(&content)?;
-        Ok(ParamsBlock {
-            fields: fields.into_iter().collect(),
-        })
+        Ok(ParamsBlock { fields: fields.into_iter().collect() })
     }
 }

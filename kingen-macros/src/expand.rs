@@ -14,11 +14,8 @@ pub fn robot(input: &RobotInput) -> TokenStream {
         Ok(spec) => match generate(&spec) {
             Ok((doc, body)) => module(input, &doc, body),
             Err(msg) => {
-                let stub = Stub {
-                    dof: spec.robot.dof(),
-                    functions: spec.functions.clone(),
-                    scalar: spec.options.scalar,
-                };
+                let stub =
+                    Stub { dof: spec.robot.dof(), functions: spec.functions.clone(), scalar: spec.options.scalar };
                 let err = syn::Error::new(input.ident.span(), msg).into_compile_error();
                 let stub = stub_module(input, &stub);
                 quote!(#err #stub)
@@ -49,10 +46,7 @@ fn generate(spec: &Spec) -> Result<(String, TokenStream), String> {
 fn module(input: &RobotInput, doc: &str, body: TokenStream) -> TokenStream {
     let RobotInput { attrs, vis, ident, .. } = input;
     let separator = (!attrs.is_empty()).then(|| quote!(#[doc = ""]));
-    let docs: Vec<String> = doc
-        .lines()
-        .map(|l| if l.is_empty() { String::new() } else { format!(" {l}") })
-        .collect();
+    let docs: Vec<String> = doc.lines().map(|l| if l.is_empty() { String::new() } else { format!(" {l}") }).collect();
     quote! {
         #(#attrs)*
         #separator

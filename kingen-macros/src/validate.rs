@@ -114,10 +114,9 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                     match id.to_string().as_str() {
                         "standard" => convention = Some((Convention::Standard, id.span())),
                         "modified" => convention = Some((Convention::Modified, id.span())),
-                        other => errs.on(
-                            &id,
-                            format!("unknown convention `{other}`: expected `standard` or `modified`"),
-                        ),
+                        other => {
+                            errs.on(&id, format!("unknown convention `{other}`: expected `standard` or `modified`"))
+                        }
                     }
                 }
                 inline_only.push((key, opt.key.span()));
@@ -184,10 +183,9 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                         "fast" => options.trig = Trig::Fast,
                         "std" => options.trig = Trig::Std,
                         "libm" => options.trig = Trig::Libm,
-                        other => errs.on(
-                            &id,
-                            format!("unknown trig backend `{other}`: expected `fast`, `std` or `libm`"),
-                        ),
+                        other => {
+                            errs.on(&id, format!("unknown trig backend `{other}`: expected `fast`, `std` or `libm`"))
+                        }
                     }
                 }
             }
@@ -209,14 +207,9 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 inline_only.push((key, opt.key.span()));
             }
             "description" => {
-                description = errs
-                    .ok(syn::parse2::<syn::LitStr>(opt.value.clone()))
-                    .map(|s| s.value());
+                description = errs.ok(syn::parse2::<syn::LitStr>(opt.value.clone())).map(|s| s.value());
             }
-            other => errs.on(
-                &opt.key,
-                format!("unknown option `{other}`: expected one of {}", OPTIONS.join(", ")),
-            ),
+            other => errs.on(&opt.key, format!("unknown option `{other}`: expected one of {}", OPTIONS.join(", "))),
         }
     }
 
@@ -231,10 +224,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
     let mut path = None;
     let robot = match (&rows, &file) {
         (Some(_), Some(f)) => {
-            errs.on(
-                f,
-                "give either an inline table (`joints`) or a robot file (`file`), not both",
-            );
+            errs.on(f, "give either an inline table (`joints`) or a robot file (`file`), not both");
             None
         }
         (None, None) => {
@@ -251,9 +241,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 description: description.clone().unwrap_or_default(),
                 convention: convention.map_or(Convention::Standard, |c| c.0),
                 joints,
-                gravity: gravity
-                    .clone()
-                    .unwrap_or_else(|| [Expr::int(0), Expr::int(0), Expr::Num(Q::new(-981, 100))]),
+                gravity: gravity.clone().unwrap_or_else(|| [Expr::int(0), Expr::int(0), Expr::Num(Q::new(-981, 100))]),
                 base: base.clone(),
                 tool: tool.clone(),
             })
@@ -267,9 +255,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                     ),
                 );
             }
-            let dir = std::env::var_os("CARGO_MANIFEST_DIR")
-                .map(PathBuf::from)
-                .unwrap_or_default();
+            let dir = std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from).unwrap_or_default();
             let full = dir.join(f.value());
             match std::fs::read_to_string(&full) {
                 Err(e) => {
@@ -338,34 +324,18 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
 
     let functions = functions.unwrap_or_else(available_functions);
     match (errs.0, robot) {
-        (None, Some(robot)) => Ok(Spec {
-            robot,
-            functions,
-            options,
-            file: path,
-        }),
+        (None, Some(robot)) => Ok(Spec { robot, functions, options, file: path }),
         (e, robot) => {
             let dof = robot.map(|r| r.dof()).or(rows.as_ref().map(Vec::len)).unwrap_or(0);
             let e = e.unwrap_or_else(|| syn::Error::new(input.ident.span(), "the arm could not be read"));
-            Err((
-                e,
-                Stub {
-                    dof,
-                    functions,
-                    scalar: options.scalar,
-                },
-            ))
+            Err((e, Stub { dof, functions, scalar: options.scalar }))
         }
     }
 }
 
 fn one_ident(opt: &RawOption, what: &str) -> syn::Result<syn::Ident> {
-    syn::parse2::<syn::Ident>(opt.value.clone()).map_err(|_| {
-        syn::Error::new(
-            opt.value_span(),
-            format!("{what}: expected a name such as `{}`", example(what)),
-        )
-    })
+    syn::parse2::<syn::Ident>(opt.value.clone())
+        .map_err(|_| syn::Error::new(opt.value_span(), format!("{what}: expected a name such as `{}`", example(what))))
 }
 
 fn example(what: &str) -> &'static str {
@@ -392,10 +362,7 @@ fn row(tokens: TokenStream, errs: &mut Errors) -> Row {
         "revolute" => Some(JointKind::Revolute),
         "prismatic" => Some(JointKind::Prismatic),
         other => {
-            errs.on(
-                &r.kind,
-                format!("unknown joint type `{other}`: expected `revolute` or `prismatic`"),
-            );
+            errs.on(&r.kind, format!("unknown joint type `{other}`: expected `revolute` or `prismatic`"));
             None
         }
     };
@@ -406,21 +373,13 @@ fn row(tokens: TokenStream, errs: &mut Errors) -> Row {
     match &r.body {
         RowBody::Columns { span, cells: given } => {
             if given.len() != 4 {
-                errs.at(
-                    *span,
-                    format!("expected 4 columns (a, alpha, d, theta), found {}", given.len()),
-                );
+                errs.at(*span, format!("expected 4 columns (a, alpha, d, theta), found {}", given.len()));
                 ok = false;
             } else {
                 let values: Vec<Option<Expr>> = given.iter().map(|e| expr(e, errs)).collect();
                 ok &= values.iter().all(Option::is_some);
                 // The joint's own column holds its offset.
-                let (a, alpha, d, theta) = (
-                    values[0].clone(),
-                    values[1].clone(),
-                    values[2].clone(),
-                    values[3].clone(),
-                );
+                let (a, alpha, d, theta) = (values[0].clone(), values[1].clone(), values[2].clone(), values[3].clone());
                 cells = match kind {
                     Some(JointKind::Prismatic) => [a, alpha, Some(zero.clone()), theta, d],
                     _ => [a, alpha, d, Some(zero.clone()), theta],
@@ -448,10 +407,7 @@ fn row(tokens: TokenStream, errs: &mut Errors) -> Row {
                         ok = false;
                     }
                     "d" if kind == Some(JointKind::Prismatic) => {
-                        errs.on(
-                            &f.name,
-                            "`d` of a prismatic joint is its variable; give a constant `offset` instead",
-                        );
+                        errs.on(&f.name, "`d` of a prismatic joint is its variable; give a constant `offset` instead");
                         ok = false;
                     }
                     _ => match FIELDS.iter().position(|n| *n == name) {
@@ -465,10 +421,7 @@ fn row(tokens: TokenStream, errs: &mut Errors) -> Row {
                             }
                         }
                         None => {
-                            errs.on(
-                                &f.name,
-                                format!("unknown field `{name}`: expected one of {}", FIELDS.join(", ")),
-                            );
+                            errs.on(&f.name, format!("unknown field `{name}`: expected one of {}", FIELDS.join(", ")));
                             ok = false;
                         }
                     },
@@ -488,15 +441,7 @@ fn row(tokens: TokenStream, errs: &mut Errors) -> Row {
                 com: inertial.1.unwrap_or_default(),
                 inertia: inertial.2.unwrap_or_default(),
             });
-            Some(Joint {
-                kind,
-                a,
-                alpha,
-                d,
-                theta,
-                offset,
-                inertial,
-            })
+            Some(Joint { kind, a, alpha, d, theta, offset, inertial })
         }
         _ => None,
     };
@@ -527,21 +472,14 @@ fn matrix(tokens: &TokenStream, what: &str, errs: &mut Errors) -> Option<[[Expr;
         errs.on(&e, format!("{what}: expected 4 rows, found {}", rows.elems.len()));
         return None;
     }
-    let m: Option<Vec<[Expr; 4]>> = rows
-        .elems
-        .iter()
-        .map(|r| vector::<4>(r, &format!("{what} row"), errs))
-        .collect();
+    let m: Option<Vec<[Expr; 4]>> = rows.elems.iter().map(|r| vector::<4>(r, &format!("{what} row"), errs)).collect();
     m.and_then(|m| m.try_into().ok())
 }
 
 /// A cell: numbers (exact, as written), names, `pi`, `+ - * /` and parentheses.
 fn expr(e: &syn::Expr, errs: &mut Errors) -> Option<Expr> {
     let bad = |errs: &mut Errors| {
-        errs.on(
-            e,
-            "expected a number, a name or an arithmetic expression of them, such as `-pi/2` or `a2 + 0.1`",
-        );
+        errs.on(e, "expected a number, a name or an arithmetic expression of them, such as `-pi/2` or `a2 + 0.1`");
         None
     };
     match e {
@@ -565,10 +503,7 @@ fn expr(e: &syn::Expr, errs: &mut Errors) -> Option<Expr> {
             match Name::new(&s) {
                 Some(n) if n.joint_index().is_none() => Some(Expr::Sym(n)),
                 Some(_) => {
-                    errs.on(
-                        id,
-                        format!("`{s}` is a joint variable; a cell is a constant or a parameter"),
-                    );
+                    errs.on(id, format!("`{s}` is a joint variable; a cell is a constant or a parameter"));
                     None
                 }
                 None => {

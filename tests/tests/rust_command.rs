@@ -10,21 +10,31 @@ fn prints_a_generated_module_with_every_function() {
         assert!(out.contains(f), "`{f}` missing from\n{out}");
     }
     // a value for every parameter: a const table and no Params
-    let bound = cli::rust("planar2r", &RustArgs { set: Some("L1=0.7,L2=0.4"), what: Some("fk"), ..RustArgs::default() }).unwrap();
-    assert!(bound.contains("pub const DH: [DhRow; DOF]") && !bound.contains("Params") && !bound.contains("fk_all"), "{bound}");
+    let bound =
+        cli::rust("planar2r", &RustArgs { set: Some("L1=0.7,L2=0.4"), what: Some("fk"), ..RustArgs::default() })
+            .unwrap();
+    assert!(
+        bound.contains("pub const DH: [DhRow; DOF]") && !bound.contains("Params") && !bound.contains("fk_all"),
+        "{bound}"
+    );
     assert!(bound.contains("0.7 * c1 + 0.4 * c12"), "{bound}");
 }
 
 #[test]
 fn fk_format_rust_is_the_fk_function() {
     let out = cli::fk("planar2r", Format::Rust, None).unwrap();
-    assert!(out.contains("pub fn fk(q: &[f64; 2], p: &Params) -> [[f64; 4]; 4]") && !out.contains("fn jacobian"), "{out}");
+    assert!(
+        out.contains("pub fn fk(q: &[f64; 2], p: &Params) -> [[f64; 4]; 4]") && !out.contains("fn jacobian"),
+        "{out}"
+    );
     assert!(cli::fk("planar2r", Format::Rust, Some(1)).unwrap_err().contains("fk_all"));
 }
 
 #[test]
 fn options_and_output_file() {
-    let f32 = cli::rust("rrp", &RustArgs { scalar: Some("f32"), trig: Some("libm"), no_std: true, ..RustArgs::default() }).unwrap();
+    let f32 =
+        cli::rust("rrp", &RustArgs { scalar: Some("f32"), trig: Some("libm"), no_std: true, ..RustArgs::default() })
+            .unwrap();
     assert!(f32.contains("::libm::sincosf(x)") && f32.contains("-> [[f32; 4]; 4]"), "{f32}");
     let path = std::env::temp_dir().join(format!("kingen-rust-{}.rs", std::process::id()));
     let msg = cli::rust("rrp", &RustArgs { output: path.to_str(), ..RustArgs::default() }).unwrap();

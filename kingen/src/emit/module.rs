@@ -3,7 +3,8 @@
 //! emitter ([`RustOptions`]).
 //!
 //! Adding a derivation to the generated code is one row of [`FUNCTIONS`]: a name, a summary and a function that
-//! turns the shared derivations of an arm ([`Derived`]) into a [`Kernel`]. The Rust emitter
+//! turns the shared derivations of an arm ([`Derived`]) into a [`Kernel`] (usually through [`kernel_over`] with its
+//! argument arrays, e.g. `q`, `qd`, `qdd` for `inverse_dynamics`, and the output shape). The Rust emitter
 //! ([`crate::emit::rust`]), the LaTeX listing ([`latex`]) and the tests only ever see kernels.
 
 use crate::kinematics::{forward_kinematics, DeriveError, Fk, Transform};
@@ -122,31 +123,15 @@ pub struct FunctionInfo {
 
 /// Every function a generated module can hold, in the order they are emitted.
 pub const FUNCTIONS: &[FunctionInfo] = &[
-    FunctionInfo {
-        name: "fk",
-        summary: "the tool pose, a 4x4 matrix",
-        derive: Ok(fk_kernel),
-    },
-    FunctionInfo {
-        name: "fk_all",
-        summary: "the pose of every link frame 0T1 .. 0Tn",
-        derive: Ok(fk_all_kernel),
-    },
+    FunctionInfo { name: "fk", summary: "the tool pose, a 4x4 matrix", derive: Ok(fk_kernel) },
+    FunctionInfo { name: "fk_all", summary: "the pose of every link frame 0T1 .. 0Tn", derive: Ok(fk_all_kernel) },
     FunctionInfo {
         name: "jacobian",
         summary: "the 6 x n geometric Jacobian [v; omega] in the base frame",
         derive: Ok(jacobian_kernel),
     },
-    FunctionInfo {
-        name: "mass_matrix",
-        summary: "the joint-space mass matrix M(q)",
-        derive: Err(DYNAMICS_MISSING),
-    },
-    FunctionInfo {
-        name: "gravity",
-        summary: "the gravity torques G(q)",
-        derive: Err(DYNAMICS_MISSING),
-    },
+    FunctionInfo { name: "mass_matrix", summary: "the joint-space mass matrix M(q)", derive: Err(DYNAMICS_MISSING) },
+    FunctionInfo { name: "gravity", summary: "the gravity torques G(q)", derive: Err(DYNAMICS_MISSING) },
     FunctionInfo {
         name: "coriolis",
         summary: "the Coriolis and centrifugal torques V(q, qd)",
@@ -189,20 +174,14 @@ impl<'a> Derived<'a> {
     /// Nothing derived yet.
     #[must_use]
     pub fn new(robot: &'a Robot) -> Self {
-        Derived {
-            robot,
-            fk: OnceCell::new(),
-        }
+        Derived { robot, fk: OnceCell::new() }
     }
     /// Forward kinematics.
     ///
     /// # Errors
     /// When a parameter cannot be handled.
     pub fn fk(&self) -> Result<&Fk, DeriveError> {
-        self.fk
-            .get_or_init(|| forward_kinematics(self.robot))
-            .as_ref()
-            .map_err(Clone::clone)
+        self.fk.get_or_init(|| forward_kinematics(self.robot)).as_ref().map_err(Clone::clone)
     }
 }
 
@@ -236,15 +215,16 @@ pub fn unknown_function(name: &str) -> String {
     format!("unknown function `{name}`: expected one of {}", all.join(", "))
 }
 
-fn joint_arg(robot: &Robot) -> KernelArg {
-    KernelArg {
-        name: "q".into(),
-        shape: vec![robot.dof()],
-        elements: robot.joint_names(),
+impl KernelArg {
+    /// A vector of one value per joint named `{prefix}1 .. {prefix}n`: `q`, and for the dynamics `qd`, `qdd`.
+    #[must_use]
+    pub fn joints(name: &str, prefix: &str, dof: usize) -> KernelArg {
+        let elements = (1..=dof).map(|i| Name::raw(&format!("{prefix}{i}"))).collect();
+        KernelArg { name: name.into(), shape: vec![dof], elements }
     }
 }
 
-/// A program over the joint values and the doc entries of the non-constant outputs.
+/// A kernel of the joint values `q`.
 fn kernel(
     robot: &Robot,
     name: &str,
@@ -252,31 +232,30 @@ fn kernel(
     shape: Vec<usize>,
     outputs: Vec<(String, String, TrigPoly)>,
 ) -> Kernel {
-    let presented: Vec<(String, String, Expr)> = outputs
-        .into_iter()
-        .map(|(n, l, p)| (n, l, distribute_fractions(&present(&p))))
-        .collect();
+    kernel_over(vec![KernelArg::joints("q", "q", robot.dof())], name, summary, shape, outputs)
+}
+
+/// A kernel over any argument arrays: presents each output (compaction, factoring, numbers pushed into sums),
+/// keeps the non-constant ones for the documentation and builds the shared program. `outputs` are the returned
+/// array's elements in row-major order, each `(name, LaTeX name, value)`.
+#[must_use]
+pub fn kernel_over(
+    args: Vec<KernelArg>,
+    name: &str,
+    summary: String,
+    shape: Vec<usize>,
+    outputs: Vec<(String, String, TrigPoly)>,
+) -> Kernel {
+    let presented: Vec<(String, String, Expr)> =
+        outputs.into_iter().map(|(n, l, p)| (n, l, distribute_fractions(&present(&p)))).collect();
     let entries = presented
         .iter()
         .filter(|(_, _, e)| !matches!(e, Expr::Num(_)))
-        .map(|(n, l, e)| Entry {
-            name: n.clone(),
-            latex: l.clone(),
-            expr: e.clone(),
-        })
+        .map(|(n, l, e)| Entry { name: n.clone(), latex: l.clone(), expr: e.clone() })
         .collect();
-    let program = Program::build(
-        robot.joint_names(),
-        presented.into_iter().map(|(n, _, e)| (n, e)).collect(),
-    );
-    Kernel {
-        name: name.into(),
-        summary,
-        args: vec![joint_arg(robot)],
-        shape,
-        entries,
-        program,
-    }
+    let inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let program = Program::build(inputs, presented.into_iter().map(|(n, _, e)| (n, e)).collect());
+    Kernel { name: name.into(), summary, args, shape, entries, program }
 }
 
 /// The 16 entries of a 4x4 transform, row-major, named `n_x .. p_z` (and `r4c1 .. r4c4` for the last row).
@@ -288,10 +267,7 @@ fn matrix_outputs(t: &Transform, prefix: &str, latex_prefix: &str) -> Vec<(Strin
         for (j, col) in cols.iter().enumerate() {
             let (n, l) = match axes.get(i) {
                 Some(axis) => (format!("{prefix}{col}_{axis}"), format!("{latex_prefix}{col}_{axis}")),
-                None => (
-                    format!("{prefix}r4c{}", j + 1),
-                    format!("{latex_prefix}r_{{4{}}}", j + 1),
-                ),
+                None => (format!("{prefix}r4c{}", j + 1), format!("{latex_prefix}r_{{4{}}}", j + 1)),
             };
             out.push((n, l, t.entry(i, j)));
         }
@@ -306,13 +282,7 @@ fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         "Forward kinematics: the tool pose `0T{n}` as a row-major 4x4 matrix `[[n s a p]; [0 0 0 1]]` (base and tool \
          transforms included)."
     );
-    Ok(kernel(
-        d.robot,
-        "fk",
-        summary,
-        vec![4, 4],
-        matrix_outputs(&fk.tool, "", ""),
-    ))
+    Ok(kernel(d.robot, "fk", summary, vec![4, 4], matrix_outputs(&fk.tool, "", "")))
 }
 
 fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
@@ -320,11 +290,7 @@ fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let n = d.robot.dof();
     let mut outputs = Vec::with_capacity(16 * n);
     for (k, t) in fk.frames.iter().enumerate() {
-        outputs.extend(matrix_outputs(
-            t,
-            &format!("T{}.", k + 1),
-            &format!("{{}}^{{0}}T_{{{}}}: ", k + 1),
-        ));
+        outputs.extend(matrix_outputs(t, &format!("T{}.", k + 1), &format!("{{}}^{{0}}T_{{{}}}: ", k + 1)));
     }
     let summary = format!(
         "Every link frame: element `k` is `0T(k+1)`, the pose of frame `k + 1` (`0T1 .. 0T{n}`, base transform \
@@ -345,23 +311,11 @@ fn geometric_jacobian(fk: &Fk) -> Vec<[TrigPoly; 6]> {
                 JointKind::Revolute => {
                     let r: [TrigPoly; 3] = std::array::from_fn(|k| &p[k] - &j.origin[k]);
                     let cross = |a: usize, b: usize| &(&z[a] * &r[b]) - &(&z[b] * &r[a]);
-                    [
-                        cross(1, 2),
-                        cross(2, 0),
-                        cross(0, 1),
-                        z[0].clone(),
-                        z[1].clone(),
-                        z[2].clone(),
-                    ]
+                    [cross(1, 2), cross(2, 0), cross(0, 1), z[0].clone(), z[1].clone(), z[2].clone()]
                 }
-                JointKind::Prismatic => [
-                    z[0].clone(),
-                    z[1].clone(),
-                    z[2].clone(),
-                    TrigPoly::zero(),
-                    TrigPoly::zero(),
-                    TrigPoly::zero(),
-                ],
+                JointKind::Prismatic => {
+                    [z[0].clone(), z[1].clone(), z[2].clone(), TrigPoly::zero(), TrigPoly::zero(), TrigPoly::zero()]
+                }
             }
         })
         .collect()
@@ -539,10 +493,8 @@ pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
             inertia: std::array::from_fn(|k| s(&i.inertia[k])),
         }),
     };
-    let matrix = |m: &Option<[[Expr; 4]; 4]>| {
-        m.as_ref()
-            .map(|m| std::array::from_fn(|i| std::array::from_fn(|k| s(&m[i][k]))))
-    };
+    let matrix =
+        |m: &Option<[[Expr; 4]; 4]>| m.as_ref().map(|m| std::array::from_fn(|i| std::array::from_fn(|k| s(&m[i][k]))));
     Robot {
         name: robot.name.clone(),
         description: robot.description.clone(),
@@ -562,10 +514,7 @@ fn substitute(e: &Expr, f: &dyn Fn(Name) -> Option<Expr>) -> Expr {
             return orig.clone();
         }
         let sum = Expr::add(
-            a.terms()
-                .iter()
-                .map(|(n, k)| Expr::mul(vec![Expr::int(*k), f(*n).unwrap_or(Expr::Sym(*n))]))
-                .collect(),
+            a.terms().iter().map(|(n, k)| Expr::mul(vec![Expr::int(*k), f(*n).unwrap_or(Expr::Sym(*n))])).collect(),
         );
         Expr::call(func, vec![sum])
     };
@@ -599,10 +548,7 @@ mod tests {
         ]);
         let d = distribute_fractions(&e);
         assert_eq!(d.to_trig().unwrap(), e.to_trig().unwrap());
-        assert_eq!(
-            crate::emit::text(&decimal_display(&d)),
-            "c1*(0.4318*c2 + 0.0203*c23) - 1.5*(a + b) + a + 0.5*b"
-        );
+        assert_eq!(crate::emit::text(&decimal_display(&d)), "c1*(0.4318*c2 + 0.0203*c23) - 1.5*(a + b) + a + 0.5*b");
     }
 
     #[test]
@@ -636,10 +582,7 @@ mod tests {
     fn kernels_evaluate_to_the_numeric_path() {
         let r = builtin("rrp").unwrap();
         let ks = kernels(&r, &["jacobian", "fk"]).unwrap();
-        assert_eq!(
-            ks.iter().map(|k| k.name.as_str()).collect::<Vec<_>>(),
-            ["fk", "jacobian"]
-        );
+        assert_eq!(ks.iter().map(|k| k.name.as_str()).collect::<Vec<_>>(), ["fk", "jacobian"]);
         let values = |n: Name| match n.as_str() {
             "L1" => Some(0.7),
             "L2" => Some(0.4),

@@ -104,10 +104,7 @@ pub fn module_body(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Res
         items.extend(sincos_items(opts)?);
     }
     if opts.source_consts {
-        let plain = RustOptions {
-            source_consts: false,
-            ..*opts
-        };
+        let plain = RustOptions { source_consts: false, ..*opts };
         let source = module_file(robot, kernels, &plain)?;
         let latex = super::module::latex(robot, kernels);
         items.extend(quote! {
@@ -210,13 +207,8 @@ fn table_items(robot: &Robot, opts: &RustOptions, params: &[Name]) -> Result<Tok
             symbols(e, &mut symbolic);
             emitter.at(e, Prec::Sum)
         };
-        let (a, alpha, d, theta, offset) = (
-            cell(&j.a)?,
-            cell(&j.alpha)?,
-            cell(&j.d)?,
-            cell(&j.theta)?,
-            cell(&j.offset)?,
-        );
+        let (a, alpha, d, theta, offset) =
+            (cell(&j.a)?, cell(&j.alpha)?, cell(&j.d)?, cell(&j.theta)?, cell(&j.offset)?);
         rows.push(quote!(DhRow { kind: #kind, a: #a, alpha: #alpha, d: #d, theta: #theta, offset: #offset }));
     }
     if params.is_empty() {
@@ -228,11 +220,8 @@ fn table_items(robot: &Robot, opts: &RustOptions, params: &[Name]) -> Result<Tok
     }
     let fields: Vec<Ident> = params.iter().map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
     let docs: Vec<String> = params.iter().map(|p| format!(" The parameter `{p}`.")).collect();
-    let used: Vec<Ident> = params
-        .iter()
-        .filter(|p| symbolic.contains(*p))
-        .map(|p| ident(p.as_str()))
-        .collect::<Result<_, _>>()?;
+    let used: Vec<Ident> =
+        params.iter().filter(|p| symbolic.contains(*p)).map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
     out.extend(quote! {
         /// The parameters of the arm that were left symbolic, given at run time.
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -308,11 +297,8 @@ fn fastmath_module(root: &str) -> Result<TokenStream, String> {
         }
         wanted = more;
     }
-    let items: Vec<&syn::Item> = file
-        .items
-        .iter()
-        .filter(|i| name_of(i).is_some_and(|n| wanted.contains(&n)))
-        .collect();
+    let items: Vec<&syn::Item> =
+        file.items.iter().filter(|i| name_of(i).is_some_and(|n| wanted.contains(&n))).collect();
     if !items.iter().any(|i| name_of(i).as_deref() == Some(root)) {
         return Err(format!("fastmath.rs has no `{root}`"));
     }
@@ -367,24 +353,12 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
         let c = constant_value(l, &consts);
         consts.push(c);
     }
-    let mut taken: BTreeSet<String> = prog
-        .inputs
-        .iter()
-        .chain(params)
-        .map(|n| n.as_str().to_string())
-        .collect();
+    let mut taken: BTreeSet<String> = prog.inputs.iter().chain(params).map(|n| n.as_str().to_string()).collect();
     taken.extend(k.args.iter().map(|a| a.name.clone()));
     taken.extend(["p", "sincos", "fastmath"].map(String::from));
-    let names = let_names(
-        prog,
-        &consts,
-        k.args.first().map_or(0, |a| a.elements.len()),
-        &mut taken,
-    );
-    let idents: Vec<Option<Ident>> = names
-        .iter()
-        .map(|n| n.as_ref().map(|n| ident(n)).transpose())
-        .collect::<Result<_, _>>()?;
+    let names = let_names(prog, &consts, k.args.first().map_or(0, |a| a.elements.len()), &mut taken);
+    let idents: Vec<Option<Ident>> =
+        names.iter().map(|n| n.as_ref().map(|n| ident(n)).transpose()).collect::<Result<_, _>>()?;
     let mut emitter = Emitter::new(opts, &consts, idents.clone());
     emitter.inline = prog
         .lets
@@ -404,22 +378,13 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
         let pats: Vec<TokenStream> = arg
             .elements
             .iter()
-            .map(|n| {
-                if used.contains(n) {
-                    ident(n.as_str()).map(|i| quote!(#i))
-                } else {
-                    Ok(quote!(_))
-                }
-            })
+            .map(|n| if used.contains(n) { ident(n.as_str()).map(|i| quote!(#i)) } else { Ok(quote!(_)) })
             .collect::<Result<_, _>>()?;
         let pattern = nest(&arg.shape, &pats);
         body.extend(quote!(let #pattern = *#name;));
     }
-    let used_params: Vec<Ident> = params
-        .iter()
-        .filter(|p| used.contains(*p))
-        .map(|p| ident(p.as_str()))
-        .collect::<Result<_, _>>()?;
+    let used_params: Vec<Ident> =
+        params.iter().filter(|p| used.contains(*p)).map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
     if !params.is_empty() {
         signature.push(quote!(p: &Params));
         body.extend(quote!(let Params { #(#used_params,)* .. } = *p;));
@@ -459,11 +424,8 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
         count += OpCount::of(&emitter.folded(l));
         body.extend(quote!(let #name = #value;));
     }
-    let outputs: Vec<TokenStream> = prog
-        .outputs
-        .iter()
-        .map(|o| emitter.at(&o.expr, Prec::Sum))
-        .collect::<Result<_, _>>()?;
+    let outputs: Vec<TokenStream> =
+        prog.outputs.iter().map(|o| emitter.at(&o.expr, Prec::Sum)).collect::<Result<_, _>>()?;
     for o in &prog.outputs {
         count += OpCount::of(&emitter.folded(&o.expr));
     }
@@ -486,9 +448,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
 
 /// Doc attribute texts, one per line, each starting with a space as `///` comments do.
 fn doc_lines(doc: &str) -> Vec<String> {
-    doc.lines()
-        .map(|l| if l.is_empty() { String::new() } else { format!(" {l}") })
-        .collect()
+    doc.lines().map(|l| if l.is_empty() { String::new() } else { format!(" {l}") }).collect()
 }
 
 fn function_doc(k: &Kernel, sincos_calls: usize, count: &OpCount) -> String {
@@ -503,11 +463,7 @@ fn function_doc(k: &Kernel, sincos_calls: usize, count: &OpCount) -> String {
             doc.push_str("\nThe other elements are constant.\n");
         }
     }
-    let mut cost = vec![
-        format!("{sincos_calls} sincos"),
-        format!("{} mul", count.muls),
-        format!("{} add", count.adds),
-    ];
+    let mut cost = vec![format!("{sincos_calls} sincos"), format!("{} mul", count.muls), format!("{} add", count.adds)];
     if count.divs > 0 {
         cost.push(format!("{} div", count.divs));
     }
@@ -531,10 +487,7 @@ fn constant_value(e: &Expr, consts: &[Option<f64>]) -> Option<f64> {
         Expr::Sym(n) => constant &= n.as_str() == "pi" || n.as_str().starts_with('#'),
         Expr::Var(i) => constant &= consts.get(*i).copied().flatten().is_some(),
         Expr::Cos(a) | Expr::Sin(a) => {
-            constant &= a
-                .terms()
-                .iter()
-                .all(|(n, _)| n.as_str() == "pi" || n.as_str().starts_with('#'));
+            constant &= a.terms().iter().all(|(n, _)| n.as_str() == "pi" || n.as_str().starts_with('#'));
         }
         _ => {}
     });
@@ -574,9 +527,7 @@ fn let_names(
         }
         let guess = match l {
             Expr::Call(f @ (Func::Cos | Func::Sin), args) => match &args[0] {
-                Expr::Sym(n) => n
-                    .joint_index()
-                    .map(|k| format!("{}{k}", if *f == Func::Cos { 'c' } else { 's' })),
+                Expr::Sym(n) => n.joint_index().map(|k| format!("{}{k}", if *f == Func::Cos { 'c' } else { 's' })),
                 _ => None,
             },
             // cos(A + x) = cA*cx - sA*sx
@@ -620,12 +571,7 @@ struct Emitter<'a> {
 
 impl<'a> Emitter<'a> {
     fn new(opts: &'a RustOptions, consts: &'a [Option<f64>], names: Vec<Option<Ident>>) -> Self {
-        Emitter {
-            opts,
-            consts,
-            names,
-            inline: Vec::new(),
-        }
+        Emitter { opts, consts, names, inline: Vec::new() }
     }
 
     fn value(&self, e: &Expr) -> Option<f64> {
@@ -654,11 +600,7 @@ impl<'a> Emitter<'a> {
             return Err(format!("a constant of the generated code is not finite ({v})"));
         }
         let lit = Literal::f64_unsuffixed(v.abs());
-        Ok(if v < 0.0 {
-            (quote!(-#lit), Prec::Unary)
-        } else {
-            (quote!(#lit), Prec::Atom)
-        })
+        Ok(if v < 0.0 { (quote!(-#lit), Prec::Unary) } else { (quote!(#lit), Prec::Atom) })
     }
 
     /// `e`, in parentheses when it binds more loosely than `min`.
@@ -717,10 +659,7 @@ impl<'a> Emitter<'a> {
                 let i = ident(n.as_str())?;
                 (quote!(#i), Prec::Atom)
             }
-            Expr::Var(i) => match (
-                self.inline.get(*i).cloned().flatten(),
-                self.names.get(*i).cloned().flatten(),
-            ) {
+            Expr::Var(i) => match (self.inline.get(*i).cloned().flatten(), self.names.get(*i).cloned().flatten()) {
                 (Some(e), _) => return self.emit(&e),
                 (None, Some(id)) => (quote!(#id), Prec::Atom),
                 (None, None) => return Err(format!("program variable t{i} has no binding")),
@@ -850,34 +789,17 @@ mod tests {
         let ks = kernels(&r, &["fk"]).unwrap();
         let src = module_file(&r, &ks, &RustOptions::default()).unwrap();
         assert!(src.contains("pub struct Params"), "{src}");
-        assert!(
-            src.contains("pub fn fk(q: &[f64; 2], p: &Params) -> [[f64; 4]; 4]"),
-            "{src}"
-        );
+        assert!(src.contains("pub fn fk(q: &[f64; 2], p: &Params) -> [[f64; 4]; 4]"), "{src}");
     }
 
     #[test]
     fn no_std_uses_libm_and_refuses_std_trig() {
-        let p = Program::build(
-            vec![Name::joint(1)],
-            vec![("x".into(), parse("sqrt(q1) + atan2(q1, 2)").unwrap())],
-        );
-        let opts = RustOptions {
-            no_std: true,
-            scalar: Scalar::F32,
-            ..RustOptions::default()
-        };
+        let p = Program::build(vec![Name::joint(1)], vec![("x".into(), parse("sqrt(q1) + atan2(q1, 2)").unwrap())]);
+        let opts = RustOptions { no_std: true, scalar: Scalar::F32, ..RustOptions::default() };
         let e = Emitter::new(&opts, &[], Vec::new());
         let s = e.at(&p.outputs[0].expr, Prec::Sum).unwrap().to_string();
-        assert!(
-            s.contains(":: libm :: sqrtf (q1)") && s.contains(":: libm :: atan2f (q1 , 2.0)"),
-            "{s}"
-        );
-        let bad = RustOptions {
-            no_std: true,
-            trig: Trig::Std,
-            ..RustOptions::default()
-        };
+        assert!(s.contains(":: libm :: sqrtf (q1)") && s.contains(":: libm :: atan2f (q1 , 2.0)"), "{s}");
+        let bad = RustOptions { no_std: true, trig: Trig::Std, ..RustOptions::default() };
         assert!(bad.conflict().is_some());
     }
 }
