@@ -1,7 +1,9 @@
 //! Emitters: text and LaTeX printing of expressions and programs, Rust source.
 
+pub mod module;
 pub mod precedence;
 mod print;
+pub mod rust;
 
 pub use print::{latex, latex_name, text, Notation, Printer};
 pub mod latex_layout;
