@@ -51,6 +51,10 @@ pub const SECTIONS: &[Section] = &[
         title: "Inverse kinematics",
         body: inverse_kinematics_section,
     },
+    Section {
+        title: "Equations of motion",
+        body: dynamics_section,
+    },
 ];
 
 /// How the picture of the arm is included.
@@ -959,6 +963,49 @@ fn relayout_aligns(page: &Page, body: &str) -> String {
     }
     out.push_str(rest);
     out
+}
+
+/// `M(q)`, `C(q, qd) qd` and `G(q)` entry by entry, from Lagrange's equations, where the arm has inertial data.
+fn dynamics_section(robot: &Robot) -> Option<String> {
+    use crate::dynamics::{has_inertia, lagrange, present_by_rates, Quantity};
+    if !has_inertia(robot) {
+        return None;
+    }
+    let eom = lagrange(robot).ok()?;
+    let page = PAGE();
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "With the inertial data of the links, Lagrange's equations give \\(\\tau = M(q)\\,\\ddot q + C(q, \\dot q)\\,\\dot q + G(q)\\): {}",
+        "the mass matrix from the link Jacobians, \\(C\\) from the Christoffel symbols, \\(G\\) from the potential energy."
+    );
+    for (quantity, what) in [
+        (Quantity::Mass, "The mass matrix (symmetric: the entries below the diagonal are omitted)"),
+        (Quantity::Coriolis, "The centrifugal and Coriolis terms, the vector \\(C(q, \\dot q)\\,\\dot q\\)"),
+        (Quantity::Gravity, "The gravity terms"),
+    ] {
+        let entries = eom.entries(&[quantity]);
+        let equations: Vec<Equation> = entries
+            .iter()
+            .filter(|(name, _)| quantity != Quantity::Mass || mass_upper(name))
+            .map(|(name, p)| Equation::new(latex_entry(name), latex(&present_by_rates(p))))
+            .collect();
+        let _ = writeln!(out, "\n{what}:");
+        out.push_str(&align(&page, &equations));
+    }
+    Some(out)
+}
+
+/// `M12` is kept, `M21` (equal to it) is not.
+fn mass_upper(name: &str) -> bool {
+    let digits: Vec<u32> = name.chars().filter_map(|c| c.to_digit(10)).collect();
+    digits.len() != 2 || digits[0] <= digits[1]
+}
+
+/// `M12 -> M_{12}`, `C1 -> C_{1}`, `G2 -> G_{2}`.
+fn latex_entry(name: &str) -> String {
+    let head = name.trim_end_matches(|c: char| c.is_ascii_digit() || c == '_');
+    format!("{head}_{{{}}}", name[head.len()..].replace('_', ","))
 }
 
 #[cfg(test)]
