@@ -20,7 +20,7 @@ pub fn of(e: &Expr) -> u8 {
         Expr::Add(_) => SUM,
         Expr::Neg(_) => NEG,
         Expr::Num(q) if q.is_negative() => NEG,
-        Expr::Num(q) if !q.is_integer() => PRODUCT,
+        Expr::Num(q) if !q.is_integer() && super::print::decimal(q).is_none() => PRODUCT,
         Expr::Mul(_) | Expr::Div(..) => PRODUCT,
         Expr::Pow(..) => POWER,
         _ => ATOM,

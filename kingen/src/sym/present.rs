@@ -201,6 +201,10 @@ fn factor_uncached(p: &DPoly, memo: &mut HashMap<DPoly, Expr>) -> Expr {
         _ => {}
     }
     let (mut g, mg) = p.content();
+    // a bare scale like 1/31250000 (from decimal lengths) stays inside: 0.4318*c2 + 0.0203*c23 reads as measured
+    if !g.is_integer() && g.parts().1 > num_bigint::BigInt::from(8) && g.parts().0 == num_bigint::BigInt::from(1) {
+        g = Q::one();
+    }
     if p.terms().all(|(_, c)| c.is_negative()) {
         g = -g;
     }
