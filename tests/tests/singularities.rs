@@ -126,7 +126,8 @@ fn printed_product_is_the_determinant_and_each_condition_is_singular() {
             for trial in 0..20 {
                 let q: Vec<f64> = (0..robot.dof()).map(|_| rng.gen_range(-PI..PI)).collect();
                 let generic = numeric_det(&num, &q, &measure).abs();
-                assert!(generic > 1e-6, "{name}: det {generic:e} at a random q = {q:?}");
+                // not identically zero (puma560-dyn's real lengths make |det J| small everywhere: ~1e-6)
+                assert!(generic > 1e-9, "{name}: det {generic:e} at a random q = {q:?}");
                 let k = joints[trial % joints.len()] - 1;
                 let Some(root) = solve(f, &params, &q, k) else { continue };
                 let d = numeric_det(&num, &root, &measure).abs();
