@@ -7,8 +7,9 @@
 //! argument arrays, e.g. `q`, `qd`, `qdd` for `inverse_dynamics`, and the output shape). The Rust emitter
 //! ([`crate::emit::rust`]), the LaTeX listing ([`latex`]) and the tests only ever see kernels.
 
-use crate::kinematics::{forward_kinematics, DeriveError, Fk, Transform};
-use crate::robot::{Inertial, Joint, JointKind, Robot};
+use crate::dynamics::{has_inertia, newton_euler, present_by_rates, Quantity};
+use crate::kinematics::{forward_kinematics, jacobian, DeriveError, Fk, JacobianFrame, Transform};
+use crate::robot::{Inertial, Joint, Robot};
 use crate::sym::{present, Angle, Expr, Func, Name, Program, TrigPoly, Q};
 use std::cell::OnceCell;
 use std::fmt::Write;
@@ -103,8 +104,11 @@ pub struct Kernel {
     pub shape: Vec<usize>,
     /// The closed forms that are not constant, for documentation.
     pub entries: Vec<Entry>,
-    /// Computes the returned array's elements in row-major order.
+    /// Computes the returned array's elements in row-major order, then the flags.
     pub program: Program,
+    /// How many of the program's last outputs are flags (1 or 0), returned beside the array as `[bool; flags]`
+    /// (`value >= 0.5`): the validity of each IK branch. With flags the function returns `(array, flags)`.
+    pub flags: usize,
 }
 
 /// Derives a kernel from the derivations of one arm.
@@ -119,37 +123,76 @@ pub struct FunctionInfo {
     pub summary: &'static str,
     /// The derivation, or `Err(reason)` while it does not exist.
     pub derive: Result<DeriveKernel, &'static str>,
+    /// A cheap check that the derivation exists for one arm (`Err(why)` otherwise), made before deriving.
+    pub applies: fn(&Robot) -> Result<(), String>,
 }
 
 /// Every function a generated module can hold, in the order they are emitted.
 pub const FUNCTIONS: &[FunctionInfo] = &[
-    FunctionInfo { name: "fk", summary: "the tool pose, a 4x4 matrix", derive: Ok(fk_kernel) },
-    FunctionInfo { name: "fk_all", summary: "the pose of every link frame 0T1 .. 0Tn", derive: Ok(fk_all_kernel) },
+    FunctionInfo { name: "fk", summary: "the tool pose, a 4x4 matrix", derive: Ok(fk_kernel), applies: always },
+    FunctionInfo {
+        name: "fk_all",
+        summary: "the pose of every link frame 0T1 .. 0Tn",
+        derive: Ok(fk_all_kernel),
+        applies: always,
+    },
     FunctionInfo {
         name: "jacobian",
         summary: "the 6 x n geometric Jacobian [v; omega] in the base frame",
         derive: Ok(jacobian_kernel),
+        applies: always,
     },
-    FunctionInfo { name: "mass_matrix", summary: "the joint-space mass matrix M(q)", derive: Err(DYNAMICS_MISSING) },
-    FunctionInfo { name: "gravity", summary: "the gravity torques G(q)", derive: Err(DYNAMICS_MISSING) },
+    FunctionInfo {
+        name: "mass_matrix",
+        summary: "the joint-space mass matrix M(q)",
+        derive: Ok(mass_matrix_kernel),
+        applies: inertial,
+    },
+    FunctionInfo {
+        name: "gravity",
+        summary: "the gravity torques G(q)",
+        derive: Ok(gravity_kernel),
+        applies: inertial,
+    },
     FunctionInfo {
         name: "coriolis",
-        summary: "the Coriolis and centrifugal torques V(q, qd)",
-        derive: Err(DYNAMICS_MISSING),
+        summary: "the Coriolis and centrifugal torques C(q, qd) qd",
+        derive: Ok(coriolis_kernel),
+        applies: inertial,
     },
     FunctionInfo {
         name: "inverse_dynamics",
         summary: "the joint torques tau(q, qd, qdd)",
-        derive: Err(DYNAMICS_MISSING),
+        derive: Ok(inverse_dynamics_kernel),
+        applies: inertial,
     },
     FunctionInfo {
         name: "ik",
         summary: "closed-form inverse kinematics, every branch",
-        derive: Err("the closed-form inverse kinematics derivation is not available for now"),
+        derive: Ok(ik_kernel),
+        applies: solvable,
     },
 ];
 
-const DYNAMICS_MISSING: &str = "the symbolic dynamics derivation is not available for now";
+#[allow(clippy::unnecessary_wraps)]
+fn always(_: &Robot) -> Result<(), String> {
+    Ok(())
+}
+
+fn inertial(robot: &Robot) -> Result<(), String> {
+    if has_inertia(robot) {
+        Ok(())
+    } else {
+        Err(format!("{} has no inertial data (mass, com, inertia), so it has no dynamics", robot.name))
+    }
+}
+
+fn solvable(robot: &Robot) -> Result<(), String> {
+    let fk = forward_kinematics(robot).map_err(|e| format!("{}: {e}", robot.name))?;
+    crate::ik::classify(robot, &fk)
+        .map(|_| ())
+        .map_err(|e| format!("{} has no closed-form inverse kinematics: {e}", robot.name))
+}
 
 /// The row of [`FUNCTIONS`] named `name`.
 #[must_use]
@@ -161,6 +204,13 @@ pub fn function(name: &str) -> Option<&'static FunctionInfo> {
 #[must_use]
 pub fn available_functions() -> Vec<&'static str> {
     FUNCTIONS.iter().filter(|f| f.derive.is_ok()).map(|f| f.name).collect()
+}
+
+/// The names of every function in [`FUNCTIONS`] whose derivation exists for `robot` (what is generated when no
+/// list is given).
+#[must_use]
+pub fn available_for(robot: &Robot) -> Vec<&'static str> {
+    FUNCTIONS.iter().filter(|f| f.derive.is_ok() && (f.applies)(robot).is_ok()).map(|f| f.name).collect()
 }
 
 /// The derivations of one arm, each computed the first time a kernel asks for it.
@@ -194,7 +244,7 @@ pub fn kernels(robot: &Robot, names: &[&str]) -> Result<Vec<Kernel>, String> {
         match function(n) {
             None => return Err(unknown_function(n)),
             Some(FunctionInfo { derive: Err(why), .. }) => return Err(format!("`{n}`: {why}")),
-            Some(_) => {}
+            Some(f) => (f.applies)(robot).map_err(|why| format!("`{n}`: {why}"))?,
         }
     }
     let derived = Derived::new(robot);
@@ -255,7 +305,7 @@ pub fn kernel_over(
         .collect();
     let inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
     let program = Program::build(inputs, presented.into_iter().map(|(n, _, e)| (n, e)).collect());
-    Kernel { name: name.into(), summary, args, shape, entries, program }
+    Kernel { name: name.into(), summary, args, shape, entries, program, flags: 0 }
 }
 
 /// The 16 entries of a 4x4 transform, row-major, named `n_x .. p_z` (and `r4c1 .. r4c4` for the last row).
@@ -299,32 +349,10 @@ fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     Ok(kernel(d.robot, "fk_all", summary, vec![n, 4, 4], outputs))
 }
 
-/// The geometric Jacobian from the joint axes and the tool origin: column `i` is `[z x (p - o); z]` for a
-/// revolute joint, `[z; 0]` for a prismatic one (the same construction as `numeric::jacobian`).
-fn geometric_jacobian(fk: &Fk) -> Vec<[TrigPoly; 6]> {
-    let p = &fk.tool.p;
-    fk.joints
-        .iter()
-        .map(|j| {
-            let z = &j.axis;
-            match j.kind {
-                JointKind::Revolute => {
-                    let r: [TrigPoly; 3] = std::array::from_fn(|k| &p[k] - &j.origin[k]);
-                    let cross = |a: usize, b: usize| &(&z[a] * &r[b]) - &(&z[b] * &r[a]);
-                    [cross(1, 2), cross(2, 0), cross(0, 1), z[0].clone(), z[1].clone(), z[2].clone()]
-                }
-                JointKind::Prismatic => {
-                    [z[0].clone(), z[1].clone(), z[2].clone(), TrigPoly::zero(), TrigPoly::zero(), TrigPoly::zero()]
-                }
-            }
-        })
-        .collect()
-}
-
 fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let fk = d.fk()?;
     let n = d.robot.dof();
-    let columns = geometric_jacobian(fk);
+    let columns = jacobian(fk, JacobianFrame::Base).columns;
     let sep = if n > 9 { "," } else { "" };
     let mut outputs = Vec::with_capacity(6 * n);
     for row in 0..6 {
@@ -339,6 +367,124 @@ fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
          prismatic one."
     );
     Ok(kernel(d.robot, "jacobian", summary, vec![6, n], outputs))
+}
+
+/// The argument arrays `q`, `qd`, `qdd` (the first `count`).
+fn rate_args(dof: usize, count: usize) -> Vec<KernelArg> {
+    [("q", "q"), ("qd", "qd"), ("qdd", "qdd")]
+        .iter()
+        .take(count)
+        .map(|(name, prefix)| KernelArg::joints(name, prefix, dof))
+        .collect()
+}
+
+/// The LaTeX name of a dynamics entry: `M_{11}`, `C_{1}`, `G_{1}`, `\tau_{1}`.
+fn dynamics_latex(name: &str) -> String {
+    let (head, index) = name.split_at(name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len()));
+    let head = if head == "tau" { "\\tau" } else { head };
+    format!("{head}_{{{}}}", index.replace('_', ","))
+}
+
+/// A kernel from the Newton–Euler program of one quantity: the program is the recursive algorithm with its shared
+/// temporaries (cheaper than the expanded closed forms); the documentation shows the expanded closed forms.
+fn dynamics_kernel(
+    d: &Derived<'_>,
+    quantity: Quantity,
+    name: &str,
+    summary: String,
+    args: usize,
+) -> Result<Kernel, DeriveError> {
+    let robot = d.robot;
+    inertial(robot).map_err(DeriveError)?;
+    let n = robot.dof();
+    let ne = newton_euler(robot, &[quantity])?;
+    let mut program = ne.program();
+    let args = rate_args(n, args);
+    // The program takes the joint values it uses; the kernel's inputs are the full argument arrays.
+    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let entries = ne
+        .expand()
+        .into_iter()
+        .map(|(name, p)| {
+            let expr = distribute_fractions(&present_by_rates(&p));
+            Entry { latex: dynamics_latex(&name), name, expr }
+        })
+        .filter(|e| !matches!(e.expr, Expr::Num(_)))
+        .collect();
+    let shape = if quantity == Quantity::Mass { vec![n, n] } else { vec![n] };
+    Ok(Kernel { name: name.into(), summary, args, shape, entries, program, flags: 0 })
+}
+
+fn mass_matrix_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let n = d.robot.dof();
+    let summary = format!(
+        "The joint-space mass matrix `M(q)`, {n} x {n}, symmetric: `tau = M(q) qdd + C(q, qd) qd + G(q)`; column `j` \
+         is the Newton–Euler torque of `qdd = e_j` at rest without gravity."
+    );
+    dynamics_kernel(d, Quantity::Mass, "mass_matrix", summary, 1)
+}
+
+fn gravity_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let summary = "The gravity torques `G(q)`: the joint torques that hold the arm at rest.".to_string();
+    dynamics_kernel(d, Quantity::Gravity, "gravity", summary, 1)
+}
+
+fn coriolis_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let summary = "The Coriolis and centrifugal torques, the vector `C(q, qd) qd` (Newton–Euler with `qdd = 0` and no \
+                   gravity)."
+        .to_string();
+    dynamics_kernel(d, Quantity::Coriolis, "coriolis", summary, 2)
+}
+
+fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let summary = "Inverse dynamics: the joint torques `tau = M(q) qdd + C(q, qd) qd + G(q)`, by the recursive \
+                   Newton–Euler algorithm unrolled into straight-line code."
+        .to_string();
+    dynamics_kernel(d, Quantity::Torque, "inverse_dynamics", summary, 3)
+}
+
+/// Closed-form IK: the pose as a 4x4 matrix (its last row unused), every branch's joint values, then one validity
+/// flag per branch.
+fn ik_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let robot = d.robot;
+    solvable(robot).map_err(DeriveError)?;
+    let ik = crate::ik::derive(robot).map_err(|e| DeriveError(e.to_string()))?;
+    let pose = crate::ik::pose_names();
+    // pose_names is r11..r33 then px py pz; the argument is the row-major 4x4 matrix.
+    let mut elements = Vec::with_capacity(16);
+    for i in 0..4 {
+        for j in 0..4 {
+            elements.push(match (i, j) {
+                (3, _) => Name::raw(&format!("r4{}", j + 1)),
+                (_, 3) => pose[9 + i],
+                _ => pose[3 * i + j],
+            });
+        }
+    }
+    let mut program = ik.program.clone();
+    let (valid, values): (Vec<_>, Vec<_>) = program.outputs.into_iter().partition(|o| o.name.starts_with("valid"));
+    program.outputs = values.into_iter().chain(valid).collect();
+    program.inputs = elements.clone();
+    let (b, n) = (ik.branches, ik.dof);
+    let signs: Vec<String> = ik.signs.iter().map(|s| format!("`{s}`")).collect();
+    let summary = format!(
+        "Closed-form inverse kinematics ({}): every branch at the pose `pose` (a row-major 4x4 matrix whose last \
+         row is not read); returns the joint values of the {b} branches, `[[q1 .. q{n}]; {b}]`, and whether each \
+         reaches the pose. Branch `b` takes the binary digits of `b` as the signs {} (digit 0 is `+1`), the first \
+         the most significant. Unreachable poses give `false` and finite values.\n\n```text\n{}```",
+        ik.class_note,
+        signs.join(", "),
+        ik.to_text()
+    );
+    Ok(Kernel {
+        name: "ik".into(),
+        summary,
+        args: vec![KernelArg { name: "pose".into(), shape: vec![4, 4], elements }],
+        shape: vec![b, n],
+        entries: Vec::new(),
+        program,
+        flags: b,
+    })
 }
 
 /// Pushes fractional factors into the sums they multiply, `1/20000*(8636*c2 + 406*c23) -> 0.4318*c2 + 0.0203*c23`
@@ -569,13 +715,15 @@ mod tests {
     }
 
     #[test]
-    fn the_table_names_every_function_once_and_ik_is_not_available() {
+    fn the_table_names_every_function_once_and_says_why_one_does_not_apply() {
         let mut names: Vec<&str> = FUNCTIONS.iter().map(|f| f.name).collect();
         names.sort_unstable();
         names.dedup();
         assert_eq!(names.len(), FUNCTIONS.len());
         let r = builtin("planar2r").unwrap();
-        assert!(kernels(&r, &["ik"]).unwrap_err().contains("not available"));
+        assert!(kernels(&r, &["mass_matrix"]).unwrap_err().contains("no inertial data"));
+        assert_eq!(kernels(&r, &["ik"]).unwrap()[0].flags, 2);
+        assert_eq!(available_for(&r), ["fk", "fk_all", "jacobian", "ik"]);
         assert!(kernels(&r, &["fkk"]).unwrap_err().contains("unknown function `fkk`"));
     }
 

@@ -430,8 +430,16 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
         count += OpCount::of(&emitter.folded(&o.expr));
     }
     let calls = count.trig;
-    let ret = array_type(&k.shape, &t);
-    let value = nest(&k.shape, &outputs);
+    let (outputs, flags) = outputs.split_at(outputs.len() - k.flags.min(outputs.len()));
+    let (ret, value) = if k.flags == 0 {
+        (array_type(&k.shape, &t), nest(&k.shape, outputs))
+    } else {
+        // flags are 1 or 0 in the program: compared with 0.5, no branch
+        let flags: Vec<TokenStream> = flags.iter().map(|f| quote!((#f) >= 0.5)).collect();
+        let (values, bools) = (array_type(&k.shape, &t), array_type(&[k.flags], &quote!(bool)));
+        let (a, b) = (nest(&k.shape, outputs), nest(&[k.flags], &flags));
+        (quote!((#values, #bools)), quote!((#a, #b)))
+    };
     let name = ident(&k.name)?;
     let docs = doc_lines(&function_doc(k, sincos_calls, &count));
     let f = quote! {
