@@ -18,6 +18,15 @@ kingen_macros::robot! {
 }
 
 kingen_macros::robot! {
+    /// The PUMA 560 with the published inertias (Corke's `mdl_puma560`): kinematics, dynamics and inverse
+    /// kinematics.
+    pub mod puma560_dyn {
+        file: "../kingen/robots/puma560-dyn.toml",
+        functions: [fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik],
+    }
+}
+
+kingen_macros::robot! {
     /// The PUMA 560 in `f32`.
     pub mod puma560_f32 {
         file: "../kingen/robots/puma560.toml",

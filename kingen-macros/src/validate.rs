@@ -3,7 +3,7 @@
 //! row and option shows in one build.
 
 use crate::ast::{list, Field, JointRow, ParamsBlock, RawOption, RobotInput, RowBody};
-use kingen::emit::module::{available_functions, bind, function, unknown_function, RustOptions, Scalar, Trig};
+use kingen::emit::module::{available_for, available_functions, bind, function, unknown_function, RustOptions, Scalar, Trig};
 use kingen::robot::{parse_robot, Convention, Inertial, Joint, JointKind, Robot};
 use kingen::sym::{pi_name, Expr, Name, Q};
 use proc_macro2::{Span, TokenStream};
@@ -93,6 +93,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
     let mut file: Option<syn::LitStr> = None;
     let mut params: Vec<Field> = Vec::new();
     let mut functions: Option<Vec<&'static str>> = None;
+    let mut function_spans: Vec<(&'static str, Span)> = Vec::new();
     let mut options = RustOptions::default();
     let mut trig_span = None;
     let mut tool = None;
@@ -160,7 +161,10 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                             Some(f) => match f.derive {
                                 Err(why) => errs.on(&id, format!("`{name}`: {why}")),
                                 Ok(_) if names.contains(&f.name) => {}
-                                Ok(_) => names.push(f.name),
+                                Ok(_) => {
+                                    names.push(f.name);
+                                    function_spans.push((f.name, id.span()));
+                                }
                             },
                         }
                     }
@@ -320,10 +324,22 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 errs.at(span, format!("this row cannot be derived: {e}"));
             }
         }
+        // a function asked for whose derivation does not exist for this arm (`ik` without a closed form)
+        if errs.0.is_none() {
+            for (name, span) in &function_spans {
+                if let Some(Err(why)) = function(name).map(|f| (f.applies)(&bound)) {
+                    errs.at(*span, format!("`{name}`: {why}"));
+                }
+            }
+        }
         bound
     });
 
-    let functions = functions.unwrap_or_else(available_functions);
+    let functions = match (functions, &robot) {
+        (Some(f), _) => f,
+        (None, Some(r)) => available_for(r),
+        (None, None) => available_functions(),
+    };
     match (errs.0, robot) {
         (None, Some(robot)) => Ok(Spec { robot, functions, options, file: path }),
         (e, robot) => {

@@ -936,7 +936,7 @@ pub struct RustArgs<'a> {
 /// # Errors
 /// An unknown robot or function, a function not derivable yet, a bad option or `--set` value, an unwritable file.
 pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
-    use crate::emit::module::{available_functions, bind, kernels, RustOptions, Scalar, Trig};
+    use crate::emit::module::{bind, kernels, RustOptions, Scalar, Trig};
     let r = robot(name)?;
     let scalar = match args.scalar.unwrap_or("f64") {
         "f64" => Scalar::F64,
@@ -962,7 +962,7 @@ pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
         values.push((n, e));
     }
     let r = bind(&r, &values);
-    let all = available_functions();
+    let all = crate::emit::module::available_for(&r);
     let names: Vec<&str> = match args.what {
         None => all,
         Some(list) => list.split(',').map(str::trim).filter(|s| !s.is_empty()).collect(),

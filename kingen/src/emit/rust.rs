@@ -743,9 +743,11 @@ impl<'a> Emitter<'a> {
                         (self.call("atan2", &[y, x]), Prec::Atom)
                     }
                     Func::Max | Func::Min if std => {
-                        let (a, b) = (self.at(&args[0], Prec::Atom)?, self.at(&args[1], Prec::Sum)?);
+                        // `f64::max(0.0, x)`: a literal receiver would have an ambiguous type
+                        let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
                         let m = format_ident!("{}", f.name());
-                        (quote!(#a.#m(#b)), Prec::Atom)
+                        let t = scalar(self.opts.scalar);
+                        (quote!(#t::#m(#a, #b)), Prec::Atom)
                     }
                     Func::Max | Func::Min => {
                         let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
