@@ -3,7 +3,7 @@
 //! demo gives, independently of the macro's parsing (so the inline tables are checked against the files too),
 //! and the generated `DH` consts are checked against them.
 
-use generated_demo::{planar3r, puma560, puma560_f32, puma560_std_trig, rrp, scara, stanford};
+use generated_demo::{planar3r, puma560, puma560_dyn, puma560_f32, puma560_std_trig, rrp, scara, stanford};
 use generated_demo_no_std as no_std;
 use kingen::numeric::{self, JacobianFrame, NumRobot};
 use kingen::robot::{builtin, JointKind};
@@ -241,4 +241,78 @@ fn no_std_builds() {
             }
         }
     }
+}
+
+/// Tolerance of the dynamics comparisons: 1e-12 relative to the torque's size (`1e-12 (1 + |want|)`); torques
+/// reach tens of newton-metres, so a purely absolute 1e-12 would test the rounding of the reference.
+fn dyn_tol(want: f64) -> f64 {
+    1e-12 * (1.0 + want.abs())
+}
+
+#[test]
+fn puma560_dyn_kinematics_and_dynamics() {
+    let num = reference("puma560-dyn", &[]);
+    check_arm!(puma560_dyn, reference("puma560-dyn", &[]), 11);
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let rate = |rng: &mut ChaCha8Rng| -> [f64; 6] { std::array::from_fn(|_| rng.gen_range(-2.0..2.0)) };
+    for _ in 0..SAMPLES {
+        let q: [f64; 6] = random_q(&mut rng, &num);
+        let (qd, qdd) = (rate(&mut rng), rate(&mut rng));
+        let m = puma560_dyn::mass_matrix(&q);
+        let mr = numeric::mass_matrix(&num, &q);
+        for i in 0..6 {
+            for j in 0..6 {
+                close(&format!("M[{i}][{j}]"), m[i][j], mr[(i, j)], dyn_tol(mr[(i, j)]), &q);
+            }
+        }
+        let (g, gr) = (puma560_dyn::gravity(&q), numeric::gravity_torques(&num, &q));
+        let (c, cr) = (puma560_dyn::coriolis(&q, &qd), numeric::coriolis_torques(&num, &q, &qd));
+        let (tau, taur) = (puma560_dyn::inverse_dynamics(&q, &qd, &qdd), numeric::rnea(&num, &q, &qd, &qdd));
+        for i in 0..6 {
+            close(&format!("G[{i}]"), g[i], gr[i], dyn_tol(gr[i]), &q);
+            close(&format!("C[{i}]"), c[i], cr[i], dyn_tol(cr[i]), &q);
+            close(&format!("tau[{i}]"), tau[i], taur[i], dyn_tol(taur[i]), &q);
+        }
+    }
+}
+
+/// The angle `a - b` wrapped to `(-pi, pi]`.
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let tau = std::f64::consts::TAU;
+    let d = (a - b).rem_euclid(tau);
+    if d > std::f64::consts::PI {
+        d - tau
+    } else {
+        d
+    }
+}
+
+#[test]
+fn puma560_ik_every_branch_reproduces_the_pose() {
+    let num = reference("puma560-dyn", &[]);
+    let mut rng = ChaCha8Rng::seed_from_u64(13);
+    let mut all_eight = 0;
+    for _ in 0..SAMPLES {
+        let q: [f64; 6] = random_q(&mut rng, &num);
+        let pose = puma560_dyn::fk(&q);
+        let (branches, valid) = puma560_dyn::ik(&pose);
+        let mut found = false;
+        for (b, qb) in branches.iter().enumerate() {
+            assert!(qb.iter().all(|v| v.is_finite()), "branch {b} not finite at q = {q:?}");
+            if !valid[b] {
+                continue;
+            }
+            let t = numeric::fk(&num, qb);
+            for i in 0..4 {
+                for j in 0..4 {
+                    close(&format!("ik branch {b} fk[{i}][{j}]"), t[(i, j)], pose[i][j], 1e-9, &q);
+                }
+            }
+            found |= qb.iter().zip(&q).all(|(a, b)| angle_diff(*a, *b).abs() < 1e-6);
+        }
+        assert!(found, "no branch equals q = {q:?} (mod 2 pi): {branches:?} {valid:?}");
+        all_eight += usize::from(valid.iter().all(|v| *v));
+    }
+    // random poses of a 6R PUMA are generic: every branch exists
+    assert_eq!(all_eight, SAMPLES, "poses with fewer than 8 valid branches");
 }
