@@ -1,7 +1,9 @@
 use criterion::{criterion_group, criterion_main};
 
+mod dynamics_ik;
 mod groups;
 mod inputs;
 
 criterion_group!(benches, groups::fk, groups::fk_all, groups::jacobian);
-criterion_main!(benches);
+criterion_group!(dynamics, dynamics_ik::mass_matrix, dynamics_ik::inverse_dynamics, dynamics_ik::ik);
+criterion_main!(benches, dynamics);

@@ -191,7 +191,7 @@ fn solvable(robot: &Robot) -> Result<(), String> {
     let fk = forward_kinematics(robot).map_err(|e| format!("{}: {e}", robot.name))?;
     crate::ik::classify(robot, &fk)
         .map(|_| ())
-        .map_err(|e| format!("{} has no closed-form inverse kinematics: {e}", robot.name))
+        .map_err(|e| e.to_string())
 }
 
 /// The row of [`FUNCTIONS`] named `name`.

@@ -1,9 +1,15 @@
-// Closed-form IK asked for an arm without one; for now the IK derivation is not available at all, so `ik` is
-// refused for every arm (update this test when it lands: a planar arm with a closed form then passes, this one
-// with no spherical wrist must still fail).
+// Closed-form IK asked for an arm without one: a 6R arm whose wrist axes do not meet (a4 != 0, twisted links)
+// and whose other axes are neither parallel nor intersecting, so it is in no class kingen solves.
 kingen_macros::robot! {
     mod arm {
-        joints: [revolute { a: 0.5, alpha: 0.3 }, revolute { a: 0.4, alpha: 1.1 }, revolute { a: 0.3, d: 0.2 }],
+        joints: [
+            revolute { a: 0.1, alpha: 0.3, d: 0.4 },
+            revolute { a: 0.5, alpha: 1.1 },
+            revolute { a: 0.2, alpha: -0.7, d: 0.1 },
+            revolute { a: 0.15, alpha: 0.9, d: 0.35 },
+            revolute { a: 0.05, alpha: -1.2 },
+            revolute { d: 0.1 },
+        ],
         functions: [fk, ik],
     }
 }

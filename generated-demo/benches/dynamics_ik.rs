@@ -1,0 +1,76 @@
+//! The dynamics and the inverse kinematics of the PUMA 560 with its published inertias (`puma560_dyn`): each
+//! generated function beside the numeric path on the same seeded inputs.
+
+use crate::inputs::{configurations, numeric, COUNT};
+use criterion::{black_box, BenchmarkId, Criterion};
+use generated_demo::puma560_dyn;
+use kingen::numeric::{self as num, DlsOptions};
+
+/// `mass_matrix`: generated (Newton–Euler, unrolled) vs the numeric CRBA.
+pub fn mass_matrix(c: &mut Criterion) {
+    let mut g = c.benchmark_group("mass_matrix");
+    let robot = numeric("puma560-dyn");
+    let qs = configurations::<6>(&robot, 21);
+    let mut i = 0usize;
+    g.bench_function(BenchmarkId::new("generated", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            puma560_dyn::mass_matrix(black_box(&qs[i]))
+        })
+    });
+    g.bench_function(BenchmarkId::new("numeric", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            num::mass_matrix(&robot, black_box(&qs[i]))
+        })
+    });
+    g.finish();
+}
+
+/// `inverse_dynamics`: generated vs the numeric RNEA.
+pub fn inverse_dynamics(c: &mut Criterion) {
+    let mut g = c.benchmark_group("inverse_dynamics");
+    let robot = numeric("puma560-dyn");
+    let (qs, qds, qdds) =
+        (configurations::<6>(&robot, 22), configurations::<6>(&robot, 23), configurations::<6>(&robot, 24));
+    let mut i = 0usize;
+    g.bench_function(BenchmarkId::new("generated", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            puma560_dyn::inverse_dynamics(black_box(&qs[i]), black_box(&qds[i]), black_box(&qdds[i]))
+        })
+    });
+    g.bench_function(BenchmarkId::new("numeric", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            num::rnea(&robot, black_box(&qs[i]), black_box(&qds[i]), black_box(&qdds[i]))
+        })
+    });
+    g.finish();
+}
+
+/// `ik`: the generated closed form (all 8 branches) vs damped least squares from a seed 0.1 rad off the answer
+/// (one branch).
+pub fn ik(c: &mut Criterion) {
+    let mut g = c.benchmark_group("ik");
+    let robot = numeric("puma560-dyn");
+    let qs = configurations::<6>(&robot, 25);
+    let poses: Vec<[[f64; 4]; 4]> = qs.iter().map(puma560_dyn::fk).collect();
+    let targets: Vec<_> = qs.iter().map(|q| num::fk(&robot, q)).collect();
+    let seeds: Vec<[f64; 6]> = qs.iter().map(|q| q.map(|v| v + 0.1)).collect();
+    let opts = DlsOptions::default();
+    let mut i = 0usize;
+    g.bench_function(BenchmarkId::new("generated", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            puma560_dyn::ik(black_box(&poses[i]))
+        })
+    });
+    g.bench_function(BenchmarkId::new("numeric", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            num::dls_ik(&robot, black_box(&targets[i]), black_box(&seeds[i]), &opts)
+        })
+    });
+    g.finish();
+}
