@@ -46,7 +46,7 @@ fn options_and_output_file() {
 #[test]
 fn errors_say_what_was_expected() {
     let err = |args: RustArgs<'_>| cli::rust("puma560", &args).unwrap_err();
-    assert!(err(RustArgs { what: Some("ik"), ..RustArgs::default() }).contains("not available"));
+    assert!(err(RustArgs { what: Some("mass_matrix"), ..RustArgs::default() }).contains("no inertial data"));
     assert!(err(RustArgs { what: Some("fkk"), ..RustArgs::default() }).contains("unknown function `fkk`"));
     assert!(err(RustArgs { scalar: Some("f16"), ..RustArgs::default() }).contains("expected f64 or f32"));
     assert!(err(RustArgs { trig: Some("std"), no_std: true, ..RustArgs::default() }).contains("no_std"));
