@@ -187,7 +187,9 @@ fn print_named(entries: &[(String, Expr)], format: Format, latex_name: &dyn Fn(&
                 entries.iter().map(|(n, e)| (n.clone(), serde_json::Value::String(text(e)))).collect();
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
         }
-        Format::Rust => return Err("--format rust: not available yet; it comes with the Rust emitter".into()),
+        Format::Rust => {
+            return Err("--format rust: generated code is for the base-frame Jacobian, the tool pose, the dynamics and the IK; see `kingen rust`".into())
+        }
     }
     Ok(out)
 }
@@ -213,6 +215,9 @@ pub fn jacobian(name: &str, format: Format, frame: JacobianFrame, inverse: bool)
     let r = robot(name)?;
     if inverse {
         return jacobian_inverse(&r, format, frame);
+    }
+    if format == Format::Rust && frame == JacobianFrame::Base {
+        return rust(name, &RustArgs { what: Some("jacobian"), ..RustArgs::default() });
     }
     let j = derived_jacobian(&r, frame)?;
     let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
@@ -597,7 +602,7 @@ pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> 
         return match format {
             Format::Text => Ok(ik.to_text()),
             Format::Latex => Ok(ik.to_latex()),
-            Format::Rust => Err("--format rust: not available yet for ik; it comes with the Rust emitter".into()),
+            Format::Rust => rust(name, &RustArgs { what: Some("ik"), set, ..RustArgs::default() }),
             Format::Json => Err("--format json: the derivation prints as text or latex; JSON is what --pose prints".into()),
         };
     };
@@ -699,9 +704,25 @@ fn latex_entry(name: &str) -> String {
 /// `kingen dynamics ROBOT [--method ..] [--format ..] [--what ..] [--stats]`: the equations of motion.
 ///
 /// # Errors
-/// An unknown robot, one without inertial data, a bad `--what` list, `--format rust` (not available yet).
+/// An unknown robot, one without inertial data, a bad `--what` list.
 pub fn dynamics(name: &str, method: Method, format: Format, what: Option<&str>, stats: bool) -> CliResult {
-    dynamics_of(dynamics_robot(name)?, method, format, what, stats)
+    let r = dynamics_robot(name)?;
+    if format == Format::Rust {
+        // the generated functions: the same Newton–Euler programs, as Rust
+        let all = "mass,coriolis,gravity,torque";
+        let functions: Vec<&str> = quantities(Some(what.unwrap_or(all)), Method::Lagrange)?
+            .into_iter()
+            .map(|q| match q {
+                crate::dynamics::Quantity::Mass => "mass_matrix",
+                crate::dynamics::Quantity::Coriolis => "coriolis",
+                crate::dynamics::Quantity::Gravity => "gravity",
+                crate::dynamics::Quantity::Torque => "inverse_dynamics",
+            })
+            .collect();
+        let list = functions.join(",");
+        return rust(name, &RustArgs { what: Some(&list), ..RustArgs::default() });
+    }
+    dynamics_of(r, method, format, what, stats)
 }
 
 /// `kingen dynamics ROBOT --symbolic-inertia ..`: as [`dynamics`] with every inertial parameter a symbol
@@ -718,7 +739,7 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
     use crate::emit::{Notation, Printer};
     let what = quantities(what, method)?;
     if format == Format::Rust {
-        return Err("--format rust: not available yet for dynamics; it comes with the Rust emitter".into());
+        return Err("--format rust: with --symbolic-inertia there is no numeric arm to generate code for; use `kingen rust`".into());
     }
     let mut out = String::new();
     match method {

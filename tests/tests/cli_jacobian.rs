@@ -118,7 +118,9 @@ fn bad_input_is_refused_with_a_message() {
     let base = JacobianFrame::Base;
     let err = cli::jacobian("nosuch", Format::Text, base, false).unwrap_err();
     assert!(err.contains("unknown robot"), "{err}");
-    let err = cli::jacobian("puma560", Format::Rust, base, false).unwrap_err();
+    let src = cli::jacobian("puma560", Format::Rust, base, false).unwrap();
+    assert!(src.contains("pub fn jacobian"), "--format rust prints the generated module");
+    let err = cli::jacobian("puma560", Format::Rust, JacobianFrame::Tool, false).unwrap_err();
     assert!(err.contains("--format rust"), "{err}");
     let err = cli::jacobian("puma560", Format::Text, base, true).unwrap_err();
     assert!(err.contains("--inverse") && err.contains("6 x 6"), "{err}");

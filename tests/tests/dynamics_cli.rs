@@ -70,10 +70,6 @@ fn dynamics_errors_are_one_clear_line() {
             cli::dynamics("planar2r-dyn", Method::Lagrange, Format::Text, Some("mass,inertia"), false).unwrap_err(),
             "--what: expected mass, coriolis, gravity or torque, found `inertia`",
         ),
-        (
-            cli::dynamics("planar2r-dyn", Method::NewtonEuler, Format::Rust, None, false).unwrap_err(),
-            "not available yet",
-        ),
         (cli::dynamics("nosuchrobot", Method::Lagrange, Format::Text, None, false).unwrap_err(), "unknown robot"),
     ];
     for (e, want) in errors {
@@ -109,4 +105,14 @@ fn the_numeric_dynamics_keys_match_the_closed_forms() {
             assert!((a - b).abs() < 1e-9, "mass");
         }
     }
+}
+
+#[test]
+fn format_rust_generates_the_dynamics_functions() {
+    let src = cli::dynamics("puma560-dyn", Method::NewtonEuler, Format::Rust, None, false).unwrap();
+    for f in ["pub fn mass_matrix", "pub fn coriolis", "pub fn gravity", "pub fn inverse_dynamics"] {
+        assert!(src.contains(f), "{f} in the generated module");
+    }
+    let only = cli::dynamics("puma560-dyn", Method::Lagrange, Format::Rust, Some("gravity"), false).unwrap();
+    assert!(only.contains("pub fn gravity") && !only.contains("pub fn mass_matrix"));
 }

@@ -49,8 +49,8 @@ fn derivation_prints_every_step_in_text_and_latex() {
     let opens = l.matches('{').count();
     assert_eq!(opens, l.matches('}').count(), "unbalanced braces in\n{l}");
     assert_eq!(l.matches('$').count() % 2, 0, "unbalanced $ in\n{l}");
-    let err = ik("puma560", Format::Rust, None, None).unwrap_err();
-    assert!(err.contains("not available yet"), "{err}");
+    let src = ik("puma560", Format::Rust, None, None).unwrap();
+    assert!(src.contains("pub fn ik"), "the generated module has ik");
 }
 
 #[test]
