@@ -74,7 +74,8 @@ fn stub_module(input: &RobotInput, stub: &Stub) -> TokenStream {
             "jacobian" => quote!([[#t; #n]; 6]),
             _ => return None,
         };
-        Some(quote!(pub fn #id(_q: &[#t; #n]) -> #ret { ::core::unimplemented!() }))
+        // never runs: the stub exists only so that the errors reported above do not cascade into others
+        Some(quote!(pub fn #id(_q: &[#t; #n]) -> #ret { ::core::panic!("the robot! invocation has errors") }))
     });
     quote! {
         #(#attrs)*

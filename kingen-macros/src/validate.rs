@@ -3,7 +3,9 @@
 //! row and option shows in one build.
 
 use crate::ast::{list, Field, JointRow, ParamsBlock, RawOption, RobotInput, RowBody};
-use kingen::emit::module::{available_for, available_functions, bind, function, unknown_function, RustOptions, Scalar, Trig};
+use kingen::emit::module::{
+    available_for, available_functions, bind, function, unknown_function, RustOptions, Scalar, Trig,
+};
 use kingen::robot::{parse_robot, Convention, Inertial, Joint, JointKind, Robot};
 use kingen::sym::{pi_name, Expr, Name, Q};
 use proc_macro2::{Span, TokenStream};

@@ -9,8 +9,7 @@ use rand_chacha::ChaCha8Rng;
 /// Criterion group "sincos": `fast` vs `std` on six seeded random angles.
 pub fn benches(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(0x5EED_51C0);
-    let q: [f64; 6] =
-        core::array::from_fn(|_| rng.gen_range(-core::f64::consts::PI..core::f64::consts::PI));
+    let q: [f64; 6] = core::array::from_fn(|_| rng.gen_range(-core::f64::consts::PI..core::f64::consts::PI));
 
     let mut g = c.benchmark_group("sincos");
     g.bench_with_input(BenchmarkId::new("fast", "6 angles"), &q, |b, q| {
@@ -30,14 +29,8 @@ pub fn benches(c: &mut Criterion) {
     g.bench_with_input(BenchmarkId::new("std", "6 angles"), &q, |b, q| {
         b.iter(|| {
             let q = black_box(*q);
-            let out: [(f64, f64); 6] = [
-                q[0].sin_cos(),
-                q[1].sin_cos(),
-                q[2].sin_cos(),
-                q[3].sin_cos(),
-                q[4].sin_cos(),
-                q[5].sin_cos(),
-            ];
+            let out: [(f64, f64); 6] =
+                [q[0].sin_cos(), q[1].sin_cos(), q[2].sin_cos(), q[3].sin_cos(), q[4].sin_cos(), q[5].sin_cos()];
             black_box(out)
         })
     });

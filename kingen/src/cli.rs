@@ -94,10 +94,7 @@ fn numbers(list: &str, what: &str) -> Result<Vec<f64>, String> {
     list.split(',')
         .map(|s| {
             let s = s.trim();
-            s.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| format!("{what}: `{s}` is not a number"))
+            s.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{what}: `{s}` is not a number"))
         })
         .collect()
 }
@@ -131,9 +128,9 @@ pub fn eval(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, qdd: Optio
     }
     let entries = fk_entries(&r, None)?;
     let program = Program::build(r.joint_names(), entries);
-    let out = program.eval(&|n| values.get(&n).copied()).map_err(|n| {
-        format!("the symbol `{n}` has no value; give it with --set {n}=VALUE")
-    })?;
+    let out = program
+        .eval(&|n| values.get(&n).copied())
+        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
     let mut m = vec![vec![0.0; 4]; 4];
     m[3][3] = 1.0;
     for (k, v) in out.iter().enumerate() {
@@ -345,7 +342,9 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
             });
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
         }
-        Format::Rust => return Err("--format rust: not available for singularities (a condition is not a kernel)".into()),
+        Format::Rust => {
+            return Err("--format rust: not available for singularities (a condition is not a kernel)".into())
+        }
     }
     Ok(out)
 }
@@ -358,7 +357,11 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
 pub fn statics(name: &str, format: Format, frame: JacobianFrame) -> CliResult {
     let r = robot(name)?;
     if let Some(p) = r.parameters().into_iter().find(|p| WRENCH.contains(&p.as_str())) {
-        return Err(format!("{}: the parameter `{p}` has the name of a wrench component ({})", r.name, WRENCH.join(" ")));
+        return Err(format!(
+            "{}: the parameter `{p}` has the name of a wrench component ({})",
+            r.name,
+            WRENCH.join(" ")
+        ));
     }
     let j = derived_jacobian(&r, frame)?;
     let entries: Vec<(String, Expr)> =
@@ -459,7 +462,8 @@ pub fn rotation(name: Option<&str>, list: bool, format: Format) -> CliResult {
         }
         Format::Latex => {
             let _ = writeln!(out, "% {name}: {}", d.title);
-            let rows: Vec<String> = entries.iter().map(|r| r.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
+            let rows: Vec<String> =
+                entries.iter().map(|r| r.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
             let _ = writeln!(out, "R = \\begin{{bmatrix}}\n  {}\n\\end{{bmatrix}}", rows.join(" \\\\\n  "));
             for b in &d.blocks {
                 let _ = writeln!(out, "% {}\n\\begin{{aligned}}", b.heading);
@@ -475,8 +479,11 @@ pub fn rotation(name: Option<&str>, list: bool, format: Format) -> CliResult {
                 .blocks
                 .iter()
                 .map(|b| {
-                    let f: Vec<serde_json::Value> =
-                        b.formulas.iter().map(|(n, e)| serde_json::json!({ "name": n.as_str(), "expr": text(e) })).collect();
+                    let f: Vec<serde_json::Value> = b
+                        .formulas
+                        .iter()
+                        .map(|(n, e)| serde_json::json!({ "name": n.as_str(), "expr": text(e) }))
+                        .collect();
                     serde_json::json!({ "when": b.heading, "formulas": f })
                 })
                 .collect();
@@ -596,14 +603,18 @@ pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> 
     let derived = derive(&r);
     let Some(pose) = pose else {
         let ik = derived.map_err(|e| match e {
-            IkError::NotSolvable(n) => format!("{n}. With --pose the numeric (damped least squares) solution is given instead"),
+            IkError::NotSolvable(n) => {
+                format!("{n}. With --pose the numeric (damped least squares) solution is given instead")
+            }
             IkError::Derive(m) => m,
         })?;
         return match format {
             Format::Text => Ok(ik.to_text()),
             Format::Latex => Ok(ik.to_latex()),
             Format::Rust => rust(name, &RustArgs { what: Some("ik"), set, ..RustArgs::default() }),
-            Format::Json => Err("--format json: the derivation prints as text or latex; JSON is what --pose prints".into()),
+            Format::Json => {
+                Err("--format json: the derivation prints as text or latex; JSON is what --pose prints".into())
+            }
         };
     };
     let p = numbers(pose, "--pose")?;
@@ -631,12 +642,17 @@ pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> 
             let mut list = Vec::new();
             for seed in 0..8u32 {
                 // seeds spread over the joint space, deterministic
-                let q0: Vec<f64> = (0..r.dof()).map(|j| ((seed as f64 + 1.0) * (0.9 + 0.61 * j as f64)).sin() * 2.5).collect();
+                let q0: Vec<f64> =
+                    (0..r.dof()).map(|j| ((seed as f64 + 1.0) * (0.9 + 0.61 * j as f64)).sin() * 2.5).collect();
                 let out = crate::numeric::dls_ik(&num, &target, &q0, &crate::numeric::DlsOptions::default());
                 if !out.converged {
                     continue;
                 }
-                let wrapped: Vec<f64> = out.q.iter().map(|q| (q + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).collect();
+                let wrapped: Vec<f64> = out
+                    .q
+                    .iter()
+                    .map(|q| (q + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI)
+                    .collect();
                 if found.iter().all(|f| f.iter().zip(&wrapped).any(|(a, b)| (a - b).abs() > 1e-6)) {
                     found.push(wrapped);
                     list.push(serde_json::json!({ "q": out.q, "valid": true }));
@@ -730,7 +746,13 @@ pub fn dynamics(name: &str, method: Method, format: Format, what: Option<&str>, 
 ///
 /// # Errors
 /// As [`dynamics`], except that the robot needs no inertial data.
-pub fn dynamics_symbolic_inertia(name: &str, method: Method, format: Format, what: Option<&str>, stats: bool) -> CliResult {
+pub fn dynamics_symbolic_inertia(
+    name: &str,
+    method: Method,
+    format: Format,
+    what: Option<&str>,
+    stats: bool,
+) -> CliResult {
     dynamics_of(crate::dynamics::with_symbolic_inertia(&robot(name)?), method, format, what, stats)
 }
 
@@ -739,7 +761,10 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
     use crate::emit::{Notation, Printer};
     let what = quantities(what, method)?;
     if format == Format::Rust {
-        return Err("--format rust: with --symbolic-inertia there is no numeric arm to generate code for; use `kingen rust`".into());
+        return Err(
+            "--format rust: with --symbolic-inertia there is no numeric arm to generate code for; use `kingen rust`"
+                .into(),
+        );
     }
     let mut out = String::new();
     match method {

@@ -6,6 +6,7 @@
 //! emitters ([`emit`]: text, LaTeX, Rust) and the evaluator. [`numeric`] is the independent reference path.
 #![warn(missing_docs)]
 
+pub mod cli;
 pub mod dynamics;
 pub mod emit;
 pub mod fastmath;
@@ -14,4 +15,3 @@ pub mod kinematics;
 pub mod numeric;
 pub mod robot;
 pub mod sym;
-pub mod cli;

@@ -236,7 +236,9 @@ fn main() -> ExitCode {
         Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format), jacobian_frame(frame)),
         Command::Rotation { name, list, format } => cli::rotation(name.as_deref(), list, cli_format(format)),
         Command::Check { first, second } => return check(&first, &second),
-        Command::Ik { robot, format, pose, set } => cli::ik(&robot, cli_format(format), pose.as_deref(), set.as_deref()),
+        Command::Ik { robot, format, pose, set } => {
+            cli::ik(&robot, cli_format(format), pose.as_deref(), set.as_deref())
+        }
         Command::Rust { robot, what, scalar, trig, no_std, set, output } => cli::rust(
             &robot,
             &cli::RustArgs {

@@ -18,7 +18,11 @@ fn leaf() -> impl Strategy<Value = Expr> {
         (prop::collection::vec((0..ANGLES.len(), -2i64..3), 1..3), any::<bool>()).prop_map(|(terms, cos)| {
             let a = Angle::from_terms(terms.into_iter().map(|(i, k)| (Name::new(ANGLES[i]).unwrap(), k)).collect());
             let a = if a.terms().is_empty() { Angle::single(Name::joint(1)) } else { a };
-            if cos { Expr::Cos(a) } else { Expr::Sin(a) }
+            if cos {
+                Expr::Cos(a)
+            } else {
+                Expr::Sin(a)
+            }
         }),
     ]
 }

@@ -59,7 +59,8 @@ fn an_unknown_key_names_the_line_and_the_key() {
 
 #[test]
 fn a_bad_value_names_the_line_the_joint_and_the_field() {
-    let path = robot_file("value.toml", "[[joint]]\ntype = \"revolute\"\n\n[[joint]]\ntype = \"revolute\"\nalpha = \"pi/\"\n");
+    let path =
+        robot_file("value.toml", "[[joint]]\ntype = \"revolute\"\n\n[[joint]]\ntype = \"revolute\"\nalpha = \"pi/\"\n");
     fails_with(&kingen(&["fk", &path]), &[&path, ":6:", "joint 2", "alpha"]);
     let path = robot_file("kind.toml", "[[joint]]\ntype = \"rotary\"\n");
     fails_with(&kingen(&["fk", &path]), &[":2:", "joint 1", "type", "\"revolute\" or \"prismatic\""]);

@@ -152,9 +152,7 @@ fn f64_within_2_ulp_of_std() {
             x.to_bits()
         );
     }
-    println!(
-        "f64 |x| <= 1e4: max ulp sin {max_s}, cos {max_c}, max abs {max_abs:e} (at x = {worst:e})"
-    );
+    println!("f64 |x| <= 1e4: max ulp sin {max_s}, cos {max_c}, max abs {max_abs:e} (at x = {worst:e})");
     assert!(max_abs <= 1e-15);
 }
 
@@ -250,10 +248,7 @@ fn f32_within_2_ulp_of_f64_std() {
         let (us, uc) = (ulps32(s, es), ulps32(c, ec));
         max_s = max_s.max(us);
         max_c = max_c.max(uc);
-        assert!(
-            us <= 2 && uc <= 2,
-            "x = {x:e}: got ({s:e}, {c:e}), std ({es:e}, {ec:e}), ulps ({us}, {uc})"
-        );
+        assert!(us <= 2 && uc <= 2, "x = {x:e}: got ({s:e}, {c:e}), std ({es:e}, {ec:e}), ulps ({us}, {uc})");
     }
     println!("f32 |x| <= 1e4: max ulp sin {max_s}, cos {max_c}");
 }

@@ -178,7 +178,8 @@ fn the_commands_work_on_chain_files() {
     assert!(fk(&path, Format::Text, Some(2)).is_ok());
     assert!(fk(&path, Format::Text, Some(3)).unwrap_err().contains("from 1 to 2"));
     let set = "x=0.5,y=-0.25,yaw=0.3,h=1.2,a1=0.1,l=0.2,c=0.05";
-    let json: serde_json::Value = serde_json::from_str(&eval(&path, "0.4,-0.7", Some(set), None, None).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&eval(&path, "0.4,-0.7", Some(set), None, None).unwrap()).unwrap();
     let p: BTreeMap<&str, f64> =
         [("x", 0.5), ("y", -0.25), ("yaw", 0.3), ("h", 1.2), ("a1", 0.1), ("l", 0.2), ("c", 0.05)]
             .into_iter()

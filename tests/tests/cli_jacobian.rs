@@ -28,11 +28,9 @@ fn entries(out: &str) -> Vec<(String, TrigPoly)> {
 
 #[test]
 fn jacobian_text_reads_back_as_the_derived_matrix() {
-    for (name, frame) in [
-        ("puma560", JacobianFrame::Base),
-        ("rrp", JacobianFrame::Tool),
-        ("scara", JacobianFrame::Base),
-    ] {
+    for (name, frame) in
+        [("puma560", JacobianFrame::Base), ("rrp", JacobianFrame::Tool), ("scara", JacobianFrame::Base)]
+    {
         let fk = forward_kinematics(&builtin(name).unwrap()).unwrap();
         let expected = jacobian(&fk, frame).named_entries();
         let printed = entries(&cli::jacobian(name, Format::Text, frame, false).unwrap());
@@ -47,10 +45,7 @@ fn jacobian_json_and_latex() {
     assert_eq!(json.as_object().unwrap().len(), 12);
     assert_eq!(tp(json["J21"].as_str().unwrap()), tp("L1*c1 + L2*c12"));
     let latex = cli::jacobian("planar2r", Format::Latex, JacobianFrame::Base, false).unwrap();
-    assert!(
-        latex.starts_with("\\begin{aligned}") && latex.contains("J_{22} &= L_{2} c_{12}"),
-        "{latex}"
-    );
+    assert!(latex.starts_with("\\begin{aligned}") && latex.contains("J_{22} &= L_{2} c_{12}"), "{latex}");
 }
 
 #[test]
@@ -58,45 +53,27 @@ fn planar_2r_inverse_is_the_lecture_slide() {
     let out = cli::jacobian("planar2r", Format::Text, JacobianFrame::Base, true).unwrap();
     assert!(out.starts_with("J^-1 = 1/(L1*L2*s2) * adj"), "{out}");
     let adj = entries(&out);
-    let expected = [
-        ("adj11", "L2*c12"),
-        ("adj12", "L2*s12"),
-        ("adj21", "-L1*c1 - L2*c12"),
-        ("adj22", "-L1*s1 - L2*s12"),
-    ];
-    assert_eq!(
-        adj,
-        expected.iter().map(|(n, e)| (n.to_string(), tp(e))).collect::<Vec<_>>()
-    );
+    let expected =
+        [("adj11", "L2*c12"), ("adj12", "L2*s12"), ("adj21", "-L1*c1 - L2*c12"), ("adj22", "-L1*s1 - L2*s12")];
+    assert_eq!(adj, expected.iter().map(|(n, e)| (n.to_string(), tp(e))).collect::<Vec<_>>());
     let latex = cli::jacobian("planar2r", Format::Latex, JacobianFrame::Base, true).unwrap();
-    assert!(
-        latex.contains("J^{-1} = \\frac{1}{L_{1} L_{2} s_{2}} \\begin{bmatrix}"),
-        "{latex}"
-    );
+    assert!(latex.contains("J^{-1} = \\frac{1}{L_{1} L_{2} s_{2}} \\begin{bmatrix}"), "{latex}");
 }
 
 #[test]
 fn statics_reads_back_as_j_transpose_f() {
     let out = cli::statics("planar2r", Format::Text, JacobianFrame::Base).unwrap();
     let tau = entries(&out);
-    assert_eq!(
-        tau[0],
-        (
-            "tau1".to_string(),
-            tp("-(L1*s1 + L2*s12)*fx + (L1*c1 + L2*c12)*fy + nz")
-        )
-    );
+    assert_eq!(tau[0], ("tau1".to_string(), tp("-(L1*s1 + L2*s12)*fx + (L1*c1 + L2*c12)*fy + nz")));
     assert_eq!(tau[1], ("tau2".to_string(), tp("-L2*s12*fx + L2*c12*fy + nz")));
 }
 
 #[test]
 fn eval_closed_form_and_numeric_agree() {
-    let (q, set) = (
-        "0.1,-0.7,1.2,0.4,-2.0,0.6",
-        Some("a2=0.4318,a3=0.0203,d2=0.1501,d4=0.4318,d6=0.056"),
-    );
+    let (q, set) = ("0.1,-0.7,1.2,0.4,-2.0,0.6", Some("a2=0.4318,a3=0.0203,d2=0.1501,d4=0.4318,d6=0.056"));
     let closed: serde_json::Value = serde_json::from_str(&cli::eval("puma560", q, set, None, None).unwrap()).unwrap();
-    let numeric: serde_json::Value = serde_json::from_str(&cli::eval_numeric("puma560", q, set, None, None).unwrap()).unwrap();
+    let numeric: serde_json::Value =
+        serde_json::from_str(&cli::eval_numeric("puma560", q, set, None, None).unwrap()).unwrap();
     for key in ["fk", "jacobian"] {
         let (a, b) = (closed[key].as_array().unwrap(), numeric[key].as_array().unwrap());
         assert_eq!(a.len(), if key == "fk" { 4 } else { 6 });
@@ -104,10 +81,7 @@ fn eval_closed_form_and_numeric_agree() {
             let (ra, rb) = (ra.as_array().unwrap(), rb.as_array().unwrap());
             assert_eq!(ra.len(), if key == "fk" { 4 } else { 6 });
             for (x, y) in ra.iter().zip(rb) {
-                assert!(
-                    (x.as_f64().unwrap() - y.as_f64().unwrap()).abs() < 1e-12,
-                    "{key}: {x} vs {y}"
-                );
+                assert!((x.as_f64().unwrap() - y.as_f64().unwrap()).abs() < 1e-12, "{key}: {x} vs {y}");
             }
         }
     }
@@ -160,11 +134,7 @@ fn kingen() -> Command {
             .expect("cargo runs");
         assert!(status.success(), "building the kingen program failed");
     });
-    assert!(
-        bin.exists(),
-        "{} does not exist: build it with `cargo build -p kingen`",
-        bin.display()
-    );
+    assert!(bin.exists(), "{} does not exist: build it with `cargo build -p kingen`", bin.display());
     Command::new(bin)
 }
 
@@ -175,18 +145,8 @@ fn the_program_prints_results_and_refuses_bad_input_with_status_2() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(stdout.lines().next(), Some("det J = L1*L2*s2"), "{stdout}");
 
-    let out = kingen()
-        .args([
-            "eval",
-            "planar2r",
-            "--q",
-            "0.3,1.1",
-            "--set",
-            "L1=1,L2=0.5",
-            "--numeric",
-        ])
-        .output()
-        .unwrap();
+    let out =
+        kingen().args(["eval", "planar2r", "--q", "0.3,1.1", "--set", "L1=1,L2=0.5", "--numeric"]).output().unwrap();
     assert!(out.status.success());
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["jacobian"].as_array().unwrap().len(), 6);

@@ -34,14 +34,7 @@ fn pose_of(robot: &str, set: &str, q: &[f64]) -> [f64; 12] {
 #[test]
 fn derivation_prints_every_step_in_text_and_latex() {
     let t = ik("puma560", Format::Text, None, None).unwrap();
-    for needle in [
-        "Step 1: the wrist centre",
-        "wx = px - d6*r13",
-        "Step 2: q1",
-        "sigma1",
-        "Step 8: q6",
-        "atan2(",
-    ] {
+    for needle in ["Step 1: the wrist centre", "wx = px - d6*r13", "Step 2: q1", "sigma1", "Step 8: q6", "atan2("] {
         assert!(t.contains(needle), "missing {needle:?} in\n{t}");
     }
     let l = ik("puma560", Format::Latex, None, None).unwrap();
@@ -96,19 +89,10 @@ fn pose_prints_every_branch_as_json() {
 #[test]
 fn bad_pose_and_missing_values_are_clear_messages() {
     let err = ik("puma560", Format::Text, Some("1,0,0,0.5,0,1,0,0,0,0,1"), Some(PUMA_SET)).unwrap_err();
-    assert!(
-        err.contains("expected the 12 entries") && err.contains("found 11"),
-        "{err}"
-    );
+    assert!(err.contains("expected the 12 entries") && err.contains("found 11"), "{err}");
     let err = ik("puma560", Format::Text, Some("1,0,0,0.5,0,1,0,0,0,0,1,0.2"), None).unwrap_err();
     assert!(err.contains("has no value; give it with --set"), "{err}");
-    let err = ik(
-        "puma560",
-        Format::Text,
-        Some("1,0,0,x,0,1,0,0,0,0,1,0.2"),
-        Some(PUMA_SET),
-    )
-    .unwrap_err();
+    let err = ik("puma560", Format::Text, Some("1,0,0,x,0,1,0,0,0,0,1,0.2"), Some(PUMA_SET)).unwrap_err();
     assert!(err.contains("`x` is not a number"), "{err}");
 }
 
@@ -146,10 +130,7 @@ fn outside_the_classes_names_the_skew_axes_and_falls_back_to_numeric() {
     std::fs::write(&path, OFFSET_WRIST).unwrap();
     let file = path.to_str().unwrap();
     let err = ik(file, Format::Text, None, None).unwrap_err();
-    assert!(
-        err.contains("axes 4 and 5 are neither parallel nor intersecting"),
-        "{err}"
-    );
+    assert!(err.contains("axes 4 and 5 are neither parallel nor intersecting"), "{err}");
     assert!(err.contains("numeric"), "{err}");
     let q = [0.2, -0.5, 0.7, 0.4, -0.9, 0.3];
     let pose = pose_of(file, "", &q);

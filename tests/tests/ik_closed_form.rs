@@ -25,11 +25,7 @@ struct Arm {
 fn arm(name: &str, rng: &mut ChaCha8Rng) -> Arm {
     let robot = builtin(name).unwrap();
     let ik = derive(&robot).unwrap_or_else(|e| panic!("{name}: {e}"));
-    let params: BTreeMap<Name, f64> = robot
-        .parameters()
-        .into_iter()
-        .map(|p| (p, rng.gen_range(0.2..1.0)))
-        .collect();
+    let params: BTreeMap<Name, f64> = robot.parameters().into_iter().map(|p| (p, rng.gen_range(0.2..1.0))).collect();
     let num = robot.numeric(&|n| params.get(&n).copied()).unwrap();
     Arm { robot, ik, num, params }
 }
@@ -68,11 +64,7 @@ fn joint_distance(a: &Arm, p: &[f64], q: &[f64]) -> f64 {
 }
 
 fn pose_error(a: &Arm, q: &[f64], pose: &[f64; 12]) -> f64 {
-    pose_of(a, q)
-        .iter()
-        .zip(pose)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
+    pose_of(a, q).iter().zip(pose).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
 }
 
 fn round_trip(name: &str, configurations: usize, seed: u64) {
@@ -85,26 +77,17 @@ fn round_trip(name: &str, configurations: usize, seed: u64) {
         assert_eq!(sols.len(), a.ik.branches);
         let mut nearest = f64::INFINITY;
         for s in &sols {
-            assert!(
-                s.q.iter().all(|x| x.is_finite()),
-                "{name}: NaN or infinity in {s:?} for q = {q:?}"
-            );
+            assert!(s.q.iter().all(|x| x.is_finite()), "{name}: NaN or infinity in {s:?} for q = {q:?}");
             if s.valid {
                 let e = pose_error(&a, &s.q, &pose);
-                assert!(
-                    e < 1e-9,
-                    "{name}: a valid branch {:?} misses the pose by {e:e} (q = {q:?})",
-                    s.q
-                );
+                assert!(e < 1e-9, "{name}: a valid branch {:?} misses the pose by {e:e} (q = {q:?})", s.q);
                 nearest = nearest.min(joint_distance(&a, &s.q, &q));
             }
         }
         // Near a singularity the joints are only as well determined as the Jacobian allows: a pose known to
         // 1e-9 fixes them to 1e-9 / sigma_min.
-        let sigma_min = numeric::jacobian(&a.num, &q, numeric::JacobianFrame::Base)
-            .svd(false, false)
-            .singular_values
-            .min();
+        let sigma_min =
+            numeric::jacobian(&a.num, &q, numeric::JacobianFrame::Base).svd(false, false).singular_values.min();
         let tolerance = 1e-7_f64.max(1e-9 / sigma_min);
         assert!(
             nearest < tolerance,
@@ -135,21 +118,9 @@ fn every_valid_branch_reproduces_the_pose_and_one_is_the_configuration() {
 
 #[test]
 fn branch_counts() {
-    let counts: Vec<(&str, usize)> = SOLVABLE
-        .iter()
-        .map(|n| (*n, derive(&builtin(n).unwrap()).unwrap().branches))
-        .collect();
-    assert_eq!(
-        counts,
-        [
-            ("puma560", 8),
-            ("planar2r", 2),
-            ("planar3r", 2),
-            ("rrp", 2),
-            ("scara", 2),
-            ("stanford", 8)
-        ]
-    );
+    let counts: Vec<(&str, usize)> =
+        SOLVABLE.iter().map(|n| (*n, derive(&builtin(n).unwrap()).unwrap().branches)).collect();
+    assert_eq!(counts, [("puma560", 8), ("planar2r", 2), ("planar3r", 2), ("rrp", 2), ("scara", 2), ("stanford", 8)]);
 }
 
 /// A pose rotated about `axis` (0 = x, 1 = y, 2 = z) by `angle`, at position `p`.
@@ -230,16 +201,10 @@ fn shoulder_and_boundary_poses_stay_finite() {
         let q = vec![0.0; a.ik.dof];
         let p = pose_of(&a, &q);
         let sols = solve(&a, &p);
-        assert!(
-            sols.iter().all(|s| s.q.iter().all(|x| x.is_finite())),
-            "{name}: {sols:?}"
-        );
+        assert!(sols.iter().all(|s| s.q.iter().all(|x| x.is_finite())), "{name}: {sols:?}");
         for s in sols.iter().filter(|s| s.valid) {
             assert!(pose_error(&a, &s.q, &p) < 1e-6, "{name}: {s:?}");
         }
-        assert!(
-            sols.iter().any(|s| s.valid),
-            "{name}: the zero configuration has no valid branch"
-        );
+        assert!(sols.iter().any(|s| s.valid), "{name}: the zero configuration has no valid branch");
     }
 }

@@ -30,11 +30,7 @@ fn step<'a>(steps: &'a [Step], unknown: &str) -> &'a Step {
 #[test]
 fn puma_follows_the_textbook() {
     let ik = derive(&builtin("puma560").unwrap()).unwrap();
-    let order: Vec<&str> = ik
-        .steps
-        .iter()
-        .flat_map(|s| s.unknown.iter().map(|n| n.as_str()))
-        .collect();
+    let order: Vec<&str> = ik.steps.iter().flat_map(|s| s.unknown.iter().map(|n| n.as_str())).collect();
     assert_eq!(
         order,
         [
@@ -64,10 +60,7 @@ fn puma_follows_the_textbook() {
         [(tp("m13"), tp("c4*s5")), (tp("m23"), tp("s4*s5"))]
     );
     assert!(q4.branch_note.as_ref().unwrap().text().contains("sign of s5"));
-    assert_eq!(
-        ik.signs.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
-        ["sigma1", "sigma3", "sigma4"]
-    );
+    assert_eq!(ik.signs.iter().map(|s| s.to_string()).collect::<Vec<_>>(), ["sigma1", "sigma3", "sigma4"]);
 }
 
 #[test]
@@ -94,38 +87,10 @@ fn classes_and_axis_relations() {
     use Relation::{Intersecting as I, Parallel as P, Skew as S};
     let expect: [(&str, Class, &[Relation]); 6] = [
         ("puma560", Class::SphericalWrist, &[I, P, S, I, I]),
-        (
-            "planar2r",
-            Class::ParallelAxes {
-                revolute: 2,
-                prismatic: 0,
-            },
-            &[P],
-        ),
-        (
-            "planar3r",
-            Class::ParallelAxes {
-                revolute: 3,
-                prismatic: 0,
-            },
-            &[P, P],
-        ),
-        (
-            "rrp",
-            Class::ParallelAxes {
-                revolute: 2,
-                prismatic: 1,
-            },
-            &[P, P],
-        ),
-        (
-            "scara",
-            Class::ParallelAxes {
-                revolute: 3,
-                prismatic: 1,
-            },
-            &[P, P, P],
-        ),
+        ("planar2r", Class::ParallelAxes { revolute: 2, prismatic: 0 }, &[P]),
+        ("planar3r", Class::ParallelAxes { revolute: 3, prismatic: 0 }, &[P, P]),
+        ("rrp", Class::ParallelAxes { revolute: 2, prismatic: 1 }, &[P, P]),
+        ("scara", Class::ParallelAxes { revolute: 3, prismatic: 1 }, &[P, P, P]),
         ("stanford", Class::SphericalWrist, &[I, I, P, I, I]),
     ];
     for (name, class, relations) in expect {
@@ -189,23 +154,13 @@ d = "d4"
 fn round_trip(robot: &Robot, configurations: usize, seed: u64) -> usize {
     let ik = derive(robot).unwrap_or_else(|e| panic!("{}: {e}", robot.name));
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let params: BTreeMap<Name, f64> = robot
-        .parameters()
-        .into_iter()
-        .map(|p| (p, rng.gen_range(0.2..1.0)))
-        .collect();
+    let params: BTreeMap<Name, f64> = robot.parameters().into_iter().map(|p| (p, rng.gen_range(0.2..1.0))).collect();
     let num = robot.numeric(&|n| params.get(&n).copied()).unwrap();
     for _ in 0..configurations {
         let q: Vec<f64> = robot
             .joints
             .iter()
-            .map(|j| {
-                if j.kind == JointKind::Revolute {
-                    rng.gen_range(-PI..PI)
-                } else {
-                    rng.gen_range(-1.0..1.0)
-                }
-            })
+            .map(|j| if j.kind == JointKind::Revolute { rng.gen_range(-PI..PI) } else { rng.gen_range(-1.0..1.0) })
             .collect();
         let m = numeric::fk(&num, &q);
         let pose: [f64; 12] = std::array::from_fn(|k| m[(k / 4, k % 4)]);

@@ -57,11 +57,7 @@ fn arm(name: &'static str, rng: &mut ChaCha8Rng) -> Arm {
         .enumerate()
         .map(|(i, e)| (format!("tau{}", i + 1), e))
         .collect();
-    let params: BTreeMap<Name, f64> = robot
-        .parameters()
-        .into_iter()
-        .map(|p| (p, rng.gen_range(0.1..1.0)))
-        .collect();
+    let params: BTreeMap<Name, f64> = robot.parameters().into_iter().map(|p| (p, rng.gen_range(0.1..1.0))).collect();
     let num = robot.numeric(&|n| params.get(&n).copied()).unwrap();
     Arm {
         name,
@@ -131,10 +127,7 @@ fn closed_form_static_torques_equal_numeric_j_transpose_f() {
             let tau = eval(&arm.torques, &v, 1);
             let reference =
                 numeric::jacobian(&arm.num, &q, JacobianFrame::Base).transpose() * DMatrix::from_column_slice(6, 1, &f);
-            assert!(
-                max_diff(&tau, &reference) < 1e-9,
-                "{name}: tau {tau} vs {reference} at q = {q:?}"
-            );
+            assert!(max_diff(&tau, &reference) < 1e-9, "{name}: tau {tau} vs {reference} at q = {q:?}");
         }
     }
 }

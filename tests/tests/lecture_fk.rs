@@ -29,7 +29,14 @@ const CORRECTED_S_Z: &str = "s23*(c4*c5*s6 + s4*c6) + c23*s5*s6";
 fn derived(robot: &str) -> BTreeMap<String, (TrigPoly, Expr)> {
     let r = builtin(robot).unwrap();
     let fk = forward_kinematics(&r).unwrap();
-    fk.tool.named_entries().into_iter().map(|(n, p)| { let e = present(&p); (n, (p, e)) }).collect()
+    fk.tool
+        .named_entries()
+        .into_iter()
+        .map(|(n, p)| {
+            let e = present(&p);
+            (n, (p, e))
+        })
+        .collect()
 }
 
 fn exact(s: &str) -> TrigPoly {

@@ -8,30 +8,19 @@ use std::path::Path;
 use std::process::Command;
 
 fn pdflatex_available() -> bool {
-    Command::new("pdflatex")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success())
+    Command::new("pdflatex").arg("--version").output().is_ok_and(|o| o.status.success())
 }
 
 /// Compiles `tex` in `dir` and returns the overfull boxes of the log (by how many pt each is too wide).
 fn compile(dir: &Path, stem: &str, tex: &str) -> Vec<(f64, String)> {
     std::fs::write(dir.join(format!("{stem}.tex")), tex).unwrap();
     let out = Command::new("pdflatex")
-        .args([
-            "-halt-on-error",
-            "-interaction=nonstopmode",
-            &format!("{stem}.tex"),
-        ])
+        .args(["-halt-on-error", "-interaction=nonstopmode", &format!("{stem}.tex")])
         .current_dir(dir)
         .output()
         .unwrap();
     let log = std::fs::read_to_string(dir.join(format!("{stem}.log"))).unwrap_or_default();
-    assert!(
-        out.status.success(),
-        "{stem}: pdflatex failed:\n{}",
-        String::from_utf8_lossy(&out.stdout)
-    );
+    assert!(out.status.success(), "{stem}: pdflatex failed:\n{}", String::from_utf8_lossy(&out.stdout));
     overfull(&log)
 }
 
@@ -90,25 +79,17 @@ alpha = "pi/2"
 #[test]
 fn every_builtin_robot_s_notes_compile_within_the_page() {
     if !pdflatex_available() {
-        println!(
-            "note: pdflatex is not on the PATH; the notes are not compiled (CI installs texlive)"
-        );
+        println!("note: pdflatex is not on the PATH; the notes are not compiled (CI installs texlive)");
         return;
     }
     let dir = std::env::temp_dir().join(format!("kingen-notes-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let mut robots: Vec<Robot> = builtin_names()
-        .into_iter()
-        .map(|n| builtin(n).unwrap())
-        .collect();
+    let mut robots: Vec<Robot> = builtin_names().into_iter().map(|n| builtin(n).unwrap()).collect();
     robots.push(long_arm());
     robots.push(wide_table_arm());
     for robot in &robots {
         let tex = notes(robot, &NotesOptions::default()).unwrap();
-        let bad: Vec<_> = compile(&dir, &robot.name, &tex)
-            .into_iter()
-            .filter(|(pt, _)| *pt > 1.0)
-            .collect();
+        let bad: Vec<_> = compile(&dir, &robot.name, &tex).into_iter().filter(|(pt, _)| *pt > 1.0).collect();
         assert!(bad.is_empty(), "{}: overfull lines:\n{bad:#?}", robot.name);
     }
     let _ = std::fs::remove_dir_all(&dir);
@@ -118,10 +99,7 @@ fn every_builtin_robot_s_notes_compile_within_the_page() {
 fn the_overfull_check_can_fail() {
     let log = "Overfull \\hbox (23.5pt too wide) in paragraph at lines 7--7\nOverfull \\hbox (0.4pt too wide) detected";
     let found = overfull(log);
-    assert_eq!(
-        found.iter().map(|(pt, _)| *pt).collect::<Vec<_>>(),
-        vec![23.5, 0.4]
-    );
+    assert_eq!(found.iter().map(|(pt, _)| *pt).collect::<Vec<_>>(), vec![23.5, 0.4]);
     if !pdflatex_available() {
         return;
     }
@@ -129,9 +107,7 @@ fn the_overfull_check_can_fail() {
     let dir = std::env::temp_dir().join(format!("kingen-notes-wide-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let wide = ["a_{1} c_{1} c_{2} c_{3}"; 40].join(" + ");
-    let doc = format!(
-        "\\documentclass{{article}}\n\\begin{{document}}\n\\[ x = {wide} \\]\n\\end{{document}}\n"
-    );
+    let doc = format!("\\documentclass{{article}}\n\\begin{{document}}\n\\[ x = {wide} \\]\n\\end{{document}}\n");
     assert!(compile(&dir, "wide", &doc).iter().any(|(pt, _)| *pt > 1.0));
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -146,29 +122,13 @@ fn the_document_has_the_sections_in_order_and_the_picture() {
         "\\section{Forward kinematics}",
         "\\section{The Jacobian, column by column}",
     ];
-    let at: Vec<usize> = order
-        .iter()
-        .map(|s| tex.find(s).unwrap_or_else(|| panic!("missing {s}")))
-        .collect();
+    let at: Vec<usize> = order.iter().map(|s| tex.find(s).unwrap_or_else(|| panic!("missing {s}"))).collect();
     assert!(at.windows(2).all(|w| w[0] < w[1]), "sections in order");
-    assert!(
-        tex.contains("\\newcommand{\\kingenarm}") && tex.contains("\\kingenarm\n"),
-        "the picture is placed"
-    );
+    assert!(tex.contains("\\newcommand{\\kingenarm}") && tex.contains("\\kingenarm\n"), "the picture is placed");
     assert!(tex.contains("\\paragraph{Joint 3 (prismatic).}"));
-    let without = notes(
-        &robot,
-        &NotesOptions {
-            figure: Figure::None,
-            ..NotesOptions::default()
-        },
-    )
-    .unwrap();
+    let without = notes(&robot, &NotesOptions { figure: Figure::None, ..NotesOptions::default() }).unwrap();
     assert!(!without.contains("\\newcommand{\\kingenarm}"));
-    let bad = NotesOptions {
-        q: Some(vec![0.0]),
-        ..NotesOptions::default()
-    };
+    let bad = NotesOptions { q: Some(vec![0.0]), ..NotesOptions::default() };
     assert!(notes(&robot, &bad).unwrap_err().contains("6 joints"));
     // the table beside the picture, or (too wide) the picture floated below it
     assert!(tex.contains("\\begin{minipage}[c]"));
@@ -181,15 +141,10 @@ fn the_command_writes_the_file() {
     let dir = std::env::temp_dir().join(format!("kingen-notes-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("p.tex");
-    let printed =
-        kingen::cli::notes("planar2r", path.to_str(), Some("L1=2"), None, false, false).unwrap();
+    let printed = kingen::cli::notes("planar2r", path.to_str(), Some("L1=2"), None, false, false).unwrap();
     assert_eq!(printed, "");
     let tex = std::fs::read_to_string(&path).unwrap();
     assert!(tex.starts_with("% @generated by kingen") && tex.contains("$L_{1} = 2$"));
-    assert!(
-        kingen::cli::notes("nosuchrobot", None, None, None, false, false)
-            .unwrap_err()
-            .contains("unknown robot")
-    );
+    assert!(kingen::cli::notes("nosuchrobot", None, None, None, false, false).unwrap_err().contains("unknown robot"));
     let _ = std::fs::remove_dir_all(&dir);
 }

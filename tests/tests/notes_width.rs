@@ -10,10 +10,7 @@ use kingen::sym::present;
 use std::process::Command;
 
 fn pdflatex_available() -> bool {
-    Command::new("pdflatex")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success())
+    Command::new("pdflatex").arg("--version").output().is_ok_and(|o| o.status.success())
 }
 
 /// Every entry of every frame of every built-in robot, printed.
@@ -31,13 +28,8 @@ fn formulas() -> Vec<String> {
         }
     }
     out.extend(
-        [
-            "\\frac{\\pi}{2}",
-            "-\\frac{1}{2} \\pi",
-            "\\cos\\left(q_{2} - q_{3}\\right)",
-            "\\dot{q}_{2}",
-        ]
-        .map(String::from),
+        ["\\frac{\\pi}{2}", "-\\frac{1}{2} \\pi", "\\cos\\left(q_{2} - q_{3}\\right)", "\\dot{q}_{2}"]
+            .map(String::from),
     );
     out
 }
@@ -50,12 +42,9 @@ fn width_estimates_bound_what_tex_sets() {
     }
     let page = Page::a4();
     let formulas = formulas();
-    let mut doc =
-        String::from("\\documentclass[11pt]{article}\n\\usepackage{amsmath}\n\\begin{document}\n");
+    let mut doc = String::from("\\documentclass[11pt]{article}\n\\usepackage{amsmath}\n\\begin{document}\n");
     for f in &formulas {
-        doc.push_str(&format!(
-            "\\settowidth{{\\dimen0}}{{$\\displaystyle {f}$}}\\typeout{{KGW \\the\\dimen0}}\n"
-        ));
+        doc.push_str(&format!("\\settowidth{{\\dimen0}}{{$\\displaystyle {f}$}}\\typeout{{KGW \\the\\dimen0}}\n"));
     }
     doc.push_str("\\end{document}\n");
     let dir = std::env::temp_dir().join(format!("kingen-width-{}", std::process::id()));
@@ -79,17 +68,11 @@ fn width_estimates_bound_what_tex_sets() {
         let est = page.width(f);
         println!("{real:8.2} {est:8.2} {:5.3} {f}", est / real.max(1e-9));
         {
-            assert!(
-                est >= *real * 0.995,
-                "estimate {est:.1}pt below TeX's {real:.1}pt for {f}"
-            );
+            assert!(est >= *real * 0.995, "estimate {est:.1}pt below TeX's {real:.1}pt for {f}");
             worst_over = worst_over.max(est / real);
         }
     }
     println!("largest overestimate: {worst_over:.3}");
-    assert!(
-        worst_over < 1.25,
-        "estimates more than 25% too wide: {worst_over:.3}"
-    );
+    assert!(worst_over < 1.25, "estimates more than 25% too wide: {worst_over:.3}");
     let _ = std::fs::remove_dir_all(&dir);
 }

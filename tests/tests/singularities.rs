@@ -23,10 +23,7 @@ fn printed(name: &str) -> (TrigPoly, Vec<TrigPoly>) {
         .skip_while(|l| *l != "singular when:")
         .skip(1)
         .map(|l| {
-            let lhs = l
-                .trim()
-                .strip_suffix(" = 0")
-                .unwrap_or_else(|| panic!("`{l}` is a condition"));
+            let lhs = l.trim().strip_suffix(" = 0").unwrap_or_else(|| panic!("`{l}` is a condition"));
             parse(lhs).unwrap().to_trig().unwrap()
         })
         .collect();
@@ -47,11 +44,7 @@ fn numeric_det(num: &NumRobot, q: &[f64], m: &Measure) -> f64 {
 fn solve(f: &TrigPoly, params: &BTreeMap<Name, f64>, q: &[f64], k: usize) -> Option<Vec<f64>> {
     let value = |x: f64| {
         let mut v = params.clone();
-        v.extend(
-            q.iter()
-                .enumerate()
-                .map(|(i, y)| (Name::joint(i + 1), if i == k { x } else { *y })),
-        );
+        v.extend(q.iter().enumerate().map(|(i, y)| (Name::joint(i + 1), if i == k { x } else { *y })));
         f.eval(&|n| v.get(&n).copied()).unwrap()
     };
     let steps = 720;
@@ -114,11 +107,8 @@ fn printed_product_is_the_determinant_and_each_condition_is_singular() {
         assert_eq!(det, determinant(&square), "{name}: the printed product is det J");
         assert!(!conditions.is_empty(), "{name}");
 
-        let params: BTreeMap<Name, f64> = robot
-            .parameters()
-            .into_iter()
-            .map(|p| (p, rng.gen_range(0.1..1.0)))
-            .collect();
+        let params: BTreeMap<Name, f64> =
+            robot.parameters().into_iter().map(|p| (p, rng.gen_range(0.1..1.0))).collect();
         let num = robot.numeric(&|n| params.get(&n).copied()).unwrap();
         for f in &conditions {
             let joints: Vec<usize> = f.names().iter().filter_map(Name::joint_index).collect();

@@ -28,17 +28,7 @@ pub const DEFAULT_LENGTH: f64 = 1.0;
 /// [`DEFAULT_LENGTH`] so that their links are seen.
 #[must_use]
 pub fn default_configuration(robot: &Robot) -> Vec<f64> {
-    robot
-        .joints
-        .iter()
-        .map(|j| {
-            if j.kind == JointKind::Prismatic {
-                DEFAULT_LENGTH
-            } else {
-                0.0
-            }
-        })
-        .collect()
+    robot.joints.iter().map(|j| if j.kind == JointKind::Prismatic { DEFAULT_LENGTH } else { 0.0 }).collect()
 }
 
 /// The kinematic parameters of `robot` (those of the table, base and tool, not the inertial ones) split into
@@ -82,21 +72,11 @@ pub fn drawing(
 ) -> Result<(Drawing, NumRobot), String> {
     let q = q.map_or_else(|| default_configuration(robot), <[f64]>::to_vec);
     if q.len() != robot.dof() {
-        return Err(format!(
-            "--q: {} has {} joints, but {} values were given",
-            robot.name,
-            robot.dof(),
-            q.len()
-        ));
+        return Err(format!("--q: {} has {} joints, but {} values were given", robot.name, robot.dof(), q.len()));
     }
-    let all: BTreeMap<Name, f64> = robot
-        .parameters()
-        .into_iter()
-        .map(|p| (p, values.get(&p).copied().unwrap_or(DEFAULT_LENGTH)))
-        .collect();
-    let num = robot
-        .numeric(&|n| all.get(&n).copied())
-        .map_err(|n| format!("the symbol `{n}` has no value"))?;
+    let all: BTreeMap<Name, f64> =
+        robot.parameters().into_iter().map(|p| (p, values.get(&p).copied().unwrap_or(DEFAULT_LENGTH))).collect();
+    let num = robot.numeric(&|n| all.get(&n).copied()).map_err(|n| format!("the symbol `{n}` has no value"))?;
     let (set, unset) = drawn_values(robot, values);
     let show = |v: f64| {
         let s = format!("{v:.4}");
@@ -105,19 +85,12 @@ pub fn drawing(
     let qs: Vec<String> = q.iter().map(|v| show(*v)).collect();
     let mut caption = format!("{} at q = ({})", robot.name, qs.join(", "));
     if !set.is_empty() {
-        let parts: Vec<String> = set
-            .iter()
-            .map(|(n, v)| format!("{n} = {}", show(*v)))
-            .collect();
+        let parts: Vec<String> = set.iter().map(|(n, v)| format!("{n} = {}", show(*v))).collect();
         caption.push_str(&format!("; {}", parts.join(", ")));
     }
     if !unset.is_empty() {
         let names: Vec<String> = unset.iter().map(|(n, _)| n.to_string()).collect();
-        caption.push_str(&format!(
-            "; {} = {} (not given)",
-            names.join(" = "),
-            show(DEFAULT_LENGTH)
-        ));
+        caption.push_str(&format!("; {} = {} (not given)", names.join(" = "), show(DEFAULT_LENGTH)));
     }
     Ok((Drawing::new(&num, &q, view, caption), num))
 }
@@ -136,34 +109,22 @@ impl View {
     /// lower right and `z` up, all three equally foreshortened.
     #[must_use]
     pub fn isometric() -> View {
-        View {
-            azimuth: std::f64::consts::FRAC_PI_4,
-            elevation: (1.0 / 2f64.sqrt()).atan(),
-        }
+        View { azimuth: std::f64::consts::FRAC_PI_4, elevation: (1.0 / 2f64.sqrt()).atan() }
     }
     /// Looking along `+y` at the `x z` plane (`x` right, `z` up).
     #[must_use]
     pub fn front() -> View {
-        View {
-            azimuth: -std::f64::consts::FRAC_PI_2,
-            elevation: 0.0,
-        }
+        View { azimuth: -std::f64::consts::FRAC_PI_2, elevation: 0.0 }
     }
     /// Looking along `-x` at the `y z` plane (`y` right, `z` up).
     #[must_use]
     pub fn side() -> View {
-        View {
-            azimuth: 0.0,
-            elevation: 0.0,
-        }
+        View { azimuth: 0.0, elevation: 0.0 }
     }
     /// Looking down at the `x y` plane (`x` right, `y` up).
     #[must_use]
     pub fn top() -> View {
-        View {
-            azimuth: -std::f64::consts::FRAC_PI_2,
-            elevation: std::f64::consts::FRAC_PI_2,
-        }
+        View { azimuth: -std::f64::consts::FRAC_PI_2, elevation: std::f64::consts::FRAC_PI_2 }
     }
     /// A view by name (`iso`, `front`, `side`, `top`) or as `AZIMUTH,ELEVATION` in degrees.
     ///
@@ -176,10 +137,7 @@ impl View {
             "side" => Ok(View::side()),
             "top" => Ok(View::top()),
             other => {
-                let parts: Vec<Option<f64>> = other
-                    .split(',')
-                    .map(|p| p.trim().parse::<f64>().ok())
-                    .collect();
+                let parts: Vec<Option<f64>> = other.split(',').map(|p| p.trim().parse::<f64>().ok()).collect();
                 match parts.as_slice() {
                     [Some(az), Some(el)] if az.is_finite() && el.is_finite() => {
                         Ok(View { azimuth: az.to_radians(), elevation: el.to_radians() })
@@ -196,10 +154,7 @@ impl View {
     pub fn screen_axes(&self) -> (Vector3<f64>, Vector3<f64>) {
         let (sa, ca) = self.azimuth.sin_cos();
         let (se, ce) = self.elevation.sin_cos();
-        (
-            Vector3::new(-sa, ca, 0.0),
-            Vector3::new(-se * ca, -se * sa, ce),
-        )
+        (Vector3::new(-sa, ca, 0.0), Vector3::new(-se * ca, -se * sa, ce))
     }
     /// A point in base coordinates projected to the screen: `[right, up]`, in model units.
     #[must_use]
@@ -240,19 +195,9 @@ enum Item {
     /// A joint axis: a dashed line through the joint.
     Axis { from: [f64; 2], to: [f64; 2] },
     /// The body of a joint: a short thick bar along its axis, centred on `at`.
-    Joint {
-        index: usize,
-        kind: JointKind,
-        at: [f64; 2],
-        half: [f64; 2],
-    },
+    Joint { index: usize, kind: JointKind, at: [f64; 2], half: [f64; 2] },
     /// A frame axis with its label (`x_3`, `z_0`).
-    Arrow {
-        from: [f64; 2],
-        to: [f64; 2],
-        axis: AxisName,
-        frame: String,
-    },
+    Arrow { from: [f64; 2], to: [f64; 2], axis: AxisName, frame: String },
     /// The origin of frame `frame` (0 is the base).
     Origin { frame: usize, at: [f64; 2] },
     /// The floor under frame 0.
@@ -312,9 +257,7 @@ impl Drawing {
 
         let mut items = Vec::new();
         // the floor, under the base where the first joint's axis line ends
-        items.push(Item::Ground {
-            at: pr(&(points[0] - column(&poses[0], 2) * (0.9 * arrow))),
-        });
+        items.push(Item::Ground { at: pr(&(points[0] - column(&poses[0], 2) * (0.9 * arrow))) });
 
         // links along the DH construction: the common normal of consecutive axes
         let mut path = vec![pr(&points[0])];
@@ -334,23 +277,11 @@ impl Drawing {
         items.push(Item::Links(path));
 
         // joint axes and joint bodies
-        for (i, (axis, j)) in joint_axes(robot, &frames)
-            .iter()
-            .zip(&robot.joints)
-            .enumerate()
-        {
+        for (i, (axis, j)) in joint_axes(robot, &frames).iter().zip(&robot.joints).enumerate() {
             let reach = axis.z * (0.9 * arrow);
-            items.push(Item::Axis {
-                from: pr(&(axis.origin - reach)),
-                to: pr(&(axis.origin + reach)),
-            });
+            items.push(Item::Axis { from: pr(&(axis.origin - reach)), to: pr(&(axis.origin + reach)) });
             let half = view.project(&(axis.z * (0.18 * arrow)));
-            items.push(Item::Joint {
-                index: i + 1,
-                kind: j.kind,
-                at: pr(&axis.origin),
-                half,
-            });
+            items.push(Item::Joint { index: i + 1, kind: j.kind, at: pr(&axis.origin), half });
         }
 
         // frames: x and z of each; shorter near a neighbouring origin (a wrist), and shorter again where several
@@ -361,17 +292,9 @@ impl Drawing {
             let o = origin(pose);
             let repeats = seen.iter().filter(|p| same(p, &o)).count();
             seen.push(o);
-            let nearest = points
-                .iter()
-                .filter(|p| !same(p, &o))
-                .map(|p| (p - o).norm())
-                .fold(f64::INFINITY, f64::min);
+            let nearest = points.iter().filter(|p| !same(p, &o)).map(|p| (p - o).norm()).fold(f64::INFINITY, f64::min);
             let len = arrow.min((0.8 * nearest).max(0.45 * arrow)) * 0.62f64.powi(repeats as i32);
-            let name = if has_tool && k == poses.len() - 1 {
-                "t".to_string()
-            } else {
-                k.to_string()
-            };
+            let name = if has_tool && k == poses.len() - 1 { "t".to_string() } else { k.to_string() };
             for (axis, c) in [(AxisName::X, 0), (AxisName::Z, 2)] {
                 items.push(Item::Arrow {
                     from: pr(&o),
@@ -381,10 +304,7 @@ impl Drawing {
                 });
             }
             if k < robot.dof() + 1 {
-                items.push(Item::Origin {
-                    frame: k,
-                    at: pr(&o),
-                });
+                items.push(Item::Origin { frame: k, at: pr(&o) });
             }
         }
         Drawing { items, caption }
@@ -460,10 +380,7 @@ impl Drawing {
             marker("head-x", AxisName::X.rgb()),
             marker("head-z", AxisName::Z.rgb())
         );
-        let _ = writeln!(
-            out,
-            "  <rect width=\"100%\" height=\"100%\" fill=\"white\"/>"
-        );
+        let _ = writeln!(out, "  <rect width=\"100%\" height=\"100%\" fill=\"white\"/>");
         for item in &self.items {
             match item {
                 Item::Ground { at } => {
@@ -493,11 +410,8 @@ impl Drawing {
                     );
                 }
                 Item::Links(ps) => {
-                    let pts: Vec<String> = ps
-                        .iter()
-                        .map(|p| c.at(p))
-                        .map(|p| format!("{:.3},{:.3}", p[0], p[1]))
-                        .collect();
+                    let pts: Vec<String> =
+                        ps.iter().map(|p| c.at(p)).map(|p| format!("{:.3},{:.3}", p[0], p[1])).collect();
                     let _ = writeln!(
                         out,
                         "  <polyline class=\"links\" points=\"{}\" fill=\"none\" stroke=\"#333\" stroke-width=\"{:.2}\" \
@@ -521,12 +435,7 @@ impl Drawing {
                         3.0 * u
                     );
                 }
-                Item::Joint {
-                    index,
-                    kind,
-                    at,
-                    half,
-                } => {
+                Item::Joint { index, kind, at, half } => {
                     let p = c.at(at);
                     let h = c.vector(half);
                     let (fill, stroke) = match kind {
@@ -553,12 +462,7 @@ impl Drawing {
                         8.0 * u,
                     );
                 }
-                Item::Arrow {
-                    from,
-                    to,
-                    axis,
-                    frame,
-                } => {
+                Item::Arrow { from, to, axis, frame } => {
                     let (a, b) = (c.at(from), c.at(to));
                     let [r, g, bl] = axis.rgb().map(|v| (v * 255.0).round() as u8);
                     let colour = format!("#{r:02x}{g:02x}{bl:02x}");
@@ -623,11 +527,7 @@ impl Drawing {
         let y = |p: [f64; 2]| [p[0], c.height - p[1]];
         let pt = |p: [f64; 2]| format!("({:.2},{:.2})", p[0], p[1]);
         let mut out = String::from("\\begin{tikzpicture}[x=1bp,y=1bp]\n");
-        let _ = writeln!(
-            out,
-            "  \\useasboundingbox (0,0) rectangle ({:.2},{:.2});",
-            c.width, c.height
-        );
+        let _ = writeln!(out, "  \\useasboundingbox (0,0) rectangle ({:.2},{:.2});", c.width, c.height);
         for item in &self.items {
             match item {
                 Item::Ground { at } => {
@@ -664,11 +564,7 @@ impl Drawing {
                     let p = c.at(at);
                     let h = c.vector(half);
                     let (a, b) = (y([p[0] - h[0], p[1] - h[1]]), y([p[0] + h[0], p[1] + h[1]]));
-                    let colour = if *kind == JointKind::Revolute {
-                        "gray!60"
-                    } else {
-                        "brown!40"
-                    };
+                    let colour = if *kind == JointKind::Revolute { "gray!60" } else { "brown!40" };
                     let _ = writeln!(
                         out,
                         "  \\draw[line width={:.2}bp,black!60] {} -- {}; \\draw[line width={:.2}bp,{colour}] {} -- {};",
@@ -680,12 +576,7 @@ impl Drawing {
                         pt(b)
                     );
                 }
-                Item::Arrow {
-                    from,
-                    to,
-                    axis,
-                    frame,
-                } => {
+                Item::Arrow { from, to, axis, frame } => {
                     let [r, g, b] = axis.rgb();
                     let l = y(c.label_at(from, to));
                     let _ = writeln!(
@@ -732,33 +623,18 @@ impl Drawing {
                     let p = y(c.at(at));
                     let w = 26.0 * u;
                     let (x0, yy) = (p[0] - w / 2.0, p[1]);
-                    let _ = write!(
-                        pdf,
-                        "0.33 0.33 0.33 RG {:.2} w {x0:.2} {yy:.2} m {:.2} {yy:.2} l S ",
-                        1.2 * u,
-                        x0 + w
-                    );
+                    let _ =
+                        write!(pdf, "0.33 0.33 0.33 RG {:.2} w {x0:.2} {yy:.2} m {:.2} {yy:.2} l S ", 1.2 * u, x0 + w);
                     for k in 0..6 {
                         let x = x0 + (k as f64 + 0.5) * w / 6.0;
-                        let _ = write!(
-                            pdf,
-                            "{x:.2} {yy:.2} m {:.2} {:.2} l S ",
-                            x - 4.0 * u,
-                            yy - 5.0 * u
-                        );
+                        let _ = write!(pdf, "{x:.2} {yy:.2} m {:.2} {:.2} l S ", x - 4.0 * u, yy - 5.0 * u);
                     }
                 }
                 Item::Links(ps) => {
                     let _ = write!(pdf, "0.2 0.2 0.2 RG {:.2} w 1 J 1 j ", 3.2 * u);
                     for (k, p) in ps.iter().enumerate() {
                         let p = y(c.at(p));
-                        let _ = write!(
-                            pdf,
-                            "{:.2} {:.2} {} ",
-                            p[0],
-                            p[1],
-                            if k == 0 { "m" } else { "l" }
-                        );
+                        let _ = write!(pdf, "{:.2} {:.2} {} ", p[0], p[1], if k == 0 { "m" } else { "l" });
                     }
                     pdf.push_str("S 0 J 0 j ");
                 }
@@ -785,19 +661,11 @@ impl Drawing {
                         JointKind::Prismatic => ("0.48 0.40 0.20", "0.85 0.76 0.56"),
                     };
                     for (colour, w) in [(outer, 11.0 * u), (inner, 8.0 * u)] {
-                        let _ = write!(
-                            pdf,
-                            "{colour} RG {w:.2} w {:.2} {:.2} m {:.2} {:.2} l S ",
-                            a[0], a[1], b[0], b[1]
-                        );
+                        let _ =
+                            write!(pdf, "{colour} RG {w:.2} w {:.2} {:.2} m {:.2} {:.2} l S ", a[0], a[1], b[0], b[1]);
                     }
                 }
-                Item::Arrow {
-                    from,
-                    to,
-                    axis,
-                    frame,
-                } => {
+                Item::Arrow { from, to, axis, frame } => {
                     let (a, b) = (y(c.at(from)), y(c.at(to)));
                     let colour = rg(axis.rgb());
                     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
@@ -837,12 +705,7 @@ impl Drawing {
                 }
                 Item::Origin { at, .. } => {
                     let p = y(c.at(at));
-                    let _ = write!(
-                        pdf,
-                        "1 1 1 rg 0.13 0.13 0.13 RG {:.2} w {} b ",
-                        1.1 * u,
-                        circle_path(p, 2.6 * u)
-                    );
+                    let _ = write!(pdf, "1 1 1 rg 0.13 0.13 0.13 RG {:.2} w {} b ", 1.1 * u, circle_path(p, 2.6 * u));
                 }
             }
         }
@@ -872,11 +735,32 @@ fn circle_path(c: [f64; 2], r: f64) -> String {
     format!(
         "{:.2} {:.2} m {:.2} {:.2} {:.2} {:.2} {:.2} {:.2} c {:.2} {:.2} {:.2} {:.2} {:.2} {:.2} c \
          {:.2} {:.2} {:.2} {:.2} {:.2} {:.2} c {:.2} {:.2} {:.2} {:.2} {:.2} {:.2} c",
-        x + r, y,
-        x + r, y + k, x + k, y + r, x, y + r,
-        x - k, y + r, x - r, y + k, x - r, y,
-        x - r, y - k, x - k, y - r, x, y - r,
-        x + k, y - r, x + r, y - k, x + r, y
+        x + r,
+        y,
+        x + r,
+        y + k,
+        x + k,
+        y + r,
+        x,
+        y + r,
+        x - k,
+        y + r,
+        x - r,
+        y + k,
+        x - r,
+        y,
+        x - r,
+        y - k,
+        x - k,
+        y - r,
+        x,
+        y - r,
+        x + k,
+        y - r,
+        x + r,
+        y - k,
+        x + r,
+        y
     )
 }
 
@@ -896,10 +780,7 @@ struct Canvas {
 impl Canvas {
     /// A model point on the canvas.
     fn at(&self, p: &[f64; 2]) -> [f64; 2] {
-        [
-            self.origin[0] + self.scale * p[0],
-            self.origin[1] - self.scale * p[1],
-        ]
+        [self.origin[0] + self.scale * p[0], self.origin[1] - self.scale * p[1]]
     }
     /// A direction in model units as a canvas vector.
     fn vector(&self, v: &[f64; 2]) -> [f64; 2] {
@@ -930,10 +811,7 @@ fn marker(id: &str, rgb: [f64; 3]) -> String {
 }
 
 fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 #[cfg(test)]
@@ -943,33 +821,15 @@ mod tests {
 
     #[test]
     fn views_are_orthonormal_and_named_views_point_the_right_way() {
-        for v in [
-            View::isometric(),
-            View::front(),
-            View::side(),
-            View::top(),
-            View::parse("30,20").unwrap(),
-        ] {
+        for v in [View::isometric(), View::front(), View::side(), View::top(), View::parse("30,20").unwrap()] {
             let (r, u) = v.screen_axes();
             assert_relative_eq!(r.norm(), 1.0, epsilon = 1e-12);
             assert_relative_eq!(u.norm(), 1.0, epsilon = 1e-12);
             assert_relative_eq!(r.dot(&u), 0.0, epsilon = 1e-12);
         }
-        assert_relative_eq!(
-            View::front().project(&Vector3::new(1.0, 5.0, 2.0))[0],
-            1.0,
-            epsilon = 1e-12
-        );
-        assert_relative_eq!(
-            View::front().project(&Vector3::new(1.0, 5.0, 2.0))[1],
-            2.0,
-            epsilon = 1e-12
-        );
-        assert_relative_eq!(
-            View::top().project(&Vector3::new(1.0, 5.0, 2.0))[1],
-            5.0,
-            epsilon = 1e-12
-        );
+        assert_relative_eq!(View::front().project(&Vector3::new(1.0, 5.0, 2.0))[0], 1.0, epsilon = 1e-12);
+        assert_relative_eq!(View::front().project(&Vector3::new(1.0, 5.0, 2.0))[1], 2.0, epsilon = 1e-12);
+        assert_relative_eq!(View::top().project(&Vector3::new(1.0, 5.0, 2.0))[1], 5.0, epsilon = 1e-12);
         // isometric: the three base axes are equally long on the screen, z straight up
         let iso = View::isometric();
         let len = |v: Vector3<f64>| {

@@ -22,10 +22,7 @@ impl Page {
     /// A4 paper, 25 mm margins, 11 pt type: `\textwidth` = 160 mm = 455.24 pt.
     #[must_use]
     pub fn a4() -> Page {
-        Page {
-            text_width: 160.0 * 72.27 / 25.4,
-            font_size: 11.0,
-        }
+        Page { text_width: 160.0 * 72.27 / 25.4, font_size: 11.0 }
     }
 
     /// The estimated width in pt of `latex` set in display style.
@@ -175,8 +172,7 @@ fn command_width(name: &str, style: Style) -> f64 {
         "chi" => 0.626,
         "upsilon" => 0.540,
         "iota" => 0.345,
-        "left" | "right" | "displaystyle" | "textstyle" | "mathrm" | "mathbf" | "operatorname"
-        | "boldsymbol" => 0.0,
+        "left" | "right" | "displaystyle" | "textstyle" | "mathrm" | "mathbf" | "operatorname" | "boldsymbol" => 0.0,
         _ => 0.8,
     }
 }
@@ -206,9 +202,7 @@ fn argument(chars: &[char], i: &mut usize, style: Style) -> f64 {
         while j < chars.len() && chars[j].is_ascii_alphabetic() {
             j += 1;
         }
-        let name: String = chars[start + 1..j.max(start + 2).min(chars.len())]
-            .iter()
-            .collect();
+        let name: String = chars[start + 1..j.max(start + 2).min(chars.len())].iter().collect();
         *i = j.max(start + 2);
         command_width(&name, style) * style.scale()
     } else {
@@ -290,15 +284,13 @@ fn measure(chars: &[char], i: &mut usize, style: Style, in_group: bool) -> f64 {
                         w += argument(chars, i, style) + 0.833 * style.scale();
                         operand_before = true;
                     }
-                    "dot" | "ddot" | "hat" | "bar" | "vec" | "tilde" | "mathbf" | "mathit"
-                    | "boldsymbol" => {
+                    "dot" | "ddot" | "hat" | "bar" | "vec" | "tilde" | "mathbf" | "mathit" | "boldsymbol" => {
                         w += argument(chars, i, style);
                         operand_before = true;
                     }
                     "mathrm" | "operatorname" | "text" | "textrm" => {
                         // upright letters are about as wide as italic ones; operator names get a thin space
-                        w += argument(chars, i, style)
-                            + if name == "operatorname" { THIN } else { 0.0 };
+                        w += argument(chars, i, style) + if name == "operatorname" { THIN } else { 0.0 };
                         operand_before = true;
                     }
                     "left" | "right" | "bigl" | "bigr" | "Bigl" | "Bigr" | "big" | "Big" => {
@@ -315,8 +307,7 @@ fn measure(chars: &[char], i: &mut usize, style: Style, in_group: bool) -> f64 {
                     "\\" => {}
                     other => {
                         w += command_width(other, style) * style.scale();
-                        operand_before =
-                            !matches!(other, "cdot" | "times" | "quad" | "qquad" | "," | ";" | " ");
+                        operand_before = !matches!(other, "cdot" | "times" | "quad" | "qquad" | "," | ";" | " ");
                     }
                 }
             }
@@ -328,12 +319,7 @@ fn measure(chars: &[char], i: &mut usize, style: Style, in_group: bool) -> f64 {
             }
             '=' | '<' | '>' => {
                 *i += 1;
-                w += glyph(c, style)
-                    + if style == Style::Script {
-                        0.0
-                    } else {
-                        REL_SPACE
-                    };
+                w += glyph(c, style) + if style == Style::Script { 0.0 } else { REL_SPACE };
                 operand_before = false;
             }
             ',' => {
@@ -400,15 +386,8 @@ pub fn break_points(latex: &str) -> Vec<BreakPoint> {
             b'}' => braces = braces.saturating_sub(1),
             b'(' if braces == 0 && lefts == 0 => parens += 1,
             b')' if braces == 0 && lefts == 0 => parens = parens.saturating_sub(1),
-            b' ' if braces == 0
-                && lefts == 0
-                && (rest.starts_with(" + ") || rest.starts_with(" - "))
-                && i > 0 =>
-            {
-                out.push(BreakPoint {
-                    at: i,
-                    depth: parens,
-                });
+            b' ' if braces == 0 && lefts == 0 && (rest.starts_with(" + ") || rest.starts_with(" - ")) && i > 0 => {
+                out.push(BreakPoint { at: i, depth: parens });
             }
             _ => {}
         }
@@ -439,16 +418,9 @@ pub fn break_lines(page: &Page, latex: &str, first: f64, rest: f64) -> Vec<Strin
     let max_depth = points.iter().map(|p| p.depth).max().unwrap_or(0);
     let mut chosen = Vec::new();
     for depth in 0..=max_depth {
-        let cuts: Vec<usize> = points
-            .iter()
-            .filter(|p| p.depth <= depth)
-            .map(|p| p.at)
-            .collect();
+        let cuts: Vec<usize> = points.iter().filter(|p| p.depth <= depth).map(|p| p.at).collect();
         let pieces = split_at(latex, &cuts);
-        let fits = pieces
-            .iter()
-            .enumerate()
-            .all(|(k, p)| piece_width(page, p) <= if k == 0 { first } else { rest });
+        let fits = pieces.iter().enumerate().all(|(k, p)| piece_width(page, p) <= if k == 0 { first } else { rest });
         chosen = pieces;
         if fits {
             break;
@@ -467,11 +439,7 @@ pub fn break_lines(page: &Page, latex: &str, first: f64, rest: f64) -> Vec<Strin
             lines.push(std::mem::take(&mut current));
             current_width = 0.0;
         }
-        let piece = if current.is_empty() && !lines.is_empty() {
-            piece.trim_start().to_string()
-        } else {
-            piece
-        };
+        let piece = if current.is_empty() && !lines.is_empty() { piece.trim_start().to_string() } else { piece };
         current_width += w;
         current.push_str(&piece);
     }
@@ -515,10 +483,7 @@ impl Equation {
     /// `lhs = rhs`.
     #[must_use]
     pub fn new(lhs: impl Into<String>, rhs: impl Into<String>) -> Equation {
-        Equation {
-            lhs: lhs.into(),
-            rhs: rhs.into(),
-        }
+        Equation { lhs: lhs.into(), rhs: rhs.into() }
     }
 }
 
@@ -529,10 +494,7 @@ const CONTINUATION_EM: f64 = 2.0;
 /// in the text width.
 #[must_use]
 pub fn align(page: &Page, equations: &[Equation]) -> String {
-    let lhs_width = equations
-        .iter()
-        .map(|e| page.width(&e.lhs))
-        .fold(0.0, f64::max);
+    let lhs_width = equations.iter().map(|e| page.width(&e.lhs)).fold(0.0, f64::max);
     let equals = (0.778 + REL_SPACE) * page.em();
     let first = page.usable() - lhs_width - equals;
     let rest = first - CONTINUATION_EM * page.em();
@@ -547,23 +509,14 @@ pub fn align(page: &Page, equations: &[Equation]) -> String {
             }
         }
     }
-    format!(
-        "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
-        rows.join(" \\\\\n")
-    )
+    format!("\\begin{{align*}}\n{}\n\\end{{align*}}\n", rows.join(" \\\\\n"))
 }
 
 /// A matrix as an amsmath `bmatrix` (rows of printed cells).
 #[must_use]
 pub fn bmatrix(cells: &[Vec<String>]) -> String {
-    let rows: Vec<String> = cells
-        .iter()
-        .map(|r| format!("    {}", r.join(" & ")))
-        .collect();
-    format!(
-        "\\begin{{bmatrix}}\n{}\n  \\end{{bmatrix}}",
-        rows.join(" \\\\\n")
-    )
+    let rows: Vec<String> = cells.iter().map(|r| format!("    {}", r.join(" & "))).collect();
+    format!("\\begin{{bmatrix}}\n{}\n  \\end{{bmatrix}}", rows.join(" \\\\\n"))
 }
 
 /// The estimated width in pt of a `bmatrix` of these cells: the widest cell of each column, `2\arraycolsep`
@@ -573,11 +526,7 @@ pub fn bmatrix_width(page: &Page, cells: &[Vec<String>]) -> f64 {
     let cols = cells.iter().map(Vec::len).max().unwrap_or(0);
     let mut total = 0.0;
     for c in 0..cols {
-        total += cells
-            .iter()
-            .filter_map(|r| r.get(c))
-            .map(|s| page.text_style_width(s))
-            .fold(0.0, f64::max);
+        total += cells.iter().filter_map(|r| r.get(c)).map(|s| page.text_style_width(s)).fold(0.0, f64::max);
     }
     let arraycolsep = 5.0;
     total + 2.0 * arraycolsep * cols.saturating_sub(1) as f64 + 2.0 * (0.5 * page.em() + 1.2)
@@ -620,21 +569,11 @@ mod tests {
         let rhs = [term; 6].join(" + ");
         let lines = break_lines(&page, &rhs, 300.0, 280.0);
         assert!(lines.len() > 1);
-        assert_eq!(
-            lines.concat().replace(' ', ""),
-            rhs.replace(' ', ""),
-            "nothing lost or added"
-        );
+        assert_eq!(lines.concat().replace(' ', ""), rhs.replace(' ', ""), "nothing lost or added");
         for (k, l) in lines.iter().enumerate() {
-            assert!(
-                page.width(l) <= if k == 0 { 300.0 } else { 280.0 },
-                "line {k} fits: {l}"
-            );
+            assert!(page.width(l) <= if k == 0 { 300.0 } else { 280.0 }, "line {k} fits: {l}");
             if k > 0 {
-                assert!(
-                    l.starts_with("+ "),
-                    "continuation starts with its sign: {l}"
-                );
+                assert!(l.starts_with("+ "), "continuation starts with its sign: {l}");
             }
         }
     }
@@ -652,10 +591,7 @@ mod tests {
     #[test]
     fn short_formulas_stay_whole() {
         let page = Page::a4();
-        assert_eq!(
-            break_lines(&page, "a + b", 100.0, 100.0),
-            vec!["a + b".to_string()]
-        );
+        assert_eq!(break_lines(&page, "a + b", 100.0, 100.0), vec!["a + b".to_string()]);
         let out = align(&page, &[Equation::new("x", "a + b")]);
         assert_eq!(out, "\\begin{align*}\n  x &= a + b\n\\end{align*}\n");
     }

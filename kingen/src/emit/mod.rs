@@ -6,6 +6,6 @@ mod print;
 pub mod rust;
 
 pub use print::{latex, latex_name, text, Notation, Printer};
-pub mod latex_layout;
 pub mod draw;
+pub mod latex_layout;
 pub mod notes;

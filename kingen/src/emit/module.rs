@@ -189,9 +189,7 @@ fn inertial(robot: &Robot) -> Result<(), String> {
 
 fn solvable(robot: &Robot) -> Result<(), String> {
     let fk = forward_kinematics(robot).map_err(|e| format!("{}: {e}", robot.name))?;
-    crate::ik::classify(robot, &fk)
-        .map(|_| ())
-        .map_err(|e| e.to_string())
+    crate::ik::classify(robot, &fk).map(|_| ()).map_err(|e| e.to_string())
 }
 
 /// The row of [`FUNCTIONS`] named `name`.

@@ -189,7 +189,13 @@ impl Printer<'_> {
         for (i, (n, k)) in a.terms().iter().enumerate() {
             let name = self.name(*n);
             let mag = k.unsigned_abs();
-            let coef = if mag == 1 { String::new() } else if latex { format!("{mag} ") } else { format!("{mag}*") };
+            let coef = if mag == 1 {
+                String::new()
+            } else if latex {
+                format!("{mag} ")
+            } else {
+                format!("{mag}*")
+            };
             match (i, *k < 0) {
                 (0, false) => arg.push_str(&format!("{coef}{name}")),
                 (0, true) => arg.push_str(&format!("-{coef}{name}")),

@@ -54,17 +54,9 @@ impl Class {
         match self {
             Class::ParallelAxes { revolute, prismatic } => format!(
                 "every joint axis parallel ({revolute} revolute{}): the position gives the joints in the plane{}{}",
-                if *prismatic > 0 {
-                    ", 1 prismatic along the axes"
-                } else {
-                    ""
-                },
+                if *prismatic > 0 { ", 1 prismatic along the axes" } else { "" },
                 if *prismatic > 0 { " and the slide" } else { "" },
-                if *revolute > 2 {
-                    ", the orientation about the axes the last turning joint"
-                } else {
-                    ""
-                }
+                if *revolute > 2 { ", the orientation about the axes the last turning joint" } else { "" }
             ),
             Class::SphericalWrist => "six joints with a spherical wrist (axes 4, 5, 6 meet in the wrist centre): \
                 the wrist centre's position gives q1, q2, q3, the orientation R_36 = R_03^T R gives q4, q5, q6"
@@ -94,12 +86,7 @@ impl std::error::Error for NotSolvable {}
 /// The axes of joints `i+1` and `i+2` for every `i`, described in words for messages: `axes 4 and 5 are skew`.
 #[must_use]
 pub fn skew_pairs(relations: &[Relation]) -> Vec<(usize, usize)> {
-    relations
-        .iter()
-        .enumerate()
-        .filter(|(_, r)| **r == Relation::Skew)
-        .map(|(i, _)| (i + 1, i + 2))
-        .collect()
+    relations.iter().enumerate().filter(|(_, r)| **r == Relation::Skew).map(|(i, _)| (i + 1, i + 2)).collect()
 }
 
 fn skew_text(pairs: &[(usize, usize)]) -> String {
@@ -120,11 +107,7 @@ fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 fn norm(a: V3) -> f64 {
     dot(a, a).sqrt()
@@ -149,12 +132,7 @@ fn lines(robot: &Robot, axes: &[JointAxis], sample: usize) -> Vec<Line> {
         values.insert(Name::joint(i + 1), 0.41 + 0.737 * i as f64 - 0.29 * sample as f64);
     }
     let get = |n: Name| values.get(&n).copied();
-    axes.iter()
-        .map(|a| Line {
-            origin: eval3(&a.origin, &get),
-            axis: eval3(&a.axis, &get),
-        })
-        .collect()
+    axes.iter().map(|a| Line { origin: eval3(&a.origin, &get), axis: eval3(&a.axis, &get) }).collect()
 }
 
 fn relation(a: &Line, b: &Line) -> Relation {
@@ -219,11 +197,7 @@ pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
     let kinds: Vec<JointKind> = robot.joints.iter().map(|j| j.kind).collect();
     let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
     let prismatic = kinds.len() - revolute;
-    let fail = |reason: String| NotSolvable {
-        robot: robot.name.clone(),
-        relations: relations.clone(),
-        reason,
-    };
+    let fail = |reason: String| NotSolvable { robot: robot.name.clone(), relations: relations.clone(), reason };
     let classes = "the closed forms cover arms whose axes are all parallel (planar 2R and 3R, RRP, SCARA) and \
                    six-joint arms whose last three axes meet in one point (a spherical wrist)";
     if robot.dof() >= 2 && relations.iter().all(|r| *r == Relation::Parallel) {
@@ -264,10 +238,7 @@ pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
 pub(crate) fn position_failure(robot: &Robot, relations: &[Relation], unsolved: &[Name]) -> String {
     let skew: Vec<(usize, usize)> = skew_pairs(&relations[..2.min(relations.len())]);
     let names: Vec<String> = unsolved.iter().map(ToString::to_string).collect();
-    let what = format!(
-        "the wrist centre's position does not give {} by the algebraic steps",
-        names.join(", ")
-    );
+    let what = format!("the wrist centre's position does not give {} by the algebraic steps", names.join(", "));
     if skew.is_empty() {
         format!("{what} (robot {})", robot.name)
     } else {

@@ -118,10 +118,7 @@ impl Step {
             formula: entries.clone(),
             branch_note: None,
             sign: None,
-            eval: Eval {
-                lets: entries,
-                conditions: Vec::new(),
-            },
+            eval: Eval { lets: entries, conditions: Vec::new() },
         }
     }
 }
@@ -149,13 +146,7 @@ pub fn to_text(ik: &Ik) -> String {
             }
         }
         if let Some((l, r)) = &s.pattern {
-            let _ = writeln!(
-                out,
-                "  This is {} = {}{}",
-                text(l),
-                text(r),
-                if s.given.is_empty() { "." } else { "" }
-            );
+            let _ = writeln!(out, "  This is {} = {}{}", text(l), text(r), if s.given.is_empty() { "." } else { "" });
         }
         if !s.given.is_empty() {
             let _ = writeln!(out, "  with");
@@ -189,11 +180,7 @@ pub fn to_latex(ik: &Ik) -> String {
         }
         out.push_str("\\end{align*}\n");
     };
-    let _ = writeln!(
-        out,
-        "\\section*{{Inverse kinematics of {}}}",
-        ik.robot.replace('_', "\\_")
-    );
+    let _ = writeln!(out, "\\section*{{Inverse kinematics of {}}}", ik.robot.replace('_', "\\_"));
     let _ = writeln!(out, "Class: {}\n", text_with_math(&ik.class_note));
     let _ = writeln!(
         out,
@@ -249,29 +236,14 @@ fn params_note(ik: &Ik, tex: bool) -> String {
     let list: Vec<String> = ik
         .parameters
         .iter()
-        .map(|p| {
-            if tex {
-                format!("${}$", latex_name(p.as_str()))
-            } else {
-                p.to_string()
-            }
-        })
+        .map(|p| if tex { format!("${}$", latex_name(p.as_str())) } else { p.to_string() })
         .collect();
     format!(" and the parameters {}", list.join(", "))
 }
 
 fn branches_note(ik: &Ik, tex: bool) -> String {
-    let signs: Vec<String> = ik
-        .signs
-        .iter()
-        .map(|s| {
-            if tex {
-                format!("${}$", latex_name(s.as_str()))
-            } else {
-                s.to_string()
-            }
-        })
-        .collect();
+    let signs: Vec<String> =
+        ik.signs.iter().map(|s| if tex { format!("${}$", latex_name(s.as_str())) } else { s.to_string() }).collect();
     if signs.is_empty() {
         return "One solution (no sign choices).".to_string();
     }

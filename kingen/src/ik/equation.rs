@@ -60,10 +60,11 @@ fn product(fs: &[Factor]) -> Transform {
 }
 
 fn names(fs: &[Factor], latex: bool) -> String {
-    fs.iter()
-        .map(|f| if latex { f.latex.as_str() } else { f.text.as_str() })
-        .collect::<Vec<_>>()
-        .join(if latex { " " } else { "*" })
+    fs.iter().map(|f| if latex { f.latex.as_str() } else { f.text.as_str() }).collect::<Vec<_>>().join(if latex {
+        " "
+    } else {
+        "*"
+    })
 }
 
 fn inverse_name(fs: &[Factor], latex: bool) -> String {
@@ -76,12 +77,7 @@ fn inverse_name(fs: &[Factor], latex: bool) -> String {
 }
 
 fn side(parts: &[String], latex: bool) -> String {
-    parts
-        .iter()
-        .filter(|s| !s.is_empty())
-        .cloned()
-        .collect::<Vec<_>>()
-        .join(if latex { " " } else { "*" })
+    parts.iter().filter(|s| !s.is_empty()).cloned().collect::<Vec<_>>().join(if latex { " " } else { "*" })
 }
 
 const AXES: [&str; 3] = ["x", "y", "z"];
@@ -98,13 +94,7 @@ fn push(out: &mut Vec<Equation>, lhs: TrigPoly, rhs: TrigPoly, entry: String, ro
     let zero = &rhs - &lhs;
     if !zero.is_zero() {
         let rotation = rotation || uses_orientation(&lhs);
-        out.push(Equation {
-            lhs,
-            rhs,
-            zero,
-            entry,
-            rotation,
-        });
+        out.push(Equation { lhs, rhs, zero, entry, rotation });
     }
 }
 
@@ -129,25 +119,11 @@ pub(crate) fn point_sets(chain: &[Factor], v: &[TrigPoly; 3], w: &[TrigPoly; 3])
         let right = apply(&product(&chain[k..]), v);
         let mut equations = Vec::new();
         for i in 0..3 {
-            push(
-                &mut equations,
-                left[i].clone(),
-                right[i].clone(),
-                AXES[i].to_string(),
-                false,
-            );
+            push(&mut equations, left[i].clone(), right[i].clone(), AXES[i].to_string(), false);
         }
         norms(&mut equations, &left, &right);
-        let lt = if k == 0 {
-            "w".to_string()
-        } else {
-            format!("{}*w", inverse_name(&chain[..k], false))
-        };
-        let ll = if k == 0 {
-            "w".to_string()
-        } else {
-            format!("{} w", inverse_name(&chain[..k], true))
-        };
+        let lt = if k == 0 { "w".to_string() } else { format!("{}*w", inverse_name(&chain[..k], false)) };
+        let ll = if k == 0 { "w".to_string() } else { format!("{} w", inverse_name(&chain[..k], true)) };
         out.push(EquationSet {
             text: format!("{lt} = {}*v", names(&chain[k..], false)),
             latex: format!("{ll} = {} v", names(&chain[k..], true)),
@@ -193,41 +169,19 @@ pub(crate) fn matrix_sets(
             }
             if !rotation_only {
                 for i in 0..3 {
-                    push(
-                        &mut equations,
-                        left.p[i].clone(),
-                        right.p[i].clone(),
-                        format!("({},4)", i + 1),
-                        false,
-                    );
+                    push(&mut equations, left.p[i].clone(), right.p[i].clone(), format!("({},4)", i + 1), false);
                 }
                 norms(&mut equations, &left.p, &right.p);
             }
             let text_parts = [
-                if k > 0 {
-                    inverse_name(&chain[..k], false)
-                } else {
-                    String::new()
-                },
+                if k > 0 { inverse_name(&chain[..k], false) } else { String::new() },
                 target_name.0.to_string(),
-                if j > 0 {
-                    inverse_name(&chain[l - j..], false)
-                } else {
-                    String::new()
-                },
+                if j > 0 { inverse_name(&chain[l - j..], false) } else { String::new() },
             ];
             let latex_parts = [
-                if k > 0 {
-                    inverse_name(&chain[..k], true)
-                } else {
-                    String::new()
-                },
+                if k > 0 { inverse_name(&chain[..k], true) } else { String::new() },
                 target_name.1.to_string(),
-                if j > 0 {
-                    inverse_name(&chain[l - j..], true)
-                } else {
-                    String::new()
-                },
+                if j > 0 { inverse_name(&chain[l - j..], true) } else { String::new() },
             ];
             out.push(EquationSet {
                 text: format!("{} = {}", side(&text_parts, false), names(&chain[k..l - j], false)),

@@ -134,9 +134,7 @@ pub(crate) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Option<Tra
     let mut rows: [[TrigPoly; 4]; 3] = Default::default();
     for (i, row) in rows.iter_mut().enumerate() {
         for (j, cell) in row.iter_mut().enumerate() {
-            *cell = m[i][j]
-                .to_trig()
-                .map_err(|e| IkError::Derive(format!("{what} [{}][{}]: {e}", i + 1, j + 1)))?;
+            *cell = m[i][j].to_trig().map_err(|e| IkError::Derive(format!("{what} [{}][{}]: {e}", i + 1, j + 1)))?;
         }
     }
     Ok(Some(Transform::from_rows(&rows)))
@@ -239,10 +237,7 @@ impl Ik {
         let out = self.program.eval(&value)?;
         let per = self.dof + 1;
         Ok((0..self.branches)
-            .map(|b| Solution {
-                q: out[b * per..b * per + self.dof].to_vec(),
-                valid: out[b * per + self.dof] > 0.5,
-            })
+            .map(|b| Solution { q: out[b * per..b * per + self.dof].to_vec(), valid: out[b * per + self.dof] > 0.5 })
             .collect())
     }
 

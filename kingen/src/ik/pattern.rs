@@ -64,8 +64,7 @@ pub(crate) fn split_powers(p: &TrigPoly, u: Name) -> Option<Vec<TrigPoly>> {
         let rest = if e == 0 {
             m.clone()
         } else {
-            m.div(&Mono::from_pairs(vec![(Atom::Sym(u), e as u32)]))
-                .expect("the power divides the term")
+            m.div(&Mono::from_pairs(vec![(Atom::Sym(u), e as u32)])).expect("the power divides the term")
         };
         out[e].add_term(k.clone(), rest);
     }
@@ -78,13 +77,8 @@ pub(crate) fn shared_factor(ps: &[&TrigPoly], among: &BTreeSet<Name>) -> Option<
     let mut acc: Option<Mono<Atom>> = None;
     for p in ps {
         for (m, _) in p.poly().terms() {
-            let part = Mono::from_pairs(
-                m.pairs()
-                    .iter()
-                    .filter(|(a, _)| among.contains(&atom_name(a)))
-                    .cloned()
-                    .collect(),
-            );
+            let part =
+                Mono::from_pairs(m.pairs().iter().filter(|(a, _)| among.contains(&atom_name(a))).cloned().collect());
             acc = Some(match acc {
                 None => part,
                 Some(g) => g.gcd(&part),

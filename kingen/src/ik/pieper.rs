@@ -25,24 +25,12 @@ fn dot(a: &V, b: &V) -> TrigPoly {
     (0..3).fold(TrigPoly::zero(), |acc, i| &acc + &(&a[i] * &b[i]))
 }
 fn cross(a: &V, b: &V) -> V {
-    [
-        &(&a[1] * &b[2]) - &(&a[2] * &b[1]),
-        &(&a[2] * &b[0]) - &(&a[0] * &b[2]),
-        &(&a[0] * &b[1]) - &(&a[1] * &b[0]),
-    ]
+    [&(&a[1] * &b[2]) - &(&a[2] * &b[1]), &(&a[2] * &b[0]) - &(&a[0] * &b[2]), &(&a[0] * &b[1]) - &(&a[1] * &b[0])]
 }
 
 fn show(v: &V, latex_form: bool) -> String {
-    let parts: Vec<String> = v
-        .iter()
-        .map(|x| {
-            if latex_form {
-                latex(&present(x))
-            } else {
-                text(&present(x))
-            }
-        })
-        .collect();
+    let parts: Vec<String> =
+        v.iter().map(|x| if latex_form { latex(&present(x)) } else { text(&present(x)) }).collect();
     format!("({})", parts.join(", "))
 }
 
@@ -51,10 +39,8 @@ fn wrist_centre(robot: &Robot, fk: &Fk, ctx: &Context) -> Result<(V, V), IkError
     let fail = |why: &str| IkError::Derive(format!("{}: the wrist axes 4, 5, 6 {why}", robot.name));
     let (a4, a5, a6) = (&fk.joints[3], &fk.joints[4], &fk.joints[5]);
     let n = cross(&a4.axis, &a5.axis);
-    let den = dot(&n, &n)
-        .as_constant()
-        .filter(|d| !d.is_zero())
-        .ok_or_else(|| fail("make a twist that is not a number"))?;
+    let den =
+        dot(&n, &n).as_constant().filter(|d| !d.is_zero()).ok_or_else(|| fail("make a twist that is not a number"))?;
     let t = dot(&cross(&sub(&a5.origin, &a4.origin), &a5.axis), &n).scale(&(Q::one() / den));
     let c: V = std::array::from_fn(|i| &a4.origin[i] + &(&t * &a4.axis[i]));
     if !cross(&sub(&c, &a6.origin), &a6.axis).iter().all(TrigPoly::is_zero) {
@@ -70,13 +56,7 @@ fn wrist_centre(robot: &Robot, fk: &Fk, ctx: &Context) -> Result<(V, V), IkError
 }
 
 fn unknowns(robot: &Robot, range: std::ops::Range<usize>) -> Vec<Unknown> {
-    range
-        .map(|i| Unknown {
-            name: Name::joint(i + 1),
-            kind: robot.joints[i].kind,
-            index: i + 1,
-        })
-        .collect()
+    range.map(|i| Unknown { name: Name::joint(i + 1), kind: robot.joints[i].kind, index: i + 1 }).collect()
 }
 
 fn factor(robot: &Robot, i: usize) -> Result<Factor, IkError> {
@@ -100,10 +80,7 @@ fn remember(ctx: &mut Context, names: &[Name], values: &[TrigPoly]) {
 pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<Step>, IkError> {
     let (u, v) = wrist_centre(robot, fk, ctx)?;
     let pose = pose_transform();
-    let w_names: Vec<Name> = ["wx", "wy", "wz"]
-        .iter()
-        .map(|s| Name::new(s).expect("valid"))
-        .collect();
+    let w_names: Vec<Name> = ["wx", "wy", "wz"].iter().map(|s| Name::new(s).expect("valid")).collect();
     let w_value = apply(&pose, &u);
     remember(ctx, &w_names, &w_value);
     let mut steps = vec![Step::define(
@@ -126,11 +103,7 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
     // the position of the wrist centre: q1, q2, q3
     let mut chain = Vec::new();
     if let Some(base) = fixed(&robot.base, "base")? {
-        chain.push(Factor {
-            text: "Base".into(),
-            latex: "T_{\\mathrm{base}}".into(),
-            t: base,
-        });
+        chain.push(Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t: base });
     }
     for i in 0..3 {
         chain.push(factor(robot, i)?);
@@ -139,11 +112,7 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
     let sets = point_sets(&chain, &v, &w);
     let mut position = solve(&sets, &unknowns(robot, 0..3), ctx).map_err(|left| {
         let names: Vec<Name> = left.iter().map(|u| u.name).collect();
-        IkError::Derive(format!(
-            "{}: {}",
-            robot.name,
-            position_failure(robot, &axis_relations(robot, fk), &names)
-        ))
+        IkError::Derive(format!("{}: {}", robot.name, position_failure(robot, &axis_relations(robot, fk), &names)))
     })?;
     for (k, step) in position.iter_mut().filter(|s| s.sign.is_some()).enumerate() {
         // a root of `a c + b s = d` (pattern shown) or the sign of a shared factor (the slide's sign)
@@ -160,9 +129,8 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
 
     // the orientation of the wrist: q4, q5, q6
     let r03 = &fk.frames[2].r;
-    let m_names: Vec<Name> = (1..=3)
-        .flat_map(|i| (1..=3).map(move |j| Name::new(&format!("m{i}{j}")).expect("valid")))
-        .collect();
+    let m_names: Vec<Name> =
+        (1..=3).flat_map(|i| (1..=3).map(move |j| Name::new(&format!("m{i}{j}")).expect("valid"))).collect();
     let mut entries = Vec::with_capacity(9);
     for i in 0..3 {
         for j in 0..3 {
@@ -181,11 +149,7 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
     ));
     let mut chain: Vec<Factor> = (3..6).map(|i| factor(robot, i)).collect::<Result<_, _>>()?;
     if let Some(tool) = fixed(&robot.tool, "tool")? {
-        chain.push(Factor {
-            text: "Tool".into(),
-            latex: "T_{\\mathrm{tool}}".into(),
-            t: tool,
-        });
+        chain.push(Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t: tool });
     }
     let target = Transform {
         r: std::array::from_fn(|i| std::array::from_fn(|j| TrigPoly::sym(m_names[3 * i + j]))),

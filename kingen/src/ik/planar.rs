@@ -28,26 +28,14 @@ pub(crate) fn derive(
     let derive_err = |e: crate::kinematics::DeriveError| IkError::Derive(format!("{}: {e}", robot.name));
     let mut chain: Vec<Factor> = Vec::new();
     if let Some(base) = fixed(&robot.base, "base")? {
-        chain.push(Factor {
-            text: "Base".into(),
-            latex: "T_{\\mathrm{base}}".into(),
-            t: base,
-        });
+        chain.push(Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t: base });
     }
     for i in 0..robot.dof() {
         let t = link_transform(robot, i).map_err(derive_err)?;
-        chain.push(Factor {
-            text: format!("A{}", i + 1),
-            latex: format!("A_{{{}}}", i + 1),
-            t,
-        });
+        chain.push(Factor { text: format!("A{}", i + 1), latex: format!("A_{{{}}}", i + 1), t });
     }
     if let Some(tool) = fixed(&robot.tool, "tool")? {
-        chain.push(Factor {
-            text: "Tool".into(),
-            latex: "T_{\\mathrm{tool}}".into(),
-            t: tool,
-        });
+        chain.push(Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t: tool });
     }
     let target = pose_transform();
     let name = ("T".to_string(), "T".to_string());
@@ -61,19 +49,11 @@ pub(crate) fn derive(
         .joints
         .iter()
         .enumerate()
-        .map(|(i, j)| Unknown {
-            name: Name::joint(i + 1),
-            kind: j.kind,
-            index: i + 1,
-        })
+        .map(|(i, j)| Unknown { name: Name::joint(i + 1), kind: j.kind, index: i + 1 })
         .collect();
     let steps = solve(&sets, &unknowns, ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
-        IkError::Derive(format!(
-            "{}: the algebraic steps do not reach {}",
-            robot.name,
-            names.join(", ")
-        ))
+        IkError::Derive(format!("{}: the algebraic steps do not reach {}", robot.name, names.join(", ")))
     })?;
     Ok((steps, pose_check(&fk.tool)))
 }

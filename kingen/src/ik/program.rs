@@ -9,9 +9,7 @@ use std::collections::HashMap;
 /// The signs of branch `b` for `k` branching steps: digit `k-1-i` of `b` is step `i`'s sign (0 = +1, 1 = -1).
 #[must_use]
 pub(crate) fn signs_of(b: usize, k: usize) -> Vec<i64> {
-    (0..k)
-        .map(|i| if (b >> (k - 1 - i)) & 1 == 1 { -1 } else { 1 })
-        .collect()
+    (0..k).map(|i| if (b >> (k - 1 - i)) & 1 == 1 { -1 } else { 1 }).collect()
 }
 
 /// A program under construction: every node is a binding, equal nodes are one binding (hash-consing), so a
@@ -68,36 +66,19 @@ impl Dag {
                 Some(p) => p.clone(),
                 None => {
                     let x = env.get(n).cloned().unwrap_or(Expr::Sym(*n));
-                    (
-                        self.push(Expr::call(Func::Cos, vec![x.clone()])),
-                        self.push(Expr::call(Func::Sin, vec![x])),
-                    )
+                    (self.push(Expr::call(Func::Cos, vec![x.clone()])), self.push(Expr::call(Func::Sin, vec![x])))
                 }
             };
-            let (c, s) = (
-                base.0,
-                if *k < 0 {
-                    self.leaf_or_push(Expr::neg(base.1))
-                } else {
-                    base.1
-                },
-            );
+            let (c, s) = (base.0, if *k < 0 { self.leaf_or_push(Expr::neg(base.1)) } else { base.1 });
             for _ in 0..k.unsigned_abs() {
                 acc = Some(match acc.take() {
                     None => (c.clone(), s.clone()),
                     Some((ca, sa)) => {
                         let prod =
                             |d: &mut Dag, x: &Expr, y: &Expr| d.leaf_or_push(Expr::mul(vec![x.clone(), y.clone()]));
-                        let (cc, ss, sc, cs) = (
-                            prod(self, &ca, &c),
-                            prod(self, &sa, &s),
-                            prod(self, &sa, &c),
-                            prod(self, &ca, &s),
-                        );
-                        (
-                            self.leaf_or_push(Expr::sub(cc, ss)),
-                            self.leaf_or_push(Expr::add(vec![sc, cs])),
-                        )
+                        let (cc, ss, sc, cs) =
+                            (prod(self, &ca, &c), prod(self, &sa, &s), prod(self, &sa, &c), prod(self, &ca, &s));
+                        (self.leaf_or_push(Expr::sub(cc, ss)), self.leaf_or_push(Expr::add(vec![sc, cs])))
                     }
                 });
             }
@@ -170,13 +151,7 @@ impl Dag {
                 resolved.push(body);
             }
         }
-        let outputs = outputs
-            .into_iter()
-            .map(|(name, e)| Output {
-                name,
-                expr: map_vars(&e, &resolved),
-            })
-            .collect();
+        let outputs = outputs.into_iter().map(|(name, e)| Output { name, expr: map_vars(&e, &resolved) }).collect();
         Program { inputs, lets, outputs }
     }
 }

@@ -89,18 +89,9 @@ enum Kind {
     /// `A c + B s = D`.
     CosSin { a: TrigPoly, b: TrigPoly, d: TrigPoly },
     /// `s = y / det`, `c = x / det` (`det` `None` once a number has been divided out).
-    Pair {
-        y: TrigPoly,
-        x: TrigPoly,
-        det: Option<TrigPoly>,
-    },
+    Pair { y: TrigPoly, x: TrigPoly, det: Option<TrigPoly> },
     /// `F s = y / det`, `F c = x / det`.
-    Shared {
-        factor: TrigPoly,
-        y: TrigPoly,
-        x: TrigPoly,
-        det: Option<TrigPoly>,
-    },
+    Shared { factor: TrigPoly, y: TrigPoly, x: TrigPoly, det: Option<TrigPoly> },
     /// `u = num / den`.
     Linear { num: TrigPoly, den: Option<TrigPoly> },
     /// `a u^2 + b u + c = 0`.
@@ -174,10 +165,7 @@ fn cancel(y: TrigPoly, x: TrigPoly, det: TrigPoly) -> (TrigPoly, TrigPoly, Optio
     let (y, x, det) = (div(&y), div(&x), div(&det));
     // a sum of squares (every exponent even, every coefficient of one sign) has a known sign
     let square = {
-        let even = det
-            .poly()
-            .terms()
-            .all(|(m, _)| m.pairs().iter().all(|(_, e)| e % 2 == 0));
+        let even = det.poly().terms().all(|(m, _)| m.pairs().iter().all(|(_, e)| e % 2 == 0));
         let negative = det.poly().terms().filter(|(_, c)| c.is_negative()).count();
         match (even, negative) {
             (true, 0) => Some(false),
@@ -238,15 +226,7 @@ fn candidates(
             Kind::Pair { det: Some(d), .. } | Kind::Shared { det: Some(d), .. } => names_among(d, &ctx.joints).len(),
             _ => 0,
         };
-        (
-            rank,
-            det_joints,
-            rotation(eqs),
-            two_terms,
-            deps.len(),
-            polys.iter().map(|p| size(p)).sum(),
-            u.index,
-        )
+        (rank, det_joints, rotation(eqs), two_terms, deps.len(), polys.iter().map(|p| size(p)).sum(), u.index)
     };
     for u in unsolved {
         let alone: Vec<usize> = (0..set.equations.len())
@@ -263,19 +243,10 @@ fn candidates(
                     // written with the unknown's side positive: `c1 wy - s1 wx = d2`, not `-c1 wy + s1 wx = -d2`
                     let e = &set.equations[*i];
                     let flip = e.lhs.names().contains(&u.name) && !e.rhs.names().contains(&u.name);
-                    let (a, b, d) = if flip {
-                        (-a.clone(), -b.clone(), c.clone())
-                    } else {
-                        (a.clone(), b.clone(), -c.clone())
-                    };
+                    let (a, b, d) =
+                        if flip { (-a.clone(), -b.clone(), c.clone()) } else { (a.clone(), b.clone(), -c.clone()) };
                     let kind = Kind::CosSin { a, b, d };
-                    out.push(Candidate {
-                        key: key(4, &[*i], &kind, u),
-                        unknown: *u,
-                        set: si,
-                        eqs: vec![*i],
-                        kind,
-                    });
+                    out.push(Candidate { key: key(4, &[*i], &kind, u), unknown: *u, set: si, eqs: vec![*i], kind });
                 }
                 for (k, (i, e1)) in split.iter().enumerate() {
                     for (j, e2) in &split[k + 1..] {
@@ -321,11 +292,7 @@ fn candidates(
                             if det_rank(&k[2], ctx).is_none_or(|r| r == 2) {
                                 continue;
                             }
-                            let kind = Kind::Quadratic {
-                                a: k[2].clone(),
-                                b: k[1].clone(),
-                                c: k[0].clone(),
-                            };
+                            let kind = Kind::Quadratic { a: k[2].clone(), b: k[1].clone(), c: k[0].clone() };
                             out.push(Candidate {
                                 key: key(5, &[i], &kind, u),
                                 unknown: *u,
@@ -385,19 +352,8 @@ fn shared(
             }
             let (y, x, det) = cramer(e1, e2);
             if let Some((_, y, x, det)) = fold_det(y, x, det, ctx) {
-                let kind = Kind::Shared {
-                    factor: f1.clone(),
-                    y,
-                    x,
-                    det,
-                };
-                out.push(Candidate {
-                    key: key(3, &[*i, *j], &kind, u),
-                    unknown: *u,
-                    set: si,
-                    eqs: vec![*i, *j],
-                    kind,
-                });
+                let kind = Kind::Shared { factor: f1.clone(), y, x, det };
+                out.push(Candidate { key: key(3, &[*i, *j], &kind, u), unknown: *u, set: si, eqs: vec![*i, *j], kind });
             }
         }
     }
@@ -480,10 +436,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             .collect();
         shown.join(" and ")
     };
-    let source = (
-        format!("{} of {}", which(false), set.text),
-        format!("{} of ${}$", which(true), set.latex),
-    );
+    let source = (format!("{} of {}", which(false), set.text), format!("{} of ${}$", which(true), set.latex));
     let equations: Vec<(Expr, Expr)> = eqs.iter().map(|e| (present(&e.lhs), present(&e.rhs))).collect();
     let sigma = Name::new(&format!("sigma{j}")).expect("valid name");
     let cos = Expr::Cos(Angle::single(u.name));
@@ -525,10 +478,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 )
             };
             pattern = Some((
-                Expr::add(vec![
-                    mul(vec![ae.clone(), cos.clone()]),
-                    mul(vec![be.clone(), sin.clone()]),
-                ]),
+                Expr::add(vec![mul(vec![ae.clone(), cos.clone()]), mul(vec![be.clone(), sin.clone()])]),
                 de.clone(),
             ));
             let radicand = match Expr::add(vec![sq(&ae), sq(&be)]) {
@@ -539,14 +489,8 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             let r = ctx.fresh("R", j);
             given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
             let (re, s) = (Expr::Sym(r), Expr::Sym(sigma));
-            let y = Expr::add(vec![
-                mul(vec![be.clone(), de.clone()]),
-                mul(vec![s.clone(), ae.clone(), re.clone()]),
-            ]);
-            let x = Expr::sub(
-                mul(vec![ae.clone(), de.clone()]),
-                mul(vec![s.clone(), be.clone(), re.clone()]),
-            );
+            let y = Expr::add(vec![mul(vec![be.clone(), de.clone()]), mul(vec![s.clone(), ae.clone(), re.clone()])]);
+            let x = Expr::sub(mul(vec![ae.clone(), de.clone()]), mul(vec![s.clone(), be.clone(), re.clone()]));
             let formula = atan2(y, x);
             lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
             lets.push((r, clamped_sqrt(radicand.clone())));
@@ -600,10 +544,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             let s = Expr::Sym(sigma);
             let formula = atan2(mul(vec![s.clone(), ye.clone()]), mul(vec![s.clone(), xe.clone()]));
             let guard = ge(singular_tolerance(), Expr::add(vec![sq(&ye), sq(&xe)]));
-            lets.push((
-                u.name,
-                atan2(mul(vec![s.clone(), ye]), Expr::add(vec![mul(vec![s, xe]), guard])),
-            ));
+            lets.push((u.name, atan2(mul(vec![s.clone(), ye]), Expr::add(vec![mul(vec![s, xe]), guard]))));
             sign = Some(sigma);
             let f = present(factor);
             let note = Note::default()
@@ -635,11 +576,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 let rad = (-c0.clone()).scale(&(Q::one() / k));
                 let re = abbreviate(ctx.fresh("D", j), present(&rad), &mut given);
                 pattern = Some((Expr::pow(Expr::Sym(u.name), 2), re.clone()));
-                (
-                    re.clone(),
-                    mul(vec![s.clone(), Expr::Sym(r)]),
-                    Expr::call(Func::Abs, vec![re]),
-                )
+                (re.clone(), mul(vec![s.clone(), Expr::Sym(r)]), Expr::call(Func::Abs, vec![re]))
             } else {
                 let ae = abbreviate(ctx.fresh("A", j), present(a), &mut given);
                 let be = abbreviate(ctx.fresh("B", j), present(b), &mut given);
@@ -658,11 +595,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                     Expr::add(vec![Expr::neg(be.clone()), mul(vec![s.clone(), Expr::Sym(r)])]),
                     mul(vec![Expr::int(2), ae]),
                 );
-                (
-                    rad,
-                    formula,
-                    Expr::add(vec![sq(&be), Expr::call(Func::Abs, vec![four_ac])]),
-                )
+                (rad, formula, Expr::add(vec![sq(&be), Expr::call(Func::Abs, vec![four_ac])]))
             };
             given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
             lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());

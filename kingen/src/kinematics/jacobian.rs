@@ -50,9 +50,7 @@ fn column(joint: &JointAxis, point: &Vec3) -> [TrigPoly; 6] {
 /// coordinates. `det` of a square one does not depend on the point (see [`crate::kinematics::singularities`]).
 #[must_use]
 pub fn jacobian_at(fk: &Fk, point: &Vec3) -> Jacobian {
-    Jacobian {
-        columns: fk.joints.iter().map(|j| column(j, point)).collect(),
-    }
+    Jacobian { columns: fk.joints.iter().map(|j| column(j, point)).collect() }
 }
 
 /// The geometric Jacobian of the tool frame: the velocity of its origin and its angular velocity, in base
@@ -106,9 +104,7 @@ impl Jacobian {
     /// The matrix by rows.
     #[must_use]
     pub fn rows(&self) -> Vec<Vec<TrigPoly>> {
-        (0..6)
-            .map(|r| self.columns.iter().map(|c| c[r].clone()).collect())
-            .collect()
+        (0..6).map(|r| self.columns.iter().map(|c| c[r].clone()).collect()).collect()
     }
     /// Both halves expressed in the axes of `frame` (`R^T v`, `R^T omega`). The reference point stays.
     #[must_use]

@@ -3,11 +3,11 @@
 mod chain;
 mod extract;
 mod fk;
-pub mod rotation;
-mod transform;
 mod jacobian;
+pub mod rotation;
 mod singularities;
 mod statics;
+mod transform;
 
 pub use chain::chain_fk;
 pub use extract::{
@@ -15,8 +15,13 @@ pub use extract::{
     QuaternionExtraction, RotationVectorExtraction, SingularCase,
 };
 pub use fk::{forward_kinematics, link_transform, DeriveError, Fk, JointAxis};
+pub use jacobian::{
+    jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES,
+};
 pub use rotation::{elementary_transform, AngleConvention, AngleKind, NamedRotation, Rot3};
-pub use transform::Transform;
-pub use jacobian::{jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES};
-pub use singularities::{determinant, inverse_jacobian, measure, singularities, Factor, InverseJacobian, Matrix, Measure, Singularities, MAX_INVERSE};
+pub use singularities::{
+    determinant, inverse_jacobian, measure, singularities, Factor, InverseJacobian, Matrix, Measure, Singularities,
+    MAX_INVERSE,
+};
 pub use statics::{joint_torques, presented_torques, wrench_names, WRENCH};
+pub use transform::Transform;

@@ -48,10 +48,7 @@ impl Measure {
             Measure::Det => "det J".into(),
             Measure::Rows(rows) => {
                 let names: Vec<&str> = rows.iter().map(|r| ROW_NAMES[*r]).collect();
-                format!(
-                    "det of the rows {} of J, in the base frame at the tool point",
-                    names.join(", ")
-                )
+                format!("det of the rows {} of J, in the base frame at the tool point", names.join(", "))
             }
             Measure::Gram(rows) => {
                 let names: Vec<&str> = rows.iter().map(|r| ROW_NAMES[*r]).collect();
@@ -104,11 +101,7 @@ impl Singularities {
     /// `constant * prod factor^exponent`, multiplied out.
     #[must_use]
     pub fn product(&self) -> TrigPoly {
-        self.factors
-            .iter()
-            .fold(TrigPoly::constant(self.constant.clone()), |acc, f| {
-                &acc * &f.poly.pow(f.exponent)
-            })
+        self.factors.iter().fold(TrigPoly::constant(self.constant.clone()), |acc, f| &acc * &f.poly.pow(f.exponent))
     }
     /// The factors that are conditions on the configuration (see [`Factor::is_condition`]).
     pub fn conditions(&self) -> impl Iterator<Item = &Factor> {
@@ -131,10 +124,7 @@ impl Singularities {
 #[must_use]
 pub fn determinant(m: &[Vec<TrigPoly>]) -> TrigPoly {
     let n = m.len();
-    assert!(
-        n <= 16 && m.iter().all(|r| r.len() == n),
-        "a square matrix of at most 16 rows"
-    );
+    assert!(n <= 16 && m.iter().all(|r| r.len() == n), "a square matrix of at most 16 rows");
     if n == 0 {
         return TrigPoly::one();
     }
@@ -204,11 +194,7 @@ fn subsets(items: &[usize], k: usize) -> Vec<Vec<usize>> {
 fn split(m: &[Vec<TrigPoly>], rows: &[usize], cols: &[usize]) -> Option<(bool, Vec<Block>)> {
     for k in 1..rows.len() {
         for t in subsets(rows, k) {
-            let support: Vec<usize> = cols
-                .iter()
-                .copied()
-                .filter(|c| t.iter().any(|r| !m[*r][*c].is_zero()))
-                .collect();
+            let support: Vec<usize> = cols.iter().copied().filter(|c| t.iter().any(|r| !m[*r][*c].is_zero())).collect();
             if support.len() < k {
                 return None;
             }
@@ -230,9 +216,7 @@ fn split(m: &[Vec<TrigPoly>], rows: &[usize], cols: &[usize]) -> Option<(bool, V
 }
 
 fn submatrix(m: &[Vec<TrigPoly>], (rows, cols): &Block) -> Matrix {
-    rows.iter()
-        .map(|r| cols.iter().map(|c| m[*r][*c].clone()).collect())
-        .collect()
+    rows.iter().map(|r| cols.iter().map(|c| m[*r][*c].clone()).collect()).collect()
 }
 
 fn all(n: usize) -> Vec<usize> {
@@ -253,17 +237,11 @@ impl Split {
     fn of(m: &[Vec<TrigPoly>]) -> Option<Split> {
         let n = m.len();
         let (negative, blocks) = split(m, &all(n), &all(n))?;
-        Some(Split {
-            negative,
-            blocks: blocks.iter().map(|b| submatrix(m, b)).collect(),
-        })
+        Some(Split { negative, blocks: blocks.iter().map(|b| submatrix(m, b)).collect() })
     }
     /// More blocks is better, then fewer terms.
     fn score(&self) -> (usize, std::cmp::Reverse<usize>) {
-        (
-            self.blocks.len(),
-            std::cmp::Reverse(self.blocks.iter().map(|b| terms(b)).sum()),
-        )
+        (self.blocks.len(), std::cmp::Reverse(self.blocks.iter().map(|b| terms(b)).sum()))
     }
 }
 
@@ -277,13 +255,7 @@ fn matrix(j: &super::Jacobian) -> Matrix {
 /// zero.
 fn split_square(fk: &Fk, cols: &[usize]) -> Option<(bool, Vec<Matrix>)> {
     let mut points: Vec<Vec3> = Vec::new();
-    for p in fk
-        .joints
-        .iter()
-        .map(|j| &j.origin)
-        .chain(fk.frames.iter().map(|f| &f.p))
-        .chain([&fk.tool.p])
-    {
+    for p in fk.joints.iter().map(|j| &j.origin).chain(fk.frames.iter().map(|f| &f.p)).chain([&fk.tool.p]) {
         if !points.contains(p) {
             points.push(p.clone());
         }
@@ -291,9 +263,7 @@ fn split_square(fk: &Fk, cols: &[usize]) -> Option<(bool, Vec<Matrix>)> {
     let mut best: Option<(Matrix, (usize, std::cmp::Reverse<usize>))> = None;
     for p in &points {
         let j = jacobian_at(fk, p);
-        let m: Matrix = (0..6)
-            .map(|r| cols.iter().map(|c| j.columns[*c][r].clone()).collect())
-            .collect();
+        let m: Matrix = (0..6).map(|r| cols.iter().map(|c| j.columns[*c][r].clone()).collect()).collect();
         let s = Split::of(&m)?;
         if best.as_ref().is_none_or(|(_, b)| s.score() > *b) {
             best = Some((m, s.score()));
@@ -329,10 +299,7 @@ fn rotate_block(m: &[Vec<TrigPoly>], halves: &[usize], cols: &[usize], frame: &T
     let mut out: Matrix = vec![Vec::with_capacity(cols.len()); 3 * halves.len()];
     for c in cols {
         for (k, h) in halves.iter().enumerate() {
-            let v = rotate_into(
-                &frame.r,
-                &[m[*h][*c].clone(), m[h + 1][*c].clone(), m[h + 2][*c].clone()],
-            );
+            let v = rotate_into(&frame.r, &[m[*h][*c].clone(), m[h + 1][*c].clone(), m[h + 2][*c].clone()]);
             for (i, x) in v.into_iter().enumerate() {
                 out[3 * k + i].push(x);
             }
@@ -384,31 +351,17 @@ fn gram_minors(fk: &Fk, rows: &[usize]) -> Vec<(bool, Vec<Matrix>)> {
     if rows.len() >= n {
         subsets(rows, n)
             .iter()
-            .filter_map(|rs| {
-                Split::of(
-                    &rs.iter()
-                        .map(|r| (0..n).map(|c| entry(*r, c)).collect())
-                        .collect::<Matrix>(),
-                )
-            })
+            .filter_map(|rs| Split::of(&rs.iter().map(|r| (0..n).map(|c| entry(*r, c)).collect()).collect::<Matrix>()))
             .map(|s| (s.negative, s.blocks))
             .collect()
     } else if rows.len() == 6 {
         // each minor is the square Jacobian of a sub-arm: split it at its best point and frames
-        subsets(&all(n), 6)
-            .iter()
-            .filter_map(|cs| split_square(fk, cs))
-            .collect()
+        subsets(&all(n), 6).iter().filter_map(|cs| split_square(fk, cs)).collect()
     } else {
         subsets(&all(n), rows.len())
             .iter()
             .filter_map(|cs| {
-                Split::of(
-                    &rows
-                        .iter()
-                        .map(|r| cs.iter().map(|c| entry(*r, *c)).collect())
-                        .collect::<Matrix>(),
-                )
+                Split::of(&rows.iter().map(|r| cs.iter().map(|c| entry(*r, *c)).collect()).collect::<Matrix>())
             })
             .map(|s| (s.negative, s.blocks))
             .collect()
@@ -456,17 +409,10 @@ fn factor_blocks(negative: bool, blocks: &[Matrix]) -> Factored {
 /// The Gram determinant as the sum of the squared minors, with the factors common to every non-zero minor
 /// pulled out (squared); the rest, a sum of squares, vanishes exactly where every reduced minor does.
 fn factor_gram(minors: &[(bool, Vec<Matrix>)]) -> Factored {
-    let minors: Vec<Factored> = minors
-        .iter()
-        .map(|(neg, b)| factor_blocks(*neg, b))
-        .filter(|f| !f.det.is_zero())
-        .collect();
+    let minors: Vec<Factored> =
+        minors.iter().map(|(neg, b)| factor_blocks(*neg, b)).filter(|f| !f.det.is_zero()).collect();
     let Some(first) = minors.first() else {
-        return Factored {
-            det: TrigPoly::zero(),
-            constant: Q::zero(),
-            factors: Vec::new(),
-        };
+        return Factored { det: TrigPoly::zero(), constant: Q::zero(), factors: Vec::new() };
     };
     let exponent_in = |m: &Factored, p: &TrigPoly| m.factors.iter().find(|f| f.poly == *p).map_or(0, |f| f.exponent);
     let common: Vec<Factor> = first
@@ -487,13 +433,7 @@ fn factor_gram(minors: &[(bool, Vec<Matrix>)]) -> Factored {
         });
         rest = &rest + &(&reduced * &reduced);
     }
-    let mut factors: Vec<Factor> = common
-        .into_iter()
-        .map(|f| Factor {
-            exponent: 2 * f.exponent,
-            ..f
-        })
-        .collect();
+    let mut factors: Vec<Factor> = common.into_iter().map(|f| Factor { exponent: 2 * f.exponent, ..f }).collect();
     let (constant, fs) = factor_poly(&rest, &[]);
     for f in fs {
         push_factor(&mut factors, f, 1);
@@ -521,50 +461,22 @@ pub fn singularities(fk: &Fk) -> Singularities {
         (Measure::Det, _) => split_square(fk, &all(6)),
         (Measure::Rows(_), Some(m)) => Split::of(&m).map(|s| (s.negative, s.blocks)),
         (Measure::Gram(rows), _) => {
-            let Factored {
-                det,
-                constant,
-                mut factors,
-            } = factor_gram(&gram_minors(fk, rows));
+            let Factored { det, constant, mut factors } = factor_gram(&gram_minors(fk, rows));
             factors.sort_by_key(|f| (f.is_condition(), f.poly.poly().len()));
-            return Singularities {
-                measure,
-                det,
-                constant,
-                factors,
-            };
+            return Singularities { measure, det, constant, factors };
         }
         (Measure::Rows(_), None) => unreachable!("a row measure has its square matrix"),
     };
     let Some((negative, blocks)) = parts else {
-        return Singularities {
-            measure,
-            det: TrigPoly::zero(),
-            constant: Q::zero(),
-            factors: Vec::new(),
-        };
+        return Singularities { measure, det: TrigPoly::zero(), constant: Q::zero(), factors: Vec::new() };
     };
-    let Factored {
-        det,
-        constant,
-        mut factors,
-    } = factor_blocks(negative, &blocks);
+    let Factored { det, constant, mut factors } = factor_blocks(negative, &blocks);
     if det.is_zero() {
-        return Singularities {
-            measure,
-            det,
-            constant: Q::zero(),
-            factors: Vec::new(),
-        };
+        return Singularities { measure, det, constant: Q::zero(), factors: Vec::new() };
     }
     // parameters first (they read as a coefficient), then the conditions, shorter ones first
     factors.sort_by_key(|f| (f.is_condition(), f.poly.poly().len()));
-    Singularities {
-        measure,
-        det,
-        constant,
-        factors,
-    }
+    Singularities { measure, det, constant, factors }
 }
 
 fn push_factor(factors: &mut Vec<Factor>, poly: TrigPoly, exponent: u32) {
@@ -631,13 +543,10 @@ fn factor_poly(p: &TrigPoly, candidates: &[TrigPoly]) -> (Q, Vec<TrigPoly>) {
     let mut pending = vec![prim];
     while let Some(f) = pending.pop() {
         let names = f.names();
-        let split = candidates
-            .iter()
-            .filter(|g| **g != f && g.names().is_subset(&names))
-            .find_map(|g| {
-                let q = f.exact_div(g)?;
-                q.as_constant().is_none().then(|| (g.clone(), q))
-            });
+        let split = candidates.iter().filter(|g| **g != f && g.names().is_subset(&names)).find_map(|g| {
+            let q = f.exact_div(g)?;
+            q.as_constant().is_none().then(|| (g.clone(), q))
+        });
         match split {
             Some((g, q)) => {
                 let (c, qs) = factor_poly(&q, candidates);
@@ -673,10 +582,7 @@ pub const MAX_INVERSE: usize = 4;
 pub fn inverse_jacobian(fk: &Fk) -> Result<InverseJacobian, DeriveError> {
     let (measure, square) = measure(fk);
     let Some(m) = square else {
-        return Err(DeriveError(format!(
-            "the Jacobian ({} joints) has no square part to invert",
-            fk.joints.len()
-        )));
+        return Err(DeriveError(format!("the Jacobian ({} joints) has no square part to invert", fk.joints.len())));
     };
     let n = m.len();
     if n > MAX_INVERSE {
@@ -691,18 +597,9 @@ pub fn inverse_jacobian(fk: &Fk) -> Result<InverseJacobian, DeriveError> {
             .collect();
         determinant(&sub)
     };
-    let adjugate = (0..n)
-        .map(|i| {
-            (0..n)
-                .map(|k| if (i + k) % 2 == 0 { minor(k, i) } else { -minor(k, i) })
-                .collect()
-        })
-        .collect();
-    Ok(InverseJacobian {
-        measure,
-        det: singularities(fk),
-        adjugate,
-    })
+    let adjugate =
+        (0..n).map(|i| (0..n).map(|k| if (i + k) % 2 == 0 { minor(k, i) } else { -minor(k, i) }).collect()).collect();
+    Ok(InverseJacobian { measure, det: singularities(fk), adjugate })
 }
 
 #[cfg(test)]
@@ -725,11 +622,8 @@ mod tests {
     fn determinant_of_small_matrices() {
         let m = vec![vec![tp("a"), tp("b")], vec![tp("c"), tp("d")]];
         assert_eq!(determinant(&m), tp("a*d - b*c"));
-        let m3 = vec![
-            vec![tp("1"), tp("2"), tp("3")],
-            vec![tp("0"), tp("x"), tp("4")],
-            vec![tp("5"), tp("6"), tp("0")],
-        ];
+        let m3 =
+            vec![vec![tp("1"), tp("2"), tp("3")], vec![tp("0"), tp("x"), tp("4")], vec![tp("5"), tp("6"), tp("0")]];
         assert_eq!(determinant(&m3), tp("-24 + 40 - 15*x"));
     }
 
@@ -748,19 +642,11 @@ mod tests {
     #[test]
     fn split_keeps_the_determinant() {
         // rows 1 and 2 only reach columns 0 and 2
-        let m = vec![
-            vec![tp("a"), tp("b"), tp("c")],
-            vec![tp("d"), tp("0"), tp("e")],
-            vec![tp("f"), tp("0"), tp("g")],
-        ];
+        let m = vec![vec![tp("a"), tp("b"), tp("c")], vec![tp("d"), tp("0"), tp("e")], vec![tp("f"), tp("0"), tp("g")]];
         let s = Split::of(&m).unwrap();
         assert_eq!(s.blocks.len(), 2);
-        let product = s
-            .blocks
-            .iter()
-            .fold(TrigPoly::int(if s.negative { -1 } else { 1 }), |acc, b| {
-                &acc * &determinant(b)
-            });
+        let product =
+            s.blocks.iter().fold(TrigPoly::int(if s.negative { -1 } else { 1 }), |acc, b| &acc * &determinant(b));
         assert_eq!(product, determinant(&m));
     }
 
@@ -787,9 +673,7 @@ mod tests {
     #[test]
     fn a_redundant_planar_arm_has_the_gram_determinant() {
         let text4 = "name = \"p4\"\nconvention = \"standard\"\n".to_string()
-            + &(1..=4)
-                .map(|i| format!("[[joint]]\ntype = \"revolute\"\na = \"L{i}\"\n"))
-                .collect::<String>();
+            + &(1..=4).map(|i| format!("[[joint]]\ntype = \"revolute\"\na = \"L{i}\"\n")).collect::<String>();
         let fk = forward_kinematics(&crate::robot::parse_robot(&text4, "p4").unwrap()).unwrap();
         let s = singularities(&fk);
         assert_eq!(s.measure, Measure::Gram(vec![0, 1, 5]));

@@ -20,11 +20,7 @@ pub fn joint_torques(j: &Jacobian) -> Vec<TrigPoly> {
     let f = wrench_names();
     j.columns
         .iter()
-        .map(|c| {
-            c.iter()
-                .zip(f)
-                .fold(TrigPoly::zero(), |acc, (x, n)| &acc + &(x * &TrigPoly::sym(n)))
-        })
+        .map(|c| c.iter().zip(f).fold(TrigPoly::zero(), |acc, (x, n)| &acc + &(x * &TrigPoly::sym(n))))
         .collect()
 }
 

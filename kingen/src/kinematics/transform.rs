@@ -47,9 +47,7 @@ impl Transform {
     #[must_use]
     pub fn inverse(&self) -> Transform {
         let rt: [[TrigPoly; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| self.r[j][i].clone()));
-        let p = std::array::from_fn(|i| {
-            -(0..3).fold(TrigPoly::zero(), |acc, k| &acc + &(&rt[i][k] * &self.p[k]))
-        });
+        let p = std::array::from_fn(|i| -(0..3).fold(TrigPoly::zero(), |acc, k| &acc + &(&rt[i][k] * &self.p[k])));
         Transform { r: rt, p }
     }
     /// Entry `(i, j)` of the 4x4 matrix.

@@ -105,9 +105,7 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::numeric::test_arms::{
-        planar_2r, planar_2r_modified, random_arm, random_q, ALL_REVOLUTE,
-    };
+    use crate::numeric::test_arms::{planar_2r, planar_2r_modified, random_arm, random_q, ALL_REVOLUTE};
 
     #[test]
     fn planar_2r_position_is_the_textbook_one() {
@@ -117,16 +115,8 @@ mod tests {
         for _ in 0..20 {
             let q = [rng.gen_range(-3.0..3.0), rng.gen_range(-3.0..3.0)];
             let t = fk(&robot, &q);
-            assert_relative_eq!(
-                t[(0, 3)],
-                l1 * q[0].cos() + l2 * (q[0] + q[1]).cos(),
-                epsilon = 1e-12
-            );
-            assert_relative_eq!(
-                t[(1, 3)],
-                l1 * q[0].sin() + l2 * (q[0] + q[1]).sin(),
-                epsilon = 1e-12
-            );
+            assert_relative_eq!(t[(0, 3)], l1 * q[0].cos() + l2 * (q[0] + q[1]).cos(), epsilon = 1e-12);
+            assert_relative_eq!(t[(1, 3)], l1 * q[0].sin() + l2 * (q[0] + q[1]).sin(), epsilon = 1e-12);
             assert_relative_eq!(t[(2, 3)], 0.0, epsilon = 1e-12);
             // Both conventions describe the same physical arm.
             assert_relative_eq!(t, fk(&planar_2r_modified(l1, l2), &q), epsilon = 1e-12);
@@ -137,11 +127,7 @@ mod tests {
     fn link_transforms_match_the_closed_forms() {
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         for convention in [Convention::Standard, Convention::Modified] {
-            let robot = random_arm(
-                &mut rng,
-                convention,
-                &[JointKind::Revolute, JointKind::Prismatic],
-            );
+            let robot = random_arm(&mut rng, convention, &[JointKind::Revolute, JointKind::Prismatic]);
             for (i, qi) in [(0, 0.3), (1, -0.8)] {
                 let j = &robot.joints[i];
                 let (th, d, a, al) = match j.kind {
@@ -170,11 +156,7 @@ mod tests {
     #[test]
     fn ignored_parameters_are_ignored() {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let robot = random_arm(
-            &mut rng,
-            Convention::Standard,
-            &[JointKind::Revolute, JointKind::Prismatic],
-        );
+        let robot = random_arm(&mut rng, Convention::Standard, &[JointKind::Revolute, JointKind::Prismatic]);
         let mut changed = robot.clone();
         changed.joints[0].theta += 1.0; // revolute: theta comes from q
         changed.joints[1].d += 1.0; // prismatic: d comes from q

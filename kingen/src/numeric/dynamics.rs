@@ -55,18 +55,9 @@ fn point_acceleration(
 }
 
 /// Recursive Newton–Euler with an explicit gravity vector, so the velocity terms can be had without it.
-fn rnea_with_gravity(
-    robot: &NumRobot,
-    q: &[f64],
-    qd: &[f64],
-    qdd: &[f64],
-    gravity: &Vector3<f64>,
-) -> DVector<f64> {
+fn rnea_with_gravity(robot: &NumRobot, q: &[f64], qd: &[f64], qdd: &[f64], gravity: &Vector3<f64>) -> DVector<f64> {
     let n = robot.dof();
-    assert!(
-        qd.len() == n && qdd.len() == n,
-        "one joint velocity and acceleration per joint"
-    );
+    assert!(qd.len() == n && qdd.len() == n, "one joint velocity and acceleration per joint");
     let links = link_geometry(robot, q);
 
     // Outward pass: angular velocity and acceleration of each link, linear acceleration of its COM, and from
@@ -82,22 +73,11 @@ fn rnea_with_gravity(
         let com_accel = match link.kind {
             JointKind::Revolute => {
                 // A point on the axis is a point of both links, so its acceleration carries over.
-                let axis_accel = point_acceleration(
-                    &reference,
-                    &reference_accel,
-                    &omega,
-                    &omega_dot,
-                    &link.axis.origin,
-                );
+                let axis_accel =
+                    point_acceleration(&reference, &reference_accel, &omega, &omega_dot, &link.axis.origin);
                 omega_dot += z * qdd[i] + omega.cross(&z) * qd[i];
                 omega += z * qd[i];
-                point_acceleration(
-                    &link.axis.origin,
-                    &axis_accel,
-                    &omega,
-                    &omega_dot,
-                    &link.com,
-                )
+                point_acceleration(&link.axis.origin, &axis_accel, &omega, &omega_dot, &link.com)
             }
             JointKind::Prismatic => {
                 // Sliding: the COM as if fixed to the previous link, plus the relative and Coriolis terms.
@@ -122,10 +102,7 @@ fn rnea_with_gravity(
     for (i, link) in links.iter().enumerate().rev() {
         let (link_force, link_moment) = net_wrenches[i];
         let o = link.axis.origin;
-        moment = link_moment
-            + (link.com - o).cross(&link_force)
-            + moment
-            + (moment_point - o).cross(&force);
+        moment = link_moment + (link.com - o).cross(&link_force) + moment + (moment_point - o).cross(&force);
         force += link_force;
         moment_point = o;
         tau[i] = match link.kind {
@@ -171,16 +148,10 @@ fn spatial_inertia(link: &LinkGeometry) -> Matrix6<f64> {
     let c = link.com.cross_matrix();
     let m = link.mass;
     let mut inertia = Matrix6::zeros();
-    inertia
-        .fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(link.inertia - m * c * c));
+    inertia.fixed_view_mut::<3, 3>(0, 0).copy_from(&(link.inertia - m * c * c));
     inertia.fixed_view_mut::<3, 3>(0, 3).copy_from(&(m * c));
-    inertia
-        .fixed_view_mut::<3, 3>(3, 0)
-        .copy_from(&(m * c.transpose()));
-    inertia
-        .fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&(Matrix3::identity() * m));
+    inertia.fixed_view_mut::<3, 3>(3, 0).copy_from(&(m * c.transpose()));
+    inertia.fixed_view_mut::<3, 3>(3, 3).copy_from(&(Matrix3::identity() * m));
     inertia
 }
 
@@ -193,9 +164,7 @@ fn motion_subspace(link: &LinkGeometry) -> Vector6<f64> {
         JointKind::Revolute => (z, origin.cross(&z)),
         JointKind::Prismatic => (Vector3::zeros(), z),
     };
-    Vector6::new(
-        angular.x, angular.y, angular.z, linear.x, linear.y, linear.z,
-    )
+    Vector6::new(angular.x, angular.y, angular.z, linear.x, linear.y, linear.z)
 }
 
 /// The joint-space mass matrix `M(q)` by the composite-rigid-body algorithm.
@@ -218,9 +187,7 @@ pub fn mass_matrix(robot: &NumRobot, q: &[f64]) -> DMatrix<f64> {
         composite[i] = outboard;
     }
 
-    DMatrix::from_fn(n, n, |i, j| {
-        subspaces[i].dot(&(composite[i.max(j)] * subspaces[j]))
-    })
+    DMatrix::from_fn(n, n, |i, j| subspaces[i].dot(&(composite[i.max(j)] * subspaces[j])))
 }
 
 #[cfg(test)]
@@ -251,38 +218,25 @@ mod tests {
         let ([l1, _], [m1, m2], [lc1, lc2], [i1, i2], g) = (arm.l, arm.m, arm.lc, arm.iz, arm.g);
         for convention in [Convention::Standard, Convention::Modified] {
             let robot = arm.robot(convention);
-            for (q, qd) in [
-                ([0.3_f64, 1.1], [0.7, -1.3]),
-                ([-2.0, 0.4], [2.0, 0.5]),
-                ([1.0, -2.5], [-0.4, 1.9]),
-            ] {
+            for (q, qd) in [([0.3_f64, 1.1], [0.7, -1.3]), ([-2.0, 0.4], [2.0, 0.5]), ([1.0, -2.5], [-0.4, 1.9])] {
                 let (s2, c2) = q[1].sin_cos();
                 let (c1, c12) = (q[0].cos(), (q[0] + q[1]).cos());
-                let m11 =
-                    m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
+                let m11 = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
                 let m12 = m2 * (lc2 * lc2 + l1 * lc2 * c2) + i2;
                 let m22 = m2 * lc2 * lc2 + i2;
                 let expected_m = DMatrix::from_row_slice(2, 2, &[m11, m12, m12, m22]);
                 assert_relative_eq!(mass_matrix(&robot, &q), expected_m, epsilon = 1e-12);
 
                 let h = m2 * l1 * lc2 * s2;
-                let expected_c = DVector::from_vec(vec![
-                    -h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]),
-                    h * qd[0] * qd[0],
-                ]);
-                assert_relative_eq!(
-                    coriolis_torques(&robot, &q, &qd),
-                    expected_c,
-                    epsilon = 1e-12
-                );
+                let expected_c = DVector::from_vec(vec![-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0]]);
+                assert_relative_eq!(coriolis_torques(&robot, &q, &qd), expected_c, epsilon = 1e-12);
 
                 let g2 = m2 * lc2 * g * c12;
                 let expected_g = DVector::from_vec(vec![(m1 * lc1 + m2 * l1) * g * c1 + g2, g2]);
                 assert_relative_eq!(gravity_torques(&robot, &q), expected_g, epsilon = 1e-12);
 
                 let qdd = [0.9, -0.6];
-                let expected_tau =
-                    &expected_m * DVector::from_row_slice(&qdd) + expected_c + expected_g;
+                let expected_tau = &expected_m * DVector::from_row_slice(&qdd) + expected_c + expected_g;
                 assert_relative_eq!(rnea(&robot, &q, &qd, &qdd), expected_tau, epsilon = 1e-12);
             }
         }
@@ -304,10 +258,7 @@ mod tests {
                 let m = mass_matrix(&robot, &q);
                 assert_relative_eq!(m, by_rnea, epsilon = 1e-10);
                 assert_relative_eq!(m, m.transpose(), epsilon = 1e-12);
-                assert!(
-                    m.clone().symmetric_eigenvalues().min() > 0.0,
-                    "M positive definite"
-                );
+                assert!(m.clone().symmetric_eigenvalues().min() > 0.0, "M positive definite");
             }
         }
     }
@@ -316,11 +267,7 @@ mod tests {
     fn rnea_splits_into_mass_coriolis_and_gravity() {
         let mut rng = ChaCha8Rng::seed_from_u64(22);
         for robot in random_arms(23) {
-            let (q, qd, qdd) = (
-                random_q(&mut rng, 6),
-                random_q(&mut rng, 6),
-                random_q(&mut rng, 6),
-            );
+            let (q, qd, qdd) = (random_q(&mut rng, 6), random_q(&mut rng, 6), random_q(&mut rng, 6));
             let split = mass_matrix(&robot, &q) * DVector::from_row_slice(&qdd)
                 + coriolis_torques(&robot, &q, &qd)
                 + gravity_torques(&robot, &q);
@@ -339,22 +286,15 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(24);
         let dt = 1e-5;
         for robot in random_arms(25) {
-            let (q, qd, qdd) = (
-                random_q(&mut rng, 6),
-                random_q(&mut rng, 6),
-                random_q(&mut rng, 6),
-            );
+            let (q, qd, qdd) = (random_q(&mut rng, 6), random_q(&mut rng, 6), random_q(&mut rng, 6));
             // Energy along q(t) = q + qd t + qdd t^2 / 2 at t = -dt and +dt.
             let energy_at = |t: f64| {
-                let q_t: Vec<f64> = (0..6)
-                    .map(|i| q[i] + qd[i] * t + 0.5 * qdd[i] * t * t)
-                    .collect();
+                let q_t: Vec<f64> = (0..6).map(|i| q[i] + qd[i] * t + 0.5 * qdd[i] * t * t).collect();
                 let qd_t: Vec<f64> = (0..6).map(|i| qd[i] + qdd[i] * t).collect();
                 kinetic_energy(&robot, &q_t, &qd_t)
             };
             let rate = (energy_at(dt) - energy_at(-dt)) / (2.0 * dt);
-            let power = DVector::from_row_slice(&qd)
-                .dot(&(rnea(&robot, &q, &qd, &qdd) - gravity_torques(&robot, &q)));
+            let power = DVector::from_row_slice(&qd).dot(&(rnea(&robot, &q, &qd, &qdd) - gravity_torques(&robot, &q)));
             assert_relative_eq!(rate, power, epsilon = 1e-6, max_relative = 1e-7);
         }
     }

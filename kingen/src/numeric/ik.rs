@@ -20,11 +20,7 @@ pub struct DlsOptions {
 impl Default for DlsOptions {
     /// 200 iterations, tolerance `1e-12`, damping `1e-2`.
     fn default() -> Self {
-        Self {
-            max_iterations: 200,
-            tolerance: 1e-12,
-            damping: 1e-2,
-        }
+        Self { max_iterations: 200, tolerance: 1e-12, damping: 1e-2 }
     }
 }
 
@@ -50,11 +46,8 @@ pub struct DlsResult {
 fn rotation_vector(rotation: &Rotation3<f64>) -> Vector3<f64> {
     let quaternion = UnitQuaternion::from_rotation_matrix(rotation);
     // q and -q are the same rotation; w >= 0 picks the angle in [0, pi].
-    let (w, v) = if quaternion.w < 0.0 {
-        (-quaternion.w, -quaternion.imag())
-    } else {
-        (quaternion.w, quaternion.imag())
-    };
+    let (w, v) =
+        if quaternion.w < 0.0 { (-quaternion.w, -quaternion.imag()) } else { (quaternion.w, quaternion.imag()) };
     let sin_half = v.norm();
     if sin_half == 0.0 {
         return Vector3::zeros();
@@ -65,8 +58,7 @@ fn rotation_vector(rotation: &Rotation3<f64>) -> Vector3<f64> {
 /// The 6-D error `[p_target - p; axis-angle of R_target R^T]` of `pose` against `target`, world coordinates,
 /// in the row order of [`jacobian`].
 fn pose_error(target: &Matrix4<f64>, pose: &Matrix4<f64>) -> DVector<f64> {
-    let position: Vector3<f64> =
-        (target.fixed_view::<3, 1>(0, 3) - pose.fixed_view::<3, 1>(0, 3)).into_owned();
+    let position: Vector3<f64> = (target.fixed_view::<3, 1>(0, 3) - pose.fixed_view::<3, 1>(0, 3)).into_owned();
     let r_target: Matrix3<f64> = target.fixed_view::<3, 3>(0, 0).into_owned();
     let r: Matrix3<f64> = pose.fixed_view::<3, 3>(0, 0).into_owned();
     let orientation = rotation_vector(&Rotation3::from_matrix_unchecked(r_target * r.transpose()));
@@ -80,12 +72,7 @@ fn pose_error(target: &Matrix4<f64>, pose: &Matrix4<f64>) -> DVector<f64> {
 /// # Panics
 /// If `seed` does not have one value per joint.
 #[must_use]
-pub fn dls_ik(
-    robot: &NumRobot,
-    target: &Matrix4<f64>,
-    seed: &[f64],
-    opts: &DlsOptions,
-) -> DlsResult {
+pub fn dls_ik(robot: &NumRobot, target: &Matrix4<f64>, seed: &[f64], opts: &DlsOptions) -> DlsResult {
     let mut q = seed.to_vec();
     let mut error = pose_error(target, &fk(robot, &q));
     let mut iterations = 0;
@@ -104,12 +91,7 @@ pub fn dls_ik(
         error = pose_error(target, &fk(robot, &q));
     }
     let error = error.norm();
-    DlsResult {
-        converged: error <= opts.tolerance,
-        q,
-        iterations,
-        error,
-    }
+    DlsResult { converged: error <= opts.tolerance, q, iterations, error }
 }
 
 #[cfg(test)]
@@ -135,10 +117,7 @@ mod tests {
                     assert!(result.converged, "{result:?}");
                     assert!(result.iterations > 0);
                     let reached = fk(&robot, &result.q);
-                    assert!(
-                        (reached - target).abs().max() < 1e-9,
-                        "{reached} vs {target}"
-                    );
+                    assert!((reached - target).abs().max() < 1e-9, "{reached} vs {target}");
                     assert!(result.error <= DlsOptions::default().tolerance);
                 }
             }
@@ -152,10 +131,7 @@ mod tests {
         let q = random_q(&mut rng, 6);
         let target = fk(&robot, &q);
         let seed: Vec<f64> = q.iter().map(|qi| qi + 0.3).collect();
-        let opts = DlsOptions {
-            max_iterations: 1,
-            ..DlsOptions::default()
-        };
+        let opts = DlsOptions { max_iterations: 1, ..DlsOptions::default() };
         let result = dls_ik(&robot, &target, &seed, &opts);
         assert!(!result.converged);
         assert_eq!(result.iterations, 1);
@@ -182,11 +158,7 @@ mod tests {
         let target = Matrix4::new_rotation(Vector3::z() * 0.3) * pose;
         let rotated_origin = target.fixed_view::<3, 1>(0, 3).into_owned();
         let e = pose_error(&target, &pose);
-        approx::assert_relative_eq!(
-            e.fixed_rows::<3>(3).into_owned(),
-            Vector3::z() * 0.3,
-            epsilon = 1e-12
-        );
+        approx::assert_relative_eq!(e.fixed_rows::<3>(3).into_owned(), Vector3::z() * 0.3, epsilon = 1e-12);
         approx::assert_relative_eq!(
             e.fixed_rows::<3>(0).into_owned(),
             rotated_origin - Vector3::new(0.1, 0.2, 0.3),

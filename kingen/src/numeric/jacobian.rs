@@ -75,9 +75,7 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::numeric::test_arms::{
-        planar_2r, planar_2r_modified, random_arm, random_q, ALL_REVOLUTE, ONE_PRISMATIC,
-    };
+    use crate::numeric::test_arms::{planar_2r, planar_2r_modified, random_arm, random_q, ALL_REVOLUTE, ONE_PRISMATIC};
     use crate::robot::Convention;
 
     /// The Jacobian by central differences of `fk`: position directly, angular velocity from the skew part
@@ -95,11 +93,7 @@ mod tests {
             let d = (shifted(h) - shifted(-h)) / (2.0 * h);
             let dp: Vector3<f64> = d.fixed_view::<3, 1>(0, 3).into_owned();
             let w = d.fixed_view::<3, 3>(0, 0) * r.transpose();
-            let omega = Vector3::new(
-                w[(2, 1)] - w[(1, 2)],
-                w[(0, 2)] - w[(2, 0)],
-                w[(1, 0)] - w[(0, 1)],
-            ) / 2.0;
+            let omega = Vector3::new(w[(2, 1)] - w[(1, 2)], w[(0, 2)] - w[(2, 0)], w[(1, 0)] - w[(0, 1)]) / 2.0;
             jac.fixed_view_mut::<3, 1>(0, i).copy_from(&dp);
             jac.fixed_view_mut::<3, 1>(3, i).copy_from(&omega);
         }
@@ -122,16 +116,11 @@ mod tests {
                 assert_relative_eq!(block, expected, epsilon = 1e-12);
                 assert_relative_eq!(block.determinant(), l1 * l2 * q[1].sin(), epsilon = 1e-12);
                 // Out of plane: no z velocity, rotation about z only.
-                assert_relative_eq!(
-                    jac.row(2).norm() + jac.rows(3, 2).norm(),
-                    0.0,
-                    epsilon = 1e-12
-                );
+                assert_relative_eq!(jac.row(2).norm() + jac.rows(3, 2).norm(), 0.0, epsilon = 1e-12);
                 assert_relative_eq!(jac[(5, 0)] * jac[(5, 1)], 1.0, epsilon = 1e-12);
                 // Fewer joints than six: det(J^T J), whose only nonzero rows are the planar block and the
                 // two unit z rotations.
-                let gram = (expected.transpose() * expected + nalgebra::Matrix2::repeat(1.0))
-                    .determinant();
+                let gram = (expected.transpose() * expected + nalgebra::Matrix2::repeat(1.0)).determinant();
                 assert_relative_eq!(manipulability_det(&robot, &q), gram, epsilon = 1e-12);
             }
         }
@@ -161,11 +150,7 @@ mod tests {
                         epsilon = 1e-12
                     );
 
-                    assert_relative_eq!(
-                        manipulability_det(&robot, &q),
-                        base.determinant(),
-                        epsilon = 1e-12
-                    );
+                    assert_relative_eq!(manipulability_det(&robot, &q), base.determinant(), epsilon = 1e-12);
                 }
             }
         }
@@ -184,10 +169,6 @@ mod tests {
     fn singular_at_a_stretched_elbow() {
         // Planar 2R with q2 = 0: the 2x2 block loses rank.
         let jac = jacobian(&planar_2r(0.7, 0.4), &[0.5, 0.0], JacobianFrame::Base);
-        assert_relative_eq!(
-            jac.fixed_view::<2, 2>(0, 0).determinant(),
-            0.0,
-            epsilon = 1e-12
-        );
+        assert_relative_eq!(jac.fixed_view::<2, 2>(0, 0).determinant(), 0.0, epsilon = 1e-12);
     }
 }

@@ -32,13 +32,7 @@ pub struct Planar2r {
 }
 
 impl Planar2r {
-    pub const EXAMPLE: Self = Self {
-        l: [0.7, 0.4],
-        m: [2.0, 1.3],
-        lc: [0.3, 0.25],
-        iz: [0.11, 0.05],
-        g: 9.81,
-    };
+    pub const EXAMPLE: Self = Self { l: [0.7, 0.4], m: [2.0, 1.3], lc: [0.3, 0.25], iz: [0.11, 0.05], g: 9.81 };
 
     /// The arm in the given convention, gravity along -y of the base.
     pub fn robot(&self, convention: Convention) -> NumRobot {
@@ -78,20 +72,12 @@ impl Planar2r {
 
 /// A planar 2R arm with link lengths `l1`, `l2`, standard DH.
 pub fn planar_2r(l1: f64, l2: f64) -> NumRobot {
-    Planar2r {
-        l: [l1, l2],
-        ..Planar2r::EXAMPLE
-    }
-    .robot(Convention::Standard)
+    Planar2r { l: [l1, l2], ..Planar2r::EXAMPLE }.robot(Convention::Standard)
 }
 
 /// The same arm written in modified DH (the last link becomes the tool transform).
 pub fn planar_2r_modified(l1: f64, l2: f64) -> NumRobot {
-    Planar2r {
-        l: [l1, l2],
-        ..Planar2r::EXAMPLE
-    }
-    .robot(Convention::Modified)
+    Planar2r { l: [l1, l2], ..Planar2r::EXAMPLE }.robot(Convention::Modified)
 }
 
 fn random_vector(rng: &mut ChaCha8Rng, half_width: f64) -> Vector3<f64> {

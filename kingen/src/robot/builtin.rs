@@ -47,7 +47,10 @@ pub fn load(name_or_path: &str) -> Result<Robot, RobotFileError> {
             message: if looks_like_path {
                 format!("cannot read the robot file: {e}")
             } else {
-                format!("unknown robot; the built-in robots are {}, or give a path to a robot file", builtin_names().join(", "))
+                format!(
+                    "unknown robot; the built-in robots are {}, or give a path to a robot file",
+                    builtin_names().join(", ")
+                )
             },
         }),
     }

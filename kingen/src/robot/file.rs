@@ -90,16 +90,19 @@ impl Ctx<'_> {
         match cell.get_ref() {
             toml::Value::Integer(_) | toml::Value::Float(_) => {
                 let raw = self.text[span.clone()].replace('_', "");
-                Q::parse_decimal(&raw).map(Expr::Num).ok_or_else(|| {
-                    self.err(Some(span), format!("{what}: `{raw}` is not a finite number"))
-                })
+                Q::parse_decimal(&raw)
+                    .map(Expr::Num)
+                    .ok_or_else(|| self.err(Some(span), format!("{what}: `{raw}` is not a finite number")))
             }
-            toml::Value::String(s) => parse(s).map_err(|e| {
-                self.err(Some(span), format!("{what}: cannot read the expression \"{s}\": {e}"))
-            }),
+            toml::Value::String(s) => {
+                parse(s).map_err(|e| self.err(Some(span), format!("{what}: cannot read the expression \"{s}\": {e}")))
+            }
             other => Err(self.err(
                 Some(span),
-                format!("{what}: expected a number or an expression string such as \"pi/2\", found {}", other.type_str()),
+                format!(
+                    "{what}: expected a number or an expression string such as \"pi/2\", found {}",
+                    other.type_str()
+                ),
             )),
         }
     }
@@ -119,7 +122,9 @@ impl Ctx<'_> {
     fn matrix(&self, m: &Spanned<Vec<Spanned<Vec<Cell>>>>, what: &str) -> Result<[[Expr; 4]; 4], RobotFileError> {
         let rows = m.get_ref();
         if rows.len() != 4 {
-            return Err(self.err(Some(m.span()), format!("{what}: expected a 4x4 matrix (4 rows), found {} rows", rows.len())));
+            return Err(
+                self.err(Some(m.span()), format!("{what}: expected a 4x4 matrix (4 rows), found {} rows", rows.len()))
+            );
         }
         let mut out: [[Expr; 4]; 4] = Default::default();
         for (i, r) in rows.iter().enumerate() {
@@ -174,7 +179,8 @@ pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
     if raw.joint.is_empty() && chain.is_none() {
         return Err(ctx.err(
             None,
-            "no joints: add one [[joint]] table per DH row, or a `chain = \"Rz(q1) Tz(0.3) ..\"` of elementary motions".into(),
+            "no joints: add one [[joint]] table per DH row, or a `chain = \"Rz(q1) Tz(0.3) ..\"` of elementary motions"
+                .into(),
         ));
     }
     let mut joints = Vec::with_capacity(raw.joint.len());

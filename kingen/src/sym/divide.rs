@@ -95,9 +95,7 @@ fn lex(a: &Mono<Half>, b: &Mono<Half>) -> Ordering {
 }
 
 fn leading(p: &Poly<Half>) -> Option<(Mono<Half>, Q)> {
-    p.terms()
-        .max_by(|a, b| lex(a.0, b.0))
-        .map(|(m, c)| (m.clone(), c.clone()))
+    p.terms().max_by(|a, b| lex(a.0, b.0)).map(|(m, c)| (m.clone(), c.clone()))
 }
 
 /// `p / g` in a polynomial ring, when exact.

@@ -100,6 +100,10 @@ impl AddAssign for OpCount {
 
 impl fmt::Display for OpCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} mul, {} add, {} div, {} neg, {} trig, {} other", self.muls, self.adds, self.divs, self.negs, self.trig, self.other)
+        write!(
+            f,
+            "{} mul, {} add, {} div, {} neg, {} trig, {} other",
+            self.muls, self.adds, self.divs, self.negs, self.trig, self.other
+        )
     }
 }

@@ -124,7 +124,11 @@ impl Parser {
             } else if self.eat('/') {
                 let den = self.unary()?;
                 factors.push(acc);
-                let num = if factors.len() == 1 { factors.pop().expect("one") } else { Expr::Mul(std::mem::take(&mut factors)) };
+                let num = if factors.len() == 1 {
+                    factors.pop().expect("one")
+                } else {
+                    Expr::Mul(std::mem::take(&mut factors))
+                };
                 acc = Expr::div(num, den);
             } else {
                 break;
@@ -182,7 +186,14 @@ impl Parser {
                         "max" => Func::Max,
                         "min" => Func::Min,
                         "ge" => Func::Ge,
-                        _ => return Err(ParseError { offset: at, message: format!("unknown function `{id}` (known: cos, sin, sqrt, atan2, abs, max, min, ge)") }),
+                        _ => {
+                            return Err(ParseError {
+                                offset: at,
+                                message: format!(
+                                    "unknown function `{id}` (known: cos, sin, sqrt, atan2, abs, max, min, ge)"
+                                ),
+                            })
+                        }
                     };
                     self.pos += 1;
                     let mut args = vec![self.sum()?];
@@ -193,7 +204,10 @@ impl Parser {
                         return self.err("expected `)` or `,`");
                     }
                     if args.len() != f.arity() {
-                        return Err(ParseError { offset: at, message: format!("{} takes {} argument(s), got {}", f.name(), f.arity(), args.len()) });
+                        return Err(ParseError {
+                            offset: at,
+                            message: format!("{} takes {} argument(s), got {}", f.name(), f.arity(), args.len()),
+                        });
                     }
                     return Ok(trig_of_angle(f, args));
                 }
@@ -201,7 +215,10 @@ impl Parser {
                     || {
                         Name::new(&id).map(Expr::Sym).ok_or(ParseError {
                             offset: at,
-                            message: format!("`{id}` is too long for a name (at most {} characters)", super::name::MAX_NAME_LEN),
+                            message: format!(
+                                "`{id}` is too long for a name (at most {} characters)",
+                                super::name::MAX_NAME_LEN
+                            ),
                         })
                     },
                     Ok,

@@ -262,7 +262,9 @@ fn positive_first(e: Expr) -> Expr {
                     t => ts.push(t),
                 }
             }
-            if let Some(i) = ts.iter().position(|t| !matches!(t, Expr::Neg(_)) && !matches!(t, Expr::Num(q) if q.is_negative())) {
+            if let Some(i) =
+                ts.iter().position(|t| !matches!(t, Expr::Neg(_)) && !matches!(t, Expr::Num(q) if q.is_negative()))
+            {
                 let t = ts.remove(i);
                 ts.insert(0, t);
             }

@@ -167,8 +167,10 @@ impl Program {
                 resolved.push(body);
             }
         }
-        let outputs =
-            numbered.into_iter().map(|(name, e)| Output { name, expr: map_vars(&e, &|j| resolved[j].clone()) }).collect();
+        let outputs = numbered
+            .into_iter()
+            .map(|(name, e)| Output { name, expr: map_vars(&e, &|j| resolved[j].clone()) })
+            .collect();
         let mut p = Program { inputs, lets, outputs };
         p.drop_unused();
         p

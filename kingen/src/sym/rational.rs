@@ -234,9 +234,8 @@ impl PartialOrd for Q {
 impl Ord for Q {
     fn cmp(&self, other: &Q) -> Ordering {
         match (&self.0, &other.0) {
-            (Repr::Small(a), Repr::Small(b)) => {
-                (i128::from(*a.numer()) * i128::from(*b.denom())).cmp(&(i128::from(*b.numer()) * i128::from(*a.denom())))
-            }
+            (Repr::Small(a), Repr::Small(b)) => (i128::from(*a.numer()) * i128::from(*b.denom()))
+                .cmp(&(i128::from(*b.numer()) * i128::from(*a.denom()))),
             _ => self.big().cmp(&other.big()),
         }
     }

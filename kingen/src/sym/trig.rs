@@ -132,9 +132,13 @@ impl TrigPoly {
     /// Every name that occurs, as a symbol or inside a trig function.
     #[must_use]
     pub fn names(&self) -> std::collections::BTreeSet<Name> {
-        self.0.atoms().into_iter().map(|a| match a {
-            Atom::Sym(n) | Atom::Cos(n) | Atom::Sin(n) => n,
-        }).collect()
+        self.0
+            .atoms()
+            .into_iter()
+            .map(|a| match a {
+                Atom::Sym(n) | Atom::Cos(n) | Atom::Sin(n) => n,
+            })
+            .collect()
     }
     /// Replaces symbols and angles: `sym(n)` gives a replacement for the symbol `n`, `angle(n)` one for the angle
     /// `n` as the pair `(cos, sin)`; `None` keeps the atom.
@@ -402,7 +406,8 @@ mod tests {
     fn angle_sums_expand() {
         let angle = &TrigPoly::sym(n("q2")) + &TrigPoly::sym(n("q3"));
         let (c23, s23) = TrigPoly::cos_sin_of(&angle).unwrap();
-        let (c2, s2, c3, s3) = (TrigPoly::cos(n("q2")), TrigPoly::sin(n("q2")), TrigPoly::cos(n("q3")), TrigPoly::sin(n("q3")));
+        let (c2, s2, c3, s3) =
+            (TrigPoly::cos(n("q2")), TrigPoly::sin(n("q2")), TrigPoly::cos(n("q3")), TrigPoly::sin(n("q3")));
         assert_eq!(c23, &(&c2 * &c3) - &(&s2 * &s3));
         assert_eq!(s23, &(&s2 * &c3) + &(&c2 * &s3));
         let half_pi = TrigPoly::sym(pi_name()).scale(&Q::new(-1, 2));
