@@ -1,8 +1,9 @@
 //! Compile-time robot kernels from a Denavit–Hartenberg table.
 //!
 //! [`robot!`] takes a DH table written in Rust tokens (or a robot file) and expands, at compile time, to a module
-//! of allocation-free, branch-free functions for that one arm: `fk`, `fk_all`, `jacobian` (and, as their
-//! derivations land in `kingen`, the dynamics and the closed-form IK). The derivation is `kingen`'s; the module it
+//! of allocation-free, branch-free functions for that one arm: `fk`, `fk_all`, `jacobian`, and where the arm allows
+//! them `mass_matrix`, `gravity`, `coriolis`, `inverse_dynamics` (inertial data) and `ik` (a closed-form class).
+//! The derivation is `kingen`'s; the module it
 //! generates depends on nothing (with `no_std: true`, on `libm` only where it needs square roots or arctangents,
 //! or `trig: libm`). `kingen rust ROBOT` prints the same module as a file.
 //!
@@ -44,7 +45,7 @@
 //! | `file` | `"robots/arm.toml"`, a kingen robot file, relative to the using crate's `Cargo.toml` | |
 //! | `convention` | `standard` or `modified` (Craig) | `standard` |
 //! | `params` | `{ name: value, ... }`: values of the table's names | none |
-//! | `functions` | `[fk, fk_all, jacobian]` | every function that can be derived |
+//! | `functions` | `[fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik]` | every function that can be derived for the arm |
 //! | `scalar` | `f64` or `f32` | `f64` |
 //! | `trig` | `fast` (kingen's branch-free sincos, copied in), `std` or `libm` | `fast` |
 //! | `no_std` | `true`: only `core`, plus `libm` for roots and arctangents | `false` |
