@@ -128,9 +128,7 @@ pub fn eval(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, qdd: Optio
     }
     let entries = fk_entries(&r, None)?;
     let program = Program::build(r.joint_names(), entries);
-    let out = program
-        .eval(&|n| values.get(&n).copied())
-        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
+    let out = program.eval(&|n| values.get(&n).copied()).map_err(no_value)?;
     let mut m = vec![vec![0.0; 4]; 4];
     m[3][3] = 1.0;
     for (k, v) in out.iter().enumerate() {
@@ -384,9 +382,7 @@ fn eval_jacobian(r: &Robot, values: &BTreeMap<Name, f64>) -> Result<serde_json::
     let j = derived_jacobian(r, JacobianFrame::Base)?;
     let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
     let program = Program::build(r.joint_names(), entries);
-    let out = program
-        .eval(&|n| values.get(&n).copied())
-        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
+    let out = program.eval(&|n| values.get(&n).copied()).map_err(no_value)?;
     let rows: Vec<Vec<f64>> = out.chunks(j.dof().max(1)).map(<[f64]>::to_vec).collect();
     Ok(serde_json::json!(rows))
 }
@@ -406,9 +402,7 @@ pub fn eval_numeric(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, qd
         return Err(format!("--numeric: {} is a general chain; the numeric path reads DH tables only", r.name));
     }
     let values = set.map(assignments).transpose()?.unwrap_or_default();
-    let num = r
-        .numeric(&|n| values.get(&n).copied())
-        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
+    let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
     let t = crate::numeric::fk(&num, &q);
     let fk: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|k| t[(i, k)]).collect()).collect();
     let j = crate::numeric::jacobian(&num, &q, JacobianFrame::Base);
@@ -622,16 +616,15 @@ pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> 
         format!("--pose: expected the 12 entries r11,r12,r13,px,r21,r22,r23,py,r31,r32,r33,pz, found {}", v.len())
     })?;
     let values = set.map(assignments).transpose()?.unwrap_or_default();
-    let missing = |n: Name| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE");
     match derived {
         Ok(ik) => {
-            let solutions = ik.solve(&p, &|n| values.get(&n).copied()).map_err(missing)?;
+            let solutions = ik.solve(&p, &|n| values.get(&n).copied()).map_err(no_value)?;
             let list: Vec<serde_json::Value> =
                 solutions.iter().map(|s| serde_json::json!({ "q": s.q, "valid": s.valid })).collect();
             Ok(format!("{}\n", serde_json::json!({ "solutions": list })))
         }
         Err(IkError::NotSolvable(why)) => {
-            let num = r.numeric(&|n| values.get(&n).copied()).map_err(missing)?;
+            let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
             let mut target = nalgebra::Matrix4::identity();
             for i in 0..3 {
                 for j in 0..4 {
@@ -896,23 +889,14 @@ pub fn add_dynamics_json(
     qdd: Option<&str>,
 ) -> Result<(), String> {
     use crate::dynamics::{newton_euler, Quantity};
-    if !crate::dynamics::has_inertia(r) {
-        if qd.is_some() || qdd.is_some() {
-            return Err(format!("--qd/--qdd: {} has no inertial data, so it has no dynamics to evaluate", r.name));
-        }
-        return Ok(());
-    }
-    let (qd, qdd) = (rates(qd, "--qd", r)?, rates(qdd, "--qdd", r)?);
+    let Some((qd, qdd)) = dynamics_rates(r, qd, qdd)? else { return Ok(()) };
     let mut values = values.clone();
     for i in 0..r.dof() {
         values.insert(crate::dynamics::qd(i + 1), qd[i]);
         values.insert(crate::dynamics::qdd(i + 1), qdd[i]);
     }
     let ne = newton_euler(r, &Quantity::ALL).map_err(|e| format!("{}: {e}", r.name))?;
-    let out = ne
-        .program()
-        .eval(&|n| values.get(&n).copied())
-        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
+    let out = ne.program().eval(&|n| values.get(&n).copied()).map_err(no_value)?;
     let n = r.dof();
     let mass: Vec<Vec<f64>> = (0..n).map(|i| out[i * n..(i + 1) * n].to_vec()).collect();
     let vector = |k: usize| out[n * n + k * n..n * n + (k + 1) * n].to_vec();
@@ -937,17 +921,9 @@ pub fn add_dynamics_json_numeric(
     qdd: Option<&str>,
 ) -> Result<(), String> {
     use crate::numeric::{coriolis_torques, gravity_torques, mass_matrix, rnea};
-    if !crate::dynamics::has_inertia(r) {
-        if qd.is_some() || qdd.is_some() {
-            return Err(format!("--qd/--qdd: {} has no inertial data, so it has no dynamics to evaluate", r.name));
-        }
-        return Ok(());
-    }
-    let (qd, qdd) = (rates(qd, "--qd", r)?, rates(qdd, "--qdd", r)?);
+    let Some((qd, qdd)) = dynamics_rates(r, qd, qdd)? else { return Ok(()) };
     let q: Vec<f64> = (1..=r.dof()).map(|i| values.get(&Name::joint(i)).copied().unwrap_or(0.0)).collect();
-    let num = r
-        .numeric(&|n| values.get(&n).copied())
-        .map_err(|n| format!("the symbol `{n}` has no value; give it with --set {n}=VALUE"))?;
+    let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
     let m = mass_matrix(&num, &q);
     let mass: Vec<Vec<f64>> = (0..r.dof()).map(|i| (0..r.dof()).map(|j| m[(i, j)]).collect()).collect();
     let v = |d: nalgebra::DVector<f64>| d.iter().copied().collect::<Vec<f64>>();
@@ -1023,4 +999,21 @@ pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
             Ok(format!("wrote {path} ({} lines)\n", file.lines().count()))
         }
     }
+}
+
+/// The message for a symbol without a value.
+fn no_value(n: Name) -> String {
+    format!("the symbol `{n}` has no value; give it with --set {n}=VALUE")
+}
+
+/// `--qd`/`--qdd` of `kingen eval` for an arm with inertial data (zero when not given); `None` for an arm
+/// without, where asking for rates is an error.
+fn dynamics_rates(r: &Robot, qd: Option<&str>, qdd: Option<&str>) -> Result<Option<(Vec<f64>, Vec<f64>)>, String> {
+    if !crate::dynamics::has_inertia(r) {
+        if qd.is_some() || qdd.is_some() {
+            return Err(format!("--qd/--qdd: {} has no inertial data, so it has no dynamics to evaluate", r.name));
+        }
+        return Ok(None);
+    }
+    Ok(Some((rates(qd, "--qd", r)?, rates(qdd, "--qdd", r)?)))
 }

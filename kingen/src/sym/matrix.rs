@@ -306,21 +306,7 @@ fn lex(s: &str) -> Result<Vec<(usize, usize, Tok)>, ParseError> {
             continue;
         }
         if c.is_ascii_digit() || (c == '.' && b.get(i + 1).is_some_and(u8::is_ascii_digit)) {
-            while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
-                i += 1;
-            }
-            if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
-                let mut j = i + 1;
-                if j < b.len() && (b[j] == b'+' || b[j] == b'-') {
-                    j += 1;
-                }
-                if j < b.len() && b[j].is_ascii_digit() {
-                    i = j;
-                    while i < b.len() && b[i].is_ascii_digit() {
-                        i += 1;
-                    }
-                }
-            }
+            i = super::parse::number_end(b, i);
             out.push((start, i, Tok::Num));
         } else if c.is_ascii_alphabetic() || c == '_' {
             while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {

@@ -31,6 +31,27 @@ enum Tok {
     Op(char),
 }
 
+/// The end of the number literal starting at `i` (digits and dots, then an optional exponent `e[+-]digits`);
+/// shared by every lexer of the text notation so they read numbers alike.
+pub(crate) fn number_end(b: &[u8], mut i: usize) -> usize {
+    while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
+        i += 1;
+    }
+    if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
+        let mut j = i + 1;
+        if j < b.len() && (b[j] == b'+' || b[j] == b'-') {
+            j += 1;
+        }
+        if j < b.len() && b[j].is_ascii_digit() {
+            i = j;
+            while i < b.len() && b[i].is_ascii_digit() {
+                i += 1;
+            }
+        }
+    }
+    i
+}
+
 fn lex(s: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
     let b = s.as_bytes();
     let mut out = Vec::new();
@@ -41,21 +62,7 @@ fn lex(s: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
             i += 1;
         } else if c.is_ascii_digit() || (c == '.' && b.get(i + 1).is_some_and(u8::is_ascii_digit)) {
             let start = i;
-            while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
-                i += 1;
-            }
-            if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
-                let mut j = i + 1;
-                if j < b.len() && (b[j] == b'+' || b[j] == b'-') {
-                    j += 1;
-                }
-                if j < b.len() && b[j].is_ascii_digit() {
-                    i = j;
-                    while i < b.len() && b[i].is_ascii_digit() {
-                        i += 1;
-                    }
-                }
-            }
+            i = number_end(b, i);
             let text = &s[start..i];
             let q = Q::parse_decimal(text)
                 .ok_or_else(|| ParseError { offset: start, message: format!("`{text}` is not a number") })?;
