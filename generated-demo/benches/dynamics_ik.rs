@@ -3,7 +3,7 @@
 
 use crate::inputs::{configurations, numeric, COUNT};
 use criterion::{black_box, BenchmarkId, Criterion};
-use generated_demo::puma560_dyn;
+use generated_demo::{puma560, puma560_dyn, puma560_std_trig};
 use kingen::numeric::{self as num, DlsOptions};
 
 /// `mass_matrix`: generated (Newton–Euler, unrolled) vs the numeric CRBA.
@@ -64,6 +64,20 @@ pub fn ik(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & (COUNT - 1);
             puma560_dyn::ik(black_box(&poses[i]))
+        })
+    });
+    // fast vs std's sin_cos and atan2 on one arm (the robot file's geometry, `puma560` and `puma560_std_trig`)
+    let fixed: Vec<[[f64; 4]; 4]> = qs.iter().map(puma560::fk).collect();
+    g.bench_function(BenchmarkId::new("generated", "puma560-file"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            puma560::ik(black_box(&fixed[i]))
+        })
+    });
+    g.bench_function(BenchmarkId::new("generated-std-trig", "puma560-file"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            puma560_std_trig::ik(black_box(&fixed[i]))
         })
     });
     g.bench_function(BenchmarkId::new("numeric", "puma560"), |b| {

@@ -41,7 +41,7 @@ kingen_macros::robot! {
     pub mod puma560_std_trig {
         file: "../kingen/robots/puma560.toml",
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
-        functions: [fk, jacobian],
+        functions: [fk, jacobian, ik],
         trig: std,
     }
 }

@@ -287,32 +287,62 @@ fn angle_diff(a: f64, b: f64) -> f64 {
     }
 }
 
-#[test]
-fn puma560_ik_every_branch_reproduces_the_pose() {
-    let num = reference("puma560-dyn", &[]);
-    let mut rng = ChaCha8Rng::seed_from_u64(13);
-    let mut all_eight = 0;
+/// Inverse kinematics as `f64` arrays, whatever the scalar of the generated function.
+type Ik<'a> = &'a dyn Fn(&[[f64; 4]; 4]) -> ([[f64; 6]; 8], [bool; 8]);
+
+/// On `SAMPLES` random configurations: every valid branch of `ik` reproduces the pose within `tol` (through
+/// the numeric path's FK), one branch equals q (mod 2 pi) within `q_tol` wherever the Jacobian's smallest
+/// singular value is at least `sigma_min` (next to a singularity a rounding of the pose moves the joints
+/// far), and all 8 branches are valid (random poses of a 6R PUMA are generic) in all but `misses` poses.
+#[allow(clippy::too_many_arguments)]
+fn check_ik(name: &str, num: &NumRobot, seed: u64, ik: Ik, tol: f64, q_tol: f64, sigma_min: f64, misses: usize) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (mut all_eight, mut worst, mut worst_q) = (0, 0f64, 0f64);
     for _ in 0..SAMPLES {
-        let q: [f64; 6] = random_q(&mut rng, &num);
-        let pose = puma560_dyn::fk(&q);
-        let (branches, valid) = puma560_dyn::ik(&pose);
-        let mut found = false;
+        let q: [f64; 6] = random_q(&mut rng, num);
+        let t = numeric::fk(num, &q);
+        let pose: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| t[(i, j)]));
+        let (branches, valid) = ik(&pose);
+        let mut nearest = f64::INFINITY;
         for (b, qb) in branches.iter().enumerate() {
-            assert!(qb.iter().all(|v| v.is_finite()), "branch {b} not finite at q = {q:?}");
+            assert!(qb.iter().all(|v| v.is_finite()), "{name}: branch {b} not finite at q = {q:?}");
             if !valid[b] {
                 continue;
             }
-            let t = numeric::fk(&num, qb);
+            let t = numeric::fk(num, qb);
             for i in 0..4 {
                 for j in 0..4 {
-                    close(&format!("ik branch {b} fk[{i}][{j}]"), t[(i, j)], pose[i][j], 1e-9, &q);
+                    worst = worst.max((t[(i, j)] - pose[i][j]).abs());
+                    close(&format!("{name} branch {b} fk[{i}][{j}]"), t[(i, j)], pose[i][j], tol, &q);
                 }
             }
-            found |= qb.iter().zip(&q).all(|(a, b)| angle_diff(*a, *b).abs() < 1e-6);
+            nearest = nearest.min(qb.iter().zip(&q).map(|(a, b)| angle_diff(*a, *b).abs()).fold(0.0, f64::max));
         }
-        assert!(found, "no branch equals q = {q:?} (mod 2 pi): {branches:?} {valid:?}");
+        let sigma = numeric::jacobian(num, &q, JacobianFrame::Base).singular_values().min();
+        if sigma >= sigma_min {
+            assert!(nearest < q_tol, "{name}: no branch equals q = {q:?} (mod 2 pi): {branches:?} {valid:?}");
+            worst_q = worst_q.max(nearest);
+        }
         all_eight += usize::from(valid.iter().all(|v| *v));
     }
-    // random poses of a 6R PUMA are generic: every branch exists
-    assert_eq!(all_eight, SAMPLES, "poses with fewer than 8 valid branches");
+    println!("{name}: worst pose error of a valid branch {worst:e}, worst joint error of the nearest {worst_q:e}");
+    assert!(all_eight + misses >= SAMPLES, "{name}: {} poses with fewer than 8 valid branches", SAMPLES - all_eight);
+}
+
+#[test]
+fn puma560_ik_every_branch_reproduces_the_pose() {
+    check_ik("ik", &reference("puma560-dyn", &[]), 13, &puma560_dyn::ik, 1e-9, 1e-6, 0.0, 0);
+    check_ik("fixed-geometry ik", &reference("puma560", PUMA), 14, &puma560::ik, 1e-9, 1e-6, 0.0, 0);
+    check_ik("std-trig ik", &reference("puma560", PUMA), 15, &puma560_std_trig::ik, 1e-9, 1e-6, 0.0, 0);
+}
+
+/// The `f32` build's `ik`: the same checks at `f32` precision (a pose is read to ~6e-8 relative).
+#[test]
+fn puma560_f32_ik() {
+    let ik = |pose: &[[f64; 4]; 4]| {
+        let (b, v) = puma560_f32::ik(&pose.map(|r| r.map(|x| x as f32)));
+        (b.map(|r| r.map(f64::from)), v)
+    };
+    // a branch whose existence f32 cannot decide (the pose on the edge of its condition) may be lost
+    check_ik("f32 ik", &reference("puma560", PUMA), 16, &ik, 1e-4, 1e-3, 0.02, SAMPLES / 1000);
 }

@@ -47,7 +47,7 @@
 //! | `params` | `{ name: value, ... }`: values of the table's names | none |
 //! | `functions` | `[fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik]` | every function that can be derived for the arm |
 //! | `scalar` | `f64` or `f32` | `f64` |
-//! | `trig` | `fast` (kingen's branch-free sincos, copied in), `std` or `libm` | `fast` |
+//! | `trig` | `fast` (kingen's branch-free sincos and atan2, copied in), `std` or `libm` | `fast` |
 //! | `no_std` | `true`: only `core`, plus `libm` for roots and arctangents | `false` |
 //! | `tool`, `base` | a 4x4 matrix `[[..], [..], [..], [..]]` after the last / before the first joint | identity |
 //! | `gravity` | `[x, y, z]` in the base frame | `[0, 0, -9.81]` |

@@ -1,4 +1,4 @@
-//! Branch-free, allocation-free, dependency-free `sincos` for generated kernels.
+//! Branch-free, allocation-free, dependency-free `sincos` and `atan2` for generated kernels.
 //!
 //! This file is self-contained on purpose: its source text is also pasted
 //! verbatim into generated `no_std` modules. It uses only `core` arithmetic and
@@ -34,6 +34,9 @@
 //!    `(s, c), (c, -s), (-s, -c), (-c, s)` for `k mod 4 = 0..3`: the swap is
 //!    an integer bit-mask select on the bit patterns and the negations are
 //!    sign-bit xors, so the whole function is straight-line code.
+//!
+//! `atan2` (see [`atan2_f64`]) folds the octant into the argument of one division and one
+//! polynomial, then adds the octant's multiple of pi/4 from a table.
 //!
 //! No `f64::mul_add` is used (it is `std`-only), so every product is rounded;
 //! the error budgets above account for that.
@@ -184,4 +187,98 @@ pub fn sincos_f32(x: f32) -> (f32, f32) {
     let sin_bits = (sb ^ d) ^ ((q & 2) << 30);
     let cos_bits = (cb ^ d) ^ ((q.wrapping_add(1) & 2) << 30);
     (f32::from_bits(sin_bits), f32::from_bits(cos_bits))
+}
+
+/// `tan(1/2)` rounded to `f64`: above it, `atan` moves its argument by pi/4. (At `tan(pi/8)` the moved
+/// results would start at pi/8 < 1/2, a binade whose finer ulp the rounded reduced argument misses by 2.)
+const ATAN2_SHIFT_ABOVE: f64 = 0.5463024898437905;
+/// `k * pi/4` for `k = 0..=4` rounded to `f64` (padded to 8 so that `k & 7` indexes it).
+const ATAN2_OCTANT_HI: [f64; 8] =
+    [0.0, 0.7853981633974483, 1.5707963267948966, 2.356194490192345, 3.141592653589793, 0.0, 0.0, 0.0];
+/// `k * pi/4` minus [`ATAN2_OCTANT_HI`]`[k]`, rounded to `f64`.
+const ATAN2_OCTANT_LO: [f64; 8] =
+    [0.0, 3.061616997868383e-17, 6.123233995736766e-17, 9.184850993605148e-17, 1.2246467991473532e-16, 0.0, 0.0, 0.0];
+/// Below it the arguments are scaled by `2^600` (exact), so that `m * tan(1/2)` is a normal number.
+const ATAN2_TINY: f64 = 1.1754943508222875e-38; // 2^-126
+/// `1` and `2^600`: the scale of tiny arguments.
+const ATAN2_SCALE: [f64; 2] = [1.0, 4.149515568880993e180];
+/// `P_0 .. P_12` of `atan(u) ~ u + u*z*P(z)`, `z = u^2`, on `|u| <= tan(1/2)`: a Chebyshev fit of
+/// `(atan(sqrt z) - sqrt z) / z^(3/2)` on `[0, 1.0001 * tan(1/2)^2]` made for kingen (mpmath, 50 digits;
+/// fit error 3.0e-17, so the polynomial's share of the final error is below 2^-58 relative).
+const ATAN2_P: [f64; 13] = [
+    -0.3333333333333333,
+    0.19999999999996643,
+    -0.14285714285081821,
+    0.11111111064136008,
+    -0.09090907271100702,
+    0.0769226553620346,
+    -0.06666035904481361,
+    0.05875973123185238,
+    -0.05218406610673941,
+    0.04541778968179476,
+    -0.03589070329058592,
+    0.021850625207737295,
+    -0.007211269676347181,
+];
+
+/// The four-quadrant arctangent of `y / x`, in `[-pi, pi]`, as `f64::atan2` defines it.
+///
+/// Branch-free straight-line code: with `m = max(|x|, |y|)` and `n = min(|x|, |y|)`, the octant's
+/// reduction `atan(n/m) = c*pi/4 + atan((n - c*m) / (m + c*n))` (`c = 1` when `n/m > tan(1/2)`, else 0)
+/// costs one division either way and leaves `|u| <= tan(1/2)` for one polynomial; the quadrant's
+/// `pi/2 - a` and `pi - a` only flip the polynomial's sign and pick `k` of `k*pi/4` (a table, added as
+/// a hi + lo pair); `y`'s sign bit is copied onto the result.
+///
+/// Accuracy (tested against `std`'s `f64::atan2` on random, octant-boundary, tiny and huge arguments):
+/// * finite `x`, `y` with `|x|, |y| <= 1e300`: within 2 ulp of `std` and within `4.5e-16` absolute
+///   (measured: 1 ulp, except 1 of 870,000 test points at 2 ulp, a result just below a power of 2 where
+///   the rounded quotient's ulp is twice the result's).
+/// * signed zeros as `std`: `atan2(+-0, +0) = +-0`, `atan2(+-0, -0) = +-pi`.
+/// * NaN in either argument gives NaN; infinite arguments, or both beyond `1e300` (where `m + n`
+///   overflows), are outside the documented range (finite but not `std`'s value, or NaN).
+#[inline(always)]
+pub fn atan2_f64(y: f64, x: f64) -> f64 {
+    let (xb, yb) = (x.to_bits(), y.to_bits());
+    let ax = f64::from_bits(xb & !SINCOS_SIGN_64);
+    let ay = f64::from_bits(yb & !SINCOS_SIGN_64);
+    // Swap so that n <= m: a bit-mask select (a NaN compares false and so stays in the division).
+    let swap = ay > ax;
+    let mask = 0u64.wrapping_sub(swap as u64);
+    let m = f64::from_bits((ay.to_bits() & mask) | (ax.to_bits() & !mask));
+    let n = f64::from_bits((ax.to_bits() & mask) | (ay.to_bits() & !mask));
+    let scale = ATAN2_SCALE[(m < ATAN2_TINY) as usize];
+    let (m, n) = (m * scale, n * scale);
+    let shift = n > m * ATAN2_SHIFT_ABOVE;
+    let c = shift as u8 as f64;
+    // `m == 0` means x = y = 0: divide 0 by 1 instead of 0 by 0.
+    let u = (n - c * m) / (m + c * n + (m == 0.0) as u8 as f64);
+
+    let z = u * u;
+    let w = z * z;
+    let w2 = w * w;
+    let p = &ATAN2_P;
+    // Estrin form: short dependency chains for straight-line code.
+    let b0 = (p[0] + z * p[1]) + w * (p[2] + z * p[3]);
+    let b1 = (p[4] + z * p[5]) + w * (p[6] + z * p[7]);
+    let b2 = (p[8] + z * p[9]) + w * (p[10] + z * p[11]);
+    let zp = z * ((b0 + w2 * b1) + (w2 * w2) * (b2 + w2 * p[12]));
+
+    // Result magnitude: k*pi/4 + sign * atan(u), with n_ = x negative, s = swapped:
+    // k = 4 n_ + (1 - 2 n_)(2 s + (1 - 2 s) c), sign = (1 - 2 n_)(1 - 2 s).
+    let neg = (xb >> 63) as i64;
+    let s = swap as i64;
+    let flip_x = 1 - 2 * neg;
+    let flip_s = 1 - 2 * s;
+    let k = 4 * neg + flip_x * (2 * s + flip_s * shift as i64);
+    let su = (flip_x * flip_s) as f64 * u;
+    let i = (k as usize) & 7;
+    let r = ATAN2_OCTANT_HI[i] + (su + (su * zp + ATAN2_OCTANT_LO[i]));
+    f64::from_bits(r.to_bits() | (yb & SINCOS_SIGN_64))
+}
+
+/// The four-quadrant arctangent of `y / x` in `f32`: [`atan2_f64`] on the widened arguments, rounded
+/// once (within 1 ulp of `(y as f64).atan2(x as f64) as f32`; same branch-free code and special cases).
+#[inline(always)]
+pub fn atan2_f32(y: f32, x: f32) -> f32 {
+    atan2_f64(y as f64, x as f64) as f32
 }

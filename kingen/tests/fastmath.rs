@@ -3,7 +3,7 @@
 // The hard-case table legitimately contains doubles next to pi/2, pi, 2pi.
 #![allow(clippy::approx_constant)]
 
-use kingen::fastmath::{sincos_f32, sincos_f64};
+use kingen::fastmath::{atan2_f32, atan2_f64, sincos_f32, sincos_f64};
 
 const RANGE: f64 = 1e4;
 
@@ -251,4 +251,85 @@ fn f32_within_2_ulp_of_f64_std() {
         assert!(us <= 2 && uc <= 2, "x = {x:e}: got ({s:e}, {c:e}), std ({es:e}, {ec:e}), ulps ({us}, {uc})");
     }
     println!("f32 |x| <= 1e4: max ulp sin {max_s}, cos {max_c}");
+}
+
+/// Arguments of `atan2` across the documented range: uniform in the square, every direction at
+/// every scale from 1e-300 to 1e300, both sides of each octant boundary (`|y/x|` near 0,
+/// tan(pi/8), tan(1/2), 1 and their inverses), axes and signed zeros.
+fn atan2_points() -> Vec<(f64, f64)> {
+    let mut v = Vec::new();
+    let mut st = 11u64;
+    for _ in 0..200_000 {
+        v.push((2.0 * unit(&mut st) - 1.0, 2.0 * unit(&mut st) - 1.0));
+    }
+    for _ in 0..200_000 {
+        let theta = (2.0 * unit(&mut st) - 1.0) * core::f64::consts::PI;
+        let r = 10f64.powf((2.0 * unit(&mut st) - 1.0) * 300.0);
+        v.push((r * theta.sin(), r * theta.cos()));
+    }
+    let (t8, th) = (core::f64::consts::FRAC_PI_8.tan(), 0.5f64.tan());
+    for ratio in [t8, th, 1.0, 1.0 / th, 1.0 / t8, 1e-9, 1e-300, 1e9] {
+        for _ in 0..2_000 {
+            let x = 10f64.powf((2.0 * unit(&mut st) - 1.0) * 10.0);
+            let y = x * ratio;
+            for d in [0u64, 1, 2, 3, u64::MAX, u64::MAX - 1, u64::MAX - 2] {
+                let y = f64::from_bits(y.to_bits().wrapping_add(d));
+                v.extend([(y, x), (-y, x), (y, -x), (-y, -x)]);
+            }
+        }
+    }
+    for t in tiny_points() {
+        v.extend([(t, 1.0), (1.0, t), (t, -1.0), (-1.0, t), (t, t), (t, -t)]);
+    }
+    for z in [0.0, -0.0] {
+        v.extend([(z, 1.0), (z, -1.0), (1.0, z), (-1.0, z), (z, 0.0), (z, -0.0), (1e300, z), (z, -1e300)]);
+    }
+    v.extend([(1e300, 1e300), (-1e300, 1e300), (1e300, -1e-300), (5e-324, -5e-324)]);
+    v
+}
+
+#[test]
+fn atan2_f64_within_2_ulp_of_std() {
+    let (mut max_u, mut max_abs, mut two) = (0u64, 0f64, 0usize);
+    let points = atan2_points();
+    for &(y, x) in &points {
+        let (got, want) = (atan2_f64(y, x), y.atan2(x));
+        let u = ulps64(got, want);
+        two += usize::from(u == 2);
+        assert!(u <= 2, "atan2({y:e}, {x:e}): got {got:e}, std {want:e}, {u} ulp");
+        max_u = max_u.max(u);
+        max_abs = max_abs.max((got - want).abs());
+    }
+    println!("atan2_f64: max {max_u} ulp ({two} of {} points at 2), max abs {max_abs:e} from std", points.len());
+    assert!(max_abs <= 4.5e-16);
+    // 2 ulp only where the rounded quotient's ulp is twice the result's (results just below a power of 2)
+    assert!(two * 10_000 <= points.len(), "{two} points at 2 ulp");
+}
+
+#[test]
+fn atan2_signed_zeros_and_nan() {
+    use core::f64::consts::PI;
+    for (y, x, want) in [(0.0, 0.0, 0.0), (-0.0, 0.0, -0.0), (0.0, -0.0, PI), (-0.0, -0.0, -PI), (0.0, 2.0, 0.0)] {
+        assert_eq!(atan2_f64(y, x).to_bits(), want.to_bits(), "atan2({y}, {x})");
+        assert_eq!(atan2_f32(y as f32, x as f32).to_bits(), (want as f32).to_bits(), "atan2f({y}, {x})");
+    }
+    for (y, x) in [(f64::NAN, 1.0), (1.0, f64::NAN), (f64::NAN, 0.0), (0.0, f64::NAN), (f64::NAN, f64::NAN)] {
+        assert!(atan2_f64(y, x).is_nan() && atan2_f32(y as f32, x as f32).is_nan(), "atan2({y}, {x})");
+    }
+}
+
+#[test]
+fn atan2_f32_within_1_ulp_of_f64_std() {
+    let mut max_u = 0u32;
+    for (y, x) in atan2_points() {
+        let (y, x) = (y as f32, x as f32);
+        if !(y.is_finite() && x.is_finite()) || y.abs().max(x.abs()) > 1e30 {
+            continue;
+        }
+        let (got, want) = (atan2_f32(y, x), (y as f64).atan2(x as f64) as f32);
+        let u = ulps32(got, want);
+        assert!(u <= 1, "atan2f({y:e}, {x:e}): got {got:e}, want {want:e}, {u} ulp");
+        max_u = max_u.max(u);
+    }
+    println!("atan2_f32: max {max_u} ulp");
 }

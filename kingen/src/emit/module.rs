@@ -35,15 +35,16 @@ impl Scalar {
     }
 }
 
-/// Where the generated code takes sine and cosine from.
+/// Where the generated code takes sine, cosine and arctangent from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Trig {
-    /// kingen's branch-free sincos ([`crate::fastmath`]), emitted into the module: no dependency, `no_std`.
+    /// kingen's branch-free sincos and atan2 ([`crate::fastmath`]), emitted into the module: no dependency,
+    /// `no_std`.
     #[default]
     Fast,
-    /// `std`'s `sin_cos` (needs `std`).
+    /// `std`'s `sin_cos` and `atan2` (needs `std`).
     Std,
-    /// `libm::sincos` (the using crate depends on `libm`).
+    /// `libm::sincos` and `libm::atan2` (the using crate depends on `libm`).
     Libm,
 }
 
@@ -54,7 +55,8 @@ pub struct RustOptions {
     pub scalar: Scalar,
     /// The sine and cosine backend.
     pub trig: Trig,
-    /// Only `core` (and `libm` for square roots and arctangents): no `std` method is called.
+    /// Only `core` (and `libm` for square roots, and for arctangents unless [`Trig::Fast`]): no `std` method is
+    /// called.
     pub no_std: bool,
     /// Also emit `SOURCE` (the module's formatted source) and `LATEX` (its closed forms) as string constants.
     pub source_consts: bool,
