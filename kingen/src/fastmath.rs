@@ -193,8 +193,16 @@ pub fn sincos_f32(x: f32) -> (f32, f32) {
 /// results would start at pi/8 < 1/2, a binade whose finer ulp the rounded reduced argument misses by 2.)
 const ATAN2_SHIFT_ABOVE: f64 = 0.5463024898437905;
 /// `k * pi/4` for `k = 0..=4` rounded to `f64` (padded to 8 so that `k & 7` indexes it).
-const ATAN2_OCTANT_HI: [f64; 8] =
-    [0.0, 0.7853981633974483, 1.5707963267948966, 2.356194490192345, 3.141592653589793, 0.0, 0.0, 0.0];
+const ATAN2_OCTANT_HI: [f64; 8] = [
+    0.0,
+    core::f64::consts::FRAC_PI_4,
+    core::f64::consts::FRAC_PI_2,
+    2.356194490192345,
+    core::f64::consts::PI,
+    0.0,
+    0.0,
+    0.0,
+];
 /// `k * pi/4` minus [`ATAN2_OCTANT_HI`]`[k]`, rounded to `f64`.
 const ATAN2_OCTANT_LO: [f64; 8] =
     [0.0, 3.061616997868383e-17, 6.123233995736766e-17, 9.184850993605148e-17, 1.2246467991473532e-16, 0.0, 0.0, 0.0];
