@@ -287,19 +287,28 @@ fn angle_diff(a: f64, b: f64) -> f64 {
     }
 }
 
-/// Inverse kinematics as `f64` arrays, whatever the scalar of the generated function.
-type Ik<'a> = &'a dyn Fn(&[[f64; 4]; 4]) -> ([[f64; 6]; 8], [bool; 8]);
+/// Inverse kinematics of an `N`-joint arm with `B` branches, as `f64` arrays whatever the generated scalar.
+type Ik<'a, const N: usize, const B: usize> = &'a dyn Fn(&[[f64; 4]; 4]) -> ([[f64; N]; B], [bool; B]);
 
 /// On `SAMPLES` random configurations: every valid branch of `ik` reproduces the pose within `tol` (through
-/// the numeric path's FK), one branch equals q (mod 2 pi) within `q_tol` wherever the Jacobian's smallest
+/// the numeric path's FK; f64 worst cases measured 5e-14 for the PUMA, 1.3e-12 next to the rrp's folded elbow), one branch equals q (mod 2 pi) within `q_tol` wherever the Jacobian's smallest
 /// singular value is at least `sigma_min` (next to a singularity a rounding of the pose moves the joints
-/// far), and all 8 branches are valid (random poses of a 6R PUMA are generic) in all but `misses` poses.
+/// far), and all branches are valid (random poses are generic) in all but `misses` poses.
 #[allow(clippy::too_many_arguments)]
-fn check_ik(name: &str, num: &NumRobot, seed: u64, ik: Ik, tol: f64, q_tol: f64, sigma_min: f64, misses: usize) {
+fn check_ik<const N: usize, const B: usize>(
+    name: &str,
+    num: &NumRobot,
+    seed: u64,
+    ik: Ik<N, B>,
+    tol: f64,
+    q_tol: f64,
+    sigma_min: f64,
+    misses: usize,
+) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let (mut all_eight, mut worst, mut worst_q) = (0, 0f64, 0f64);
     for _ in 0..SAMPLES {
-        let q: [f64; 6] = random_q(&mut rng, num);
+        let q: [f64; N] = random_q(&mut rng, num);
         let t = numeric::fk(num, &q);
         let pose: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| t[(i, j)]));
         let (branches, valid) = ik(&pose);
@@ -326,14 +335,15 @@ fn check_ik(name: &str, num: &NumRobot, seed: u64, ik: Ik, tol: f64, q_tol: f64,
         all_eight += usize::from(valid.iter().all(|v| *v));
     }
     println!("{name}: worst pose error of a valid branch {worst:e}, worst joint error of the nearest {worst_q:e}");
-    assert!(all_eight + misses >= SAMPLES, "{name}: {} poses with fewer than 8 valid branches", SAMPLES - all_eight);
+    println!("{name}: {} of {SAMPLES} poses with fewer than {B} valid branches", SAMPLES - all_eight);
+    assert!(all_eight + misses >= SAMPLES, "{name}: {} poses with fewer than {B} valid branches", SAMPLES - all_eight);
 }
 
 #[test]
 fn puma560_ik_every_branch_reproduces_the_pose() {
-    check_ik("ik", &reference("puma560-dyn", &[]), 13, &puma560_dyn::ik, 1e-9, 1e-6, 0.0, 0);
-    check_ik("fixed-geometry ik", &reference("puma560", PUMA), 14, &puma560::ik, 1e-9, 1e-6, 0.0, 0);
-    check_ik("std-trig ik", &reference("puma560", PUMA), 15, &puma560_std_trig::ik, 1e-9, 1e-6, 0.0, 0);
+    check_ik("ik", &reference("puma560-dyn", &[]), 13, &puma560_dyn::ik, 1e-10, 1e-6, 0.0, 0);
+    check_ik("fixed-geometry ik", &reference("puma560", PUMA), 14, &puma560::ik, 1e-10, 1e-6, 0.0, 0);
+    check_ik("std-trig ik", &reference("puma560", PUMA), 15, &puma560_std_trig::ik, 1e-10, 1e-6, 0.0, 0);
 }
 
 /// The `f32` build's `ik`: the same checks at `f32` precision (a pose is read to ~6e-8 relative).
@@ -345,4 +355,18 @@ fn puma560_f32_ik() {
     };
     // a branch whose existence f32 cannot decide (the pose on the edge of its condition) may be lost
     check_ik("f32 ik", &reference("puma560", PUMA), 16, &ik, 1e-4, 1e-3, 0.02, SAMPLES / 1000);
+}
+
+#[test]
+fn ik_of_the_other_arms_reproduces_the_pose() {
+    let stanford = reference("stanford", &[("d2", 0.154), ("d6", 0.263)]);
+    check_ik("stanford ik", &stanford, 17, &stanford::ik, 1e-10, 1e-6, 0.0, 0);
+    let planar3r = reference("planar3r", &[("L1", 0.5), ("L2", 0.4), ("L3", 0.25)]);
+    check_ik("planar3r ik", &planar3r, 18, &planar3r::ik, 1e-10, 1e-6, 0.0, 0);
+    let scara = reference("scara", &[("a1", 0.35), ("a2", 0.3), ("d1", 0.4), ("d4", 0.1)]);
+    check_ik("scara ik", &scara, 19, &scara::ik, 1e-10, 1e-6, 0.0, 0);
+    let p = rrp::Params { L1: 0.6, L2: 0.45, L3: 0.3 };
+    let rrp_num = reference("rrp", &[("L1", p.L1), ("L2", p.L2), ("L3", p.L3)]);
+    // a full pose fixes the rrp's orientation q1 + q2, so its second elbow root is flagged invalid: one branch
+    check_ik("rrp ik", &rrp_num, 20, &|pose: &[[f64; 4]; 4]| rrp::ik(pose, &p), 1e-10, 1e-6, 0.0, SAMPLES);
 }
