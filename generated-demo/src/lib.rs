@@ -3,8 +3,9 @@
 //!
 //! Each module is one `kingen_macros::robot!` call: from a robot file with numeric geometry (`puma560`,
 //! `stanford`), from an inline table (`planar3r` with named constants, `scara` in DH columns), a modified-DH arm
-//! with a prismatic joint and its parameters left symbolic (`rrp`, which takes a `Params`), an `f32` build and a
-//! build on std's `sin_cos` for comparison. The `no_std` build is the crate in `no-std/`.
+//! with a prismatic joint and its parameters left symbolic (`rrp`, which takes a `Params`), a general chain
+//! with some parameters bound and the others symbolic (`sensor_head`), an `f32` build and a build on std's
+//! `sin_cos` for comparison. The `no_std` build is the crate in `no-std/`.
 #![warn(missing_docs)]
 
 kingen_macros::robot! {
@@ -91,5 +92,14 @@ kingen_macros::robot! {
     pub mod rrp {
         file: "../kingen/robots/rrp.toml",
         source: true,
+    }
+}
+
+kingen_macros::robot! {
+    /// A pan-tilt sensor head given as a general chain (no DH table): the mobile base's pose bound here, the
+    /// head's lengths `a1`, `l`, `c` given at run time.
+    pub mod sensor_head {
+        file: "../tests/data/sensor_head.toml",
+        params: { x: 1.5, y: -0.25, yaw: 0.5, h: 1.2 },
     }
 }

@@ -3,7 +3,9 @@
 //! demo gives, independently of the macro's parsing (so the inline tables are checked against the files too),
 //! and the generated `DH` consts are checked against them.
 
-use generated_demo::{planar3r, puma560, puma560_dyn, puma560_f32, puma560_std_trig, rrp, scara, stanford};
+use generated_demo::{
+    planar3r, puma560, puma560_dyn, puma560_f32, puma560_std_trig, rrp, scara, sensor_head, stanford,
+};
 use generated_demo_no_std as no_std;
 use kingen::numeric::{self, JacobianFrame, NumRobot};
 use kingen::robot::{builtin, JointKind};
@@ -369,4 +371,83 @@ fn ik_of_the_other_arms_reproduces_the_pose() {
     let rrp_num = reference("rrp", &[("L1", p.L1), ("L2", p.L2), ("L3", p.L3)]);
     // a full pose fixes the rrp's orientation q1 + q2, so its second elbow root is flagged invalid: one branch
     check_ik("rrp ik", &rrp_num, 20, &|pose: &[[f64; 4]; 4]| rrp::ik(pose, &p), 1e-10, 1e-6, 0.0, SAMPLES);
+}
+
+type M4 = [[f64; 4]; 4];
+
+fn mul4(a: &M4, b: &M4) -> M4 {
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..4).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+/// The elementary motion `R{axis}(v)` or `T{axis}(v)` as a homogeneous matrix.
+fn elementary(rotation: bool, axis: usize, v: f64) -> M4 {
+    let mut m: M4 = std::array::from_fn(|i| std::array::from_fn(|j| f64::from(u8::from(i == j))));
+    if rotation {
+        let (s, c) = v.sin_cos();
+        let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+        m[i][i] = c;
+        m[j][j] = c;
+        m[i][j] = -s;
+        m[j][i] = s;
+    } else {
+        m[axis][3] = v;
+    }
+    m
+}
+
+/// The sensor head's chain `Tx(x) Ty(y) Rz(yaw) Tz(h) Rz(q1) Tx(a1) Ry(q2) Tx(l) Tz(c)` multiplied out
+/// numerically, with the base values the module bound.
+fn sensor_head_reference(q: &[f64; 2], p: &sensor_head::Params) -> M4 {
+    let (x, y, z) = (0, 1, 2);
+    let motions = [
+        (false, x, 1.5),
+        (false, y, -0.25),
+        (true, z, 0.5),
+        (false, z, 1.2),
+        (true, z, q[0]),
+        (false, x, p.a1),
+        (true, y, q[1]),
+        (false, x, p.l),
+        (false, z, p.c),
+    ];
+    motions.iter().fold(elementary(false, 0, 0.0), |t, &(r, a, v)| mul4(&t, &elementary(r, a, v)))
+}
+
+#[test]
+fn sensor_head_chain_with_bound_and_run_time_parameters() {
+    assert_eq!(sensor_head::CHAIN, "Tx(3/2) Ty(-1/4) Rz(1/2) Tz(6/5) Rz(q1) Tx(a1) Ry(q2) Tx(l) Tz(c)");
+    assert_eq!(sensor_head::JOINTS, [sensor_head::JointKind::Revolute; 2]);
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    for _ in 0..SAMPLES {
+        let p = sensor_head::Params {
+            a1: rng.gen_range(0.0..0.3),
+            l: rng.gen_range(0.0..0.3),
+            c: rng.gen_range(-0.1..0.1),
+        };
+        let q: [f64; 2] = std::array::from_fn(|_| rng.gen_range(-3.2..3.2));
+        let (t, r) = (sensor_head::fk(&q, &p), sensor_head_reference(&q, &p));
+        for i in 0..4 {
+            for j in 0..4 {
+                close("sensor_head fk", t[i][j], r[i][j], 1e-12, &q);
+            }
+        }
+        // Jacobian columns by central differences of the reference: dp/dq_k, and the angular velocity from the
+        // skew part of dR/dq_k R^T
+        let jac = sensor_head::jacobian(&q, &p);
+        let h = 1e-6;
+        for k in 0..2 {
+            let shifted = |d: f64| {
+                let mut qq = q;
+                qq[k] += d;
+                sensor_head_reference(&qq, &p)
+            };
+            let (plus, minus) = (shifted(h), shifted(-h));
+            let dt: M4 = std::array::from_fn(|i| std::array::from_fn(|j| (plus[i][j] - minus[i][j]) / (2.0 * h)));
+            let w = |a: usize, b: usize| (0..3).map(|m| dt[a][m] * r[b][m]).sum::<f64>();
+            let want = [dt[0][3], dt[1][3], dt[2][3], w(2, 1), w(0, 2), w(1, 0)];
+            for (row, want) in want.iter().enumerate() {
+                close("sensor_head jacobian", jac[row][k], *want, 1e-8, &q);
+            }
+        }
+    }
 }

@@ -316,7 +316,16 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             }
         }
         let bound = bind(&r, &values);
-        for i in 0..bound.dof() {
+        // a general chain (from a file) has no rows: it is derived, or not, as a whole
+        if bound.chain.is_some() {
+            if let Err(e) = kingen::kinematics::forward_kinematics(&bound) {
+                errs.at(
+                    file.as_ref().map_or(input.ident.span(), |f| f.span()),
+                    format!("this chain cannot be derived: {e}"),
+                );
+            }
+        }
+        for i in (0..bound.dof()).filter(|_| bound.chain.is_none()) {
             if let Err(e) = kingen::kinematics::link_transform(&bound, i) {
                 let span = match (&rows, &file) {
                     (Some(rows), _) => rows[i].span,

@@ -21,6 +21,27 @@ fn prints_a_generated_module_with_every_function() {
 }
 
 #[test]
+fn a_chain_robot_binds_its_values_and_describes_its_chain() {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/data/sensor_head.toml");
+    let args = RustArgs { set: Some("x=1,y=2,yaw=0.5,h=1"), what: Some("fk"), ..RustArgs::default() };
+    let out = cli::rust(file, &args).unwrap();
+    // the bound values are in the chain and the code, the others in Params; no DH table
+    assert!(
+        out.contains(r#"pub const CHAIN: &str = "Tx(1) Ty(2) Rz(1/2) Tz(1) Rz(q1) Tx(a1) Ry(q2) Tx(l) Tz(c)";"#),
+        "{out}"
+    );
+    assert!(out.contains("2 joints, the chain `Tx(1) Ty(2)"), "{out}");
+    assert!(out.contains("0.8775825618903728"), "cos(1/2) folded:\n{out}");
+    let params = &out[out.find("pub struct Params").unwrap()..];
+    let params = &params[..params.find('}').unwrap()];
+    assert!(
+        params.contains("pub a1: f64") && !params.contains("pub x: f64") && !params.contains("pub yaw"),
+        "{params}"
+    );
+    assert!(!out.contains("DhRow") && !out.contains("DH table"), "{out}");
+}
+
+#[test]
 fn fk_format_rust_is_the_fk_function() {
     let out = cli::fk("planar2r", Format::Rust, None).unwrap();
     assert!(

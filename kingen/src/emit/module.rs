@@ -9,7 +9,7 @@
 
 use crate::dynamics::{has_inertia, newton_euler, present_by_rates, Quantity};
 use crate::kinematics::{forward_kinematics, jacobian, DeriveError, Fk, JacobianFrame, Transform};
-use crate::robot::{Inertial, Joint, Robot};
+use crate::robot::{Elementary, Inertial, Joint, Robot};
 use crate::sym::{present, Angle, Expr, Func, Name, Program, TrigPoly, Q};
 use std::cell::OnceCell;
 use std::fmt::Write;
@@ -646,7 +646,10 @@ pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
         description: robot.description.clone(),
         convention: robot.convention,
         joints: robot.joints.iter().map(joint).collect(),
-        chain: robot.chain.clone(),
+        chain: robot
+            .chain
+            .as_ref()
+            .map(|c| c.iter().map(|e| Elementary { amount: s(&e.amount), ..e.clone() }).collect()),
         gravity: std::array::from_fn(|k| s(&robot.gravity[k])),
         base: matrix(&robot.base),
         tool: matrix(&robot.tool),

@@ -10,7 +10,7 @@
 
 use super::module::{decimal_display, Kernel, RustOptions, Scalar, Trig};
 use super::text;
-use crate::robot::{Convention, JointKind, Robot};
+use crate::robot::{Convention, Elementary, JointKind, Robot};
 use crate::sym::{Expr, Func, Name, OpCount, Q};
 use proc_macro2::{Ident, Literal, TokenStream, TokenTree};
 use quote::{format_ident, quote};
@@ -34,9 +34,10 @@ enum Prec {
 /// The module's documentation: which arm, which options, which functions.
 #[must_use]
 pub fn module_doc(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> String {
-    let convention = match robot.convention {
-        Convention::Standard => "standard",
-        Convention::Modified => "modified",
+    let convention = match (&robot.chain, robot.convention) {
+        (Some(chain), _) => format!("the chain `{}`", chain_text(chain)),
+        (None, Convention::Standard) => "standard DH".to_string(),
+        (None, Convention::Modified) => "modified DH".to_string(),
     };
     let trig = match opts.trig {
         Trig::Fast => "kingen's branch-free sincos and atan2 (copied in; within 2 ulp of std, sincos for |q| <= 1e4)",
@@ -48,7 +49,7 @@ pub fn module_doc(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Stri
         doc.push_str(&format!("\n\n{}", robot.description));
     }
     doc.push_str(&format!(
-        "\n\n{} joints, {convention} DH; scalar `{}`; sine, cosine and arctangent through {trig}{}.",
+        "\n\n{} joints, {convention}; scalar `{}`; sine, cosine and arctangent through {trig}{}.",
         robot.dof(),
         opts.scalar.name(),
         if opts.no_std { "; `no_std`" } else { "" }
@@ -152,8 +153,59 @@ fn ident(name: &str) -> Result<Ident, String> {
 
 /// `DhRow`, `JointKind`, `Convention`, `CONVENTION`, `DH` (or `dh(p)` when the table has run-time parameters) and
 /// `Params`.
+/// `Rz(q1) Tx(a1) Ry(q2)`: a chain as the robot file writes it.
+fn chain_text(chain: &[Elementary]) -> String {
+    chain.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ")
+}
+
+/// `Params` for the parameters left symbolic (when there are any).
+fn params_struct(params: &[Name], t: &TokenStream) -> Result<TokenStream, String> {
+    if params.is_empty() {
+        return Ok(TokenStream::new());
+    }
+    let fields: Vec<Ident> = params.iter().map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
+    let docs: Vec<String> = params.iter().map(|p| format!(" The parameter `{p}`.")).collect();
+    Ok(quote! {
+        /// The parameters of the arm that were left symbolic, given at run time.
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct Params {
+            #(#[doc = #docs] pub #fields: #t,)*
+        }
+    })
+}
+
+/// A chain robot's description: the chain's text and each joint's kind (a DH table it does not have).
+fn chain_items(robot: &Robot, chain: &[Elementary], t: &TokenStream, params: &[Name]) -> Result<TokenStream, String> {
+    let text = chain_text(chain);
+    let kinds = chain.iter().filter(|e| e.joint().is_some()).map(|e| match e.kind() {
+        JointKind::Revolute => quote!(JointKind::Revolute),
+        JointKind::Prismatic => quote!(JointKind::Prismatic),
+    });
+    let doc =
+        format!(" The chain of elementary motions the functions were derived from, base to tip ({}).", robot.name);
+    let mut out = quote! {
+        /// Whether a joint turns or slides.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum JointKind {
+            /// A rotation `R*(q + offset)`.
+            Revolute,
+            /// A translation `T*(q + offset)`.
+            Prismatic,
+        }
+        #[doc = #doc]
+        pub const CHAIN: &str = #text;
+        /// Each joint's kind, base to tip.
+        pub const JOINTS: [JointKind; DOF] = [#(#kinds),*];
+    };
+    out.extend(params_struct(params, t)?);
+    Ok(out)
+}
+
 fn table_items(robot: &Robot, opts: &RustOptions, params: &[Name]) -> Result<TokenStream, String> {
     let t = scalar(opts.scalar);
+    if let Some(chain) = &robot.chain {
+        return chain_items(robot, chain, &t, params);
+    }
     let convention = match robot.convention {
         Convention::Standard => quote!(Convention::Standard),
         Convention::Modified => quote!(Convention::Modified),
@@ -217,16 +269,10 @@ fn table_items(robot: &Robot, opts: &RustOptions, params: &[Name]) -> Result<Tok
         });
         return Ok(out);
     }
-    let fields: Vec<Ident> = params.iter().map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
-    let docs: Vec<String> = params.iter().map(|p| format!(" The parameter `{p}`.")).collect();
     let used: Vec<Ident> =
         params.iter().filter(|p| symbolic.contains(*p)).map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
+    out.extend(params_struct(params, &t)?);
     out.extend(quote! {
-        /// The parameters of the arm that were left symbolic, given at run time.
-        #[derive(Clone, Copy, Debug, Default, PartialEq)]
-        pub struct Params {
-            #(#[doc = #docs] pub #fields: #t,)*
-        }
         /// The DH table the functions were derived from, one row per joint, base to tip.
         #[must_use]
         pub fn dh(p: &Params) -> [DhRow; DOF] {
