@@ -185,6 +185,12 @@ impl Printer<'_> {
         if let Some(d) = a.joint_digits() {
             return if latex { format!("{short}_{{{d}}}") } else { format!("{short}{d}") };
         }
+        // one named angle in LaTeX: the textbooks' c_\alpha, s_{\theta_{3}} (a constant angle `#..` keeps \cos)
+        if let [(n, 1)] = a.terms() {
+            if latex && !n.as_str().starts_with('#') {
+                return format!("{short}_{{{}}}", self.name(*n));
+            }
+        }
         let mut arg = String::new();
         for (i, (n, k)) in a.terms().iter().enumerate() {
             let name = self.name(*n);
