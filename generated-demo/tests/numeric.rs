@@ -357,6 +357,16 @@ fn puma560_f32_ik() {
     };
     // a branch whose existence f32 cannot decide (the pose on the edge of its condition) may be lost
     check_ik("f32 ik", &reference("puma560", PUMA), 16, &ik, 1e-4, 1e-3, 0.02, SAMPLES / 1000);
+    let ik = |pose: &[[f64; 4]; 4]| {
+        let (b, v) = no_std::puma560_libm_f32::ik(&pose.map(|r| r.map(|x| x as f32)));
+        (b.map(|r| r.map(f64::from)), v)
+    };
+    check_ik("no_std libm f32 ik", &reference("puma560", PUMA), 22, &ik, 1e-4, 1e-3, 0.02, SAMPLES / 1000);
+}
+
+#[test]
+fn no_std_ik() {
+    check_ik("no_std ik", &reference("puma560", PUMA), 23, &no_std::puma560::ik, 1e-10, 1e-6, 0.0, 0);
 }
 
 #[test]

@@ -3,7 +3,7 @@
 #![warn(missing_docs)]
 
 kingen_macros::robot! {
-    /// The PUMA 560, `no_std`, kingen's fast sincos.
+    /// The PUMA 560, `no_std`, kingen's fast sincos and atan2 (square roots from `libm`).
     pub mod puma560 {
         file: "../../kingen/robots/puma560.toml",
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
