@@ -160,13 +160,22 @@ fn frame_words(frame: JacobianFrame) -> &'static str {
 }
 
 /// Named expressions one per line (`text`), as an amsmath `aligned` block (`latex`, names through `latex_name`),
-/// or a JSON object of texts.
-fn print_named(entries: &[(String, Expr)], format: Format, latex_name: &dyn Fn(&str) -> String) -> CliResult {
+/// or a JSON object of texts; with `ops`, the operation count of that program after them (a comment, or the
+/// key `ops`).
+fn print_named(
+    entries: &[(String, Expr)],
+    format: Format,
+    latex_name: &dyn Fn(&str) -> String,
+    ops: Option<&Program>,
+) -> CliResult {
     let mut out = String::new();
     match format {
         Format::Text => {
             for (n, e) in entries {
                 let _ = writeln!(out, "{n} = {}", text(e));
+            }
+            if let Some(p) = ops {
+                let _ = writeln!(out, "# ops: {}", ops_line(p));
             }
         }
         Format::Latex => {
@@ -176,10 +185,16 @@ fn print_named(entries: &[(String, Expr)], format: Format, latex_name: &dyn Fn(&
                 let _ = writeln!(out, "  {} &= {}{end}", latex_name(n), latex(e));
             }
             out.push_str("\\end{aligned}\n");
+            if let Some(p) = ops {
+                let _ = writeln!(out, "% ops: {}", ops_line(p));
+            }
         }
         Format::Json => {
-            let map: serde_json::Map<String, serde_json::Value> =
+            let mut map: serde_json::Map<String, serde_json::Value> =
                 entries.iter().map(|(n, e)| (n.clone(), serde_json::Value::String(text(e)))).collect();
+            if let Some(p) = ops {
+                map.insert("ops".into(), ops_json(p));
+            }
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
         }
         Format::Rust => {
@@ -216,7 +231,7 @@ pub fn jacobian(name: &str, format: Format, frame: JacobianFrame, inverse: bool)
     }
     let j = derived_jacobian(&r, frame)?;
     let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
-    print_named(&entries, format, &latex_entry_name)
+    print_named(&entries, format, &latex_entry_name, None)
 }
 
 fn jacobian_inverse(r: &Robot, format: Format, frame: JacobianFrame) -> CliResult {
@@ -364,7 +379,7 @@ pub fn statics(name: &str, format: Format, frame: JacobianFrame) -> CliResult {
     let j = derived_jacobian(&r, frame)?;
     let entries: Vec<(String, Expr)> =
         presented_torques(&j).into_iter().enumerate().map(|(i, e)| (format!("tau{}", i + 1), e)).collect();
-    let body = print_named(&entries, format, &latex_entry_name)?;
+    let body = print_named(&entries, format, &latex_entry_name, None)?;
     let header = format!(
         "tau = J^T F, F = [{}]: force and moment at the tool point, in the {}",
         WRENCH.join(", "),
@@ -771,38 +786,7 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
                 inputs.extend((1..=r.dof()).map(crate::dynamics::qdd));
                 Program::build(inputs, entries.clone())
             });
-            match format {
-                Format::Text => {
-                    for (n, e) in &entries {
-                        let _ = writeln!(out, "{n} = {}", text(e));
-                    }
-                    if let Some(p) = &program {
-                        let _ = writeln!(out, "# ops: {}", ops_line(p));
-                    }
-                }
-                Format::Latex => {
-                    out.push_str("\\begin{aligned}\n");
-                    for (i, (n, e)) in entries.iter().enumerate() {
-                        let end = if i + 1 < entries.len() { " \\\\" } else { "" };
-                        let _ = writeln!(out, "  {} &= {}{end}", latex_entry(n), latex(e));
-                    }
-                    out.push_str("\\end{aligned}\n");
-                    if let Some(p) = &program {
-                        let _ = writeln!(out, "% ops: {}", ops_line(p));
-                    }
-                }
-                Format::Json => {
-                    let mut map = serde_json::Map::new();
-                    for (n, e) in &entries {
-                        map.insert(n.clone(), serde_json::Value::String(text(e)));
-                    }
-                    if let Some(p) = &program {
-                        map.insert("ops".into(), ops_json(p));
-                    }
-                    let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
-                }
-                Format::Rust => unreachable!("rejected above"),
-            }
+            out = print_named(&entries, format, &latex_entry, program.as_ref())?;
         }
         Method::NewtonEuler => {
             let ne = newton_euler(&r, &what).map_err(|e| format!("{}: {e}", r.name))?;

@@ -255,7 +255,7 @@ fn inline_and_number(inputs: Vec<Name>, slots: Vec<Expr>, first_temp: usize, out
     let mut resolved: Vec<Expr> = Vec::with_capacity(slots.len());
     let mut lets = Vec::new();
     for (i, e) in slots.iter().enumerate() {
-        let body = distribute(&map_vars(e, &resolved));
+        let body = distribute(&e.map_vars(&|i| resolved[i].clone()));
         if !live[i] {
             resolved.push(Expr::int(0)); // never read
         } else if i >= first_temp && uses[i] == 1 {
@@ -267,7 +267,7 @@ fn inline_and_number(inputs: Vec<Name>, slots: Vec<Expr>, first_temp: usize, out
     }
     let outputs = outputs
         .into_iter()
-        .map(|(name, e)| crate::sym::Output { name, expr: distribute(&map_vars(&e, &resolved)) })
+        .map(|(name, e)| crate::sym::Output { name, expr: distribute(&e.map_vars(&|i| resolved[i].clone())) })
         .collect();
     Program { inputs, lets, outputs }
 }
@@ -290,19 +290,6 @@ fn distribute(e: &Expr) -> Expr {
         Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(distribute).collect()),
         Expr::Pow(x, k) => Expr::Pow(Box::new(distribute(x)), *k),
         Expr::Div(a, b) => Expr::Div(Box::new(distribute(a)), Box::new(distribute(b))),
-        leaf => leaf.clone(),
-    }
-}
-
-fn map_vars(e: &Expr, resolved: &[Expr]) -> Expr {
-    match e {
-        Expr::Var(i) => resolved[*i].clone(),
-        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_vars(x, resolved)).collect()),
-        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_vars(x, resolved)).collect()),
-        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_vars(x, resolved)).collect()),
-        Expr::Neg(x) => Expr::neg(map_vars(x, resolved)),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(map_vars(x, resolved)), *k),
-        Expr::Div(a, b) => Expr::Div(Box::new(map_vars(a, resolved)), Box::new(map_vars(b, resolved))),
         leaf => leaf.clone(),
     }
 }

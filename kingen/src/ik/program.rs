@@ -142,7 +142,7 @@ impl Dag {
                 resolved.push(Expr::int(0));
                 continue;
             }
-            let body = map_vars(l, &resolved);
+            let body = l.map_vars(&|i| resolved[i].clone());
             let trig = matches!(l, Expr::Call(Func::Sin | Func::Cos, _));
             if uses[i] >= 2 || trig {
                 lets.push(body);
@@ -151,7 +151,8 @@ impl Dag {
                 resolved.push(body);
             }
         }
-        let outputs = outputs.into_iter().map(|(name, e)| Output { name, expr: map_vars(&e, &resolved) }).collect();
+        let outputs =
+            outputs.into_iter().map(|(name, e)| Output { name, expr: e.map_vars(&|i| resolved[i].clone()) }).collect();
         Program { inputs, lets, outputs }
     }
 }
@@ -162,19 +163,6 @@ fn vars(e: &Expr, out: &mut Vec<usize>) {
             out.push(*i);
         }
     });
-}
-
-fn map_vars(e: &Expr, resolved: &[Expr]) -> Expr {
-    match e {
-        Expr::Var(i) => resolved[*i].clone(),
-        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_vars(x, resolved)).collect()),
-        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_vars(x, resolved)).collect()),
-        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_vars(x, resolved)).collect()),
-        Expr::Neg(x) => Expr::neg(map_vars(x, resolved)),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(map_vars(x, resolved)), *k),
-        Expr::Div(a, b) => Expr::Div(Box::new(map_vars(a, resolved)), Box::new(map_vars(b, resolved))),
-        leaf => leaf.clone(),
-    }
 }
 
 /// Builds the program: outputs `q{b}_{j}` (branch `b` from 0, joint `j` from 1) and `valid{b}` (1 or 0), for

@@ -369,4 +369,21 @@ impl Expr {
         }
         f(self);
     }
+
+    /// The expression with every program variable `Var(i)` replaced by `f(i)` (through the smart constructors,
+    /// so the result is simplified as if built directly).
+    #[must_use]
+    pub fn map_vars(&self, f: &dyn Fn(usize) -> Expr) -> Expr {
+        let map = |xs: &[Expr]| xs.iter().map(|x| x.map_vars(f)).collect::<Vec<_>>();
+        match self {
+            Expr::Var(i) => f(*i),
+            Expr::Add(xs) => Expr::add(map(xs)),
+            Expr::Mul(xs) => Expr::mul(map(xs)),
+            Expr::Call(g, xs) => Expr::Call(*g, map(xs)),
+            Expr::Neg(x) => Expr::neg(x.map_vars(f)),
+            Expr::Pow(x, k) => Expr::Pow(Box::new(x.map_vars(f)), *k),
+            Expr::Div(a, b) => Expr::Div(Box::new(a.map_vars(f)), Box::new(b.map_vars(f))),
+            leaf => leaf.clone(),
+        }
+    }
 }

@@ -114,19 +114,6 @@ fn refs_below(e: &Expr, n: usize) -> bool {
     ok
 }
 
-fn map_vars(e: &Expr, f: &dyn Fn(usize) -> Expr) -> Expr {
-    match e {
-        Expr::Var(i) => f(*i),
-        Expr::Add(xs) => Expr::add(xs.iter().map(|x| map_vars(x, f)).collect()),
-        Expr::Mul(xs) => Expr::mul(xs.iter().map(|x| map_vars(x, f)).collect()),
-        Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(|x| map_vars(x, f)).collect()),
-        Expr::Neg(x) => Expr::neg(map_vars(x, f)),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(map_vars(x, f)), *k),
-        Expr::Div(a, b) => Expr::Div(Box::new(map_vars(a, f)), Box::new(map_vars(b, f))),
-        leaf => leaf.clone(),
-    }
-}
-
 impl Program {
     /// Builds a program computing `outputs` from `inputs`, sharing common subexpressions.
     #[must_use]
@@ -159,7 +146,7 @@ impl Program {
         let mut resolved: Vec<Expr> = Vec::with_capacity(b.lets.len());
         let mut lets = Vec::new();
         for (i, l) in b.lets.iter().enumerate() {
-            let body = map_vars(l, &|j| resolved[j].clone());
+            let body = l.map_vars(&|j| resolved[j].clone());
             if keep[i] {
                 lets.push(body);
                 resolved.push(Expr::Var(lets.len() - 1));
@@ -167,10 +154,8 @@ impl Program {
                 resolved.push(body);
             }
         }
-        let outputs = numbered
-            .into_iter()
-            .map(|(name, e)| Output { name, expr: map_vars(&e, &|j| resolved[j].clone()) })
-            .collect();
+        let outputs =
+            numbered.into_iter().map(|(name, e)| Output { name, expr: e.map_vars(&|j| resolved[j].clone()) }).collect();
         let mut p = Program { inputs, lets, outputs };
         p.drop_unused();
         p
@@ -194,12 +179,12 @@ impl Program {
         let mut lets = Vec::new();
         for i in 0..n {
             if live[i] {
-                lets.push(map_vars(&self.lets[i], &|j| Expr::Var(new_index[j])));
+                lets.push(self.lets[i].map_vars(&|j| Expr::Var(new_index[j])));
                 new_index[i] = lets.len() - 1;
             }
         }
         for o in &mut self.outputs {
-            o.expr = map_vars(&o.expr, &|j| Expr::Var(new_index[j]));
+            o.expr = o.expr.map_vars(&|j| Expr::Var(new_index[j]));
         }
         self.lets = lets;
     }
