@@ -177,12 +177,15 @@ fn puma560_on_std_trig() {
     }
 }
 
+/// `fk_all` of a 6-joint `f32` module.
+type FkAll32 = fn(&[f32; 6]) -> [[[f32; 4]; 4]; 6];
+
 /// `f32` kernels (fast sincos, and libm's in the no_std crate) within 1e-4 of the `f64` numeric path.
 fn check_f32(
     name: &str,
     seed: u64,
     fk: fn(&[f32; 6]) -> [[f32; 4]; 4],
-    fk_all: Option<fn(&[f32; 6]) -> [[[f32; 4]; 4]; 6]>,
+    fk_all: Option<FkAll32>,
     jacobian: fn(&[f32; 6]) -> [[f32; 6]; 6],
 ) {
     let num = reference("puma560", PUMA);

@@ -312,7 +312,7 @@ mod tests {
         assert_eq!(rec.bind(poly("2*x")), poly("2*x"), "a multiple of an atom is not bound");
         let c = rec.bind(&a * &a - poly("x^2"));
         assert_eq!(rec.len(), 2);
-        let expanded = rec.expand(&[c.clone()]);
+        let expanded = rec.expand(std::slice::from_ref(&c));
         assert_eq!(expanded[0], &poly("(x*c1 + y*s1)^2") - &poly("x^2"));
         let program = rec.program(vec![Name::joint(1)], &[("out".into(), c)]);
         let values = |n: Name| match n.as_str() {

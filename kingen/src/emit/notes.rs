@@ -808,11 +808,10 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
     let eom = lagrange(robot).ok()?;
     let page = PAGE();
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "With the inertial data of the links, Lagrange's equations give \\(\\tau = M(q)\\,\\ddot q + C(q, \\dot q)\\,\\dot q + G(q)\\): {}",
-        "the mass matrix from the link Jacobians, \\(C\\) from the Christoffel symbols, \\(G\\) from the potential energy."
-    );
+    out.push_str(concat!(
+        "With the inertial data of the links, Lagrange's equations give \\(\\tau = M(q)\\,\\ddot q + C(q, \\dot q)\\,\\dot q + G(q)\\): ",
+        "the mass matrix from the link Jacobians, \\(C\\) from the Christoffel symbols, \\(G\\) from the potential energy.\n"
+    ));
     for (quantity, what) in [
         (Quantity::Mass, "The mass matrix (symmetric: the entries below the diagonal are omitted)"),
         (Quantity::Coriolis, "The centrifugal and Coriolis terms, the vector \\(C(q, \\dot q)\\,\\dot q\\)"),
