@@ -38,7 +38,7 @@ kingen_macros::robot! {
 }
 
 kingen_macros::robot! {
-    /// The PUMA 560 on std's `sin_cos`, to measure what the fast sincos saves.
+    /// The PUMA 560 on std's `sin_cos` and `atan2`, to measure what the fast functions save.
     pub mod puma560_std_trig {
         file: "../kingen/robots/puma560.toml",
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },

@@ -3,7 +3,7 @@
 //! `kingen rust` writes).
 //!
 //! The module depends on nothing: `DOF`, the DH table as a const, the types that table needs and, by default,
-//! kingen's branch-free sincos ([`crate::fastmath`], copied in) are all emitted with the functions. Every function
+//! kingen's branch-free sincos and atan2 ([`crate::fastmath`], copied in) are all emitted with the functions. Every function
 //! body is the kernel's program, one `let` per binding: no `if`, `match`, loop, allocation or panic. Each angle's
 //! sine and cosine come from one `sincos` call; angle sums (`c23 = c2*c3 - s2*s3`) are bindings, not calls;
 //! constant subexpressions (such as `cos` of a constant offset) are folded to literals at generation time.
