@@ -133,17 +133,36 @@ fn cramer(e1: &[TrigPoly; 3], e2: &[TrigPoly; 3]) -> (TrigPoly, TrigPoly, TrigPo
     (y, x, det)
 }
 
-/// Divides a numeric determinant out; `None` for a zero determinant.
+/// `Some(negative)` when the two equations' coefficients form a rotation-like matrix `[[a, b], [-b, a]]` (or
+/// `[[a, b], [b, -a]]`): its determinant `a^2 + b^2` (or `-(a^2 + b^2)`) has a known sign, so atan2 needs
+/// only the numerators (the PUMA's `q2`: `c2 (a2 + a3 c3 + d4 s3) + s2 (d4 c3 - a3 s3) = ..` and its pair).
+fn rotation_like(e1: &[TrigPoly; 3], e2: &[TrigPoly; 3]) -> Option<bool> {
+    if e2[0] == -e1[1].clone() && e2[1] == e1[0] {
+        Some(false)
+    } else if e2[0] == e1[1] && e2[1] == -e1[0].clone() {
+        Some(true)
+    } else {
+        None
+    }
+}
+
+/// Divides a numeric determinant out, or one of known sign (`negative`); `None` for a zero determinant.
 fn fold_det(
     y: TrigPoly,
     x: TrigPoly,
     det: TrigPoly,
+    negative: Option<bool>,
     ctx: &Context,
 ) -> Option<(u8, TrigPoly, TrigPoly, Option<TrigPoly>)> {
     let rank = det_rank(&det, ctx)?;
     if let Some(c) = det.as_constant() {
         let inv = Q::one() / c;
         return Some((rank, y.scale(&inv), x.scale(&inv), None));
+    }
+    match negative {
+        Some(true) => return Some((rank, -y, -x, None)),
+        Some(false) => return Some((rank, y, x, None)),
+        None => {}
     }
     let (y, x, det) = cancel(y, x, det);
     Some((rank, y, x, det))
@@ -251,7 +270,7 @@ fn candidates(
                 for (k, (i, e1)) in split.iter().enumerate() {
                     for (j, e2) in &split[k + 1..] {
                         let (y, x, det) = cramer(e1, e2);
-                        if let Some((rank, y, x, det)) = fold_det(y, x, det, ctx) {
+                        if let Some((rank, y, x, det)) = fold_det(y, x, det, rotation_like(e1, e2), ctx) {
                             let kind = Kind::Pair { y, x, det };
                             out.push(Candidate {
                                 key: key(rank, &[*i, *j], &kind, u),
@@ -351,7 +370,7 @@ fn shared(
                 continue;
             }
             let (y, x, det) = cramer(e1, e2);
-            if let Some((_, y, x, det)) = fold_det(y, x, det, ctx) {
+            if let Some((_, y, x, det)) = fold_det(y, x, det, rotation_like(e1, e2), ctx) {
                 let kind = Kind::Shared { factor: f1.clone(), y, x, det };
                 out.push(Candidate { key: key(3, &[*i, *j], &kind, u), unknown: *u, set: si, eqs: vec![*i, *j], kind });
             }
