@@ -201,8 +201,10 @@ fn factor_uncached(p: &DPoly, memo: &mut HashMap<DPoly, Expr>) -> Expr {
         _ => {}
     }
     let (mut g, mg) = p.content();
-    // a bare scale like 1/31250000 (from decimal lengths) stays inside: 0.4318*c2 + 0.0203*c23 reads as measured
-    if !g.is_integer() && g.parts().1 > num_bigint::BigInt::from(8) && g.parts().0 == num_bigint::BigInt::from(1) {
+    // a decimal scale like 1/31250000 or 3/2000000000 (from measured lengths and masses) stays inside:
+    // 0.4318*c2 + 0.0203*c23 reads as measured, 0.0000000015*(288096*c5 + 92321111) does not; it comes out
+    // only when it is every term's whole coefficient, 0.00004*(c23*c5 - s23*c4*s5)
+    if is_decimal_scale(&g) && !p.terms().all(|(_, c)| c.abs() == g) {
         g = Q::one();
     }
     if p.terms().all(|(_, c)| c.is_negative()) {
@@ -245,6 +247,22 @@ fn factor_uncached(p: &DPoly, memo: &mut HashMap<DPoly, Expr>) -> Expr {
         }
     }
     best.map_or_else(|| positive_first(Expr::add(p.terms().map(|(m, c)| monomial(c, m)).collect())), |(_, e)| e)
+}
+
+/// A fraction that prints as a decimal (a denominator beyond 8 with no prime factor but 2 and 5).
+fn is_decimal_scale(g: &Q) -> bool {
+    use num_traits::{One, Zero};
+    let mut d = g.parts().1;
+    if g.is_integer() || d <= num_bigint::BigInt::from(8) {
+        return false;
+    }
+    for p in [2u32, 5] {
+        let p = num_bigint::BigInt::from(p);
+        while (&d % &p).is_zero() {
+            d /= &p;
+        }
+    }
+    d.is_one()
 }
 
 /// Moves the first positive term of a sum to the front (`-a + b -> b - a`), as a textbook writes it.
