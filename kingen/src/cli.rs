@@ -485,9 +485,7 @@ pub fn rotation(name: Option<&str>, list: bool, format: Format) -> CliResult {
             let json = serde_json::json!({ "name": name, "title": d.title, "matrix": matrix, "extraction": cases });
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
         }
-        Format::Rust => {
-            return Err("--format rust: not available yet for rotation; it comes with the Rust emitter".into());
-        }
+        Format::Rust => return rotation_rust(name, &RustArgs::default()),
     }
     Ok(out)
 }
@@ -1016,4 +1014,35 @@ fn dynamics_rates(r: &Robot, qd: Option<&str>, qdd: Option<&str>) -> Result<Opti
         return Ok(None);
     }
     Ok(Some((rates(qd, "--qd", r)?, rates(qdd, "--qdd", r)?)))
+}
+
+/// `kingen rotation NAME --format rust`: the generated module of a rotation convention (`matrix` and `angles`,
+/// `quaternion` or `rotation_vector`), with the options of `kingen rust` (`what` and `set` are not used).
+///
+/// # Errors
+/// An unknown name, a rotation without a generated form, a bad option, an unwritable file.
+pub fn rotation_rust(name: &str, args: &RustArgs<'_>) -> CliResult {
+    use crate::emit::module::{RustOptions, Scalar, Trig};
+    let named = crate::kinematics::NamedRotation::from_name(name)
+        .ok_or_else(|| format!("unknown rotation `{name}`; `kingen rotation --list` shows the names"))?;
+    let scalar = match args.scalar.unwrap_or("f64") {
+        "f64" => Scalar::F64,
+        "f32" => Scalar::F32,
+        other => return Err(format!("--scalar: expected f64 or f32, found `{other}`")),
+    };
+    let trig = match args.trig.unwrap_or("fast") {
+        "fast" => Trig::Fast,
+        "std" => Trig::Std,
+        "libm" => Trig::Libm,
+        other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
+    };
+    let opts = RustOptions { scalar, trig, no_std: args.no_std, source_consts: false };
+    let file = crate::emit::rotation::rotation_file(named, name, &opts).map_err(|e| format!("{name}: {e}"))?;
+    match args.output {
+        None => Ok(file),
+        Some(path) => {
+            std::fs::write(path, &file).map_err(|e| format!("-o {path}: {e}"))?;
+            Ok(format!("wrote {path} ({} lines)\n", file.lines().count()))
+        }
+    }
 }

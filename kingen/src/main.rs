@@ -92,6 +92,18 @@ enum Command {
         list: bool,
         #[arg(long, value_enum, default_value = "text")]
         format: Format,
+        /// With --format rust: scalar type, f64 or f32.
+        #[arg(long)]
+        scalar: Option<String>,
+        /// With --format rust: sine, cosine and arctangent: fast (kingen's, copied in), std or libm.
+        #[arg(long)]
+        trig: Option<String>,
+        /// With --format rust: generate code for no_std (math through libm).
+        #[arg(long)]
+        no_std: bool,
+        /// With --format rust: write the module to FILE instead of printing it.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
     },
     /// Decide whether two expressions (scalars or matrices [[..],[..]]) are equal: exit 0 equal, 1 not, 2 bad input.
     Check {
@@ -234,7 +246,19 @@ fn main() -> ExitCode {
         }
         Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)),
         Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format), jacobian_frame(frame)),
-        Command::Rotation { name, list, format } => cli::rotation(name.as_deref(), list, cli_format(format)),
+        Command::Rotation { name: Some(name), list: false, format: Format::Rust, scalar, trig, no_std, output } => {
+            cli::rotation_rust(
+                &name,
+                &cli::RustArgs {
+                    scalar: scalar.as_deref(),
+                    trig: trig.as_deref(),
+                    no_std,
+                    output: output.as_deref(),
+                    ..cli::RustArgs::default()
+                },
+            )
+        }
+        Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)),
         Command::Check { first, second } => return check(&first, &second),
         Command::Ik { robot, format, pose, set } => {
             cli::ik(&robot, cli_format(format), pose.as_deref(), set.as_deref())

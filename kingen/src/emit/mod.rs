@@ -9,3 +9,4 @@ pub use print::{latex, latex_name, text, Notation, Printer};
 pub mod draw;
 pub mod latex_layout;
 pub mod notes;
+pub mod rotation;
