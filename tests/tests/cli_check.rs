@@ -111,5 +111,6 @@ fn kingen_rotation_from_the_command_line() {
     let (code, _, err) = run(&["rotation", "nope"]);
     assert_eq!(code, Some(2));
     assert!(err.contains("--list"), "{err}");
-    assert_eq!(run(&["rotation", "rpy", "--format", "rust"]).0, Some(2));
+    // --format rust is tested in rotation_rust.rs; the elementary rotations have no generated form
+    assert_eq!(run(&["rotation", "rx", "--format", "rust"]).0, Some(2));
 }

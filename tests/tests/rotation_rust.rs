@@ -24,7 +24,9 @@ use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::{FRAC_PI_2, PI};
+use std::path::PathBuf;
 use std::process::Command;
+use std::sync::OnceLock;
 
 const N: usize = 10_000;
 const TOL: f64 = 1e-12;
@@ -197,39 +199,54 @@ fn test_rotations(seed: u64) -> Vec<UnitQuaternion<f64>> {
     out
 }
 
-#[test]
-fn generated_quaternion_agrees_with_nalgebra_and_the_library() {
+/// `matrix(q)` is nalgebra's, `quaternion` is the library's and rebuilds the rotation.
+fn check_quaternion(matrix: &dyn Fn(&[f64; 4]) -> M3, quaternion: &dyn Fn(&M3) -> [f64; 4]) {
     let lib = QuaternionExtraction::derive();
     for (k, uq) in test_rotations(3).into_iter().enumerate() {
         let q = [uq.w, uq.i, uq.j, uq.k];
-        let m = quaternion::matrix(&q);
+        let m = matrix(&q);
         let reference = rotation_entries(uq.to_rotation_matrix().matrix());
         assert!(max_diff(&m, &reference) < TOL, "#{k} {q:?}: matrix {m:?}, nalgebra {reference:?}");
-        let got = quaternion::quaternion(&m);
+        let got = quaternion(&m);
         let expected = lib.quaternion(&m);
         assert!((0..4).all(|i| (got[i] - expected[i]).abs() < TOL), "#{k} {q:?}: {got:?}, the library {expected:?}");
-        assert!(max_diff(&quaternion::matrix(&got), &m) < TOL, "#{k} {q:?}: matrix(quaternion(R)) != R");
+        assert!(max_diff(&matrix(&got), &m) < TOL, "#{k} {q:?}: matrix(quaternion(R)) != R");
     }
 }
 
 #[test]
-fn generated_rotation_vector_agrees_with_nalgebra_and_the_library() {
+fn quaternion_agrees_with_nalgebra_and_the_library() {
+    check_quaternion(&quaternion::matrix, &quaternion::quaternion);
+    let ks = rotation_kernels(NamedRotation::Quaternion).unwrap();
+    let (m, q) = (program_fn::<4, 9>(&ks[0]), program_fn::<9, 4>(&ks[1]));
+    check_quaternion(&|x| rows(m(x)), &|r| q(&flat(r)));
+}
+
+/// `matrix(v)` is nalgebra's, `rotation_vector` is the library's, finite, and rebuilds the rotation.
+fn check_rotation_vector(matrix: &dyn Fn(&[f64; 3]) -> M3, rotation_vector: &dyn Fn(&M3) -> [f64; 3]) {
     let lib = RotationVectorExtraction::new();
     for (k, uq) in test_rotations(5).into_iter().enumerate() {
         let v = uq.scaled_axis();
         let v = [v.x, v.y, v.z];
-        let m = rotation_vector::matrix(&v);
+        let m = matrix(&v);
         let reference = rotation_entries(Rotation3::from_scaled_axis(Vector3::from(v)).matrix());
         assert!(max_diff(&m, &reference) < TOL, "#{k} {v:?}: matrix {m:?}, nalgebra {reference:?}");
-        let got = rotation_vector::rotation_vector(&m);
+        let got = rotation_vector(&m);
         let expected = lib.rotation_vector(&m);
         assert!((0..3).all(|i| (got[i] - expected[i]).abs() < TOL), "#{k} {v:?}: {got:?}, the library {expected:?}");
-        assert!(got.iter().all(|x| x.is_finite()), "#{k}: {got:?}");
-        assert!(max_diff(&rotation_vector::matrix(&got), &m) < TOL, "#{k} {v:?}: matrix(rotation_vector(R)) != R");
+        assert!(max_diff(&matrix(&got), &m) < TOL, "#{k} {v:?}: matrix(rotation_vector(R)) != R");
     }
     // the zero vector is the identity, and back
-    assert_eq!(rotation_vector::matrix(&[0.0; 3]), [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
-    assert_eq!(rotation_vector::rotation_vector(&rotation_vector::matrix(&[0.0; 3])), [0.0; 3]);
+    assert_eq!(matrix(&[0.0; 3]), [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    assert_eq!(rotation_vector(&matrix(&[0.0; 3])), [0.0; 3]);
+}
+
+#[test]
+fn rotation_vector_agrees_with_nalgebra_and_the_library() {
+    check_rotation_vector(&rotation_vector::matrix, &rotation_vector::rotation_vector);
+    let ks = rotation_kernels(NamedRotation::AxisAngle).unwrap();
+    let (m, v) = (program_fn::<3, 9>(&ks[0]), program_fn::<9, 3>(&ks[1]));
+    check_rotation_vector(&|x| rows(m(x)), &|r| v(&flat(r)));
 }
 
 /// Every name with a generated form (aliases left out).
@@ -308,4 +325,44 @@ fn every_module_compiles() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "rustc failed:\n{stderr}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The `kingen` binary of this profile (built once).
+fn kingen() -> &'static PathBuf {
+    static BIN: OnceLock<PathBuf> = OnceLock::new();
+    BIN.get_or_init(|| {
+        let exe = std::env::current_exe().expect("the test executable");
+        let dir = exe.parent().and_then(|deps| deps.parent()).expect("target/<profile>/deps");
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut build = Command::new(cargo);
+        build.args(["build", "-p", "kingen", "--bin", "kingen"]);
+        if dir.file_name().is_some_and(|p| p == "release") {
+            build.arg("--release");
+        }
+        assert!(build.status().expect("cargo runs").success(), "cargo build -p kingen --bin kingen failed");
+        dir.join(format!("kingen{}", std::env::consts::EXE_SUFFIX))
+    })
+}
+
+fn run(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::new(kingen()).args(args).output().expect("kingen runs");
+    (out.status.code(), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+}
+
+#[test]
+fn from_the_command_line() {
+    let (code, out, _) = run(&["rotation", "euler-zyz", "--format", "rust"]);
+    assert_eq!((code, out.as_str()), (Some(0), include_str!("../src/generated/euler_zyz.rs")));
+    let (code, out, _) = run(&["rotation", "rpy", "--format", "rust", "--scalar", "f32", "--no-std"]);
+    assert_eq!(code, Some(0));
+    assert!(out.contains("pub fn angles(r: &[[f32; 3]; 3]) -> [f32; 3]") && out.contains("::libm::sqrtf"), "{out}");
+    for (args, says) in [
+        (&["rotation", "rpy", "--format", "rust", "--scalar", "f16"][..], "--scalar"),
+        (&["rotation", "rpy", "--format", "rust", "--trig", "std", "--no-std"][..], "no_std"),
+        (&["rotation", "rz", "--format", "rust"][..], "no generated form"),
+    ] {
+        let (code, out, err) = run(args);
+        assert_eq!((code, out.as_str()), (Some(2), ""), "{args:?}");
+        assert!(err.starts_with("kingen: error: ") && err.contains(says) && err.lines().count() == 1, "{err}");
+    }
 }
