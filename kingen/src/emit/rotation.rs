@@ -94,7 +94,9 @@ fn argmax_flags(values: &[Expr]) -> Vec<Expr> {
                     factors.push(not(ge(v.clone(), values[k].clone())));
                 }
             }
-            Expr::mul(factors)
+            // the `and` of 0/1 flags as their minimum: a call, so the program binds each flag once (a product
+            // would be flattened into every term that uses it)
+            factors.into_iter().reduce(|a, b| Expr::call(Func::Min, vec![a, b])).unwrap_or_else(|| Expr::int(1))
         })
         .collect()
 }

@@ -73,7 +73,7 @@ pub fn matrix(q: &[f64; 4]) -> [[f64; 3]; 3] {
 /// qy = (r23 + r32)/(4*qz)
 /// ```
 ///
-/// Cost: 0 sincos, 65 mul, 39 add, 2 div, 6 neg, 7 sqrt/atan2/abs; straight-line code.
+/// Cost: 0 sincos, 25 mul, 39 add, 2 div, 6 neg, 15 sqrt/atan2/abs; straight-line code.
 #[inline]
 #[must_use]
 pub fn quaternion(r: &[[f64; 3]; 3]) -> [f64; 4] {
@@ -81,38 +81,29 @@ pub fn quaternion(r: &[[f64; 3]; 3]) -> [f64; 4] {
     let t2 = r11 - r22 - r33 + 1.0;
     let t3 = r11 + r22 + r33 + 1.0;
     let t4 = (((t2) >= (t3)) as u8 as f64);
-    let t5 = -t4 + 1.0;
-    let t7 = -r11 + r22 - r33 + 1.0;
-    let t8 = (((t7) >= (t3)) as u8 as f64);
-    let t9 = -t8 + 1.0;
-    let t10 = -r11 - r22 + r33 + 1.0;
-    let t11 = (((t10) >= (t3)) as u8 as f64);
-    let t12 = -t11 + 1.0;
-    let t13 = (((t7) >= (t2)) as u8 as f64);
-    let t14 = -t13 + 1.0;
-    let t15 = (((t10) >= (t2)) as u8 as f64);
-    let t16 = -t15 + 1.0;
-    let t17 = (((t10) >= (t7)) as u8 as f64);
-    let t18 = -t17 + 1.0;
-    let t19 = (t5 * t9 * t12 * t3 + t4 * t14 * t16 * t2 + t8 * t13 * t18 * t7
-        + t11 * t15 * t17 * t10)
-        .sqrt() / 2.0;
-    let t20 = r32 - r23;
-    let t21 = r13 - r31;
-    let t22 = r21 - r12;
-    let t23 = 1.0 / (4.0 * t19);
-    let t24 = r12 + r21;
-    let t25 = r13 + r31;
-    let t26 = r23 + r32;
+    let t6 = -r11 + r22 - r33 + 1.0;
+    let t7 = (((t6) >= (t3)) as u8 as f64);
+    let t8 = -r11 - r22 + r33 + 1.0;
+    let t9 = (((t8) >= (t3)) as u8 as f64);
+    let t10 = f64::min(f64::min(-t4 + 1.0, -t7 + 1.0), -t9 + 1.0);
+    let t11 = (((t6) >= (t2)) as u8 as f64);
+    let t12 = (((t8) >= (t2)) as u8 as f64);
+    let t13 = f64::min(f64::min(t4, -t11 + 1.0), -t12 + 1.0);
+    let t14 = (((t8) >= (t6)) as u8 as f64);
+    let t15 = f64::min(f64::min(t7, t11), -t14 + 1.0);
+    let t16 = f64::min(f64::min(t9, t12), t14);
+    let t17 = (t10 * t3 + t13 * t2 + t15 * t6 + t16 * t8).sqrt() / 2.0;
+    let t18 = r32 - r23;
+    let t19 = r13 - r31;
+    let t20 = r21 - r12;
+    let t21 = 1.0 / (4.0 * t17);
+    let t22 = r12 + r21;
+    let t23 = r13 + r31;
+    let t24 = r23 + r32;
     [
-        t5 * t9 * t12 * t19
-            + (t4 * t14 * t16 * t20 + t8 * t13 * t18 * t21 + t11 * t15 * t17 * t22)
-                * t23,
-        t4 * t14 * t16 * t19
-            + (t5 * t9 * t12 * t20 + t8 * t13 * t18 * t24 + t11 * t15 * t17 * t25) * t23,
-        t8 * t13 * t18 * t19
-            + (t5 * t9 * t12 * t21 + t4 * t14 * t16 * t24 + t11 * t15 * t17 * t26) * t23,
-        t11 * t15 * t17 * t19
-            + (t5 * t9 * t12 * t22 + t4 * t14 * t16 * t25 + t8 * t13 * t18 * t26) * t23,
+        t10 * t17 + (t13 * t18 + t15 * t19 + t16 * t20) * t21,
+        t13 * t17 + (t10 * t18 + t15 * t22 + t16 * t23) * t21,
+        t15 * t17 + (t10 * t19 + t13 * t22 + t16 * t24) * t21,
+        t16 * t17 + (t10 * t20 + t13 * t23 + t15 * t24) * t21,
     ]
 }

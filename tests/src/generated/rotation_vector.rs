@@ -90,7 +90,7 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
 /// rz = theta*kz
 /// ```
 ///
-/// Cost: 1 sincos, 48 mul, 46 add, 5 div, 5 neg, 10 sqrt/atan2/abs; straight-line code.
+/// Cost: 1 sincos, 36 mul, 46 add, 5 div, 5 neg, 13 sqrt/atan2/abs; straight-line code.
 #[inline]
 #[must_use]
 pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {
@@ -107,25 +107,22 @@ pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let t9 = 2.0 * t8 + t1 * (((0.0) >= (t5)) as u8 as f64);
     let t10 = -t1 + 1.0;
     let t11 = (((r22) >= (r11)) as u8 as f64);
-    let t12 = -t11 + 1.0;
-    let t13 = (((r33) >= (r11)) as u8 as f64);
-    let t14 = -t13 + 1.0;
-    let t17 = (((r33) >= (r22)) as u8 as f64);
-    let t18 = -t17 + 1.0;
+    let t12 = (((r33) >= (r11)) as u8 as f64);
+    let t13 = f64::min(-t11 + 1.0, -t12 + 1.0);
+    let t16 = (((r33) >= (r22)) as u8 as f64);
+    let t17 = f64::min(t11, -t16 + 1.0);
+    let t19 = f64::min(t12, t16);
     let t20 = -t0 + t1 + 3.0;
     let t21 = f64::max(
             0.0,
-            (t12 * t14 * (r11 - r22 - r33 + 1.0) + t11 * t18 * (r22 - r33 - r11 + 1.0)
-                + t13 * t17 * (r33 - r11 - r22 + 1.0)) / t20,
+            (t13 * (r11 - r22 - r33 + 1.0) + t17 * (r22 - r33 - r11 + 1.0)
+                + t19 * (r33 - r11 - r22 + 1.0)) / t20,
         )
         .sqrt();
     let t22 = 1.0 / (t20 * t21 + t1);
-    let t23 = t12 * t14 * t21
-        + (t11 * t18 * (r21 + r12) + t13 * t17 * (r31 + r13)) * t22;
-    let t24 = t11 * t18 * t21
-        + (t12 * t14 * (r12 + r21) + t13 * t17 * (r32 + r23)) * t22;
-    let t25 = t13 * t17 * t21
-        + (t12 * t14 * (r13 + r31) + t11 * t18 * (r23 + r32)) * t22;
+    let t23 = t13 * t21 + (t17 * (r21 + r12) + t19 * (r31 + r13)) * t22;
+    let t24 = t17 * t21 + (t13 * (r12 + r21) + t19 * (r32 + r23)) * t22;
+    let t25 = t19 * t21 + (t13 * (r13 + r31) + t17 * (r23 + r32)) * t22;
     let t26 = atan2(t23 * t2 + t24 * t3 + t25 * t4, t6);
     [
         t1 * t7 * (t2 / t9) + t10 * t26 * t23,
