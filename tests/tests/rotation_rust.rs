@@ -251,11 +251,7 @@ fn rotation_vector_agrees_with_nalgebra_and_the_library() {
 
 /// Every name with a generated form (aliases left out).
 fn generated_names() -> Vec<String> {
-    NamedRotation::list()
-        .into_iter()
-        .map(|(n, _)| n)
-        .filter(|n| !matches!(n.as_str(), "rx" | "ry" | "rz"))
-        .collect()
+    NamedRotation::list().into_iter().map(|(n, _)| n).filter(|n| !matches!(n.as_str(), "rx" | "ry" | "rz")).collect()
 }
 
 const OPTION_SETS: [RustOptions; 3] = [

@@ -391,3 +391,31 @@ pub fn rotation_file(named: NamedRotation, called: &str, opts: &RustOptions) -> 
     let kernels = rotation_kernels(named)?;
     super::rust::standalone_file(&module_doc(named, called, &kernels, opts), &kernels, opts)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::parse;
+
+    fn eval(e: &Expr) -> f64 {
+        e.eval(&|_| None, &[]).unwrap()
+    }
+
+    #[test]
+    fn argmax_flags_pick_the_last_largest_as_max_by_does() {
+        for values in [[1.0, 3.0, 2.0, 0.5], [2.0, 2.0, 1.0, 2.0], [4.0, 0.0, 0.0, 0.0], [1.0, 1.0, 1.0, 1.0]] {
+            let exprs: Vec<Expr> = values.iter().map(|v| Expr::Num(crate::sym::Q::from_f64(*v).unwrap())).collect();
+            let flags: Vec<f64> = argmax_flags(&exprs).iter().map(eval).collect();
+            let best = (0..4).max_by(|a, b| values[*a].total_cmp(&values[*b])).unwrap();
+            let expected: Vec<f64> = (0..4).map(|k| f64::from(u8::from(k == best))).collect();
+            assert_eq!(flags, expected, "{values:?}");
+        }
+    }
+
+    #[test]
+    fn substitution_reaches_into_trig_atoms() {
+        let bound: HashMap<Name, Expr> = [(name("alpha"), parse("atan2(r21, r11)").unwrap())].into();
+        let e = substitute(&parse("r13*sin(alpha) - alpha").unwrap(), &bound);
+        assert_eq!(crate::emit::text(&e), "r13*sin(atan2(r21, r11)) - atan2(r21, r11)");
+    }
+}
