@@ -6,12 +6,16 @@
 //! checked through their kernels' programs, which the emitter writes out one binding per line.
 
 #[path = "../src/generated/euler_zyz.rs"]
+#[rustfmt::skip] // byte for byte what kingen emits
 mod euler_zyz;
 #[path = "../src/generated/quaternion.rs"]
+#[rustfmt::skip] // byte for byte what kingen emits
 mod quaternion;
 #[path = "../src/generated/rotation_vector.rs"]
+#[rustfmt::skip] // byte for byte what kingen emits
 mod rotation_vector;
 #[path = "../src/generated/rpy.rs"]
+#[rustfmt::skip] // byte for byte what kingen emits
 mod rpy;
 
 use kingen::emit::module::{Kernel, RustOptions, Scalar, Trig};

@@ -48,7 +48,11 @@ pub fn angles(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let [[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]] = *r;
     let t0 = atan2(r23, r13);
     let (t2, t1) = sincos(t0);
-    [t0, atan2((r31 * r31 + r32 * r32).sqrt(), r33), atan2(r21 * t1 - r11 * t2, r22 * t1 - r12 * t2)]
+    [
+        t0,
+        atan2((r31 * r31 + r32 * r32).sqrt(), r33),
+        atan2(r21 * t1 - r11 * t2, r22 * t1 - r12 * t2),
+    ]
 }
 ///`(sin x, cos x)` through kingen's branch-free sincos.
 #[inline(always)]

@@ -48,7 +48,11 @@ pub fn angles(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let [[r11, r12, r13], [r21, r22, r23], [r31, _, _]] = *r;
     let t0 = atan2(r21, r11);
     let (t1, t2) = sincos(t0);
-    [t0, atan2(-r31, (r11 * r11 + r21 * r21).sqrt()), atan2(r13 * t1 - r23 * t2, r22 * t2 - r12 * t1)]
+    [
+        t0,
+        atan2(-r31, (r11 * r11 + r21 * r21).sqrt()),
+        atan2(r13 * t1 - r23 * t2, r22 * t2 - r12 * t1),
+    ]
 }
 ///`(sin x, cos x)` through kingen's branch-free sincos.
 #[inline(always)]
