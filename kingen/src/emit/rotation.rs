@@ -136,8 +136,8 @@ fn angle_kernels(c: AngleConvention) -> Vec<Kernel> {
         "The angles `[alpha, beta, gamma]` of the rotation matrix `r` (row-major) for `R = {product}`, as \
          `AngleExtraction::angles` computes them: `beta` and `alpha` by the textbook formulas, `gamma` from \
          `{}(alpha)^T R`, so that `matrix(angles(r))` is `r` to rounding for every rotation. At gimbal lock ({}) \
-         `alpha` comes from the vanishing column (`atan2(0, 0) = 0` when the zeros are exact) and `gamma` takes the \
-         rest: no case is selected, no branch is needed. `beta` is in `{}`.\n\n{}",
+         `alpha` comes from the vanishing column (exact zeros give `atan2(±0, ±0)`: 0, or ±pi by the signs of the \
+         zeros, as in the library) and `gamma` takes the rest: no case is selected, no branch is needed. `beta` is in `{}`.\n\n{}",
         product.split('(').next().unwrap_or("R"),
         lock.join(", "),
         if c.is_proper() { "[0, pi]" } else { "[-pi/2, pi/2]" },

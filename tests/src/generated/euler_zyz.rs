@@ -33,7 +33,7 @@ pub fn matrix(angles: &[f64; 3]) -> [[f64; 3]; 3] {
         [-t3 * t4, t3 * t5, t2],
     ]
 }
-/// The angles `[alpha, beta, gamma]` of the rotation matrix `r` (row-major) for `R = Rz(alpha)*Ry(beta)*Rz(gamma)`, as `AngleExtraction::angles` computes them: `beta` and `alpha` by the textbook formulas, `gamma` from `Rz(alpha)^T R`, so that `matrix(angles(r))` is `r` to rounding for every rotation. At gimbal lock (`r33 = 1`, `r33 = -1`) `alpha` comes from the vanishing column (`atan2(0, 0) = 0` when the zeros are exact) and `gamma` takes the rest: no case is selected, no branch is needed. `beta` is in `[0, pi]`.
+/// The angles `[alpha, beta, gamma]` of the rotation matrix `r` (row-major) for `R = Rz(alpha)*Ry(beta)*Rz(gamma)`, as `AngleExtraction::angles` computes them: `beta` and `alpha` by the textbook formulas, `gamma` from `Rz(alpha)^T R`, so that `matrix(angles(r))` is `r` to rounding for every rotation. At gimbal lock (`r33 = 1`, `r33 = -1`) `alpha` comes from the vanishing column (exact zeros give `atan2(±0, ±0)`: 0, or ±pi by the signs of the zeros, as in the library) and `gamma` takes the rest: no case is selected, no branch is needed. `beta` is in `[0, pi]`.
 ///
 /// ```text
 /// beta = atan2(sqrt(r31^2 + r32^2), r33)
