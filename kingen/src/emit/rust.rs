@@ -590,8 +590,14 @@ fn function_doc(k: &Kernel, sincos_calls: usize, count: &OpCount) -> String {
     if count.trig > 0 {
         cost.push(format!("{} other trig", count.trig));
     }
+    if count.sqrts > 0 {
+        cost.push(format!("{} sqrt", count.sqrts));
+    }
+    if count.atan2s > 0 {
+        cost.push(format!("{} atan2", count.atan2s));
+    }
     if count.other > 0 {
-        cost.push(format!("{} sqrt/atan2/abs", count.other));
+        cost.push(format!("{} abs/min/max/compare", count.other));
     }
     doc.push_str(&format!("\nCost: {}; straight-line code.", cost.join(", ")));
     doc

@@ -18,7 +18,11 @@ pub struct OpCount {
     pub negs: usize,
     /// Calls of `sin`, `cos` or a combined `sin_cos`.
     pub trig: usize,
-    /// Square roots, `atan2`, `abs`, `max`, `min`, `ge`.
+    /// Square roots.
+    pub sqrts: usize,
+    /// Calls of `atan2`.
+    pub atan2s: usize,
+    /// `abs`, `max`, `min` and the comparison `ge`: selections, no rounding.
     pub other: usize,
 }
 
@@ -72,7 +76,9 @@ fn count(e: &Expr, c: &mut OpCount, in_sum: bool) {
         Expr::Call(f, args) => {
             match f {
                 Func::Cos | Func::Sin => c.trig += 1,
-                _ => c.other += 1,
+                Func::Sqrt => c.sqrts += 1,
+                Func::Atan2 => c.atan2s += 1,
+                Func::Abs | Func::Max | Func::Min | Func::Ge => c.other += 1,
             }
             args.iter().for_each(|a| count(a, c, false));
         }
@@ -88,6 +94,8 @@ impl Add for OpCount {
             divs: self.divs + o.divs,
             negs: self.negs + o.negs,
             trig: self.trig + o.trig,
+            sqrts: self.sqrts + o.sqrts,
+            atan2s: self.atan2s + o.atan2s,
             other: self.other + o.other,
         }
     }
@@ -102,8 +110,8 @@ impl fmt::Display for OpCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} mul, {} add, {} div, {} neg, {} trig, {} other",
-            self.muls, self.adds, self.divs, self.negs, self.trig, self.other
+            "{} mul, {} add, {} div, {} neg, {} trig, {} sqrt, {} atan2, {} other",
+            self.muls, self.adds, self.divs, self.negs, self.trig, self.sqrts, self.atan2s, self.other
         )
     }
 }

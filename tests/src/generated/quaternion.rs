@@ -73,7 +73,7 @@ pub fn matrix(q: &[f64; 4]) -> [[f64; 3]; 3] {
 /// qy = (r23 + r32)/(4*qz)
 /// ```
 ///
-/// Cost: 0 sincos, 25 mul, 39 add, 2 div, 6 neg, 15 sqrt/atan2/abs; straight-line code.
+/// Cost: 0 sincos, 25 mul, 39 add, 2 div, 6 neg, 1 sqrt, 14 abs/min/max/compare; straight-line code.
 #[inline]
 #[must_use]
 pub fn quaternion(r: &[[f64; 3]; 3]) -> [f64; 4] {

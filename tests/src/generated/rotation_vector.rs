@@ -19,7 +19,7 @@
 /// r33 = kz^2*(1 - cos(theta)) + cos(theta)
 /// ```
 ///
-/// Cost: 1 sincos, 18 mul, 13 add, 3 div, 1 neg, 2 sqrt/atan2/abs; straight-line code.
+/// Cost: 1 sincos, 18 mul, 13 add, 3 div, 1 neg, 1 sqrt, 1 abs/min/max/compare; straight-line code.
 #[inline]
 #[must_use]
 pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
@@ -90,7 +90,7 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
 /// rz = theta*kz
 /// ```
 ///
-/// Cost: 1 sincos, 36 mul, 46 add, 5 div, 5 neg, 13 sqrt/atan2/abs; straight-line code.
+/// Cost: 1 sincos, 36 mul, 46 add, 5 div, 5 neg, 2 sqrt, 2 atan2, 9 abs/min/max/compare; straight-line code.
 #[inline]
 #[must_use]
 pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {

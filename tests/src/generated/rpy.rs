@@ -41,7 +41,7 @@ pub fn matrix(angles: &[f64; 3]) -> [[f64; 3]; 3] {
 /// gamma = atan2(r13*sin(alpha) - r23*cos(alpha), r22*cos(alpha) - r12*sin(alpha))
 /// ```
 ///
-/// Cost: 1 sincos, 6 mul, 3 add, 1 neg, 4 sqrt/atan2/abs; straight-line code.
+/// Cost: 1 sincos, 6 mul, 3 add, 1 neg, 1 sqrt, 3 atan2; straight-line code.
 #[inline]
 #[must_use]
 pub fn angles(r: &[[f64; 3]; 3]) -> [f64; 3] {
