@@ -398,9 +398,6 @@ pub fn eval_numeric(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, qd
     if q.len() != r.dof() {
         return Err(format!("--q: {} has {} joints, but {} values were given", r.name, r.dof(), q.len()));
     }
-    if r.chain.is_some() {
-        return Err(format!("--numeric: {} is a general chain; the numeric path reads DH tables only", r.name));
-    }
     let values = set.map(assignments).transpose()?.unwrap_or_default();
     let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
     let t = crate::numeric::fk(&num, &q);

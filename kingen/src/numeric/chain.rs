@@ -1,9 +1,10 @@
-//! The kinematic chain: DH link transforms, the frames of every link, and where each joint's axis lies.
+//! The kinematic chain: DH link transforms or a general chain's elementary motions, the frames of every link,
+//! and where each joint's axis lies.
 
 use nalgebra::{Matrix4, Vector3};
 
-use super::model::NumRobot;
-use crate::robot::{Convention, JointKind};
+use super::model::{NumElementary, NumRobot};
+use crate::robot::{Axis, Convention, JointKind, Motion};
 
 fn rot_x(angle: f64) -> Matrix4<f64> {
     Matrix4::new_rotation(Vector3::x() * angle)
@@ -21,15 +22,46 @@ fn trans_z(distance: f64) -> Matrix4<f64> {
     Matrix4::new_translation(&Vector3::new(0.0, 0.0, distance))
 }
 
+fn unit(axis: Axis) -> Vector3<f64> {
+    Vector3::ith(axis.index(), 1.0)
+}
+
+/// The transform of one elementary motion of a chain at joint values `q`.
+fn elementary_transform(e: &NumElementary, q: &[f64]) -> Matrix4<f64> {
+    let amount = e.amount_at(q);
+    match e.motion {
+        Motion::Rotation => Matrix4::new_rotation(unit(e.axis) * amount),
+        Motion::Translation => Matrix4::new_translation(&(unit(e.axis) * amount)),
+    }
+}
+
 /// The transform `A_{i+1}` of row `i` (0-based index into `robot.joints`) at joint value `qi`.
 ///
 /// Standard: `Rotz(theta) Transz(d) Transx(a) Rotx(alpha)`; modified: `Transx(a) Rotx(alpha) Transz(d)
-/// Rotz(theta)`. A revolute joint uses `theta = qi + offset`, a prismatic one `d = qi + offset`.
+/// Rotz(theta)`. A revolute joint uses `theta = qi + offset`, a prismatic one `d = qi + offset`. For a chain,
+/// the product of its motions after joint `i-1`'s (after `base` for the first joint) up to and including joint
+/// `i`'s, so that frame `i` of [`fk_all`] is still `base * A_1 * .. * A_{i+1}`.
 ///
 /// # Panics
-/// If `i` is not a row of the table.
+/// If `i` is not a joint of the robot.
 #[must_use]
 pub fn link_transform(robot: &NumRobot, i: usize, qi: f64) -> Matrix4<f64> {
+    if let Some(chain) = &robot.chain {
+        let start = match i {
+            0 => 0,
+            _ => chain.iter().position(|e| e.joint == Some(i - 1)).expect("a joint of the chain") + 1,
+        };
+        let mut q = vec![0.0; robot.dof()];
+        q[i] = qi;
+        let mut out = Matrix4::identity();
+        for e in &chain[start..] {
+            out *= elementary_transform(e, &q);
+            if e.joint == Some(i) {
+                return out;
+            }
+        }
+        panic!("joint {i} is not a joint of the chain");
+    }
     let joint = &robot.joints[i];
     let (theta, d) = match joint.kind {
         JointKind::Revolute => (qi + joint.offset, joint.d),
@@ -41,7 +73,8 @@ pub fn link_transform(robot: &NumRobot, i: usize, qi: f64) -> Matrix4<f64> {
     }
 }
 
-/// The world pose of every link frame: entry `k` is `base * A_1 * .. * A_{k+1}` (frames 1..n, no tool).
+/// The world pose of every link frame: entry `k` is `base * A_1 * .. * A_{k+1}` (frames 1..n, no tool). For a
+/// chain, the pose right after joint `k+1`'s motion.
 ///
 /// # Panics
 /// If `q` does not have one value per joint.
@@ -49,6 +82,16 @@ pub fn link_transform(robot: &NumRobot, i: usize, qi: f64) -> Matrix4<f64> {
 pub fn fk_all(robot: &NumRobot, q: &[f64]) -> Vec<Matrix4<f64>> {
     assert_eq!(q.len(), robot.dof(), "one joint value per joint");
     let mut pose = robot.base;
+    if let Some(chain) = &robot.chain {
+        let mut frames = Vec::with_capacity(q.len());
+        for e in chain {
+            pose *= elementary_transform(e, q);
+            if e.joint.is_some() {
+                frames.push(pose);
+            }
+        }
+        return frames;
+    }
     q.iter()
         .enumerate()
         .map(|(i, &qi)| {
@@ -58,12 +101,18 @@ pub fn fk_all(robot: &NumRobot, q: &[f64]) -> Vec<Matrix4<f64>> {
         .collect()
 }
 
-/// The world pose of the tool: `base * A_1 * .. * A_n * tool`.
+/// The world pose of the tool: `base * A_1 * .. * A_n * tool`; for a chain `base * E_1 * .. * E_m * tool`, the
+/// fixed motions after the last joint included.
 ///
 /// # Panics
 /// If `q` does not have one value per joint.
 #[must_use]
 pub fn fk(robot: &NumRobot, q: &[f64]) -> Matrix4<f64> {
+    if let Some(chain) = &robot.chain {
+        assert_eq!(q.len(), robot.dof(), "one joint value per joint");
+        let flange = chain.iter().fold(robot.base, |pose, e| pose * elementary_transform(e, q));
+        return flange * robot.tool;
+    }
     let flange = fk_all(robot, q).last().copied().unwrap_or(robot.base);
     flange * robot.tool
 }
@@ -71,28 +120,47 @@ pub fn fk(robot: &NumRobot, q: &[f64]) -> Matrix4<f64> {
 /// Where a joint moves, in world coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointAxis {
-    /// Unit direction of the joint's z axis.
+    /// Unit direction the joint turns about or slides along: a DH frame's z axis, or a chain motion's axis.
     pub z: Vector3<f64>,
-    /// A point on the axis: the origin of the frame whose z axis it is.
+    /// A point on the axis: the origin of the frame whose axis it is.
     pub origin: Vector3<f64>,
+}
+
+fn axis_of(frame: &Matrix4<f64>, axis: Axis) -> JointAxis {
+    JointAxis {
+        z: frame.fixed_view::<3, 1>(0, axis.index()).into_owned(),
+        origin: frame.fixed_view::<3, 1>(0, 3).into_owned(),
+    }
 }
 
 /// The axis of every joint, given the link frames from [`fk_all`].
 ///
 /// Standard DH moves joint `i` about the z axis of frame `i-1` (frame 0 being `base`); modified DH about the
-/// z axis of frame `i`. This is the only place the numeric path cares about the convention besides
-/// [`link_transform`].
+/// z axis of frame `i`. A chain moves joint `i` about (or along) its motion's axis of the frame reached just
+/// before that motion: frame `i-1` (or `base`) times the fixed motions in between, which needs no joint value.
+/// This is the only place the numeric path cares about the geometry's form besides [`link_transform`].
 #[must_use]
 pub fn joint_axes(robot: &NumRobot, frames: &[Matrix4<f64>]) -> Vec<JointAxis> {
-    let axis_of = |frame: &Matrix4<f64>| JointAxis {
-        z: frame.fixed_view::<3, 1>(0, 2).into_owned(),
-        origin: frame.fixed_view::<3, 1>(0, 3).into_owned(),
-    };
+    if let Some(chain) = &robot.chain {
+        let mut before = robot.base;
+        let mut axes = Vec::with_capacity(frames.len());
+        for e in chain {
+            match e.joint {
+                Some(i) if i >= frames.len() => break,
+                Some(i) => {
+                    axes.push(axis_of(&before, e.axis));
+                    before = frames[i];
+                }
+                None => before *= elementary_transform(e, &[]),
+            }
+        }
+        return axes;
+    }
     (0..frames.len())
         .map(|k| match robot.convention {
-            Convention::Standard if k == 0 => axis_of(&robot.base),
-            Convention::Standard => axis_of(&frames[k - 1]),
-            Convention::Modified => axis_of(&frames[k]),
+            Convention::Standard if k == 0 => axis_of(&robot.base, Axis::Z),
+            Convention::Standard => axis_of(&frames[k - 1], Axis::Z),
+            Convention::Modified => axis_of(&frames[k], Axis::Z),
         })
         .collect()
 }

@@ -3,8 +3,9 @@
 //!
 //! Nothing here is clever on purpose. Every symbolic closed form is checked against these functions and every
 //! generated kernel is benchmarked against them, so they favour being obviously right over being fast:
-//! everything is computed in world coordinates from the frames of [`fk_all`], which also makes the code
-//! indifferent to the DH convention.
+//! everything is computed in world coordinates from the frames of [`fk_all`] and the axes of [`joint_axes`],
+//! which also makes the code indifferent to the DH convention, and to whether the arm is a DH table at all or
+//! a general chain of elementary motions ([`NumRobot::from_chain`]).
 
 mod chain;
 mod dynamics;
@@ -19,5 +20,5 @@ pub use chain::{fk, fk_all, joint_axes, link_transform, JointAxis};
 pub use dynamics::{coriolis_torques, gravity_torques, mass_matrix, rnea};
 pub use ik::{dls_ik, DlsOptions, DlsResult};
 pub use jacobian::{jacobian, manipulability_det, JacobianFrame};
-pub use model::{NumJoint, NumRobot};
+pub use model::{NumElementary, NumJoint, NumRobot};
 pub use rotation::{angles_from_rotation, rotation_entries, rotation_from_angles, rotation_vector, unit_axis};

@@ -2,11 +2,14 @@
 
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
-use crate::robot::{Convention, JointKind};
+use crate::robot::{Axis, Convention, JointKind, Motion};
 
 /// One row of a numeric DH table plus the inertial data of the link it moves.
 ///
 /// The link of joint `i` carries frame `i`, the frame after `A_i`; `com` and `inertia` are given in it.
+/// For a robot given as a [`NumRobot::chain`] the row only records the joint's kind, its offset and the inertial
+/// data of its link (whose frame is then the one right after the joint's motion); `a`, `alpha`, `d` and `theta`
+/// are zero and unused.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NumJoint {
     /// Revolute or prismatic.
@@ -29,13 +32,42 @@ pub struct NumJoint {
     pub inertia: Matrix3<f64>,
 }
 
+/// One elementary motion of a numeric general chain: `Rz(0.3)`, or joint `i`'s `Ry(q_i + offset)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NumElementary {
+    /// Rotation or translation.
+    pub motion: Motion,
+    /// About or along which axis of the frame reached so far.
+    pub axis: Axis,
+    /// The joint (0-based index into `q`) whose variable this motion carries, if any.
+    pub joint: Option<usize>,
+    /// The angle or length of a fixed motion; for a joint motion the constant added to `q_i`.
+    pub amount: f64,
+}
+
+impl NumElementary {
+    /// The amount at joint values `q`: `amount`, or `q_i + amount` for joint `i`'s motion.
+    ///
+    /// # Panics
+    /// If the motion carries a joint that `q` has no value for.
+    #[must_use]
+    pub fn amount_at(&self, q: &[f64]) -> f64 {
+        self.joint.map_or(self.amount, |i| q[i] + self.amount)
+    }
+}
+
 /// A serial arm with numeric parameters.
+///
+/// Its geometry is either the DH table `joints` in `convention`, or, when `chain` is given, that product of
+/// elementary motions (see [`NumRobot::from_chain`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct NumRobot {
-    /// The convention of the table.
+    /// The convention of the table (unused by a chain).
     pub convention: Convention,
-    /// The rows, base to tip.
+    /// The rows, base to tip; for a chain one per joint motion, holding its kind, offset and inertial data.
     pub joints: Vec<NumJoint>,
+    /// A general chain of elementary motions in place of the DH geometry of `joints`.
+    pub chain: Option<Vec<NumElementary>>,
     /// Gravity, in the coordinates `base` maps into (the world coordinates of [`fk`](super::fk)),
     /// e.g. `[0, 0, -9.81]`.
     pub gravity: Vector3<f64>,
@@ -50,5 +82,42 @@ impl NumRobot {
     #[must_use]
     pub fn dof(&self) -> usize {
         self.joints.len()
+    }
+
+    /// The arm whose geometry is `chain`, with one [`NumJoint`] per joint motion derived from it (kind and
+    /// offset; massless links, so the dynamics of a chain is zero until inertial data is put in `joints`).
+    ///
+    /// # Panics
+    /// If the joint motions do not carry joints `0, 1, .., n-1` in this order, each once.
+    #[must_use]
+    pub fn from_chain(
+        chain: Vec<NumElementary>,
+        gravity: Vector3<f64>,
+        base: Matrix4<f64>,
+        tool: Matrix4<f64>,
+    ) -> NumRobot {
+        let joints: Vec<NumJoint> = chain
+            .iter()
+            .filter_map(|e| e.joint.map(|i| (i, e)))
+            .enumerate()
+            .map(|(k, (i, e))| {
+                assert_eq!(i, k, "the joint motions of a chain carry joints 0, 1, .. in order");
+                NumJoint {
+                    kind: match e.motion {
+                        Motion::Rotation => JointKind::Revolute,
+                        Motion::Translation => JointKind::Prismatic,
+                    },
+                    a: 0.0,
+                    alpha: 0.0,
+                    d: 0.0,
+                    theta: 0.0,
+                    offset: e.amount,
+                    mass: 0.0,
+                    com: Vector3::zeros(),
+                    inertia: Matrix3::zeros(),
+                }
+            })
+            .collect();
+        NumRobot { convention: Convention::Standard, joints, chain: Some(chain), gravity, base, tool }
     }
 }

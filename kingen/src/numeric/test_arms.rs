@@ -63,6 +63,7 @@ impl Planar2r {
         NumRobot {
             convention,
             joints: vec![joint(0), joint(1)],
+            chain: None,
             gravity: Vector3::new(0.0, -self.g, 0.0),
             base: Matrix4::identity(),
             tool,
@@ -115,6 +116,7 @@ pub fn random_arm(rng: &mut ChaCha8Rng, convention: Convention, kinds: &[JointKi
     NumRobot {
         convention,
         joints,
+        chain: None,
         gravity: random_vector(rng, 1.0).normalize() * 9.81,
         base: random_pose(rng),
         tool: random_pose(rng),

@@ -1,7 +1,7 @@
 //! Binding a robot's symbolic parameters to numbers: the bridge from the symbolic model to the numeric path.
 
 use super::Robot;
-use crate::numeric::{NumJoint, NumRobot};
+use crate::numeric::{NumElementary, NumJoint, NumRobot};
 use crate::sym::{Expr, Name};
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use std::collections::BTreeSet;
@@ -47,12 +47,42 @@ impl Robot {
     }
 
     /// The numeric robot with every parameter given a value by `values`; missing inertial data is zero.
-    /// DH tables only: a robot given as a `chain` has no rows, so its numeric robot has no joints.
+    /// A robot given as a `chain` gets a numeric chain ([`NumRobot::from_chain`]): each joint motion's
+    /// `q_i + constant` becomes the joint and the constant (whatever `values` says of `q_i`), its links
+    /// massless.
     ///
     /// # Errors
     /// The first symbol without a value.
     pub fn numeric(&self, values: &dyn Fn(Name) -> Option<f64>) -> Result<NumRobot, Name> {
         let ev = |e: &Expr| e.eval(values, &[]);
+        let matrix = |m: &Option<[[Expr; 4]; 4]>| -> Result<Matrix4<f64>, Name> {
+            let Some(m) = m else { return Ok(Matrix4::identity()) };
+            let mut out = Matrix4::zeros();
+            for i in 0..4 {
+                for k in 0..4 {
+                    out[(i, k)] = ev(&m[i][k])?;
+                }
+            }
+            Ok(out)
+        };
+        let gravity = || -> Result<Vector3<f64>, Name> {
+            let g: Vec<f64> = self.gravity.iter().map(ev).collect::<Result<_, _>>()?;
+            Ok(Vector3::new(g[0], g[1], g[2]))
+        };
+        if let Some(chain) = &self.chain {
+            let motions = chain
+                .iter()
+                .map(|e| {
+                    let joint = e.joint();
+                    // the chain's rules make a joint's amount `q_i + constant`: the constant is its value at q_i = 0
+                    let q = joint.map(Name::joint);
+                    let amount = e.amount.eval(&|n| if Some(n) == q { Some(0.0) } else { values(n) }, &[])?;
+                    Ok(NumElementary { motion: e.motion, axis: e.axis, joint: joint.map(|i| i - 1), amount })
+                })
+                .collect::<Result<Vec<_>, Name>>()?;
+            let (gravity, base, tool) = (gravity()?, matrix(&self.base)?, matrix(&self.tool)?);
+            return Ok(NumRobot::from_chain(motions, gravity, base, tool));
+        }
         let mut joints = Vec::with_capacity(self.dof());
         for j in &self.joints {
             let (mass, com, inertia) = match &j.inertial {
@@ -77,21 +107,11 @@ impl Robot {
                 inertia,
             });
         }
-        let matrix = |m: &Option<[[Expr; 4]; 4]>| -> Result<Matrix4<f64>, Name> {
-            let Some(m) = m else { return Ok(Matrix4::identity()) };
-            let mut out = Matrix4::zeros();
-            for i in 0..4 {
-                for k in 0..4 {
-                    out[(i, k)] = ev(&m[i][k])?;
-                }
-            }
-            Ok(out)
-        };
-        let g: Vec<f64> = self.gravity.iter().map(ev).collect::<Result<_, _>>()?;
         Ok(NumRobot {
             convention: self.convention,
             joints,
-            gravity: Vector3::new(g[0], g[1], g[2]),
+            chain: None,
+            gravity: gravity()?,
             base: matrix(&self.base)?,
             tool: matrix(&self.tool)?,
         })
