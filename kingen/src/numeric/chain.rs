@@ -173,7 +173,9 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::numeric::test_arms::{planar_2r, planar_2r_modified, random_arm, random_q, ALL_REVOLUTE};
+    use crate::numeric::test_arms::{
+        as_chain, planar_2r, planar_2r_modified, random_arm, random_chain, random_q, ALL_REVOLUTE, ONE_PRISMATIC,
+    };
 
     #[test]
     fn planar_2r_position_is_the_textbook_one() {
@@ -248,5 +250,82 @@ mod tests {
             }
             assert_relative_eq!(fk(&robot, &q), pose * robot.tool, epsilon = 1e-12);
         }
+    }
+
+    #[test]
+    fn a_dh_table_written_as_a_chain_has_the_same_pose_and_axes() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for convention in [Convention::Standard, Convention::Modified] {
+            for kinds in [&ALL_REVOLUTE, &ONE_PRISMATIC] {
+                let dh = random_arm(&mut rng, convention, kinds);
+                let chain = as_chain(&dh);
+                assert_eq!(chain.dof(), 6);
+                assert!(chain.joints.iter().zip(&dh.joints).all(|(c, d)| c.kind == d.kind));
+                for _ in 0..5 {
+                    let q = random_q(&mut rng, 6);
+                    assert_relative_eq!(fk(&chain, &q), fk(&dh, &q), epsilon = 1e-12);
+                    let (frames, dh_frames) = (fk_all(&chain, &q), fk_all(&dh, &q));
+                    for ((a, b), row) in frames.iter().zip(&dh_frames).zip(&dh.joints) {
+                        // the joint motion ends a modified revolute row, so that link frame agrees too
+                        if convention == Convention::Modified && row.kind == JointKind::Revolute {
+                            assert_relative_eq!(*a, *b, epsilon = 1e-12);
+                        }
+                    }
+                    for (a, b) in joint_axes(&chain, &frames).iter().zip(joint_axes(&dh, &dh_frames)) {
+                        assert_relative_eq!(a.z, b.z, epsilon = 1e-12);
+                        // a prismatic axis' point may be anywhere on it; a revolute one is the frame's origin
+                        assert_relative_eq!((a.origin - b.origin).cross(&a.z).norm(), 0.0, epsilon = 1e-12);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_chain_is_base_times_links_times_fixed_motions_times_tool() {
+        let mut rng = ChaCha8Rng::seed_from_u64(6);
+        for kinds in [&ALL_REVOLUTE, &ONE_PRISMATIC] {
+            let robot = random_chain(&mut rng, kinds);
+            let chain = robot.chain.clone().unwrap();
+            let q = random_q(&mut rng, 6);
+            let frames = fk_all(&robot, &q);
+            let mut pose = robot.base;
+            for (i, frame) in frames.iter().enumerate() {
+                pose *= link_transform(&robot, i, q[i]);
+                assert_relative_eq!(*frame, pose, epsilon = 1e-12);
+            }
+            let last = chain.iter().rposition(|e| e.joint.is_some()).unwrap();
+            let after: Matrix4<f64> = chain[last + 1..].iter().map(|e| elementary_transform(e, &q)).product();
+            assert_relative_eq!(fk(&robot, &q), pose * after * robot.tool, epsilon = 1e-12);
+        }
+    }
+
+    #[test]
+    fn a_chain_joint_moves_about_its_own_axis() {
+        // Tx(0.5) Ry(q1) Tz(0.2) Tx(q2): joint 1 turns about the base's y through (0.5, 0, 0); joint 2 slides
+        // along x turned by q1 about y.
+        use crate::robot::{Axis, Motion};
+        let e = |motion, axis, joint, amount| NumElementary { motion, axis, joint, amount };
+        let chain = vec![
+            e(Motion::Translation, Axis::X, None, 0.5),
+            e(Motion::Rotation, Axis::Y, Some(0), 0.1),
+            e(Motion::Translation, Axis::Z, None, 0.2),
+            e(Motion::Translation, Axis::X, Some(1), -0.3),
+        ];
+        let robot = NumRobot::from_chain(chain, Vector3::zeros(), Matrix4::identity(), Matrix4::identity());
+        assert_eq!(
+            robot.joints.iter().map(|j| j.kind).collect::<Vec<_>>(),
+            [JointKind::Revolute, JointKind::Prismatic]
+        );
+        let q = [0.4, 0.7];
+        let axes = joint_axes(&robot, &fk_all(&robot, &q));
+        assert_relative_eq!(axes[0].z, Vector3::y(), epsilon = 1e-15);
+        assert_relative_eq!(axes[0].origin, Vector3::new(0.5, 0.0, 0.0), epsilon = 1e-15);
+        let turned = 0.5_f64;
+        assert_relative_eq!(axes[1].z, Vector3::new(turned.cos(), 0.0, -turned.sin()), epsilon = 1e-15);
+        let p = fk(&robot, &q).fixed_view::<3, 1>(0, 3).into_owned();
+        let expected =
+            Vector3::new(0.5, 0.0, 0.0) + 0.2 * Vector3::new(turned.sin(), 0.0, turned.cos()) + 0.4 * axes[1].z;
+        assert_relative_eq!(p, expected, epsilon = 1e-15);
     }
 }

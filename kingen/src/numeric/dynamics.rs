@@ -198,7 +198,9 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::numeric::test_arms::{random_arm, random_q, Planar2r, ALL_REVOLUTE, ONE_PRISMATIC};
+    use crate::numeric::test_arms::{
+        as_chain, random_arm, random_chain, random_q, Planar2r, ALL_REVOLUTE, ONE_PRISMATIC,
+    };
     use crate::robot::Convention;
 
     fn random_arms(seed: u64) -> Vec<NumRobot> {
@@ -350,5 +352,25 @@ mod tests {
             });
             assert_relative_eq!(gravity_torques(&robot, &q), gradient, epsilon = 1e-7);
         }
+    }
+
+    #[test]
+    fn a_chain_with_the_same_links_has_the_same_dynamics() {
+        let mut rng = ChaCha8Rng::seed_from_u64(23);
+        for dh in random_arms(24) {
+            let chain = as_chain(&dh);
+            let (q, qd, qdd) = (random_q(&mut rng, 6), random_q(&mut rng, 6), random_q(&mut rng, 6));
+            assert_relative_eq!(rnea(&chain, &q, &qd, &qdd), rnea(&dh, &q, &qd, &qdd), epsilon = 1e-10);
+            assert_relative_eq!(mass_matrix(&chain, &q), mass_matrix(&dh, &q), epsilon = 1e-10);
+        }
+    }
+
+    #[test]
+    fn a_chain_without_inertial_data_has_massless_links() {
+        let mut rng = ChaCha8Rng::seed_from_u64(25);
+        let robot = random_chain(&mut rng, &ONE_PRISMATIC);
+        let (q, qd) = (random_q(&mut rng, 6), random_q(&mut rng, 6));
+        assert_eq!(rnea(&robot, &q, &qd, &qd), DVector::zeros(6));
+        assert_eq!(mass_matrix(&robot, &q), DMatrix::zeros(6, 6));
     }
 }

@@ -100,7 +100,7 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::numeric::test_arms::{random_arm, random_q, ALL_REVOLUTE, ONE_PRISMATIC};
+    use crate::numeric::test_arms::{random_arm, random_chain, random_q, ALL_REVOLUTE, ONE_PRISMATIC};
     use crate::robot::Convention;
 
     #[test]
@@ -164,5 +164,21 @@ mod tests {
             rotated_origin - Vector3::new(0.1, 0.2, 0.3),
             epsilon = 1e-12
         );
+    }
+
+    #[test]
+    fn converges_on_a_chain() {
+        let mut rng = ChaCha8Rng::seed_from_u64(32);
+        for kinds in [&ALL_REVOLUTE, &ONE_PRISMATIC] {
+            let robot = random_chain(&mut rng, kinds);
+            for _ in 0..3 {
+                let q = random_q(&mut rng, 6);
+                let target = fk(&robot, &q);
+                let seed: Vec<f64> = q.iter().map(|qi| qi + rng.gen_range(-0.1..0.1)).collect();
+                let result = dls_ik(&robot, &target, &seed, &DlsOptions::default());
+                assert!(result.converged, "{result:?}");
+                assert!((fk(&robot, &result.q) - target).abs().max() < 1e-9);
+            }
+        }
     }
 }

@@ -75,7 +75,9 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::*;
-    use crate::numeric::test_arms::{planar_2r, planar_2r_modified, random_arm, random_q, ALL_REVOLUTE, ONE_PRISMATIC};
+    use crate::numeric::test_arms::{
+        as_chain, planar_2r, planar_2r_modified, random_arm, random_chain, random_q, ALL_REVOLUTE, ONE_PRISMATIC,
+    };
     use crate::robot::Convention;
 
     /// The Jacobian by central differences of `fk`: position directly, angular velocity from the skew part
@@ -170,5 +172,30 @@ mod tests {
         // Planar 2R with q2 = 0: the 2x2 block loses rank.
         let jac = jacobian(&planar_2r(0.7, 0.4), &[0.5, 0.0], JacobianFrame::Base);
         assert_relative_eq!(jac.fixed_view::<2, 2>(0, 0).determinant(), 0.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn a_chain_matches_finite_differences_and_its_dh_table() {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        for kinds in [&ALL_REVOLUTE, &ONE_PRISMATIC, &[JointKind::Prismatic, JointKind::Revolute][..]] {
+            for _ in 0..3 {
+                let robot = random_chain(&mut rng, kinds);
+                let q = random_q(&mut rng, kinds.len());
+                assert_relative_eq!(
+                    jacobian(&robot, &q, JacobianFrame::Base),
+                    numeric_jacobian(&robot, &q),
+                    epsilon = 1e-7
+                );
+            }
+        }
+        for convention in [Convention::Standard, Convention::Modified] {
+            let dh = random_arm(&mut rng, convention, &ONE_PRISMATIC);
+            let chain = as_chain(&dh);
+            let q = random_q(&mut rng, 6);
+            for frame in [JacobianFrame::Base, JacobianFrame::Tool] {
+                assert_relative_eq!(jacobian(&chain, &q, frame), jacobian(&dh, &q, frame), epsilon = 1e-12);
+            }
+            assert_relative_eq!(manipulability_det(&chain, &q), manipulability_det(&dh, &q), epsilon = 1e-12);
+        }
     }
 }

@@ -4,7 +4,7 @@ use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use super::model::{NumJoint, NumRobot};
+use super::model::{NumElementary, NumJoint, NumRobot};
 use crate::robot::{Convention, JointKind};
 
 /// Six revolute joints.
@@ -126,4 +126,81 @@ pub fn random_arm(rng: &mut ChaCha8Rng, convention: Convention, kinds: &[JointKi
 /// Random joint values in a range sensible for both revolute and prismatic joints.
 pub fn random_q(rng: &mut ChaCha8Rng, n: usize) -> Vec<f64> {
     (0..n).map(|_| rng.gen_range(-1.5..1.5)).collect()
+}
+
+/// The DH table of `robot` written as a general chain (`Rz(q+offset) Tz(d) Tx(a) Rx(alpha)` per standard row,
+/// `Tx(a) Rx(alpha) Tz(d) Rz(q+offset)` per modified one; a prismatic row slides in `Tz` instead), with the same
+/// base, tool, gravity and inertial data, the latter moved from each DH link frame into the chain's link frame
+/// (the frame right after the joint's motion).
+pub fn as_chain(robot: &NumRobot) -> NumRobot {
+    use crate::robot::{Axis, Motion};
+    let fixed = |motion, axis, amount| NumElementary { motion, axis, joint: None, amount };
+    let mut chain = Vec::new();
+    // per row: the DH link frame in the chain's link frame
+    let mut link_frames = Vec::new();
+    for (i, j) in robot.joints.iter().enumerate() {
+        let (turn, slide) = match j.kind {
+            JointKind::Revolute => (
+                NumElementary { motion: Motion::Rotation, axis: Axis::Z, joint: Some(i), amount: j.offset },
+                fixed(Motion::Translation, Axis::Z, j.d),
+            ),
+            JointKind::Prismatic => (
+                fixed(Motion::Rotation, Axis::Z, j.theta),
+                NumElementary { motion: Motion::Translation, axis: Axis::Z, joint: Some(i), amount: j.offset },
+            ),
+        };
+        let (a, alpha) = (fixed(Motion::Translation, Axis::X, j.a), fixed(Motion::Rotation, Axis::X, j.alpha));
+        let row = match robot.convention {
+            Convention::Standard => [turn, slide, a, alpha],
+            Convention::Modified => [a, alpha, slide, turn],
+        };
+        let after = row.iter().position(|e| e.joint.is_some()).unwrap() + 1;
+        link_frames.push(NumRobot::from_chain(
+            row[after..].to_vec(),
+            Vector3::zeros(),
+            Matrix4::identity(),
+            Matrix4::identity(),
+        ));
+        chain.extend(row);
+    }
+    let mut out = NumRobot::from_chain(chain, robot.gravity, robot.base, robot.tool);
+    for ((to, from), frame) in out.joints.iter_mut().zip(&robot.joints).zip(&link_frames) {
+        let f = super::fk(frame, &[]);
+        let r: Matrix3<f64> = f.fixed_view::<3, 3>(0, 0).into_owned();
+        to.mass = from.mass;
+        to.com = r * from.com + f.fixed_view::<3, 1>(0, 3);
+        to.inertia = r * from.inertia * r.transpose();
+    }
+    out
+}
+
+/// A chain of `kinds.len()` joints, each about or along a random axis, with up to three random fixed motions
+/// before each joint and after the last, and a random base and tool.
+pub fn random_chain(rng: &mut ChaCha8Rng, kinds: &[JointKind]) -> NumRobot {
+    use crate::robot::{Axis, Motion};
+    let motion = |rng: &mut ChaCha8Rng, joint: Option<(usize, JointKind)>| {
+        let axis = Axis::ALL[rng.gen_range(0..3)];
+        let kind = joint.map(|(_, k)| k);
+        let rotation = match kind {
+            Some(k) => k == JointKind::Revolute,
+            None => rng.gen_bool(0.5),
+        };
+        let (motion, amount) = if rotation {
+            (Motion::Rotation, rng.gen_range(-3.1..3.1))
+        } else {
+            (Motion::Translation, rng.gen_range(-0.5..0.5))
+        };
+        NumElementary { motion, axis, joint: joint.map(|(i, _)| i), amount }
+    };
+    let mut chain = Vec::new();
+    for (i, &kind) in kinds.iter().enumerate() {
+        for _ in 0..rng.gen_range(0..=3) {
+            chain.push(motion(rng, None));
+        }
+        chain.push(motion(rng, Some((i, kind))));
+    }
+    for _ in 0..rng.gen_range(0..=3) {
+        chain.push(motion(rng, None));
+    }
+    NumRobot::from_chain(chain, random_vector(rng, 1.0).normalize() * 9.81, random_pose(rng), random_pose(rng))
 }
