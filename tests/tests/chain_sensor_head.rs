@@ -191,6 +191,15 @@ fn the_commands_work_on_chain_files() {
             assert!((v - m[(i, j)]).abs() < 1e-12, "fk[{i}][{j}] = {v}, numeric {}", m[(i, j)]);
         }
     }
+    // the numeric reference path reads the chain too (`eval --numeric`)
+    let numeric: serde_json::Value =
+        serde_json::from_str(&kingen::cli::eval_numeric(&path, "0.4,-0.7", Some(set), None, None).unwrap()).unwrap();
+    for i in 0..4 {
+        for j in 0..4 {
+            let v = numeric["fk"][i][j].as_f64().unwrap();
+            assert!((v - m[(i, j)]).abs() < 1e-12, "--numeric fk[{i}][{j}] = {v}, hand-written chain {}", m[(i, j)]);
+        }
+    }
 }
 
 #[test]
