@@ -20,7 +20,8 @@ use std::sync::OnceLock;
 const SAMPLES: usize = 1000;
 
 /// The standard-DH PUMA 560 (`Rz(theta) Tz(d) Tx(a) Rx(alpha)` per row) as one chain.
-const PUMA_CHAIN: &str = "Rz(q1) Rx(-pi/2)  Rz(q2) Tz(d2) Tx(a2)  Rz(q3) Tx(a3) Rx(pi/2)  Rz(q4) Tz(d4) Rx(-pi/2)  Rz(q5) Rx(pi/2)  Rz(q6) Tz(d6)";
+const PUMA_CHAIN: &str = "Rz(q1) Rx(-pi/2)  Rz(q2) Tz(d2) Tx(a2)  Rz(q3) Tx(a3) Rx(pi/2)  \
+    Rz(q4) Tz(d4) Rx(-pi/2)  Rz(q5) Rx(pi/2)  Rz(q6) Tz(d6)";
 
 fn file(name: &str) -> String {
     format!("{}/data/{name}", env!("CARGO_MANIFEST_DIR"))

@@ -53,6 +53,18 @@ impl Robot {
     ///
     /// # Errors
     /// The first symbol without a value.
+    ///
+    /// # Example
+    /// ```
+    /// use approx::assert_relative_eq;
+    /// use kingen::robot::parse_robot;
+    /// let r = parse_robot(r#"chain = "Rz(q1) Tx(L1) Rz(q2 + pi/2) Tx(L2)""#, "planar").unwrap();
+    /// let num = r.numeric(&|n| match n.as_str() { "L1" => Some(1.0), "L2" => Some(0.5), _ => None }).unwrap();
+    /// assert_eq!((num.dof(), num.joints[1].offset), (2, std::f64::consts::FRAC_PI_2));
+    /// let p = kingen::numeric::fk(&num, &[0.0, 0.0]).fixed_view::<3, 1>(0, 3).into_owned();
+    /// assert_relative_eq!(p, nalgebra::Vector3::new(1.0, 0.5, 0.0), epsilon = 1e-15);
+    /// assert_eq!(r.numeric(&|_| None).unwrap_err().as_str(), "L1");
+    /// ```
     pub fn numeric(&self, values: &dyn Fn(Name) -> Option<f64>) -> Result<NumRobot, Name> {
         let ev = |e: &Expr| e.eval(values, &[]);
         let matrix = |m: &Option<[[Expr; 4]; 4]>| -> Result<Matrix4<f64>, Name> {
