@@ -7,9 +7,9 @@ use crate::robot::{Axis, Convention, JointKind, Motion};
 /// One row of a numeric DH table plus the inertial data of the link it moves.
 ///
 /// The link of joint `i` carries frame `i`, the frame after `A_i`; `com` and `inertia` are given in it.
-/// For a robot given as a [`NumRobot::chain`] the row only records the joint's kind, its offset and the inertial
-/// data of its link (whose frame is then the one right after the joint's motion); `a`, `alpha`, `d` and `theta`
-/// are zero and unused.
+/// For a robot given as a [`NumRobot::chain`] the row holds the inertial data of the joint's link (whose frame
+/// is then the one right after the joint's motion) and copies of the joint's kind and offset, for code that
+/// asks them; the kinematics reads the chain itself, and `a`, `alpha`, `d` and `theta` are zero and unused.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NumJoint {
     /// Revolute or prismatic.
