@@ -3,7 +3,7 @@
 
 use crate::emit::{latex, text};
 use crate::kinematics::forward_kinematics;
-use crate::robot::{load, Robot, BUILTIN};
+use crate::robot::{load, JointKind, Robot, BUILTIN};
 use crate::sym::{present, Expr, Name, Program};
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -651,14 +651,21 @@ pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> 
                 if !out.converged {
                     continue;
                 }
+                // revolute joints in (-pi, pi], as the closed forms give them; a slide stays as it is
                 let wrapped: Vec<f64> = out
                     .q
                     .iter()
-                    .map(|q| (q + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI)
+                    .zip(&num.joints)
+                    .map(|(q, j)| match j.kind {
+                        JointKind::Revolute => {
+                            (q + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+                        }
+                        JointKind::Prismatic => *q,
+                    })
                     .collect();
                 if found.iter().all(|f| f.iter().zip(&wrapped).any(|(a, b)| (a - b).abs() > 1e-6)) {
+                    list.push(serde_json::json!({ "q": wrapped, "valid": true }));
                     found.push(wrapped);
-                    list.push(serde_json::json!({ "q": out.q, "valid": true }));
                 }
             }
             Ok(format!("{}\n", serde_json::json!({ "method": "numeric", "note": why.to_string(), "solutions": list })))
@@ -985,9 +992,12 @@ fn no_value(n: Name) -> String {
     format!("the symbol `{n}` has no value; give it with --set {n}=VALUE")
 }
 
+/// Joint rates and accelerations, `(qd, qdd)`.
+type Rates = (Vec<f64>, Vec<f64>);
+
 /// `--qd`/`--qdd` of `kingen eval` for an arm with inertial data (zero when not given); `None` for an arm
 /// without, where asking for rates is an error.
-fn dynamics_rates(r: &Robot, qd: Option<&str>, qdd: Option<&str>) -> Result<Option<(Vec<f64>, Vec<f64>)>, String> {
+fn dynamics_rates(r: &Robot, qd: Option<&str>, qdd: Option<&str>) -> Result<Option<Rates>, String> {
     if !crate::dynamics::has_inertia(r) {
         if qd.is_some() || qdd.is_some() {
             return Err(format!("--qd/--qdd: {} has no inertial data, so it has no dynamics to evaluate", r.name));

@@ -9,13 +9,12 @@ use kingen::kinematics::{forward_kinematics, jacobian, Transform};
 use kingen::numeric::{self, DlsOptions, JacobianFrame, NumRobot};
 use kingen::robot::{builtin, load, parse_robot, JointKind, Robot};
 use kingen::sym::{Name, TrigPoly};
+use kingen_tests::kingen_binary;
 use nalgebra::{DMatrix, Matrix3, Matrix4, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 use std::process::Command;
-use std::sync::OnceLock;
 
 const SAMPLES: usize = 1000;
 
@@ -257,24 +256,6 @@ fn a_parameter_without_a_value_is_named() {
 // ---------------------------------------------------------------------------------------------------------
 // The command line
 
-/// The `kingen` binary beside this test's executable, built (or brought up to date) once per run, as in
-/// `cli_check.rs`: cargo builds only the library of a dependency, never its binaries.
-fn kingen() -> &'static PathBuf {
-    static BIN: OnceLock<PathBuf> = OnceLock::new();
-    BIN.get_or_init(|| {
-        let exe = std::env::current_exe().expect("the test executable");
-        let dir = exe.parent().and_then(|deps| deps.parent()).expect("target/<profile>/deps");
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let mut build = Command::new(cargo);
-        build.args(["build", "-p", "kingen", "--bin", "kingen"]);
-        if dir.file_name().is_some_and(|p| p == "release") {
-            build.arg("--release");
-        }
-        assert!(build.status().expect("cargo runs").success(), "cargo build -p kingen --bin kingen failed");
-        dir.join(format!("kingen{}", std::env::consts::EXE_SUFFIX))
-    })
-}
-
 const SET: &str = "x=0.5,y=-0.25,yaw=0.3,h=1.2,a1=0.1,l=0.2,c=0.05";
 
 fn matrix(json: &serde_json::Value, rows: usize, cols: usize) -> DMatrix<f64> {
@@ -285,7 +266,8 @@ fn matrix(json: &serde_json::Value, rows: usize, cols: usize) -> DMatrix<f64> {
 fn eval_numeric_on_a_chain_file_prints_the_numeric_answer() {
     let path = file("sensor_head.toml");
     let q = "0.4,-0.7";
-    let out = Command::new(kingen()).args(["eval", &path, "--q", q, "--set", SET, "--numeric"]).output().unwrap();
+    let out =
+        Command::new(kingen_binary()).args(["eval", &path, "--q", q, "--set", SET, "--numeric"]).output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{stderr}");
     assert!(stderr.is_empty(), "{stderr}");
@@ -314,7 +296,8 @@ fn eval_numeric_on_a_chain_file_prints_the_numeric_answer() {
 fn eval_numeric_on_a_chain_names_a_missing_value_and_refuses_rates() {
     let path = file("sensor_head.toml");
     let run = |extra: &[&str]| {
-        let out = Command::new(kingen()).args(["eval", &path, "--q", "0.4,-0.7", "--numeric"]).args(extra).output();
+        let out =
+            Command::new(kingen_binary()).args(["eval", &path, "--q", "0.4,-0.7", "--numeric"]).args(extra).output();
         let out = out.unwrap();
         (out.status.code(), String::from_utf8(out.stderr).unwrap())
     };

@@ -6,7 +6,7 @@ use kingen::cli::{self, Format};
 use kingen::kinematics::{forward_kinematics, jacobian, JacobianFrame};
 use kingen::robot::builtin;
 use kingen::sym::{parse, TrigPoly};
-use std::path::PathBuf;
+use kingen_tests::kingen_binary;
 use std::process::Command;
 
 fn tp(s: &str) -> TrigPoly {
@@ -116,37 +116,17 @@ fn bad_input_is_refused_with_a_message() {
     assert!(err.contains("`fx`") && err.contains("wrench"), "{err}");
 }
 
-/// The `kingen` program beside this test's executable (`target/debug/deps/..` -> `target/debug/kingen`).
-/// Cargo does not build a dependency's binaries for another crate's tests, so it is built (or found up to date)
-/// here, once per test run, by the cargo running the tests.
-fn kingen() -> Command {
-    static BUILT: std::sync::Once = std::sync::Once::new();
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().and_then(|d| d.parent()).expect("target/<profile>/deps");
-    let bin: PathBuf = dir.join(format!("kingen{}", std::env::consts::EXE_SUFFIX));
-    BUILT.call_once(|| {
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let workspace = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-        let status = Command::new(cargo)
-            .args(["build", "--quiet", "-p", "kingen", "--bin", "kingen"])
-            .current_dir(workspace)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "building the kingen program failed");
-    });
-    assert!(bin.exists(), "{} does not exist: build it with `cargo build -p kingen`", bin.display());
-    Command::new(bin)
-}
-
 #[test]
 fn the_program_prints_results_and_refuses_bad_input_with_status_2() {
-    let out = kingen().args(["singularities", "planar2r"]).output().unwrap();
+    let out = Command::new(kingen_binary()).args(["singularities", "planar2r"]).output().unwrap();
     assert!(out.status.success());
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(stdout.lines().next(), Some("det J = L1*L2*s2"), "{stdout}");
 
-    let out =
-        kingen().args(["eval", "planar2r", "--q", "0.3,1.1", "--set", "L1=1,L2=0.5", "--numeric"]).output().unwrap();
+    let out = Command::new(kingen_binary())
+        .args(["eval", "planar2r", "--q", "0.3,1.1", "--set", "L1=1,L2=0.5", "--numeric"])
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["jacobian"].as_array().unwrap().len(), 6);
@@ -158,7 +138,7 @@ fn the_program_prints_results_and_refuses_bad_input_with_status_2() {
         &["statics", "planar2r", "--format", "nope"],
         &["jacobian", "puma560", "--inverse"],
     ] {
-        let out = kingen().args(args).output().unwrap();
+        let out = Command::new(kingen_binary()).args(args).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         let stderr = String::from_utf8(out.stderr).unwrap();
         assert!(stderr.contains("error"), "{args:?}: {stderr}");

@@ -28,9 +28,7 @@ use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::{FRAC_PI_2, PI};
-use std::path::PathBuf;
 use std::process::Command;
-use std::sync::OnceLock;
 
 const N: usize = 10_000;
 const TOL: f64 = 1e-12;
@@ -327,26 +325,8 @@ fn every_module_compiles() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The `kingen` binary of this profile (built once).
-fn kingen() -> &'static PathBuf {
-    static BIN: OnceLock<PathBuf> = OnceLock::new();
-    BIN.get_or_init(|| {
-        let exe = std::env::current_exe().expect("the test executable");
-        let dir = exe.parent().and_then(|deps| deps.parent()).expect("target/<profile>/deps");
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let mut build = Command::new(cargo);
-        build.args(["build", "-p", "kingen", "--bin", "kingen"]);
-        if dir.file_name().is_some_and(|p| p == "release") {
-            build.arg("--release");
-        }
-        assert!(build.status().expect("cargo runs").success(), "cargo build -p kingen --bin kingen failed");
-        dir.join(format!("kingen{}", std::env::consts::EXE_SUFFIX))
-    })
-}
-
 fn run(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::new(kingen()).args(args).output().expect("kingen runs");
-    (out.status.code(), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+    kingen_tests::run_kingen(args)
 }
 
 #[test]

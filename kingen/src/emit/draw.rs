@@ -28,7 +28,7 @@ pub const DEFAULT_LENGTH: f64 = 1.0;
 /// [`DEFAULT_LENGTH`] so that their links are seen.
 #[must_use]
 pub fn default_configuration(robot: &Robot) -> Vec<f64> {
-    robot.joints.iter().map(|j| if j.kind == JointKind::Prismatic { DEFAULT_LENGTH } else { 0.0 }).collect()
+    robot.joint_kinds().into_iter().map(|k| if k == JointKind::Prismatic { DEFAULT_LENGTH } else { 0.0 }).collect()
 }
 
 /// The kinematic parameters of `robot` (those of the table, base and tool, not the inertial ones) split into

@@ -66,6 +66,10 @@ pub fn latex_name(n: &str) -> String {
     if head.len() <= 1 {
         return if digits.is_empty() { head.to_string() } else { format!("{head}_{{{digits}}}") };
     }
+    // a word of three letters or more with no index is a name, not a letter with a subscript: yaw, not y_{aw}
+    if digits.is_empty() && head.len() >= 3 && head.bytes().all(|b| b.is_ascii_alphabetic()) {
+        return format!("\\mathit{{{head}}}");
+    }
     let (first, rest) = head.split_at(1);
     format!("{first}_{{{rest}{digits}}}")
 }
@@ -279,5 +283,7 @@ mod tests {
         assert_eq!(latex_name("theta3"), "\\theta_{3}");
         assert_eq!(latex_name("qd2"), "\\dot{q}_{2}");
         assert_eq!(latex_name("g"), "g");
+        assert_eq!(latex_name("yaw"), "\\mathit{yaw}");
+        assert_eq!(latex_name("lc"), "l_{c}");
     }
 }

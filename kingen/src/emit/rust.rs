@@ -203,7 +203,7 @@ fn params_struct(params: &[Name], t: &TokenStream) -> Result<TokenStream, String
 /// A chain robot's description: the chain's text and each joint's kind (a DH table it does not have).
 fn chain_items(robot: &Robot, chain: &[Elementary], t: &TokenStream, params: &[Name]) -> Result<TokenStream, String> {
     let text = chain_text(chain);
-    let kinds = chain.iter().filter(|e| e.joint().is_some()).map(|e| match e.kind() {
+    let kinds = robot.joint_kinds().into_iter().map(|k| match k {
         JointKind::Revolute => quote!(JointKind::Revolute),
         JointKind::Prismatic => quote!(JointKind::Prismatic),
     });

@@ -1,6 +1,6 @@
 //! Closed-form inverse kinematics with every solution branch, derived from the robot's own forward kinematics.
 //!
-//! [`derive`] recognises the arm's kinematic class from its joint axes ([`classify`], tolerances stated there),
+//! [`derive()`] recognises the arm's kinematic class from its joint axes ([`classify`], tolerances stated there),
 //! writes down the matrix equations of its forward kinematics (Paul's inverse-transform method, plus squared
 //! lengths), and solves them by the classical algebraic steps (`a c + b s = d`, a 2x2 linear system in `c`, `s`,
 //! a factor shared by two equations; see the solver's table), one unknown at a time:

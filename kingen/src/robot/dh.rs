@@ -90,4 +90,12 @@ impl Robot {
     pub fn joint_names(&self) -> Vec<Name> {
         (1..=self.dof()).map(Name::joint).collect()
     }
+    /// Each joint's kind, base to tip (from the DH rows, or from the chain's joint motions).
+    #[must_use]
+    pub fn joint_kinds(&self) -> Vec<JointKind> {
+        match &self.chain {
+            Some(chain) => chain.iter().filter(|e| e.joint().is_some()).map(Elementary::kind).collect(),
+            None => self.joints.iter().map(|j| j.kind).collect(),
+        }
+    }
 }

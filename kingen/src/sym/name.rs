@@ -32,10 +32,10 @@ impl Name {
         Some(Name::raw(s))
     }
 
-    /// Makes a name of any text up to [`MAX_NAME_LEN`] bytes (used for numeric angle constants such as `0.3`).
+    /// Makes a name of any text up to `MAX_NAME_LEN` (23) bytes (used for numeric angle constants such as `0.3`).
     ///
     /// # Panics
-    /// When the text is longer than [`MAX_NAME_LEN`].
+    /// When the text is longer than `MAX_NAME_LEN` (23 bytes).
     #[must_use]
     pub fn raw(s: &str) -> Name {
         assert!(s.len() <= MAX_NAME_LEN, "name too long: {s}");
