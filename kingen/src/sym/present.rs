@@ -171,7 +171,71 @@ pub fn cost(e: &Expr) -> usize {
 #[must_use]
 pub fn factor(p: &DPoly) -> Expr {
     let mut memo = HashMap::new();
-    factor_rec(p, &mut memo)
+    group_shared_sums(factor_rec(p, &mut memo))
+}
+
+/// Terms of a sum that carry the same sum as a factor are taken together, when that costs fewer operations:
+/// `wx*c1*(a2 + a3*c3) + wy*s1*(a2 + a3*c3) + wz*d4 -> (wx*c1 + wy*s1)*(a2 + a3*c3) + wz*d4` (the Horner
+/// search factors one atom at a time and does not see a shared sum).
+fn group_shared_sums(e: Expr) -> Expr {
+    match e {
+        Expr::Add(ts) => {
+            let mut ts: Vec<Expr> = ts.into_iter().map(group_shared_sums).collect();
+            loop {
+                // (the sum factor, the terms' indices, their cofactors)
+                let mut best: Option<(Expr, Vec<usize>, Vec<Expr>)> = None;
+                let mut seen: Vec<&Expr> = Vec::new();
+                for t in &ts {
+                    for f in sum_factors(t) {
+                        if seen.contains(&f) {
+                            continue;
+                        }
+                        seen.push(f);
+                        let (idx, cof): (Vec<usize>, Vec<Expr>) =
+                            ts.iter().enumerate().filter_map(|(i, u)| cofactor(u, f).map(|c| (i, c))).unzip();
+                        if idx.len() >= 2 && best.as_ref().is_none_or(|(_, b, _)| idx.len() > b.len()) {
+                            best = Some((f.clone(), idx, cof));
+                        }
+                    }
+                }
+                let Some((f, idx, cof)) = best else { break };
+                let grouped = Expr::mul(vec![positive_first(Expr::add(cof)), f]);
+                let mut next: Vec<Expr> =
+                    ts.iter().enumerate().filter(|(i, _)| !idx.contains(i)).map(|(_, t)| t.clone()).collect();
+                next.push(grouped);
+                if cost(&Expr::Add(next.clone())) >= cost(&Expr::Add(ts.clone())) {
+                    break;
+                }
+                ts = next;
+            }
+            positive_first(Expr::add(ts))
+        }
+        Expr::Mul(fs) => Expr::mul(fs.into_iter().map(group_shared_sums).collect()),
+        Expr::Neg(x) => Expr::neg(group_shared_sums(*x)),
+        e => e,
+    }
+}
+
+/// The sums that are factors of a term (`a*(b + c)*d`, or its negation).
+fn sum_factors(t: &Expr) -> Vec<&Expr> {
+    match t {
+        Expr::Neg(x) => sum_factors(x),
+        Expr::Mul(fs) => fs.iter().filter(|f| matches!(f, Expr::Add(_))).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// `t / f` when the sum `f` is a factor of the term `t` (its sign kept).
+fn cofactor(t: &Expr, f: &Expr) -> Option<Expr> {
+    match t {
+        Expr::Neg(x) => cofactor(x, f).map(Expr::neg),
+        Expr::Mul(fs) => {
+            let i = fs.iter().position(|g| g == f)?;
+            let rest: Vec<Expr> = fs.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, g)| g.clone()).collect();
+            Some(Expr::mul(rest))
+        }
+        _ => None,
+    }
 }
 
 fn monomial(c: &Q, m: &Mono<DAtom>) -> Expr {
@@ -317,6 +381,15 @@ mod tests {
 
     fn show(s: &str) -> String {
         text(&present(&parse(s).unwrap().to_trig().unwrap()))
+    }
+
+    #[test]
+    fn terms_sharing_a_sum_are_grouped() {
+        let p = parse("wx*c1*(a2 + a3*c3 + d4*s3) + wy*s1*(a2 + a3*c3 + d4*s3) + wz*(d4*c3 - a3*s3)").unwrap();
+        let p = p.to_trig().unwrap();
+        let e = present(&p);
+        assert_eq!(e.to_trig().unwrap(), p);
+        assert_eq!(text(&e), "wz*(d4*c3 - a3*s3) + (wx*c1 + wy*s1)*(a2 + a3*c3 + d4*s3)");
     }
 
     #[test]
