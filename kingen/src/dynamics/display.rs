@@ -9,6 +9,9 @@ use std::collections::BTreeMap;
 
 type Pairs = Vec<(Atom, u32)>;
 
+/// Rate monomials of one rank sharing a coefficient up to a number: `(rank, unit coefficient, [(number, rates)])`.
+type Shared = (u8, Poly<Atom>, Vec<(Q, Mono<Atom>)>);
+
 fn is_rate(n: Name) -> bool {
     let s = n.as_str();
     let digits = s.strip_prefix("qdd").or_else(|| s.strip_prefix("qd"));
@@ -40,7 +43,7 @@ pub fn present_by_rates(p: &TrigPoly) -> Expr {
     }
     // rate monomials of one rank whose coefficients agree up to a number share them:
     // -2*L1*lc2*m2*s2*qd1*qd2 - L1*lc2*m2*s2*qd2^2 -> -L1*lc2*m2*s2*(2*qd1*qd2 + qd2^2)
-    let mut shared: Vec<(u8, Poly<Atom>, Vec<(Q, Mono<Atom>)>)> = Vec::new();
+    let mut shared: Vec<Shared> = Vec::new();
     for ((rank, rates), coefficient) in groups {
         let (scale, unit) = primitive(&coefficient);
         match shared.iter_mut().find(|(r, u, _)| *r == rank && *u == unit) {
