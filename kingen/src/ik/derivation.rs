@@ -145,7 +145,7 @@ pub fn to_text(ik: &Ik) -> String {
                 let _ = writeln!(out, "    {} = {}", text(l), text(r));
             }
         }
-        if let Some((l, r)) = &s.pattern {
+        if let Some((l, r)) = new_pattern(s) {
             let _ = writeln!(out, "  This is {} = {}{}", text(l), text(r), if s.given.is_empty() { "." } else { "" });
         }
         if !s.given.is_empty() {
@@ -201,7 +201,7 @@ pub fn to_latex(ik: &Ik) -> String {
             let rows: Vec<(String, String)> = s.equations.iter().map(|(l, r)| (latex(l), latex(r))).collect();
             align(&mut out, &rows);
         }
-        if let Some((l, r)) = &s.pattern {
+        if let Some((l, r)) = new_pattern(s) {
             let _ = writeln!(
                 out,
                 "This is ${} = {}${}",
@@ -291,4 +291,11 @@ fn text_with_math(s: &str) -> String {
         })
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+/// The step's pattern equation, unless it is the one equation shown above it (`wy*c1 - wx*s1 = d2` twice).
+fn new_pattern(s: &Step) -> Option<&(Expr, Expr)> {
+    let (l, r) = s.pattern.as_ref()?;
+    let repeated = matches!(s.equations.as_slice(), [(el, er)] if text(el) == text(l) && text(er) == text(r));
+    (!repeated).then_some(s.pattern.as_ref()?)
 }
