@@ -939,24 +939,43 @@ pub struct RustArgs<'a> {
     pub output: Option<&'a str>,
 }
 
+impl RustArgs<'_> {
+    /// The emitter's options from `--scalar`, `--trig`, `--no-std`.
+    fn options(&self) -> Result<crate::emit::module::RustOptions, String> {
+        use crate::emit::module::{RustOptions, Scalar, Trig};
+        let scalar = match self.scalar.unwrap_or("f64") {
+            "f64" => Scalar::F64,
+            "f32" => Scalar::F32,
+            other => return Err(format!("--scalar: expected f64 or f32, found `{other}`")),
+        };
+        let trig = match self.trig.unwrap_or("fast") {
+            "fast" => Trig::Fast,
+            "std" => Trig::Std,
+            "libm" => Trig::Libm,
+            other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
+        };
+        Ok(RustOptions { scalar, trig, no_std: self.no_std, source_consts: false })
+    }
+
+    /// The generated file, printed, or written to `-o FILE` (then a line saying so).
+    fn deliver(&self, file: String) -> CliResult {
+        match self.output {
+            None => Ok(file),
+            Some(path) => {
+                std::fs::write(path, &file).map_err(|e| format!("-o {path}: {e}"))?;
+                Ok(format!("wrote {path} ({} lines)\n", file.lines().count()))
+            }
+        }
+    }
+}
+
 /// `kingen rust ROBOT`: the module `kingen_macros::robot!` would generate, as a formatted file.
 ///
 /// # Errors
 /// An unknown robot or function, a function not derivable yet, a bad option or `--set` value, an unwritable file.
 pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
-    use crate::emit::module::{bind, kernels, RustOptions, Scalar, Trig};
+    use crate::emit::module::{bind, kernels};
     let r = robot(name)?;
-    let scalar = match args.scalar.unwrap_or("f64") {
-        "f64" => Scalar::F64,
-        "f32" => Scalar::F32,
-        other => return Err(format!("--scalar: expected f64 or f32, found `{other}`")),
-    };
-    let trig = match args.trig.unwrap_or("fast") {
-        "fast" => Trig::Fast,
-        "std" => Trig::Std,
-        "libm" => Trig::Libm,
-        other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
-    };
     let params = r.parameters();
     let mut values = Vec::new();
     for item in args.set.unwrap_or("").split(',').filter(|s| !s.trim().is_empty()) {
@@ -976,15 +995,8 @@ pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
         Some(list) => list.split(',').map(str::trim).filter(|s| !s.is_empty()).collect(),
     };
     let ks = kernels(&r, &names).map_err(|e| format!("--what: {e}"))?;
-    let opts = RustOptions { scalar, trig, no_std: args.no_std, source_consts: false };
-    let file = crate::emit::rust::module_file(&r, &ks, &opts)?;
-    match args.output {
-        None => Ok(file),
-        Some(path) => {
-            std::fs::write(path, &file).map_err(|e| format!("-o {path}: {e}"))?;
-            Ok(format!("wrote {path} ({} lines)\n", file.lines().count()))
-        }
-    }
+    let file = crate::emit::rust::module_file(&r, &ks, &args.options()?)?;
+    args.deliver(file)
 }
 
 /// The message for a symbol without a value.
@@ -1013,27 +1025,9 @@ fn dynamics_rates(r: &Robot, qd: Option<&str>, qdd: Option<&str>) -> Result<Opti
 /// # Errors
 /// An unknown name, a rotation without a generated form, a bad option, an unwritable file.
 pub fn rotation_rust(name: &str, args: &RustArgs<'_>) -> CliResult {
-    use crate::emit::module::{RustOptions, Scalar, Trig};
     let named = crate::kinematics::NamedRotation::from_name(name)
         .ok_or_else(|| format!("unknown rotation `{name}`; `kingen rotation --list` shows the names"))?;
-    let scalar = match args.scalar.unwrap_or("f64") {
-        "f64" => Scalar::F64,
-        "f32" => Scalar::F32,
-        other => return Err(format!("--scalar: expected f64 or f32, found `{other}`")),
-    };
-    let trig = match args.trig.unwrap_or("fast") {
-        "fast" => Trig::Fast,
-        "std" => Trig::Std,
-        "libm" => Trig::Libm,
-        other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
-    };
-    let opts = RustOptions { scalar, trig, no_std: args.no_std, source_consts: false };
-    let file = crate::emit::rotation::rotation_file(named, name, &opts).map_err(|e| format!("{name}: {e}"))?;
-    match args.output {
-        None => Ok(file),
-        Some(path) => {
-            std::fs::write(path, &file).map_err(|e| format!("-o {path}: {e}"))?;
-            Ok(format!("wrote {path} ({} lines)\n", file.lines().count()))
-        }
-    }
+    let file =
+        crate::emit::rotation::rotation_file(named, name, &args.options()?).map_err(|e| format!("{name}: {e}"))?;
+    args.deliver(file)
 }

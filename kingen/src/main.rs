@@ -195,7 +195,7 @@ enum Command {
         /// Scalar type: f64 or f32.
         #[arg(long)]
         scalar: Option<String>,
-        /// Sine and cosine: fast (kingen's, copied in), std or libm.
+        /// Sine, cosine and arctangent: fast (kingen's, copied in), std or libm.
         #[arg(long)]
         trig: Option<String>,
         /// Generate code for no_std (math through libm).

@@ -420,6 +420,27 @@ fn abbreviate(name: Name, e: Expr, given: &mut Vec<(Name, Expr)>) -> Expr {
     }
 }
 
+/// The arguments of `atan2` for a Cramer solution: the numerators `Y_j`, `X_j` (named unless trivial), each
+/// times the determinant `D_j` when its sign is not known.
+fn cramer_arguments(
+    y: &TrigPoly,
+    x: &TrigPoly,
+    det: Option<&TrigPoly>,
+    ctx: &Context,
+    j: usize,
+    given: &mut Vec<(Name, Expr)>,
+) -> (Expr, Expr) {
+    let ye = abbreviate(ctx.fresh("Y", j), present(y), given);
+    let xe = abbreviate(ctx.fresh("X", j), present(x), given);
+    match det {
+        None => (ye, xe),
+        Some(d) => {
+            let de = abbreviate(ctx.fresh("D", j), present(d), given);
+            (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
+        }
+    }
+}
+
 fn ge(a: Expr, b: Expr) -> Expr {
     Expr::call(Func::Ge, vec![a, b])
 }
@@ -527,15 +548,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             (formula, Some(note))
         }
         Kind::Pair { y, x, det } => {
-            let ye = abbreviate(ctx.fresh("Y", j), present(y), &mut given);
-            let xe = abbreviate(ctx.fresh("X", j), present(x), &mut given);
-            let (ye, xe) = match det {
-                None => (ye, xe),
-                Some(d) => {
-                    let de = abbreviate(ctx.fresh("D", j), present(d), &mut given);
-                    (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
-                }
-            };
+            let (ye, xe) = cramer_arguments(y, x, det.as_ref(), ctx, j, &mut given);
             lets.extend(given.iter().cloned());
             let note = det.as_ref().map(|d| {
                 Note::default()
@@ -550,15 +563,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             (atan2(ye, xe), note)
         }
         Kind::Shared { factor, y, x, det } => {
-            let ye = abbreviate(ctx.fresh("Y", j), present(y), &mut given);
-            let xe = abbreviate(ctx.fresh("X", j), present(x), &mut given);
-            let (ye, xe) = match det {
-                None => (ye, xe),
-                Some(d) => {
-                    let de = abbreviate(ctx.fresh("D", j), present(d), &mut given);
-                    (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
-                }
-            };
+            let (ye, xe) = cramer_arguments(y, x, det.as_ref(), ctx, j, &mut given);
             lets.extend(given.iter().cloned());
             let s = Expr::Sym(sigma);
             let formula = atan2(mul(vec![s.clone(), ye.clone()]), mul(vec![s.clone(), xe.clone()]));
