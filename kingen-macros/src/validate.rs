@@ -251,6 +251,8 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 gravity: gravity.clone().unwrap_or_else(|| [Expr::int(0), Expr::int(0), Expr::Num(Q::new(-981, 100))]),
                 base: base.clone(),
                 tool: tool.clone(),
+                chain_inertial: Vec::new(),
+                joint_labels: Vec::new(),
             })
         }
         (None, Some(f)) => {

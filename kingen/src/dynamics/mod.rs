@@ -97,7 +97,7 @@ pub fn entry_name(quantity: Quantity, i: usize, j: Option<usize>, dof: usize) ->
 /// True when some link of the robot has inertial data.
 #[must_use]
 pub fn has_inertia(robot: &Robot) -> bool {
-    robot.joints.iter().any(|j| j.inertial.is_some())
+    (0..robot.dof()).any(|i| robot.inertial(i).is_some())
 }
 
 /// The robot with every inertial parameter a symbol of its own: for link `i` the mass `m{i}`, the centre of
@@ -106,14 +106,19 @@ pub fn has_inertia(robot: &Robot) -> bool {
 #[must_use]
 pub fn with_symbolic_inertia(robot: &Robot) -> Robot {
     let mut out = robot.clone();
-    for (i, j) in out.joints.iter_mut().enumerate() {
-        let n = i + 1;
+    let symbolic = |n: usize| {
         let s = |base: &str| Expr::sym(&format!("{base}{n}"));
-        j.inertial = Some(Inertial {
+        Inertial {
             mass: s("m"),
             com: [s("rx"), s("ry"), s("rz")],
             inertia: [s("Ixx"), s("Iyy"), s("Izz"), s("Ixy"), s("Iyz"), s("Ixz")],
-        });
+        }
+    };
+    for (i, j) in out.joints.iter_mut().enumerate() {
+        j.inertial = Some(symbolic(i + 1));
+    }
+    if out.chain.is_some() {
+        out.chain_inertial = (1..=robot.dof()).map(|n| Some(symbolic(n))).collect();
     }
     out.name = format!("{}-symbolic", robot.name);
     out

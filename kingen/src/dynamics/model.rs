@@ -54,7 +54,7 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
     let fk = forward_kinematics(robot)?;
     let mut bodies = Vec::with_capacity(robot.dof());
     let world = Transform::identity();
-    for (i, joint) in robot.joints.iter().enumerate() {
+    for (i, kind) in robot.joint_kinds().into_iter().enumerate() {
         let n = i + 1;
         let frame = &fk.frames[i];
         let before = if i == 0 { &world } else { &fk.frames[i - 1] };
@@ -62,7 +62,7 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
         let axis_world = &fk.joints[i];
         let axis = vec3::mul_t(&frame.r, &axis_world.axis);
         let point = vec3::mul_t(&frame.r, &vec3::sub(&axis_world.origin, &frame.p));
-        let (mass, com, inertia) = match &joint.inertial {
+        let (mass, com, inertia) = match robot.inertial(i) {
             None => (TrigPoly::zero(), vec3::zero(), std::array::from_fn(|_| vec3::zero())),
             Some(data) => {
                 let mass = poly(&data.mass, &format!("joint {n}, mass"))?;
@@ -80,7 +80,7 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
                 (mass, com, inertia)
             }
         };
-        bodies.push(Body { kind: joint.kind, rot: rel.r, pos: rel.p, axis, point, mass, com, inertia });
+        bodies.push(Body { kind, rot: rel.r, pos: rel.p, axis, point, mass, com, inertia });
     }
     let mut gravity = vec3::zero();
     for (k, g) in robot.gravity.iter().enumerate() {

@@ -626,6 +626,11 @@ pub fn latex(robot: &Robot, kernels: &[Kernel]) -> String {
 pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
     let f = |n: Name| values.iter().find(|(m, _)| *m == n).map(|(_, v)| v.clone());
     let s = |e: &Expr| substitute(e, &f);
+    let inertial = |i: &Inertial| Inertial {
+        mass: s(&i.mass),
+        com: std::array::from_fn(|k| s(&i.com[k])),
+        inertia: std::array::from_fn(|k| s(&i.inertia[k])),
+    };
     let joint = |j: &Joint| Joint {
         kind: j.kind,
         a: s(&j.a),
@@ -633,11 +638,7 @@ pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
         d: s(&j.d),
         theta: s(&j.theta),
         offset: s(&j.offset),
-        inertial: j.inertial.as_ref().map(|i| Inertial {
-            mass: s(&i.mass),
-            com: std::array::from_fn(|k| s(&i.com[k])),
-            inertia: std::array::from_fn(|k| s(&i.inertia[k])),
-        }),
+        inertial: j.inertial.as_ref().map(inertial),
     };
     let matrix =
         |m: &Option<[[Expr; 4]; 4]>| m.as_ref().map(|m| std::array::from_fn(|i| std::array::from_fn(|k| s(&m[i][k]))));
@@ -653,6 +654,8 @@ pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
         gravity: std::array::from_fn(|k| s(&robot.gravity[k])),
         base: matrix(&robot.base),
         tool: matrix(&robot.tool),
+        chain_inertial: robot.chain_inertial.iter().map(|b| b.as_ref().map(inertial)).collect(),
+        joint_labels: robot.joint_labels.clone(),
     }
 }
 

@@ -74,6 +74,13 @@ pub struct Robot {
     pub base: Option<[[Expr; 4]; 4]>,
     /// A fixed transform after the last joint (row-major 4x4).
     pub tool: Option<[[Expr; 4]; 4]>,
+    /// The inertial data of a chain's moving bodies, one entry per joint (body `i` is the link joint `i` moves,
+    /// described in frame `i`, the pose right after joint `i`'s motion); empty for a DH table, whose rows carry
+    /// their own, and for a chain without masses.
+    pub chain_inertial: Vec<Option<Inertial>>,
+    /// The joints' own names, base to tip (a URDF's `shoulder_pan_joint`), shown beside `q1 .. qn`; empty when
+    /// the joints have no names of their own.
+    pub joint_labels: Vec<String>,
 }
 
 impl Robot {
@@ -89,6 +96,14 @@ impl Robot {
     #[must_use]
     pub fn joint_names(&self) -> Vec<Name> {
         (1..=self.dof()).map(Name::joint).collect()
+    }
+    /// The inertial data of the body joint `i` (0-based) moves, from its DH row or the chain's list.
+    #[must_use]
+    pub fn inertial(&self, i: usize) -> Option<&Inertial> {
+        match &self.chain {
+            Some(_) => self.chain_inertial.get(i).and_then(Option::as_ref),
+            None => self.joints.get(i).and_then(|j| j.inertial.as_ref()),
+        }
     }
     /// Each joint's kind, base to tip (from the DH rows, or from the chain's joint motions).
     #[must_use]

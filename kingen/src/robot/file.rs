@@ -239,5 +239,16 @@ pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
     let name = raw.name.unwrap_or_else(|| {
         std::path::Path::new(file).file_stem().map_or("robot".into(), |s| s.to_string_lossy().into_owned())
     });
-    Ok(Robot { name, description: raw.description.unwrap_or_default(), convention, joints, chain, gravity, base, tool })
+    Ok(Robot {
+        name,
+        description: raw.description.unwrap_or_default(),
+        convention,
+        joints,
+        chain,
+        gravity,
+        base,
+        tool,
+        chain_inertial: Vec::new(),
+        joint_labels: Vec::new(),
+    })
 }
