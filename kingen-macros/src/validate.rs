@@ -253,6 +253,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 tool: tool.clone(),
                 chain_inertial: Vec::new(),
                 joint_labels: Vec::new(),
+        notes: Vec::new(),
             })
         }
         (None, Some(f)) => {

@@ -656,6 +656,7 @@ pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
         tool: matrix(&robot.tool),
         chain_inertial: robot.chain_inertial.iter().map(|b| b.as_ref().map(inertial)).collect(),
         joint_labels: robot.joint_labels.clone(),
+        notes: robot.notes.clone(),
     }
 }
 

@@ -1,7 +1,7 @@
 //! The built-in library of arms. Each is an ordinary robot file under `kingen/robots/`, read by the same parser
 //! as a user's file, so a built-in can be copied out and edited.
 
-use super::{parse_robot, Robot, RobotFileError};
+use super::{parse_robot, parse_robot_with, Robot, RobotFileError};
 
 /// `(name, file text)` of every built-in robot, in the order `kingen robots` lists them.
 pub const BUILTIN: &[(&str, &str)] = &[
@@ -28,18 +28,36 @@ pub fn builtin(name: &str) -> Option<Robot> {
     Some(parse_robot(text, &format!("<built-in {name}>")).expect("built-in robot files are valid (tested)"))
 }
 
+/// How a robot description is read, beyond its own text: the command line's `--tip` and `--angles-as-written`,
+/// the macro's `tip:`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// A URDF's tip link: the chain runs from the root link to it.
+    pub tip: Option<String>,
+    /// Keep decimal angles as written (no snapping to multiples of pi).
+    pub angles_as_written: bool,
+}
+
 /// A built-in robot by name, or a robot file by path.
 ///
 /// # Errors
 /// An unknown name, an unreadable file, or a malformed one.
 pub fn load(name_or_path: &str) -> Result<Robot, RobotFileError> {
+    load_with(name_or_path, &LoadOptions::default())
+}
+
+/// [`load`] with [`LoadOptions`].
+///
+/// # Errors
+/// An unknown name, an unreadable file, or a malformed one.
+pub fn load_with(name_or_path: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
     if let Some(r) = builtin(name_or_path) {
         return Ok(r);
     }
     let path = std::path::Path::new(name_or_path);
     let looks_like_path = name_or_path.contains(['/', '\\', '.']);
     match std::fs::read_to_string(path) {
-        Ok(text) => parse_robot(&text, name_or_path),
+        Ok(text) => parse_robot_with(&text, name_or_path, options),
         Err(e) => Err(RobotFileError {
             file: name_or_path.to_string(),
             line: None,

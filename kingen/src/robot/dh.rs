@@ -81,6 +81,9 @@ pub struct Robot {
     /// The joints' own names, base to tip (a URDF's `shoulder_pan_joint`), shown beside `q1 .. qn`; empty when
     /// the joints have no names of their own.
     pub joint_labels: Vec<String>,
+    /// What reading the description decided for the user (`1.570796325 read as pi/2`, a gripper joint locked
+    /// at 0), one line each, for the command line to say once on stderr.
+    pub notes: Vec<String>,
 }
 
 impl Robot {
