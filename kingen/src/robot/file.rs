@@ -1,10 +1,20 @@
 //! The TOML robot file, read with every error located: file, line, column, field, what was expected.
 //!
 //! Numbers are taken from the file's own text, so `0.4318` is exactly 4318/10000 and never a rounded binary
-//! float; expression strings (`"pi/2"`, `"a2"`, `"L1/2"`) go through the expression parser.
+//! float; expression strings (`"pi/2"`, `"a2"`, `"L1/2"`, `"-90deg"`) go through the expression parser.
+//!
+//! Angles (`alpha`, `theta`, a revolute joint's `offset`, a chain's rotations): `angles = "degrees"` at the top
+//! makes every number in them degrees (`alpha = -90`; `Rz(q1 + 90)` is `q1 + pi/2`: joint variables, `pi` and
+//! `deg`-suffixed numbers keep their own meaning); otherwise they are radians, and a decimal within 1e-8 of a
+//! multiple of pi/12 (`1.5707963267948966`, as exporters write pi/2) is read as that multiple, with a note in
+//! [`Robot::notes`] — unless `angles_as_written = true` (or [`LoadOptions::angles_as_written`]) keeps it.
 
-use super::{parse_chain, Convention, Inertial, Joint, JointKind, LoadOptions, Robot};
-use crate::sym::{parse, Expr, Q};
+use super::{
+    exact_degrees, exact_radians, parse_chain, AngleReading, Convention, Elementary, Inertial, Joint, JointKind,
+    LoadOptions, Motion, Robot,
+};
+use std::cell::RefCell;
+use crate::sym::{parse, Atom, Expr, TrigPoly, Q};
 use serde::Deserialize;
 use std::fmt;
 use std::ops::Range;
@@ -46,6 +56,8 @@ struct FileRobot {
     base: Option<Spanned<Vec<Spanned<Vec<Cell>>>>>,
     tool: Option<Spanned<Vec<Spanned<Vec<Cell>>>>>,
     chain: Option<Spanned<String>>,
+    angles: Option<Spanned<String>>,
+    angles_as_written: Option<bool>,
     #[serde(default)]
     joint: Vec<Spanned<FileJoint>>,
 }
@@ -68,6 +80,9 @@ struct FileJoint {
 struct Ctx<'a> {
     file: &'a str,
     text: &'a str,
+    reading: AngleReading,
+    /// `(written, read as, where)` of every decimal read as a multiple of pi.
+    snapped: RefCell<Vec<(String, String, String)>>,
 }
 
 impl Ctx<'_> {
@@ -107,6 +122,54 @@ impl Ctx<'_> {
         }
     }
 
+    /// An angle field: as [`Ctx::value`], then read as an angle by [`Ctx::angle_of`].
+    fn angle(&self, cell: &Cell, what: &str) -> Result<Expr, RobotFileError> {
+        let e = self.value(cell, what)?;
+        let written = match cell.get_ref() {
+            toml::Value::String(s) => s.clone(),
+            _ => self.text[cell.span()].replace('_', ""),
+        };
+        Ok(self.angle_of(e, &written, what))
+    }
+
+    /// The angle `e` with its rational constant part read in degrees (an `angles = "degrees"` file) or, in
+    /// radians, as the multiple of pi it is within 1e-8 of (recorded for a note); `e` itself when it has no
+    /// rational constant part, nothing changes, or it is not a linear combination of symbols.
+    fn angle_of(&self, e: Expr, written: &str, what: &str) -> Expr {
+        let Ok(p) = e.to_trig() else { return e };
+        let Some((symbols, constant)) = split_linear(&p) else { return e };
+        if constant.is_zero() {
+            return e;
+        }
+        let new_constant = if self.reading.degrees {
+            exact_degrees(&constant)
+        } else {
+            match exact_radians(&constant, written, self.reading.snap) {
+                (c, Some(snap)) => {
+                    self.snapped.borrow_mut().push((snap.written, snap.read_as, what.to_string()));
+                    c
+                }
+                (_, None) => return e,
+            }
+        };
+        Expr::add([symbols, vec![new_constant]].concat())
+    }
+
+    /// One note per decimal read as a multiple of pi, naming where it occurs.
+    fn notes(&self) -> Vec<String> {
+        let mut grouped: Vec<(String, String, Vec<String>)> = Vec::new();
+        for (written, read_as, place) in self.snapped.borrow().iter() {
+            match grouped.iter_mut().find(|(w, r, _)| w == written && r == read_as) {
+                Some((_, _, places)) => places.push(place.clone()),
+                None => grouped.push((written.clone(), read_as.clone(), vec![place.clone()])),
+            }
+        }
+        grouped
+            .into_iter()
+            .map(|(w, r, places)| format!("{}: {w} read as {r} ({})", self.file, places.join("; ")))
+            .collect()
+    }
+
     fn vector<const N: usize>(&self, cells: &Spanned<Vec<Cell>>, what: &str) -> Result<[Expr; N], RobotFileError> {
         let v = cells.get_ref();
         if v.len() != N {
@@ -134,6 +197,21 @@ impl Ctx<'_> {
     }
 }
 
+/// A linear angle `sum k_j x_j + c` as its symbol terms (as expressions) and its rational constant `c`; `None`
+/// when `p` has a `cos`/`sin` atom or a product.
+fn split_linear(p: &TrigPoly) -> Option<(Vec<Expr>, Q)> {
+    let mut symbols = Vec::new();
+    let mut constant = Q::zero();
+    for (m, c) in p.poly().terms() {
+        match m.pairs() {
+            [] => constant = c.clone(),
+            [(Atom::Sym(n), 1)] => symbols.push(Expr::mul(vec![Expr::Num(c.clone()), Expr::Sym(*n)])),
+            _ => return None,
+        }
+    }
+    Some((symbols, constant))
+}
+
 impl Default for Expr {
     fn default() -> Expr {
         Expr::int(0)
@@ -146,6 +224,21 @@ impl Default for Expr {
 /// A [`RobotFileError`] naming the line, the field and what was expected.
 pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
     parse_robot_with(text, file, &LoadOptions::default())
+}
+
+/// The `angles` key: radians (the default) or degrees.
+fn angle_reading(raw: &FileRobot, ctx_err: &dyn Fn(Range<usize>, String) -> RobotFileError, options: &LoadOptions) -> Result<AngleReading, RobotFileError> {
+    let degrees = match &raw.angles {
+        None => false,
+        Some(a) => match a.get_ref().as_str() {
+            "radians" => false,
+            "degrees" => true,
+            other => {
+                return Err(ctx_err(a.span(), format!("angles: expected \"radians\" or \"degrees\", found \"{other}\"")))
+            }
+        },
+    };
+    Ok(AngleReading { degrees, snap: !(options.angles_as_written || raw.angles_as_written == Some(true)) })
 }
 
 /// [`parse_robot`] with [`LoadOptions`]; a file whose name ends in `.urdf` (or whose text starts with an XML
@@ -162,11 +255,12 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
             message: format!("reading URDF is not built yet (tip {:?})", options.tip),
         });
     }
-    let ctx = Ctx { file, text };
+    let mut ctx = Ctx { file, text, reading: AngleReading::default(), snapped: RefCell::new(Vec::new()) };
     let raw: FileRobot = toml::from_str(text).map_err(|e| {
         let msg = e.message().trim().lines().map(str::trim).collect::<Vec<_>>().join("; ");
         ctx.err(e.span(), msg)
     })?;
+    ctx.reading = angle_reading(&raw, &|span, m| ctx.err(Some(span), m), options)?;
     let convention = match &raw.convention {
         None => Convention::Standard,
         Some(c) => match c.get_ref().as_str() {
@@ -193,6 +287,20 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
             ctx.err(Some(at..at), format!("chain: {}", e.message))
         })?),
     };
+    let chain = chain.map(|motions| {
+        motions
+            .into_iter()
+            .enumerate()
+            .map(|(k, m)| match m.motion {
+                Motion::Rotation => {
+                    let written = crate::emit::text(&m.amount);
+                    let amount = ctx.angle_of(m.amount.clone(), &written, &format!("chain motion {} `{m}`", k + 1));
+                    Elementary { amount, ..m }
+                }
+                Motion::Translation => m,
+            })
+            .collect::<Vec<_>>()
+    });
     if raw.joint.is_empty() && chain.is_none() {
         return Err(ctx.err(
             None,
@@ -217,6 +325,9 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         let field = |c: &Option<Cell>, name: &str| -> Result<Expr, RobotFileError> {
             c.as_ref().map_or(Ok(Expr::int(0)), |c| ctx.value(c, &format!("joint {n}, field `{name}`")))
         };
+        let angle = |c: &Option<Cell>, name: &str| -> Result<Expr, RobotFileError> {
+            c.as_ref().map_or(Ok(Expr::int(0)), |c| ctx.angle(c, &format!("joint {n}, field `{name}`")))
+        };
         let inertial = match (&j.mass, &j.com, &j.inertia) {
             (None, None, None) => None,
             (Some(m), com, inertia) => Some(Inertial {
@@ -240,10 +351,10 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         joints.push(Joint {
             kind,
             a: field(&j.a, "a")?,
-            alpha: field(&j.alpha, "alpha")?,
+            alpha: angle(&j.alpha, "alpha")?,
             d: field(&j.d, "d")?,
-            theta: field(&j.theta, "theta")?,
-            offset: field(&j.offset, "offset")?,
+            theta: angle(&j.theta, "theta")?,
+            offset: if kind == JointKind::Revolute { angle(&j.offset, "offset")? } else { field(&j.offset, "offset")? },
             inertial,
         });
     }
@@ -267,6 +378,6 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         tool,
         chain_inertial: Vec::new(),
         joint_labels: Vec::new(),
-        notes: Vec::new(),
+        notes: ctx.notes(),
     })
 }

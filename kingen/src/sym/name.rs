@@ -1,19 +1,91 @@
-//! Symbol names: short, copyable, ordered by their bytes.
+//! Symbol names: short, copyable, ordered by their bytes; and constant angles, typed atoms holding their value.
 //!
-//! A name is stored inline (no allocation, no global interner), so atoms and monomials are plain values whose order
-//! does not depend on which thread saw a name first; that keeps every printed form byte-stable.
+//! A symbol's name is stored inline (no allocation, no global interner), so atoms and monomials are plain values
+//! whose order does not depend on which thread saw a name first; that keeps every printed form byte-stable.
+//!
+//! A constant angle (`0.3`, `pi/12`, `1.2345678901234567`: a twist or an offset that is not a multiple of pi/2)
+//! is an angle of the canonical algebra too, but it is a number, not a symbol: [`Name::constant_angle`] keeps its
+//! exact value (rational radians plus a rational multiple of pi) in a process-wide table, of any length, and the
+//! name holds only the index. Equal values share one entry, so `==` is equality of the values; the order compares
+//! the printed value, never the index, so it too is the same in every run.
 
+use super::Q;
 use std::cmp::Ordering;
+use std::collections::HashMap;
 use std::fmt;
+use std::hash::{Hash, Hasher};
+use std::sync::{OnceLock, RwLock};
 
 /// The longest name in bytes.
 pub const MAX_NAME_LEN: usize = 23;
 
-/// A symbol's name, such as `q1`, `a2`, `L1` or `alpha`.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// A symbol's name, such as `q1`, `a2`, `L1` or `alpha`, or a constant angle ([`Name::constant_angle`]).
+#[derive(Clone, Copy)]
 pub struct Name {
+    /// The text's length, or [`CONSTANT`] for a constant angle (whose index is in the first four bytes).
     len: u8,
     bytes: [u8; MAX_NAME_LEN],
+}
+
+/// The `len` marking a constant angle.
+const CONSTANT: u8 = u8::MAX;
+
+/// The exact value of a constant angle: `radians + pi_multiple * pi`.
+#[derive(Debug)]
+struct ConstantAngle {
+    radians: Q,
+    pi_multiple: Q,
+    /// `#` and the value as printed (`#0.3`, `#pi/12`, `#0.3+pi/4`): what the printers show without the `#`.
+    text: String,
+}
+
+type AngleTable = (Vec<&'static ConstantAngle>, HashMap<(Q, Q), u32>);
+
+fn angle_table() -> &'static RwLock<AngleTable> {
+    static TABLE: OnceLock<RwLock<AngleTable>> = OnceLock::new();
+    TABLE.get_or_init(|| RwLock::new((Vec::new(), HashMap::new())))
+}
+
+/// `k pi` as text: `pi`, `pi/12`, `5*pi/12`, `-pi/4`.
+fn pi_text(k: &Q) -> String {
+    let (n, d) = k.parts();
+    let sign = if k.is_negative() { "-" } else { "" };
+    let n = n.magnitude().to_string();
+    let head = if n == "1" { format!("{sign}pi") } else { format!("{sign}{n}*pi") };
+    if d == 1.into() {
+        head
+    } else {
+        format!("{head}/{d}")
+    }
+}
+
+impl PartialEq for Name {
+    fn eq(&self, other: &Name) -> bool {
+        self.len == other.len && self.bytes == other.bytes
+    }
+}
+impl Eq for Name {}
+impl Hash for Name {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        self.len.hash(h);
+        self.bytes.hash(h);
+    }
+}
+impl Ord for Name {
+    /// By the text's length, then its bytes (a constant angle by its printed value), then symbols before
+    /// constants: the same order in every run, whatever order the constants were made in.
+    fn cmp(&self, other: &Name) -> Ordering {
+        if self.len != CONSTANT && other.len != CONSTANT {
+            return self.len.cmp(&other.len).then_with(|| self.bytes.cmp(&other.bytes));
+        }
+        let (a, b) = (self.as_str(), other.as_str());
+        a.len().cmp(&b.len()).then_with(|| a.cmp(b)).then_with(|| (self.len == CONSTANT).cmp(&(other.len == CONSTANT)))
+    }
+}
+impl PartialOrd for Name {
+    fn partial_cmp(&self, other: &Name) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
 }
 
 impl Name {
@@ -32,7 +104,7 @@ impl Name {
         Some(Name::raw(s))
     }
 
-    /// Makes a name of any text up to `MAX_NAME_LEN` (23) bytes (used for numeric angle constants such as `0.3`).
+    /// Makes a name of any text up to `MAX_NAME_LEN` (23) bytes (display-only names such as `#0.4318`).
     ///
     /// # Panics
     /// When the text is longer than `MAX_NAME_LEN` (23 bytes).
@@ -44,15 +116,87 @@ impl Name {
         Name { len: s.len() as u8, bytes }
     }
 
+    /// The constant angle `radians + pi_multiple * pi`, a typed atom holding its exact value (any length).
+    /// The caller keeps it in a normal form (the canonical algebra uses values in `(0, pi/4]` plus radians, see
+    /// [`super::TrigPoly::cos_sin_of`]), so that equal angles are one atom.
+    #[must_use]
+    pub fn constant_angle(radians: Q, pi_multiple: Q) -> Name {
+        let key = (radians, pi_multiple);
+        let found = angle_table().read().ok().and_then(|t| t.1.get(&key).copied());
+        let index = match found {
+            Some(i) => i,
+            None => {
+                let mut t = angle_table().write().unwrap_or_else(std::sync::PoisonError::into_inner);
+                match t.1.get(&key) {
+                    Some(i) => *i,
+                    None => {
+                        let (r, k) = &key;
+                        let r_text = r.decimal_text().unwrap_or_else(|| r.to_string());
+                        let text = match (r.is_zero(), k.is_zero()) {
+                            (_, true) => format!("#{r_text}"),
+                            (true, false) => format!("#{}", pi_text(k)),
+                            (false, false) => {
+                                let sign = if k.is_negative() { "" } else { "+" };
+                                format!("#{r_text}{sign}{}", pi_text(k))
+                            }
+                        };
+                        let entry: &'static ConstantAngle = Box::leak(Box::new(ConstantAngle {
+                            radians: key.0.clone(),
+                            pi_multiple: key.1.clone(),
+                            text,
+                        }));
+                        let i = u32::try_from(t.0.len()).expect("fewer than 2^32 distinct constant angles");
+                        t.0.push(entry);
+                        t.1.insert(key, i);
+                        i
+                    }
+                }
+            }
+        };
+        let mut bytes = [0u8; MAX_NAME_LEN];
+        bytes[..4].copy_from_slice(&index.to_le_bytes());
+        Name { len: CONSTANT, bytes }
+    }
+
+    fn constant_entry(&self) -> Option<&'static ConstantAngle> {
+        if self.len != CONSTANT {
+            return None;
+        }
+        let index = u32::from_le_bytes([self.bytes[0], self.bytes[1], self.bytes[2], self.bytes[3]]) as usize;
+        let t = angle_table().read().unwrap_or_else(std::sync::PoisonError::into_inner);
+        t.0.get(index).copied()
+    }
+
+    /// True for a constant angle.
+    #[must_use]
+    pub fn is_constant_angle(&self) -> bool {
+        self.len == CONSTANT
+    }
+
+    /// A constant angle's exact value `(radians, pi_multiple)`.
+    #[must_use]
+    pub fn constant_angle_value(&self) -> Option<(Q, Q)> {
+        self.constant_entry().map(|c| (c.radians.clone(), c.pi_multiple.clone()))
+    }
+
+    /// A constant angle's value in radians.
+    #[must_use]
+    pub fn constant_angle_f64(&self) -> Option<f64> {
+        self.constant_entry().map(|c| c.radians.to_f64() + c.pi_multiple.to_f64() * std::f64::consts::PI)
+    }
+
     /// The joint variable `q{i}` (1-based).
     #[must_use]
     pub fn joint(i: usize) -> Name {
         Name::raw(&format!("q{i}"))
     }
 
-    /// The text of the name.
+    /// The text of the name; a constant angle's is `#` and its value (`#0.3`, `#pi/12`).
     #[must_use]
     pub fn as_str(&self) -> &str {
+        if let Some(c) = self.constant_entry() {
+            return &c.text;
+        }
         // Built only from `&str` prefixes, so always valid UTF-8.
         std::str::from_utf8(&self.bytes[..self.len as usize]).unwrap_or("?")
     }
@@ -104,5 +248,22 @@ mod tests {
         assert_eq!(Name::joint(3).joint_index(), Some(3));
         assert_eq!(Name::new("qd1").unwrap().joint_index(), None);
         assert_eq!(Name::joint(2).natural_cmp(&Name::joint(10)), Ordering::Less);
+    }
+
+    #[test]
+    fn constant_angles_hold_their_value() {
+        let long = Q::parse_decimal("1.2345678901234567").unwrap();
+        let a = Name::constant_angle(long.clone(), Q::zero());
+        assert_eq!(a, Name::constant_angle(long.clone(), Q::zero()), "equal values are one atom");
+        assert_eq!(a.as_str(), "#1.2345678901234567");
+        assert_eq!(a.constant_angle_value(), Some((long, Q::zero())));
+        let b = Name::constant_angle(Q::new(3, 10), Q::new(1, 4));
+        assert_eq!(b.as_str(), "#0.3+pi/4");
+        assert!((b.constant_angle_f64().unwrap() - (0.3 + std::f64::consts::FRAC_PI_4)).abs() < 1e-15);
+        assert_ne!(a, b);
+        // ordered by the printed value: a symbol of the same text sorts first, shorter texts before longer
+        assert_eq!(Name::raw("#0.3+pi/4").cmp(&b), Ordering::Less);
+        assert_eq!(b.cmp(&a), Ordering::Less);
+        assert!(!Name::joint(1).is_constant_angle() && a.is_constant_angle());
     }
 }

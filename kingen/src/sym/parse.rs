@@ -27,6 +27,8 @@ impl std::error::Error for ParseError {}
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {
     Num(Q),
+    /// A number of degrees, `90deg`.
+    Degrees(Q),
     Ident(String),
     Op(char),
 }
@@ -66,7 +68,14 @@ fn lex(s: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
             let text = &s[start..i];
             let q = Q::parse_decimal(text)
                 .ok_or_else(|| ParseError { offset: start, message: format!("`{text}` is not a number") })?;
-            out.push((start, Tok::Num(q)));
+            // `90deg`: an angle in degrees, read exactly as 90/180 pi
+            let unit_end = i + 3;
+            if s[i..].starts_with("deg") && !b.get(unit_end).is_some_and(|c| c.is_ascii_alphanumeric() || *c == b'_') {
+                i = unit_end;
+                out.push((start, Tok::Degrees(q)));
+            } else {
+                out.push((start, Tok::Num(q)));
+            }
         } else if c.is_ascii_alphabetic() || c == '_' {
             let start = i;
             while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
@@ -172,6 +181,10 @@ impl Parser {
             Some(Tok::Num(q)) => {
                 self.pos += 1;
                 Ok(Expr::Num(q))
+            }
+            Some(Tok::Degrees(q)) => {
+                self.pos += 1;
+                Ok(Expr::mul(vec![Expr::Num(q * Q::new(1, 180)), Expr::Sym(super::pi_name())]))
             }
             Some(Tok::Op('(')) => {
                 self.pos += 1;

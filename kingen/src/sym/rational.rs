@@ -164,6 +164,45 @@ impl Q {
         }
         out
     }
+    /// The exact decimal expansion when the denominator is `2^a 5^b` (`0.5`, `-1.5707963267948966`), else `None`.
+    #[must_use]
+    pub fn decimal_text(&self) -> Option<String> {
+        let (n, d) = self.parts();
+        if d == BigInt::from(1) {
+            return Some(n.to_string());
+        }
+        let (two, five) = (BigInt::from(2), BigInt::from(5));
+        let mut rest = d.clone();
+        let (mut twos, mut fives) = (0usize, 0usize);
+        while (&rest % &two).is_zero() {
+            rest /= &two;
+            twos += 1;
+        }
+        while (&rest % &five).is_zero() {
+            rest /= &five;
+            fives += 1;
+        }
+        if !rest.is_one() {
+            return None;
+        }
+        let digits = twos.max(fives);
+        let scaled = n.magnitude() * (num_traits::pow(BigInt::from(10).magnitude().clone(), digits) / d.magnitude());
+        let text = format!("{:0>width$}", scaled.to_string(), width = digits + 1);
+        let (int, frac) = text.split_at(text.len() - digits);
+        let sign = if self.is_negative() { "-" } else { "" };
+        Some(format!("{sign}{int}.{frac}"))
+    }
+    /// The integer `n`.
+    #[must_use]
+    pub fn from_bigint(n: BigInt) -> Q {
+        Q::from_big(BigRational::from_integer(n))
+    }
+    /// The largest integer not above `self`.
+    #[must_use]
+    pub fn floor(&self) -> BigInt {
+        let (n, d) = self.parts();
+        n.div_floor(&d)
+    }
     /// Greatest common divisor of two rationals: `gcd(a/b, c/d) = gcd(a, c) / lcm(b, d)`, positive.
     #[must_use]
     pub fn gcd(&self, other: &Q) -> Q {

@@ -219,25 +219,18 @@ impl TrigPoly {
                 z = mul(&z, &unit);
             }
         }
+        // angle = k * pi/2 + c: the quarter turns are applied exactly, the rest c (radians plus a multiple of pi
+        // in [0, pi/2)) becomes a constant-angle atom in a normal form, so that equal constants are one atom: c is
+        // taken positive (cos(-c) = cos c, sin(-c) = -sin c) and, without radians, at most pi/4
+        // (cos(pi/2 - c') = sin c').
         let half_turns = pi_coef.clone() * Q::from(2);
-        let mut literal = Q::zero();
-        if let Some(quarter) = half_turns.to_i64() {
-            let unit = [(1, 0), (0, 1), (-1, 0), (0, -1)][quarter.rem_euclid(4) as usize];
-            z = mul(&z, &(TrigPoly::int(unit.0), TrigPoly::int(unit.1)));
-        } else {
-            literal = pi_coef.clone();
-        }
-        if !rest.is_zero() || !literal.is_zero() {
-            let text = match (rest.is_zero(), literal.is_zero()) {
-                (false, true) => format!("#{rest}"),
-                (true, false) => format!("#{literal}pi"),
-                _ => format!("#{rest}+{literal}pi"),
-            };
-            if text.len() > super::name::MAX_NAME_LEN {
-                return Err(format!("the constant angle {text} is too long to name"));
-            }
-            let n = Name::raw(&text);
-            z = mul(&z, &(TrigPoly::cos(n), TrigPoly::sin(n)));
+        let quarters = half_turns.floor();
+        let quarter = i64::try_from(&quarters % num_bigint::BigInt::from(4)).unwrap_or(0).rem_euclid(4);
+        let unit = [(1, 0), (0, 1), (-1, 0), (0, -1)][quarter as usize];
+        z = mul(&z, &(TrigPoly::int(unit.0), TrigPoly::int(unit.1)));
+        let frac = pi_coef - Q::from_bigint(quarters) * Q::new(1, 2);
+        if let Some(constant) = constant_angle(rest, frac) {
+            z = mul(&z, &constant);
         }
         Ok(z)
     }
@@ -271,35 +264,42 @@ impl TrigPoly {
     }
 }
 
-/// The value of a name: from `values`, or pi, or an angle constant `#r`, `#kpi`, `#r+kpi`.
+/// `(cos c, sin c)` of the constant angle `c = radians + frac * pi` (`0 <= frac < 1/2`) through a constant-angle
+/// atom in normal form, or `None` when `c = 0`.
+fn constant_angle(radians: Q, frac: Q) -> Option<(TrigPoly, TrigPoly)> {
+    if radians.is_zero() && frac.is_zero() {
+        return None;
+    }
+    let atom = |r: Q, k: Q| {
+        let n = Name::constant_angle(r, k);
+        (TrigPoly::cos(n), TrigPoly::sin(n))
+    };
+    if radians.is_zero() {
+        let quarter = Q::new(1, 4);
+        if frac > quarter {
+            // c = pi/2 - c': (cos c, sin c) = (sin c', cos c')
+            let (c, s) = atom(Q::zero(), Q::new(1, 2) - frac);
+            return Some((s, c));
+        }
+        return Some(atom(Q::zero(), frac));
+    }
+    let negative = radians.to_f64() + frac.to_f64() * std::f64::consts::PI < 0.0;
+    if negative {
+        let (c, s) = atom(-radians, -frac);
+        return Some((c, -s));
+    }
+    Some(atom(radians, frac))
+}
+
+/// The value of a name: from `values`, or pi, or a constant angle's own value.
 pub fn value_of(n: Name, values: &dyn Fn(Name) -> Option<f64>) -> Result<f64, Name> {
     if let Some(v) = values(n) {
         return Ok(v);
     }
-    let s = n.as_str();
-    if s == "pi" {
+    if n.as_str() == "pi" {
         return Ok(std::f64::consts::PI);
     }
-    let Some(lit) = s.strip_prefix('#') else { return Err(n) };
-    let rational = |t: &str| -> Option<f64> {
-        match t.split_once('/') {
-            Some((a, b)) => Some(a.parse::<f64>().ok()? / b.parse::<f64>().ok()?),
-            None => t.parse::<f64>().ok(),
-        }
-    };
-    let (rest, pis) = match lit.split_once('+') {
-        Some((r, p)) => (Some(r), Some(p)),
-        None if lit.ends_with("pi") => (None, Some(lit)),
-        None => (Some(lit), None),
-    };
-    let mut v = 0.0;
-    if let Some(r) = rest {
-        v += rational(r).ok_or(n)?;
-    }
-    if let Some(p) = pis {
-        v += rational(p.trim_end_matches("pi")).ok_or(n)? * std::f64::consts::PI;
-    }
-    Ok(v)
+    n.constant_angle_f64().ok_or(n)
 }
 
 impl Add for &TrigPoly {
