@@ -242,7 +242,10 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
         }
         (Some(rows), None) => {
             let joints: Option<Vec<Joint>> = rows.iter().map(|r| r.joint.clone()).collect();
-            joints.filter(|j| !j.is_empty()).map(|joints| Robot {
+            joints.filter(|j| !j.is_empty()).map(|mut joints| Robot {
+                // decimals of pi (`1.5707963267948966`) are read as the multiple, as in a robot file; the
+                // module's documentation says so
+                notes: kingen::robot::read_table_angles(&mut joints, kingen::robot::AngleReading::default()),
                 name: input.ident.to_string(),
                 description: description.clone().unwrap_or_default(),
                 convention: convention.map_or(Convention::Standard, |c| c.0),
@@ -253,7 +256,6 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 tool: tool.clone(),
                 chain_inertial: Vec::new(),
                 joint_labels: Vec::new(),
-        notes: Vec::new(),
             })
         }
         (None, Some(f)) => {

@@ -52,8 +52,11 @@ fn has_constant_angle(r: &Robot) -> bool {
 #[test]
 fn exported_decimals_of_pi_are_the_multiples_they_stand_for() {
     let decimal = parse_robot(RTB_PUMA, "rtb.toml").unwrap();
-    let exact = parse_robot(&RTB_PUMA.replace("-1.5707963267948966", "\"-pi/2\"").replace("1.5707963267948966", "\"pi/2\""), "exact.toml")
-        .unwrap();
+    let exact = parse_robot(
+        &RTB_PUMA.replace("-1.5707963267948966", "\"-pi/2\"").replace("1.5707963267948966", "\"pi/2\""),
+        "exact.toml",
+    )
+    .unwrap();
     assert_eq!(tool_fk(&decimal), tool_fk(&exact), "the algebra's equality, not a tolerance");
     assert!(!has_constant_angle(&decimal), "no cos(1.5707963267948966) atoms");
     assert_eq!(decimal.notes.len(), 2, "one note per distinct decimal: {:?}", decimal.notes);
@@ -108,7 +111,8 @@ d = "d6"
 "#;
     let puma = builtin("puma560").unwrap();
     assert_eq!(tool_fk(&parse_robot(degrees, "lecture.toml").unwrap()), tool_fk(&puma));
-    let suffix = degrees.replace("angles = \"degrees\"", "").replace("= -90", "= \"-90deg\"").replace("= 90", "= \"90deg\"");
+    let suffix =
+        degrees.replace("angles = \"degrees\"", "").replace("= -90", "= \"-90deg\"").replace("= 90", "= \"90deg\"");
     assert_eq!(tool_fk(&parse_robot(&suffix, "suffix.toml").unwrap()), tool_fk(&puma));
     // a chain in degrees: numbers are degrees, joint variables stay radians
     let chain = parse_robot("angles = \"degrees\"\nchain = \"Rz(q1 + 90) Tx(1) Rx(-90) Rz(q2)\"", "c.toml").unwrap();
@@ -146,16 +150,21 @@ fn every_command_takes_an_exported_table() {
     let (_, fk, _) = run_kingen(&["fk", f]);
     assert!(fk.contains("c23"), "{fk}");
     let long = dir.join("long.toml");
-    std::fs::write(&long, "chain = \"Rz(q1) Rx(0.7853981) Tx(0.5) Rz(q2 + 1.2345678901234567) Rx(-0.3) Tx(0.2)\"").unwrap();
+    std::fs::write(&long, "chain = \"Rz(q1) Rx(0.7853981) Tx(0.5) Rz(q2 + 1.2345678901234567) Rx(-0.3) Tx(0.2)\"")
+        .unwrap();
     let l = long.to_str().unwrap();
     let (code, closed, err) = run_kingen(&["eval", l, "--q", "0.4,-1.1"]);
     assert_eq!(code, Some(0), "{err}");
     let (_, numeric, _) = run_kingen(&["eval", l, "--q", "0.4,-1.1", "--numeric"]);
     let (a, b): (serde_json::Value, serde_json::Value) =
         (serde_json::from_str(&closed).unwrap(), serde_json::from_str(&numeric).unwrap());
-    for (x, y) in a["fk"].as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap()).zip(
-        b["fk"].as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap()),
-    ) {
+    for (x, y) in a["fk"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|r| r.as_array().unwrap())
+        .zip(b["fk"].as_array().unwrap().iter().flat_map(|r| r.as_array().unwrap()))
+    {
         assert!((x.as_f64().unwrap() - y.as_f64().unwrap()).abs() < 1e-12);
     }
     let (_, text, _) = run_kingen(&["fk", l]);
@@ -168,9 +177,7 @@ fn eval_fk(r: &Robot, q: &[f64]) -> Matrix4<f64> {
     let fk = forward_kinematics(r).unwrap();
     let entries: Vec<_> = fk.tool.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
     let program = Program::build(r.joint_names(), entries);
-    let v = program
-        .eval(&|n| n.joint_index().map(|i| q[i - 1]))
-        .unwrap_or_else(|n| panic!("no value for {n}"));
+    let v = program.eval(&|n| n.joint_index().map(|i| q[i - 1])).unwrap_or_else(|n| panic!("no value for {n}"));
     let mut m = Matrix4::identity();
     for (k, x) in v.iter().enumerate() {
         m[(k % 3, k / 3)] = *x;
@@ -200,7 +207,8 @@ fn dh_product(rows: &[(f64, f64, f64, f64)], q: &[f64]) -> Matrix4<f64> {
 fn angle_text() -> impl Strategy<Value = String> {
     prop_oneof![
         (-3.2f64..3.2).prop_map(|x| format!("{x:?}")),
-        (-12i32..=12, -1e-9f64..1e-9).prop_map(|(k, e)| format!("{:?}", f64::from(k) * std::f64::consts::PI / 12.0 + e)),
+        (-12i32..=12, -1e-9f64..1e-9)
+            .prop_map(|(k, e)| format!("{:?}", f64::from(k) * std::f64::consts::PI / 12.0 + e)),
     ]
 }
 
@@ -227,5 +235,41 @@ proptest! {
         prop_assert!((eval_fk(&kept, q) - reference).abs().max() < 1e-12);
         let numeric = kingen::numeric::fk(&robot.numeric(&|_| None).unwrap(), q);
         prop_assert!((closed.fixed_view::<3, 4>(0, 0) - numeric.fixed_view::<3, 4>(0, 0)).abs().max() < 1e-12);
+    }
+}
+
+kingen_macros::robot! {
+    /// The Robotics Toolbox's PUMA as it exports it, inline: the twists are decimals of pi.
+    mod rtb_puma {
+        joints: [
+            //         a       alpha                 d        theta
+            revolute(  0,      1.5707963267948966,   0,       0),
+            revolute(  0.4318, 0,                    0,       0),
+            revolute(  0.0203, -1.5707963267948966,  0.15005, 0),
+            revolute(  0,      1.5707963267948966,   0.4318,  0),
+            revolute(  0,      -1.5707963267948966,  0,       0),
+            revolute(  0,      0,                    0,       0),
+        ],
+        functions: [fk],
+    }
+}
+
+#[test]
+fn the_macro_reads_exported_decimals_too() {
+    let written: Vec<(f64, f64, f64, f64)> = vec![
+        (0.0, std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+        (0.4318, 0.0, 0.0, 0.0),
+        (0.0203, -std::f64::consts::FRAC_PI_2, 0.15005, 0.0),
+        (0.0, std::f64::consts::FRAC_PI_2, 0.4318, 0.0),
+        (0.0, -std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+        (0.0, 0.0, 0.0, 0.0),
+    ];
+    let q = [0.3, -0.7, 1.1, 0.2, -1.3, 2.0];
+    let t = rtb_puma::fk(&q);
+    let r = dh_product(&written, &q);
+    for i in 0..3 {
+        for j in 0..4 {
+            assert!((t[i][j] - r[(i, j)]).abs() < 1e-12, "entry {i},{j}");
+        }
     }
 }

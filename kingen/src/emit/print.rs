@@ -39,6 +39,33 @@ pub fn latex(e: &Expr) -> String {
     Printer { notation: Notation::Latex, var_name: &default_var_name }.print(e)
 }
 
+/// A constant's text (`0.3`, `1/3`, `5*pi/12`, `0.3+pi/4`) in LaTeX: `\frac{5\pi}{12}`, `0.3 + \frac{\pi}{4}`.
+fn constant_latex(text: &str) -> String {
+    let mut out = String::new();
+    let mut rest = text;
+    while !rest.is_empty() {
+        // the next term ends at a sign that is not the first character
+        let cut = rest.char_indices().skip(1).find(|(_, c)| *c == '+' || *c == '-').map_or(rest.len(), |(i, _)| i);
+        let (term, tail) = rest.split_at(cut);
+        let (sign, body) = match term.strip_prefix('-') {
+            Some(b) => ("-", b),
+            None => ("", term.strip_prefix('+').unwrap_or(term)),
+        };
+        if !out.is_empty() {
+            out.push_str(if sign == "-" { " - " } else { " + " });
+        } else {
+            out.push_str(sign);
+        }
+        let body = body.replace("*pi", "pi").replace("pi", "\\pi");
+        out.push_str(&match body.split_once('/') {
+            Some((n, d)) => format!("\\frac{{{n}}}{{{d}}}"),
+            None => body,
+        });
+        rest = tail;
+    }
+    out
+}
+
 const GREEK: [&str; 24] = [
     "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu", "nu", "xi",
     "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi", "omega", "varphi",
@@ -48,7 +75,7 @@ const GREEK: [&str; 24] = [
 #[must_use]
 pub fn latex_name(n: &str) -> String {
     if let Some(hash) = n.strip_prefix('#') {
-        return hash.replace("pi", "\\pi");
+        return constant_latex(hash);
     }
     for (prefix, accent) in [("qdd", "\\ddot{q}"), ("qd", "\\dot{q}")] {
         if let Some(d) = n.strip_prefix(prefix) {
@@ -269,6 +296,10 @@ mod tests {
     #[test]
     fn terminating_fractions_print_as_decimals() {
         assert_eq!(decimal(&Q::new(2159, 5000)).as_deref(), Some("0.4318"));
+        assert_eq!(constant_latex("5*pi/12"), "\\frac{5\\pi}{12}");
+        assert_eq!(constant_latex("0.3+pi/4"), "0.3 + \\frac{\\pi}{4}");
+        assert_eq!(constant_latex("-0.3-pi"), "-0.3 - \\pi");
+        assert_eq!(constant_latex("1/3"), "\\frac{1}{3}");
         assert_eq!(decimal(&Q::new(-1, 31_250_000)).as_deref(), Some("-0.000000032"));
         assert_eq!(decimal(&Q::new(1, 2)), None);
         assert_eq!(decimal(&Q::new(1, 3)), None);

@@ -48,6 +48,9 @@ pub fn module_doc(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Stri
     if !robot.description.is_empty() {
         doc.push_str(&format!("\n\n{}", robot.description));
     }
+    if !robot.notes.is_empty() {
+        doc.push_str(&format!("\n\nRead from the description: {}.", robot.notes.join("; ")));
+    }
     doc.push_str(&format!(
         "\n\n{} joints, {convention}; scalar `{}`; sine, cosine and arctangent through {trig}{}.",
         robot.dof(),

@@ -5,7 +5,8 @@
 //! forest of `6.1e-17` terms where a textbook has `c23`. Snapping is a decision made for the user, so it is
 //! reported ([`Snapped`]) for the command line to say once, and it can be turned off.
 
-use crate::sym::{pi_name, Expr, Q};
+use super::{Joint, JointKind};
+use crate::sym::{pi_name, Atom, Expr, TrigPoly, Q};
 
 /// How close (in radians) a decimal must be to a multiple of pi/12 to be read as that multiple.
 pub const SNAP_TOLERANCE: f64 = 1e-8;
@@ -101,6 +102,79 @@ pub fn exact_degrees(value: &Q) -> Expr {
         return Expr::int(0);
     }
     Expr::mul(vec![Expr::Num(value.clone() * Q::new(1, 180)), Expr::Sym(pi_name())])
+}
+
+/// The angle `e` with its rational constant part read in degrees (`reading.degrees`) or, in radians, as the
+/// multiple of pi it is within [`SNAP_TOLERANCE`] of (`reading.snap`; then `Some` says so); `e` itself when it has
+/// no rational constant part, nothing changes, or it is not a linear combination of symbols. `written` is how
+/// the user wrote the number, for the note.
+///
+/// # Example
+/// ```
+/// use kingen::robot::{read_angle, AngleReading};
+/// use kingen::sym::parse;
+/// let (e, note) = read_angle(&parse("q1 + 1.5707963267948966").unwrap(), "1.5707963267948966", AngleReading::default());
+/// assert_eq!(e.to_trig(), parse("q1 + pi/2").unwrap().to_trig());
+/// assert!(note.is_some());
+/// let degrees = AngleReading { degrees: true, snap: false };
+/// assert_eq!(read_angle(&parse("-90").unwrap(), "-90", degrees).0.to_trig(), parse("-pi/2").unwrap().to_trig());
+/// ```
+#[must_use]
+pub fn read_angle(e: &Expr, written: &str, reading: AngleReading) -> (Expr, Option<Snapped>) {
+    let unchanged = (e.clone(), None);
+    let Ok(p) = e.to_trig() else { return unchanged };
+    let Some((symbols, constant)) = split_linear(&p) else { return unchanged };
+    if constant.is_zero() {
+        return unchanged;
+    }
+    let (new_constant, snapped) = if reading.degrees {
+        (exact_degrees(&constant), None)
+    } else {
+        match exact_radians(&constant, written, reading.snap) {
+            (c, Some(snap)) => (c, Some(snap)),
+            (_, None) => return unchanged,
+        }
+    };
+    (Expr::add([symbols, vec![new_constant]].concat()), snapped)
+}
+
+/// Reads the angle columns (`alpha`, `theta`, a revolute joint's `offset`) of a DH table given as values rather
+/// than as file text (the macro's inline table) by [`read_angle`]; one note per decimal read as a multiple of pi.
+#[must_use]
+pub fn read_table_angles(joints: &mut [Joint], reading: AngleReading) -> Vec<String> {
+    let mut notes = Vec::new();
+    for (i, j) in joints.iter_mut().enumerate() {
+        let revolute = j.kind == JointKind::Revolute;
+        let fields: [(&str, &mut Expr, bool); 3] =
+            [("alpha", &mut j.alpha, true), ("theta", &mut j.theta, true), ("offset", &mut j.offset, revolute)];
+        for (name, e, is_angle) in fields {
+            if !is_angle {
+                continue;
+            }
+            let written = crate::emit::text(e);
+            let (read, snapped) = read_angle(e, &written, reading);
+            if let Some(s) = snapped {
+                notes.push(format!("joint {}, {name}: {} read as {}", i + 1, s.written, s.read_as));
+            }
+            *e = read;
+        }
+    }
+    notes
+}
+
+/// A linear angle `sum k_j x_j + c` as its symbol terms (as expressions) and its rational constant `c`; `None`
+/// when `p` has a `cos`/`sin` atom or a product.
+fn split_linear(p: &TrigPoly) -> Option<(Vec<Expr>, Q)> {
+    let mut symbols = Vec::new();
+    let mut constant = Q::zero();
+    for (m, c) in p.poly().terms() {
+        match m.pairs() {
+            [] => constant = c.clone(),
+            [(Atom::Sym(n), 1)] => symbols.push(Expr::mul(vec![Expr::Num(c.clone()), Expr::Sym(*n)])),
+            _ => return None,
+        }
+    }
+    Some((symbols, constant))
 }
 
 #[cfg(test)]

@@ -10,12 +10,12 @@
 //! [`Robot::notes`] — unless `angles_as_written = true` (or [`LoadOptions::angles_as_written`]) keeps it.
 
 use super::{
-    exact_degrees, exact_radians, parse_chain, AngleReading, Convention, Elementary, Inertial, Joint, JointKind,
-    LoadOptions, Motion, Robot,
+    parse_chain, read_angle, AngleReading, Convention, Elementary, Inertial, Joint, JointKind, LoadOptions, Motion,
+    Robot,
 };
-use std::cell::RefCell;
-use crate::sym::{parse, Atom, Expr, TrigPoly, Q};
+use crate::sym::{parse, Expr, Name, Q};
 use serde::Deserialize;
+use std::cell::RefCell;
 use std::fmt;
 use std::ops::Range;
 use toml::Spanned;
@@ -99,8 +99,32 @@ impl Ctx<'_> {
         RobotFileError { file: self.file.to_string(), line, column, message }
     }
 
-    /// A number (exactly as written) or an expression string.
+    /// A constant: as [`Ctx::raw_value`], and free of joint variables (`d = "q1 + q1"` would make a fixed
+    /// offset move with joint 1).
     fn value(&self, cell: &Cell, what: &str) -> Result<Expr, RobotFileError> {
+        let e = self.raw_value(cell, what)?;
+        let mut joint_variable = None;
+        e.visit(&mut |x| {
+            let names: Vec<Name> = match x {
+                Expr::Sym(n) => vec![*n],
+                Expr::Cos(a) | Expr::Sin(a) => a.terms().iter().map(|(n, _)| *n).collect(),
+                _ => Vec::new(),
+            };
+            joint_variable = joint_variable.or(names.into_iter().find(|n| n.joint_index().is_some()));
+        });
+        match joint_variable {
+            Some(q) => Err(self.err(
+                Some(cell.span()),
+                format!(
+                    "{what}: `{q}` is a joint variable; a constant parameter cannot depend on it (use another name)"
+                ),
+            )),
+            None => Ok(e),
+        }
+    }
+
+    /// A number (exactly as written) or an expression string.
+    fn raw_value(&self, cell: &Cell, what: &str) -> Result<Expr, RobotFileError> {
         let span = cell.span();
         match cell.get_ref() {
             toml::Value::Integer(_) | toml::Value::Float(_) => {
@@ -132,27 +156,13 @@ impl Ctx<'_> {
         Ok(self.angle_of(e, &written, what))
     }
 
-    /// The angle `e` with its rational constant part read in degrees (an `angles = "degrees"` file) or, in
-    /// radians, as the multiple of pi it is within 1e-8 of (recorded for a note); `e` itself when it has no
-    /// rational constant part, nothing changes, or it is not a linear combination of symbols.
+    /// The angle `e` read by [`read_angle`], each decimal read as a multiple of pi recorded for a note.
     fn angle_of(&self, e: Expr, written: &str, what: &str) -> Expr {
-        let Ok(p) = e.to_trig() else { return e };
-        let Some((symbols, constant)) = split_linear(&p) else { return e };
-        if constant.is_zero() {
-            return e;
+        let (e, snapped) = read_angle(&e, written, self.reading);
+        if let Some(snap) = snapped {
+            self.snapped.borrow_mut().push((snap.written, snap.read_as, what.to_string()));
         }
-        let new_constant = if self.reading.degrees {
-            exact_degrees(&constant)
-        } else {
-            match exact_radians(&constant, written, self.reading.snap) {
-                (c, Some(snap)) => {
-                    self.snapped.borrow_mut().push((snap.written, snap.read_as, what.to_string()));
-                    c
-                }
-                (_, None) => return e,
-            }
-        };
-        Expr::add([symbols, vec![new_constant]].concat())
+        e
     }
 
     /// One note per decimal read as a multiple of pi, naming where it occurs.
@@ -197,21 +207,6 @@ impl Ctx<'_> {
     }
 }
 
-/// A linear angle `sum k_j x_j + c` as its symbol terms (as expressions) and its rational constant `c`; `None`
-/// when `p` has a `cos`/`sin` atom or a product.
-fn split_linear(p: &TrigPoly) -> Option<(Vec<Expr>, Q)> {
-    let mut symbols = Vec::new();
-    let mut constant = Q::zero();
-    for (m, c) in p.poly().terms() {
-        match m.pairs() {
-            [] => constant = c.clone(),
-            [(Atom::Sym(n), 1)] => symbols.push(Expr::mul(vec![Expr::Num(c.clone()), Expr::Sym(*n)])),
-            _ => return None,
-        }
-    }
-    Some((symbols, constant))
-}
-
 impl Default for Expr {
     fn default() -> Expr {
         Expr::int(0)
@@ -227,14 +222,21 @@ pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
 }
 
 /// The `angles` key: radians (the default) or degrees.
-fn angle_reading(raw: &FileRobot, ctx_err: &dyn Fn(Range<usize>, String) -> RobotFileError, options: &LoadOptions) -> Result<AngleReading, RobotFileError> {
+fn angle_reading(
+    raw: &FileRobot,
+    ctx_err: &dyn Fn(Range<usize>, String) -> RobotFileError,
+    options: &LoadOptions,
+) -> Result<AngleReading, RobotFileError> {
     let degrees = match &raw.angles {
         None => false,
         Some(a) => match a.get_ref().as_str() {
             "radians" => false,
             "degrees" => true,
             other => {
-                return Err(ctx_err(a.span(), format!("angles: expected \"radians\" or \"degrees\", found \"{other}\"")))
+                return Err(ctx_err(
+                    a.span(),
+                    format!("angles: expected \"radians\" or \"degrees\", found \"{other}\""),
+                ))
             }
         },
     };
@@ -380,4 +382,25 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         joint_labels: Vec::new(),
         notes: ctx.notes(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constants_may_not_use_joint_variables() {
+        let e = parse_robot("[[joint]]\ntype = \"revolute\"\nd = \"q1 + q1\"\n", "qq.toml").unwrap_err();
+        assert_eq!((e.line, e.column), (Some(3), Some(5)));
+        assert!(e.message.contains("`q1` is a joint variable"), "{e}");
+        let e = parse_robot("[[joint]]\ntype = \"revolute\"\nalpha = \"cos(q2)\"\n", "qq.toml").unwrap_err();
+        assert!(e.message.contains("`q2`"), "{e}");
+    }
+
+    #[test]
+    fn deep_nesting_is_an_error_not_a_crash() {
+        let deep = format!("{}a{}", "(".repeat(20_000), ")".repeat(20_000));
+        let e = parse_robot(&format!("[[joint]]\ntype = \"revolute\"\na = \"{deep}\"\n"), "deep.toml").unwrap_err();
+        assert!(e.message.contains("deeper than"), "{e}");
+    }
 }

@@ -7,7 +7,10 @@ mod chain;
 mod dh;
 mod file;
 
-pub use angle::{exact_degrees, exact_radians, pi_multiple, pi_multiple_text, AngleReading, Snapped, SNAP_TOLERANCE};
+pub use angle::{
+    exact_degrees, exact_radians, pi_multiple, pi_multiple_text, read_angle, read_table_angles, AngleReading, Snapped,
+    SNAP_TOLERANCE,
+};
 pub use builtin::{builtin, builtin_names, load, load_with, LoadOptions, BUILTIN};
 pub use chain::{elementary_motion, parse_chain, Axis, ChainError, Elementary, Motion};
 pub use dh::{Convention, Inertial, Joint, JointKind, Robot};

@@ -332,6 +332,8 @@ struct Parser<'a> {
     toks: Vec<(usize, usize, Tok)>,
     pos: usize,
     functions: MatrixFunctions<'a>,
+    /// How many factors are open (bounded as in [`super::parse`]).
+    depth: usize,
 }
 
 impl Parser<'_> {
@@ -413,6 +415,17 @@ impl Parser<'_> {
         }
     }
     fn unary(&mut self) -> Result<Value, ParseError> {
+        self.depth += 1;
+        let out = if self.depth > super::parse::MAX_DEPTH {
+            let at = self.offset();
+            self.fail(at, format!("the expression nests deeper than {} levels", super::parse::MAX_DEPTH))
+        } else {
+            self.unary_inner()
+        };
+        self.depth -= 1;
+        out
+    }
+    fn unary_inner(&mut self) -> Result<Value, ParseError> {
         if self.eat('-') {
             return Ok(neg(&self.unary()?));
         }
@@ -585,7 +598,7 @@ impl Parser<'_> {
 /// ```
 pub fn parse_value(s: &str, functions: MatrixFunctions<'_>) -> Result<Value, ParseError> {
     let toks = lex(s)?;
-    let mut p = Parser { src: s, toks, pos: 0, functions };
+    let mut p = Parser { src: s, toks, pos: 0, functions, depth: 0 };
     if p.toks.is_empty() {
         return p.fail(0, "empty expression");
     }

@@ -97,7 +97,12 @@ struct Parser {
     toks: Vec<(usize, Tok)>,
     pos: usize,
     end: usize,
+    /// How many factors are open (see [`Parser::unary`]).
+    depth: usize,
 }
+
+/// The deepest nesting [`parse`] accepts.
+pub const MAX_DEPTH: usize = 200;
 
 impl Parser {
     fn peek(&self) -> Option<&Tok> {
@@ -153,7 +158,19 @@ impl Parser {
         factors.push(acc);
         Ok(if factors.len() == 1 { factors.pop().expect("one factor") } else { Expr::Mul(factors) })
     }
+    /// A factor, at most [`MAX_DEPTH`] levels of parentheses, calls and signs deep: every later pass recurses
+    /// over the tree, so a deeper one would overflow the stack (and take down a compiler running the macro).
     fn unary(&mut self) -> Result<Expr, ParseError> {
+        self.depth += 1;
+        let out = if self.depth > MAX_DEPTH {
+            self.err(format!("the expression nests deeper than {MAX_DEPTH} levels (parentheses, calls, signs)"))
+        } else {
+            self.unary_inner()
+        };
+        self.depth -= 1;
+        out
+    }
+    fn unary_inner(&mut self) -> Result<Expr, ParseError> {
         if self.eat('-') {
             return Ok(Expr::neg(self.unary()?));
         }
@@ -301,7 +318,7 @@ fn as_angle(e: &Expr) -> Option<Angle> {
 /// ```
 pub fn parse(s: &str) -> Result<Expr, ParseError> {
     let toks = lex(s)?;
-    let mut p = Parser { toks, pos: 0, end: s.len() };
+    let mut p = Parser { toks, pos: 0, end: s.len(), depth: 0 };
     if p.toks.is_empty() {
         return p.err("empty expression");
     }
@@ -328,6 +345,11 @@ mod tests {
     #[test]
     fn reports_where() {
         assert_eq!(parse("a + * b").unwrap_err().offset, 4);
+        let deep = format!("{}a{}", "(".repeat(20_000), ")".repeat(20_000));
+        assert!(parse(&deep).unwrap_err().message.contains("deeper than"));
+        assert!(parse(&"-".repeat(20_000)).unwrap_err().message.contains("deeper than"));
+        let fine = format!("{}a{}", "(".repeat(150), ")".repeat(150));
+        assert!(parse(&fine).is_ok());
         assert!(parse("foo(1)").unwrap_err().message.contains("unknown function"));
         assert!(parse("(a + b").unwrap_err().message.contains("`)`"));
         assert!(parse("").is_err());
