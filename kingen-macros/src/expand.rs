@@ -11,7 +11,11 @@ use quote::{format_ident, quote};
 /// The tokens `robot!` expands to.
 pub fn robot(input: &RobotInput) -> TokenStream {
     match validate(input) {
-        Ok(spec) => match generate(&spec) {
+        // under the library's default budget: an arm whose closed forms explode is a compile error, not a
+        // compiler that eats the machine
+        Ok(spec) => match kingen::sym::budget::within(kingen::sym::budget::Budget::DEFAULT, || generate(&spec))
+            .unwrap_or_else(|e| Err(format!("{e}; fewer symbolic parameters (`params`) or fewer `functions` may help")))
+        {
             Ok((doc, body)) => module(input, &doc, body),
             Err(msg) => {
                 let stub =

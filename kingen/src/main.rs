@@ -9,6 +9,10 @@ use std::process::ExitCode;
 struct Args {
     #[command(subcommand)]
     command: Command,
+    /// How large a derivation may grow, as a multiple of the default (50,000 terms in one polynomial, 2*10^9
+    /// term products); past it kingen stops with a message instead of exhausting the machine.
+    #[arg(long, global = true, default_value_t = 1.0)]
+    budget: f64,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -224,7 +228,30 @@ enum JacobianFrame {
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    let result = match args.command {
+    let budget = kingen::sym::budget::Budget::scaled(args.budget);
+    let result = match kingen::sym::budget::within(budget, || run(args.command)) {
+        Ok(r) => r,
+        Err(e) => Err(format!(
+            "{e}. The closed forms of this robot are too large to derive this way; try fewer symbolic parameters \
+             (--set), `kingen dynamics --method newton-euler`, the numeric path (`kingen eval --numeric`, \
+             `kingen ik --pose`), or a larger budget (--budget 4: four times the default)"
+        )),
+    };
+    match result {
+        Ok((out, code)) => {
+            print!("{out}");
+            ExitCode::from(code)
+        }
+        Err(e) => {
+            eprintln!("kingen: error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Runs one command: what to print and the exit status (0, or 1 for `kingen check` of unequal expressions).
+fn run(command: Command) -> Result<(String, u8), String> {
+    let result = match command {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
         Command::Eval { robot, q, set, numeric: false, qd, qdd } => {
@@ -259,7 +286,11 @@ fn main() -> ExitCode {
             )
         }
         Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)),
-        Command::Check { first, second } => return check(&first, &second),
+        Command::Check { first, second } => {
+            return cli::check(&first, &second)
+                .map(|outcome| (outcome.text, if outcome.equal { 0 } else { 1 }))
+                .map_err(|e| e.to_string())
+        }
         Command::Ik { robot, format, pose, set } => {
             cli::ik(&robot, cli_format(format), pose.as_deref(), set.as_deref())
         }
@@ -281,16 +312,7 @@ fn main() -> ExitCode {
             cli::draw(&robot, q.as_deref(), set.as_deref(), view.as_deref(), output.as_deref())
         }
     };
-    match result {
-        Ok(out) => {
-            print!("{out}");
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            eprintln!("kingen: error: {e}");
-            ExitCode::from(2)
-        }
-    }
+    result.map(|out| (out, 0)).map_err(|e| e.to_string())
 }
 
 fn cli_format(f: Format) -> cli::Format {
@@ -299,20 +321,6 @@ fn cli_format(f: Format) -> cli::Format {
         Format::Latex => cli::Format::Latex,
         Format::Rust => cli::Format::Rust,
         Format::Json => cli::Format::Json,
-    }
-}
-
-/// `kingen check` has three outcomes: 0 equal, 1 not equal, 2 bad input.
-fn check(first: &str, second: &str) -> ExitCode {
-    match cli::check(first, second) {
-        Ok(outcome) => {
-            print!("{}", outcome.text);
-            ExitCode::from(if outcome.equal { 0 } else { 1 })
-        }
-        Err(e) => {
-            eprintln!("kingen: error: {e}");
-            ExitCode::from(2)
-        }
     }
 }
 

@@ -7,6 +7,7 @@
 //! - [`Matrix`], [`Value`], [`parse_value`]: exact matrices and the expression language of `kingen check`.
 //! - presentation: [`present`] (angle-sum compaction and factoring), [`Program`] (common subexpressions), [`OpCount`].
 
+pub mod budget;
 mod divide;
 mod expr;
 mod matrix;

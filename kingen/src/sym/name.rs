@@ -215,13 +215,25 @@ impl Name {
     /// Orders names the way a reader expects: letters first, then the trailing number by value (`q2 < q10`).
     #[must_use]
     pub fn natural_cmp(&self, other: &Name) -> Ordering {
-        let split = |s: &str| {
-            let cut = s.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+        if self == other {
+            return Ordering::Equal;
+        }
+        // borrowed, not allocated, not parsed: this runs inside every comparison of presentation atoms. The
+        // number compares by value: without its leading zeros, a longer digit string is a larger number.
+        fn split(s: &[u8]) -> (&[u8], Option<&[u8]>) {
+            let cut = s.iter().rposition(|c| !c.is_ascii_digit()).map_or(0, |i| i + 1);
             let (head, tail) = s.split_at(cut);
-            (head.to_string(), tail.parse::<u64>().ok())
-        };
+            let digits =
+                tail.iter().position(|c| *c != b'0').map_or(&tail[tail.len().saturating_sub(1)..], |i| &tail[i..]);
+            (head, (!tail.is_empty()).then_some(digits))
+        }
         let (a, b) = (self.as_str(), other.as_str());
-        split(a).cmp(&split(b)).then_with(|| a.cmp(b))
+        let ((ha, na), (hb, nb)) = (split(a.as_bytes()), split(b.as_bytes()));
+        let by_number = |x: Option<&[u8]>, y: Option<&[u8]>| match (x, y) {
+            (Some(x), Some(y)) => x.len().cmp(&y.len()).then_with(|| x.cmp(y)),
+            (x, y) => x.is_some().cmp(&y.is_some()),
+        };
+        ha.cmp(hb).then_with(|| by_number(na, nb)).then_with(|| a.cmp(b))
     }
 }
 
@@ -248,6 +260,18 @@ mod tests {
         assert_eq!(Name::joint(3).joint_index(), Some(3));
         assert_eq!(Name::new("qd1").unwrap().joint_index(), None);
         assert_eq!(Name::joint(2).natural_cmp(&Name::joint(10)), Ordering::Less);
+        let n = |s: &str| Name::new(s).unwrap();
+        for (a, b, o) in [
+            ("q9", "q10", Ordering::Less),
+            ("a", "a0", Ordering::Less),
+            ("a01", "a1", Ordering::Less),
+            ("a2", "a02", Ordering::Greater),
+            ("b1", "a9", Ordering::Greater),
+            ("x100", "x99", Ordering::Greater),
+            ("q1", "q1", Ordering::Equal),
+        ] {
+            assert_eq!(n(a).natural_cmp(&n(b)), o, "{a} vs {b}");
+        }
     }
 
     #[test]

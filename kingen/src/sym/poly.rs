@@ -184,6 +184,11 @@ impl<A: Ord + Clone> Poly<A> {
     pub fn terms(&self) -> impl Iterator<Item = (&Mono<A>, &Q)> {
         self.terms.iter()
     }
+    /// The terms from `m` on (in the same order as [`Poly::terms`]).
+    pub fn terms_from<'a>(&'a self, m: &Mono<A>) -> impl Iterator<Item = (&'a Mono<A>, &'a Q)> {
+        self.terms.range(m.clone()..)
+    }
+
     /// The coefficient of `m`.
     #[must_use]
     pub fn coeff(&self, m: &Mono<A>) -> Q {
@@ -284,9 +289,11 @@ impl<A: Ord + Clone> Add for Poly<A> {
         if self.terms.len() < rhs.terms.len() {
             return rhs + self;
         }
+        let work = rhs.terms.len() as u64;
         for (m, c) in rhs.terms {
             self.add_term(c, m);
         }
+        super::budget::charge(work, self.terms.len());
         self
     }
 }
@@ -309,6 +316,7 @@ impl<A: Ord + Clone> Mul for &Poly<A> {
         for (m, c) in &self.terms {
             out.add_scaled(c, m, rhs);
         }
+        super::budget::charge((self.terms.len() * rhs.terms.len()) as u64, out.terms.len());
         out
     }
 }

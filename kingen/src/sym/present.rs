@@ -85,61 +85,116 @@ pub fn to_display(p: &TrigPoly) -> DPoly {
 
 /// Angle-sum compaction until no pair of terms matches. Each step replaces two terms `k R X(A) Y(B)` and
 /// `±k R X'(A) Y'(B)` by one `k R Z(A ± B)`, so the number of terms strictly falls and the loop ends.
+///
+/// Each step merges the first term (in the polynomial's order) that has a partner. Rather than rescanning from
+/// the start after every merge, the next scan starts at the first term that may have gained a partner: the
+/// current one, a term whose coefficient changed, or a term whose partner that term could be. Every term before
+/// it had no partner when it was last looked at, and nothing it depends on has changed since, so the result is
+/// the rescan's, without re-reading the terms that cannot merge.
 #[must_use]
 pub fn compact(p: &DPoly) -> DPoly {
     let mut p = p.clone();
-    while let Some((remove, add)) = find_pair(&p) {
+    let mut from: Option<Mono<DAtom>> = None;
+    loop {
+        let found = {
+            let mut terms: Box<dyn Iterator<Item = (&Mono<DAtom>, &Q)>> = match &from {
+                Some(m) => Box::new(p.terms_from(m)),
+                None => Box::new(p.terms()),
+            };
+            terms.find_map(|(m, k)| partner_of(&p, m, k))
+        };
+        let Some((remove, add)) = found else { break };
+        let mut start = remove[0].0.clone();
+        let mut changed = Vec::with_capacity(3);
         for (m, c) in remove {
-            p.add_term(-c, m);
+            p.add_term(-c, m.clone());
+            changed.push(m);
         }
-        p.add_term(add.1, add.0);
+        p.add_term(add.1, add.0.clone());
+        changed.push(add.0);
+        // nothing can start before the first term: then the partners need not be looked for (the usual case)
+        let first = p.terms().next().map(|(m, _)| m.clone());
+        for c in changed {
+            if first.as_ref().is_some_and(|f| *f >= start) {
+                break;
+            }
+            for o in possible_partners(&c).into_iter().chain(std::iter::once(c)) {
+                if o < start && !p.coeff(&o).is_zero() {
+                    start = o;
+                }
+            }
+        }
+        from = Some(start);
     }
     p
 }
 
 type Term = (Mono<DAtom>, Q);
 
-fn find_pair(p: &DPoly) -> Option<([Term; 2], Term)> {
-    for (m, k) in p.terms() {
-        let trig: Vec<&DAtom> = m.pairs().iter().filter(|(a, _)| a.angle().is_some()).map(|(a, _)| a).collect();
-        for (i, x) in trig.iter().enumerate() {
-            for y in &trig[i + 1..] {
-                let (a, b) = (x.angle().expect("trig"), y.angle().expect("trig"));
-                if !a.disjoint(b) {
-                    continue;
-                }
-                // (partner atoms, sign of partner's coefficient for a sum, result for sum, result for difference)
-                let (px, py) = match (x, y) {
-                    (DAtom::Cos(_), DAtom::Cos(_)) => (DAtom::Sin(a.clone()), DAtom::Sin(b.clone())),
-                    (DAtom::Sin(_), DAtom::Cos(_)) => (DAtom::Cos(a.clone()), DAtom::Sin(b.clone())),
-                    (DAtom::Cos(_), DAtom::Sin(_)) => (DAtom::Sin(a.clone()), DAtom::Cos(b.clone())),
-                    _ => continue,
-                };
-                let rest = m.div(&Mono::from_pairs(vec![((*x).clone(), 1), ((*y).clone(), 1)])).expect("divides");
-                let partner = rest.mul(&Mono::from_pairs(vec![(px, 1), (py, 1)]));
-                let kp = p.coeff(&partner);
-                if kp.is_zero() {
-                    continue;
-                }
-                let same = kp == *k;
-                if !same && kp != -k.clone() {
-                    continue;
-                }
-                let sum = a.plus(b, 1);
-                let diff = a.plus(b, -1);
-                // cos A cos B ∓ sin A sin B = cos(A ± B); sin A cos B ± cos A sin B = sin(A ± B)
-                let (atom, sign) = match (x, y, same) {
-                    (DAtom::Cos(_), _, false) if matches!(y, DAtom::Cos(_)) => (DAtom::Cos(sum), Q::one()),
-                    (DAtom::Cos(_), DAtom::Cos(_), true) => normalise_cos(diff),
-                    (DAtom::Sin(_), DAtom::Cos(_), true) => (DAtom::Sin(sum), Q::one()),
-                    (DAtom::Sin(_), DAtom::Cos(_), false) => normalise_sin(diff),
-                    (DAtom::Cos(_), DAtom::Sin(_), true) => (DAtom::Sin(sum), Q::one()),
-                    (DAtom::Cos(_), DAtom::Sin(_), false) => normalise_sin(b.plus(a, -1)),
-                    _ => continue,
-                };
-                let new = rest.mul(&Mono::atom(atom));
-                return Some(([(m.clone(), k.clone()), (partner, kp)], (new, k * &sign)));
+/// The terms whose partner `m` could be: for each pair of its trig atoms of disjoint angles, `m` with both
+/// swapped between `cos` and `sin` (the partner relation is that swap).
+fn possible_partners(m: &Mono<DAtom>) -> Vec<Mono<DAtom>> {
+    let trig: Vec<&DAtom> = m.pairs().iter().filter(|(a, _)| a.angle().is_some()).map(|(a, _)| a).collect();
+    let swap = |a: &DAtom| match a {
+        DAtom::Cos(x) => DAtom::Sin(x.clone()),
+        DAtom::Sin(x) => DAtom::Cos(x.clone()),
+        other => other.clone(),
+    };
+    let mut out = Vec::new();
+    for (i, x) in trig.iter().enumerate() {
+        for y in &trig[i + 1..] {
+            let (a, b) = (x.angle().expect("trig"), y.angle().expect("trig"));
+            if !a.disjoint(b) {
+                continue;
             }
+            let Some(rest) = m.div(&Mono::from_pairs(vec![((*x).clone(), 1), ((*y).clone(), 1)])) else { continue };
+            out.push(rest.mul(&Mono::from_pairs(vec![(swap(x), 1), (swap(y), 1)])));
+        }
+    }
+    out
+}
+
+/// The first merge the term `k m` takes part in as the first of its pair: the two terms it removes and the one
+/// it adds.
+fn partner_of(p: &DPoly, m: &Mono<DAtom>, k: &Q) -> Option<([Term; 2], Term)> {
+    let trig: Vec<&DAtom> = m.pairs().iter().filter(|(a, _)| a.angle().is_some()).map(|(a, _)| a).collect();
+    for (i, x) in trig.iter().enumerate() {
+        for y in &trig[i + 1..] {
+            let (a, b) = (x.angle().expect("trig"), y.angle().expect("trig"));
+            if !a.disjoint(b) {
+                continue;
+            }
+            // (partner atoms, sign of partner's coefficient for a sum, result for sum, result for difference)
+            let (px, py) = match (x, y) {
+                (DAtom::Cos(_), DAtom::Cos(_)) => (DAtom::Sin(a.clone()), DAtom::Sin(b.clone())),
+                (DAtom::Sin(_), DAtom::Cos(_)) => (DAtom::Cos(a.clone()), DAtom::Sin(b.clone())),
+                (DAtom::Cos(_), DAtom::Sin(_)) => (DAtom::Sin(a.clone()), DAtom::Cos(b.clone())),
+                _ => continue,
+            };
+            let rest = m.div(&Mono::from_pairs(vec![((*x).clone(), 1), ((*y).clone(), 1)])).expect("divides");
+            let partner = rest.mul(&Mono::from_pairs(vec![(px, 1), (py, 1)]));
+            let kp = p.coeff(&partner);
+            if kp.is_zero() {
+                continue;
+            }
+            let same = kp == *k;
+            if !same && kp != -k.clone() {
+                continue;
+            }
+            let sum = a.plus(b, 1);
+            let diff = a.plus(b, -1);
+            // cos A cos B ∓ sin A sin B = cos(A ± B); sin A cos B ± cos A sin B = sin(A ± B)
+            let (atom, sign) = match (x, y, same) {
+                (DAtom::Cos(_), _, false) if matches!(y, DAtom::Cos(_)) => (DAtom::Cos(sum), Q::one()),
+                (DAtom::Cos(_), DAtom::Cos(_), true) => normalise_cos(diff),
+                (DAtom::Sin(_), DAtom::Cos(_), true) => (DAtom::Sin(sum), Q::one()),
+                (DAtom::Sin(_), DAtom::Cos(_), false) => normalise_sin(diff),
+                (DAtom::Cos(_), DAtom::Sin(_), true) => (DAtom::Sin(sum), Q::one()),
+                (DAtom::Cos(_), DAtom::Sin(_), false) => normalise_sin(b.plus(a, -1)),
+                _ => continue,
+            };
+            let new = rest.mul(&Mono::atom(atom));
+            return Some(([(m.clone(), k.clone()), (partner, kp)], (new, k * &sign)));
         }
     }
     None
