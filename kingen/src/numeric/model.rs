@@ -85,7 +85,8 @@ impl NumRobot {
     }
 
     /// The arm whose geometry is `chain`, with one [`NumJoint`] per joint motion derived from it (kind and
-    /// offset; massless links, so the dynamics of a chain is zero until inertial data is put in `joints`).
+    /// offset; massless links, so the dynamics of a chain is zero until inertial data is put in `joints`, as
+    /// [`Robot::numeric`](crate::robot::Robot) does from a chain's `[[body]]` data).
     ///
     /// # Panics
     /// If the joint motions do not carry joints `0, 1, .., n-1` in this order, each once.

@@ -1,6 +1,6 @@
 //! Binding a robot's symbolic parameters to numbers: the bridge from the symbolic model to the numeric path.
 
-use super::Robot;
+use super::{Inertial, Robot};
 use crate::numeric::{NumElementary, NumJoint, NumRobot};
 use crate::sym::{Expr, Name};
 use nalgebra::{Matrix3, Matrix4, Vector3};
@@ -25,10 +25,10 @@ impl Robot {
             for e in [&j.a, &j.alpha, &j.d, &j.theta, &j.offset] {
                 add(e);
             }
-            if let Some(i) = &j.inertial {
-                add(&i.mass);
-                i.com.iter().chain(&i.inertia).for_each(&mut add);
-            }
+        }
+        for i in (0..self.dof()).filter_map(|i| self.inertial(i)) {
+            add(&i.mass);
+            i.com.iter().chain(&i.inertia).for_each(&mut add);
         }
         for e in self.chain.iter().flatten() {
             add(&e.amount);
@@ -48,8 +48,9 @@ impl Robot {
 
     /// The numeric robot with every parameter given a value by `values`; missing inertial data is zero.
     /// A robot given as a `chain` gets a numeric chain ([`NumRobot::from_chain`]): each joint motion's
-    /// `q_i + constant` becomes the joint and the constant (whatever `values` says of `q_i`), its links
-    /// massless.
+    /// `q_i + constant` becomes the joint and the constant (whatever `values` says of `q_i`), and its
+    /// [`Robot::chain_inertial`] the bodies' mass, centre of mass and inertia (in the frame right after the
+    /// joint's motion).
     ///
     /// # Errors
     /// The first symbol without a value.
@@ -81,6 +82,14 @@ impl Robot {
             let g: Vec<f64> = self.gravity.iter().map(ev).collect::<Result<_, _>>()?;
             Ok(Vector3::new(g[0], g[1], g[2]))
         };
+        let body = |i: Option<&Inertial>| -> Result<(f64, Vector3<f64>, Matrix3<f64>), Name> {
+            let Some(i) = i else { return Ok((0.0, Vector3::zeros(), Matrix3::zeros())) };
+            let c: Vec<f64> = i.com.iter().map(ev).collect::<Result<_, _>>()?;
+            let t: Vec<f64> = i.inertia.iter().map(ev).collect::<Result<_, _>>()?;
+            // [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]
+            let inertia = Matrix3::new(t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2]);
+            Ok((ev(&i.mass)?, Vector3::new(c[0], c[1], c[2]), inertia))
+        };
         if let Some(chain) = &self.chain {
             let motions = chain
                 .iter()
@@ -93,20 +102,15 @@ impl Robot {
                 })
                 .collect::<Result<Vec<_>, Name>>()?;
             let (gravity, base, tool) = (gravity()?, matrix(&self.base)?, matrix(&self.tool)?);
-            return Ok(NumRobot::from_chain(motions, gravity, base, tool));
+            let mut robot = NumRobot::from_chain(motions, gravity, base, tool);
+            for (k, joint) in robot.joints.iter_mut().enumerate() {
+                (joint.mass, joint.com, joint.inertia) = body(self.inertial(k))?;
+            }
+            return Ok(robot);
         }
         let mut joints = Vec::with_capacity(self.dof());
         for j in &self.joints {
-            let (mass, com, inertia) = match &j.inertial {
-                None => (0.0, Vector3::zeros(), Matrix3::zeros()),
-                Some(i) => {
-                    let c: Vec<f64> = i.com.iter().map(ev).collect::<Result<_, _>>()?;
-                    let t: Vec<f64> = i.inertia.iter().map(ev).collect::<Result<_, _>>()?;
-                    // [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]
-                    let inertia = Matrix3::new(t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2]);
-                    (ev(&i.mass)?, Vector3::new(c[0], c[1], c[2]), inertia)
-                }
-            };
+            let (mass, com, inertia) = body(j.inertial.as_ref())?;
             joints.push(NumJoint {
                 kind: j.kind,
                 a: ev(&j.a)?,

@@ -48,6 +48,8 @@ struct FileRobot {
     chain: Option<Spanned<String>>,
     #[serde(default)]
     joint: Vec<Spanned<FileJoint>>,
+    #[serde(default)]
+    body: Vec<Spanned<FileBody>>,
 }
 
 #[derive(Deserialize)]
@@ -60,6 +62,16 @@ struct FileJoint {
     d: Option<Cell>,
     theta: Option<Cell>,
     offset: Option<Cell>,
+    mass: Option<Cell>,
+    com: Option<Spanned<Vec<Cell>>>,
+    inertia: Option<Spanned<Vec<Cell>>>,
+}
+
+/// A `[[body]]` table: the inertial data of one moving body of a `chain`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileBody {
+    joint: Option<Spanned<i64>>,
     mass: Option<Cell>,
     com: Option<Spanned<Vec<Cell>>>,
     inertia: Option<Spanned<Vec<Cell>>>,
@@ -253,6 +265,7 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
     };
     let base = raw.base.as_ref().map(|m| ctx.matrix(m, "base")).transpose()?;
     let tool = raw.tool.as_ref().map(|m| ctx.matrix(m, "tool")).transpose()?;
+    let chain_inertial = chain_bodies(&ctx, &raw, chain.as_deref())?;
     let name = raw.name.unwrap_or_else(|| {
         std::path::Path::new(file).file_stem().map_or("robot".into(), |s| s.to_string_lossy().into_owned())
     });
@@ -265,8 +278,88 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         gravity,
         base,
         tool,
-        chain_inertial: Vec::new(),
+        chain_inertial,
         joint_labels: Vec::new(),
         notes: Vec::new(),
     })
+}
+
+/// The `[[body]]` tables of a chain robot, one entry per joint (empty when there are none).
+fn chain_bodies(
+    ctx: &Ctx<'_>,
+    raw: &FileRobot,
+    chain: Option<&[super::Elementary]>,
+) -> Result<Vec<Option<Inertial>>, RobotFileError> {
+    let Some(first) = raw.body.first() else { return Ok(Vec::new()) };
+    let Some(chain) = chain else {
+        return Err(ctx.err(
+            Some(first.span()),
+            "[[body]] tables go with a `chain`; for a DH table give `mass`, `com` and `inertia` in its [[joint]] rows"
+                .into(),
+        ));
+    };
+    let dof = chain.iter().filter(|e| e.joint().is_some()).count();
+    let numbered = raw.body.iter().filter(|b| b.get_ref().joint.is_some()).count();
+    let mut out: Vec<Option<Inertial>> = vec![None; dof];
+    if numbered == 0 {
+        if raw.body.len() != dof {
+            let at = raw.body.get(dof).unwrap_or(&raw.body[raw.body.len() - 1]);
+            return Err(ctx.err(
+                Some(at.span()),
+                format!(
+                    "{} [[body]] tables for a chain of {dof} joints: give one per joint in joint order, or say which \
+                     joint each is with `joint = k`",
+                    raw.body.len()
+                ),
+            ));
+        }
+        for (i, b) in raw.body.iter().enumerate() {
+            out[i] = body_inertial(ctx, b, &format!("body {}", i + 1))?;
+        }
+        return Ok(out);
+    }
+    if let Some(b) = raw.body.iter().find(|b| b.get_ref().joint.is_none()) {
+        return Err(ctx.err(
+            Some(b.span()),
+            "this [[body]] has no `joint = k` while others have: give it in every [[body]] or in none".into(),
+        ));
+    }
+    for b in &raw.body {
+        let Some(k) = &b.get_ref().joint else { continue };
+        let n = *k.get_ref();
+        let index = usize::try_from(n).ok().filter(|n| (1..=dof).contains(n)).ok_or_else(|| {
+            ctx.err(Some(k.span()), format!("body `joint = {n}`: expected a joint of the chain, 1 to {dof}"))
+        })?;
+        if out[index - 1].is_some() {
+            return Err(ctx.err(Some(k.span()), format!("body `joint = {n}`: joint {n} has a [[body]] already")));
+        }
+        // an empty numbered body is massless, like a body not given
+        out[index - 1] = body_inertial(ctx, b, &format!("body of joint {n}"))?;
+    }
+    Ok(out)
+}
+
+/// The inertial data of one `[[body]]`; `None` for an empty one (a massless link).
+fn body_inertial(ctx: &Ctx<'_>, body: &Spanned<FileBody>, what: &str) -> Result<Option<Inertial>, RobotFileError> {
+    let b = body.get_ref();
+    let Some(mass) = &b.mass else {
+        if b.com.is_some() || b.inertia.is_some() {
+            return Err(ctx.err(
+                Some(body.span()),
+                format!("{what}: `com` or `inertia` given without `mass`; add `mass = ...`"),
+            ));
+        }
+        return Ok(None);
+    };
+    Ok(Some(Inertial {
+        mass: ctx.value(mass, &format!("{what}, field `mass`"))?,
+        com: match &b.com {
+            Some(c) => ctx.vector::<3>(c, &format!("{what}, field `com`"))?,
+            None => Default::default(),
+        },
+        inertia: match &b.inertia {
+            Some(c) => ctx.vector::<6>(c, &format!("{what}, field `inertia`"))?,
+            None => Default::default(),
+        },
+    }))
 }
