@@ -687,8 +687,9 @@ fn dynamics_robot(name: &str) -> Result<Robot, String> {
     let r = robot(name)?;
     if !crate::dynamics::has_inertia(&r) {
         return Err(format!(
-            "{} has no inertial data: give `mass`, `com` and `inertia` for its joints in the robot file (the built-in \
-             planar2r-dyn and puma560-dyn have them)",
+            "{} has no inertial data: give `mass`, `com` and `inertia` for its links in the robot file, in the \
+             [[joint]] rows of a DH table or in [[body]] tables for a chain (the built-in planar2r-dyn and puma560-dyn \
+             have them)",
             r.name
         ));
     }

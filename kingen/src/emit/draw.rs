@@ -39,6 +39,7 @@ pub fn drawn_values(robot: &Robot, values: &BTreeMap<Name, f64>) -> (Values, Val
     for j in &mut geometry.joints {
         j.inertial = None;
     }
+    geometry.chain_inertial.clear();
     geometry.gravity = Default::default();
     let (mut set, mut unset) = (Vec::new(), Vec::new());
     for p in geometry.parameters() {

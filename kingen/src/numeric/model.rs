@@ -86,7 +86,7 @@ impl NumRobot {
 
     /// The arm whose geometry is `chain`, with one [`NumJoint`] per joint motion derived from it (kind and
     /// offset; massless links, so the dynamics of a chain is zero until inertial data is put in `joints`, as
-    /// [`Robot::numeric`](crate::robot::Robot) does from a chain's `[[body]]` data).
+    /// [`Robot::numeric`](crate::robot::Robot::numeric) does from a chain's `[[body]]` data).
     ///
     /// # Panics
     /// If the joint motions do not carry joints `0, 1, .., n-1` in this order, each once.

@@ -71,7 +71,7 @@ struct FileJoint {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct FileBody {
-    joint: Option<Spanned<i64>>,
+    joint: Option<Cell>,
     mass: Option<Cell>,
     com: Option<Spanned<Vec<Cell>>>,
     inertia: Option<Spanned<Vec<Cell>>>,
@@ -307,9 +307,10 @@ fn chain_bodies(
             return Err(ctx.err(
                 Some(at.span()),
                 format!(
-                    "{} [[body]] tables for a chain of {dof} joints: give one per joint in joint order, or say which \
+                    "{} [[body]] table{} for a chain of {dof} joints: give one per joint in joint order, or say which \
                      joint each is with `joint = k`",
-                    raw.body.len()
+                    raw.body.len(),
+                    if raw.body.len() == 1 { "" } else { "s" }
                 ),
             ));
         }
@@ -326,15 +327,19 @@ fn chain_bodies(
     }
     for b in &raw.body {
         let Some(k) = &b.get_ref().joint else { continue };
-        let n = *k.get_ref();
-        let index = usize::try_from(n).ok().filter(|n| (1..=dof).contains(n)).ok_or_else(|| {
-            ctx.err(Some(k.span()), format!("body `joint = {n}`: expected a joint of the chain, 1 to {dof}"))
-        })?;
-        if out[index - 1].is_some() {
+        let index = match k.get_ref() {
+            toml::Value::Integer(n) => usize::try_from(*n).ok().filter(|n| (1..=dof).contains(n)),
+            _ => None,
+        };
+        let Some(n) = index else {
+            let found = &ctx.text[k.span()];
+            return Err(ctx.err(Some(k.span()), format!("body `joint = {found}`: expected a joint number, 1 to {dof}")));
+        };
+        if out[n - 1].is_some() {
             return Err(ctx.err(Some(k.span()), format!("body `joint = {n}`: joint {n} has a [[body]] already")));
         }
         // an empty numbered body is massless, like a body not given
-        out[index - 1] = body_inertial(ctx, b, &format!("body of joint {n}"))?;
+        out[n - 1] = body_inertial(ctx, b, &format!("body of joint {n}"))?;
     }
     Ok(out)
 }
@@ -344,10 +349,8 @@ fn body_inertial(ctx: &Ctx<'_>, body: &Spanned<FileBody>, what: &str) -> Result<
     let b = body.get_ref();
     let Some(mass) = &b.mass else {
         if b.com.is_some() || b.inertia.is_some() {
-            return Err(ctx.err(
-                Some(body.span()),
-                format!("{what}: `com` or `inertia` given without `mass`; add `mass = ...`"),
-            ));
+            return Err(ctx
+                .err(Some(body.span()), format!("{what}: `com` or `inertia` given without `mass`; add `mass = ...`")));
         }
         return Ok(None);
     };
