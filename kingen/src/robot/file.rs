@@ -2,6 +2,32 @@
 //!
 //! Numbers are taken from the file's own text, so `0.4318` is exactly 4318/10000 and never a rounded binary
 //! float; expression strings (`"pi/2"`, `"a2"`, `"L1/2"`) go through the expression parser.
+//!
+//! # Chains with masses
+//!
+//! A DH table carries each link's `mass`, `com` and `inertia` in its `[[joint]]` row. A robot given as a
+//! `chain` carries them in `[[body]]` tables, the same three fields with the same meaning: body `i` is the link
+//! joint `i` moves, described in frame `i` of the chain, the pose right after joint `i`'s motion (the fixed
+//! motions after `Rz(q_i)` up to the next joint belong to body `i`, and its data is written in the frame before
+//! them):
+//!
+//! ```toml
+//! chain = "Rz(q1) Tx(0.5) Rz(q2) Tx(0.4)"
+//!
+//! [[body]]                              # body 1, in the frame right after Rz(q1)
+//! mass = 2.0
+//! com = [0.25, 0, 0]
+//! inertia = [0, 0.04, 0.04, 0, 0, 0]    # [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] about the COM
+//!
+//! [[body]]                              # body 2
+//! mass = "m2"
+//! com = ["lc2", 0, 0]
+//! ```
+//!
+//! Either one `[[body]]` per joint, in joint order (an empty `[[body]]` is a massless link), or each with
+//! `joint = k` (1-based) saying which joint's body it is, the bodies not given being massless. `com` and
+//! `inertia` default to zero and need a `mass`. A `[[body]]` in a DH-table file, a count that does not match the
+//! chain's joints, a joint number out of range or given twice, are errors at the line of the table.
 
 use super::{parse_chain, Convention, Inertial, Joint, JointKind, LoadOptions, Robot};
 use crate::sym::{parse, Expr, Q};
