@@ -65,6 +65,9 @@
 //! generated code folds it; a name without a value stays a parameter: the module then has a `Params` struct and
 //! every function takes `p: &Params` after its arrays.
 //!
+//! A `file` may hold a general `chain` of elementary motions instead of DH rows; its `[[body]]` tables (the
+//! inertial data of each joint's link, see kingen's robot file) give it the dynamics functions, as for a table.
+//!
 //! # Generated items
 //!
 //! `DOF`, `CONVENTION`, `DH` (the table as a const; `dh(p)` when parameters are left), the types `DhRow`,
