@@ -338,6 +338,7 @@ fn malformed_bodies_give_one_located_line() {
             8,
             "joint 2 has a [[body]] already",
         ),
+        (format!("{chain}\n[[body]]\njoint = 1\n\n[[body]]\njoint = 1\n"), 7, "joint 1 has a [[body]] already"),
         ("[[joint]]\ntype = \"revolute\"\n\n[[body]]\nmass = 2\n".into(), 4, "[[body]] tables go with a `chain`"),
         (format!("{chain}\n[[body]]\nmass = 1\nmasss = 3\n\n[[body]]\n"), 5, "unknown field `masss`"),
         (format!("{chain}\n[[body]]\nmass = 1\ncom = [1, 2]\n\n[[body]]\n"), 5, "body 1, field `com`: expected 3"),

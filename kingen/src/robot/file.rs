@@ -327,9 +327,10 @@ fn chain_bodies(
     let dof = chain.iter().filter(|e| e.joint().is_some()).count();
     let numbered = raw.body.iter().filter(|b| b.get_ref().joint.is_some()).count();
     let mut out: Vec<Option<Inertial>> = vec![None; dof];
+    let mut given = vec![false; dof];
     if numbered == 0 {
         if raw.body.len() != dof {
-            let at = raw.body.get(dof).unwrap_or(&raw.body[raw.body.len() - 1]);
+            let at = raw.body.get(dof).or(raw.body.last()).unwrap_or(first);
             return Err(ctx.err(
                 Some(at.span()),
                 format!(
@@ -358,10 +359,10 @@ fn chain_bodies(
             _ => None,
         };
         let Some(n) = index else {
-            let found = &ctx.text[k.span()];
+            let found = ctx.text.get(k.span()).unwrap_or("?");
             return Err(ctx.err(Some(k.span()), format!("body `joint = {found}`: expected a joint number, 1 to {dof}")));
         };
-        if out[n - 1].is_some() {
+        if std::mem::replace(&mut given[n - 1], true) {
             return Err(ctx.err(Some(k.span()), format!("body `joint = {n}`: joint {n} has a [[body]] already")));
         }
         // an empty numbered body is massless, like a body not given
