@@ -8,6 +8,32 @@
 //! `deg`-suffixed numbers keep their own meaning); otherwise they are radians, and a decimal within 1e-8 of a
 //! multiple of pi/12 (`1.5707963267948966`, as exporters write pi/2) is read as that multiple, with a note in
 //! [`Robot::notes`] — unless `angles_as_written = true` (or [`LoadOptions::angles_as_written`]) keeps it.
+//!
+//! # Chains with masses
+//!
+//! A DH table carries each link's `mass`, `com` and `inertia` in its `[[joint]]` row. A robot given as a
+//! `chain` carries them in `[[body]]` tables, the same three fields with the same meaning: body `i` is the link
+//! joint `i` moves, described in frame `i` of the chain, the pose right after joint `i`'s motion (the fixed
+//! motions after `Rz(q_i)` up to the next joint belong to body `i`, and its data is written in the frame before
+//! them):
+//!
+//! ```toml
+//! chain = "Rz(q1) Tx(0.5) Rz(q2) Tx(0.4)"
+//!
+//! [[body]]                              # body 1, in the frame right after Rz(q1)
+//! mass = 2.0
+//! com = [0.25, 0, 0]
+//! inertia = [0, 0.04, 0.04, 0, 0, 0]    # [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] about the COM
+//!
+//! [[body]]                              # body 2
+//! mass = "m2"
+//! com = ["lc2", 0, 0]
+//! ```
+//!
+//! Either one `[[body]]` per joint, in joint order (an empty `[[body]]` is a massless link), or each with
+//! `joint = k` (1-based) saying which joint's body it is, the bodies not given being massless. `com` and
+//! `inertia` default to zero and need a `mass`. A `[[body]]` in a DH-table file, a count that does not match the
+//! chain's joints, a joint number out of range or given twice, are errors at the line of the table.
 
 use super::{
     parse_chain, read_angle, AngleReading, Convention, Elementary, Inertial, Joint, JointKind, LoadOptions, Motion,
@@ -60,6 +86,8 @@ struct FileRobot {
     angles_as_written: Option<bool>,
     #[serde(default)]
     joint: Vec<Spanned<FileJoint>>,
+    #[serde(default)]
+    body: Vec<Spanned<FileBody>>,
 }
 
 #[derive(Deserialize)]
@@ -72,6 +100,16 @@ struct FileJoint {
     d: Option<Cell>,
     theta: Option<Cell>,
     offset: Option<Cell>,
+    mass: Option<Cell>,
+    com: Option<Spanned<Vec<Cell>>>,
+    inertia: Option<Spanned<Vec<Cell>>>,
+}
+
+/// A `[[body]]` table: the inertial data of one moving body of a `chain`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileBody {
+    joint: Option<Cell>,
     mass: Option<Cell>,
     com: Option<Spanned<Vec<Cell>>>,
     inertia: Option<Spanned<Vec<Cell>>>,
@@ -366,6 +404,7 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
     };
     let base = raw.base.as_ref().map(|m| ctx.matrix(m, "base")).transpose()?;
     let tool = raw.tool.as_ref().map(|m| ctx.matrix(m, "tool")).transpose()?;
+    let chain_inertial = chain_bodies(&ctx, &raw, chain.as_deref())?;
     let name = raw.name.unwrap_or_else(|| {
         std::path::Path::new(file).file_stem().map_or("robot".into(), |s| s.to_string_lossy().into_owned())
     });
@@ -378,10 +417,94 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         gravity,
         base,
         tool,
-        chain_inertial: Vec::new(),
+        chain_inertial,
         joint_labels: Vec::new(),
         notes: ctx.notes(),
     })
+}
+
+/// The `[[body]]` tables of a chain robot, one entry per joint (empty when there are none).
+fn chain_bodies(
+    ctx: &Ctx<'_>,
+    raw: &FileRobot,
+    chain: Option<&[super::Elementary]>,
+) -> Result<Vec<Option<Inertial>>, RobotFileError> {
+    let Some(first) = raw.body.first() else { return Ok(Vec::new()) };
+    let Some(chain) = chain else {
+        return Err(ctx.err(
+            Some(first.span()),
+            "[[body]] tables go with a `chain`; for a DH table give `mass`, `com` and `inertia` in its [[joint]] rows"
+                .into(),
+        ));
+    };
+    let dof = chain.iter().filter(|e| e.joint().is_some()).count();
+    let numbered = raw.body.iter().filter(|b| b.get_ref().joint.is_some()).count();
+    let mut out: Vec<Option<Inertial>> = vec![None; dof];
+    let mut given = vec![false; dof];
+    if numbered == 0 {
+        if raw.body.len() != dof {
+            let at = raw.body.get(dof).or(raw.body.last()).unwrap_or(first);
+            return Err(ctx.err(
+                Some(at.span()),
+                format!(
+                    "{} [[body]] table{} for a chain of {dof} joints: give one per joint in joint order, or say which \
+                     joint each is with `joint = k`",
+                    raw.body.len(),
+                    if raw.body.len() == 1 { "" } else { "s" }
+                ),
+            ));
+        }
+        for (i, b) in raw.body.iter().enumerate() {
+            out[i] = body_inertial(ctx, b, &format!("body {}", i + 1))?;
+        }
+        return Ok(out);
+    }
+    if let Some(b) = raw.body.iter().find(|b| b.get_ref().joint.is_none()) {
+        return Err(ctx.err(
+            Some(b.span()),
+            "this [[body]] has no `joint = k` while others have: give it in every [[body]] or in none".into(),
+        ));
+    }
+    for b in &raw.body {
+        let Some(k) = &b.get_ref().joint else { continue };
+        let index = match k.get_ref() {
+            toml::Value::Integer(n) => usize::try_from(*n).ok().filter(|n| (1..=dof).contains(n)),
+            _ => None,
+        };
+        let Some(n) = index else {
+            let found = ctx.text.get(k.span()).unwrap_or("?");
+            return Err(ctx.err(Some(k.span()), format!("body `joint = {found}`: expected a joint number, 1 to {dof}")));
+        };
+        if std::mem::replace(&mut given[n - 1], true) {
+            return Err(ctx.err(Some(k.span()), format!("body `joint = {n}`: joint {n} has a [[body]] already")));
+        }
+        // an empty numbered body is massless, like a body not given
+        out[n - 1] = body_inertial(ctx, b, &format!("body of joint {n}"))?;
+    }
+    Ok(out)
+}
+
+/// The inertial data of one `[[body]]`; `None` for an empty one (a massless link).
+fn body_inertial(ctx: &Ctx<'_>, body: &Spanned<FileBody>, what: &str) -> Result<Option<Inertial>, RobotFileError> {
+    let b = body.get_ref();
+    let Some(mass) = &b.mass else {
+        if b.com.is_some() || b.inertia.is_some() {
+            return Err(ctx
+                .err(Some(body.span()), format!("{what}: `com` or `inertia` given without `mass`; add `mass = ...`")));
+        }
+        return Ok(None);
+    };
+    Ok(Some(Inertial {
+        mass: ctx.value(mass, &format!("{what}, field `mass`"))?,
+        com: match &b.com {
+            Some(c) => ctx.vector::<3>(c, &format!("{what}, field `com`"))?,
+            None => Default::default(),
+        },
+        inertia: match &b.inertia {
+            Some(c) => ctx.vector::<6>(c, &format!("{what}, field `inertia`"))?,
+            None => Default::default(),
+        },
+    }))
 }
 
 #[cfg(test)]
