@@ -3,7 +3,7 @@
 
 use crate::emit::{latex, text};
 use crate::kinematics::forward_kinematics;
-use crate::robot::{load, JointKind, Robot, BUILTIN};
+use crate::robot::{load_with, JointKind, LoadOptions, Robot, BUILTIN};
 use crate::sym::{present, Expr, Name, Program};
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -24,8 +24,37 @@ pub enum Format {
 /// A command failed: the message to print.
 pub type CliResult = Result<String, String>;
 
+thread_local! {
+    /// The command line's `--tip` and `--angles-as-written`, for every robot a command loads.
+    static LOAD_OPTIONS: std::cell::RefCell<LoadOptions> = std::cell::RefCell::default();
+    /// The notes of the robots loaded (`1.570796325 read as pi/2`), each once, for the binary to print.
+    static NOTES: std::cell::RefCell<Vec<String>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Sets how the commands run next on this thread read robot descriptions (the global `--tip LINK` and
+/// `--angles-as-written` options).
+pub fn set_load_options(options: LoadOptions) {
+    LOAD_OPTIONS.with(|o| *o.borrow_mut() = options);
+}
+
+/// The notes of the robots loaded on this thread since the last call (what reading them decided for the user),
+/// each once, for the binary to print on stderr as `note: ...`.
+#[must_use]
+pub fn take_notes() -> Vec<String> {
+    NOTES.with(|n| std::mem::take(&mut *n.borrow_mut()))
+}
+
 fn robot(name: &str) -> Result<Robot, String> {
-    load(name).map_err(|e| e.to_string())
+    let r = LOAD_OPTIONS.with(|o| load_with(name, &o.borrow())).map_err(|e| e.to_string())?;
+    NOTES.with(|n| {
+        let mut n = n.borrow_mut();
+        for note in &r.notes {
+            if !n.contains(note) {
+                n.push(note.clone());
+            }
+        }
+    });
+    Ok(r)
 }
 
 /// `kingen robots`.

@@ -9,6 +9,12 @@ use std::process::ExitCode;
 struct Args {
     #[command(subcommand)]
     command: Command,
+    /// A URDF's tip link: the chain runs from the root link to it (default: where the moving joints end).
+    #[arg(long, global = true, value_name = "LINK")]
+    tip: Option<String>,
+    /// Keep decimal angles as written (by default 1.5707963 is read as pi/2, and a note says so).
+    #[arg(long, global = true)]
+    angles_as_written: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -224,6 +230,7 @@ enum JacobianFrame {
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    cli::set_load_options(kingen::robot::LoadOptions { tip: args.tip, angles_as_written: args.angles_as_written });
     let result = match args.command {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
@@ -281,6 +288,9 @@ fn main() -> ExitCode {
             cli::draw(&robot, q.as_deref(), set.as_deref(), view.as_deref(), output.as_deref())
         }
     };
+    for note in cli::take_notes() {
+        eprintln!("note: {note}");
+    }
     match result {
         Ok(out) => {
             print!("{out}");

@@ -155,12 +155,7 @@ pub fn parse_robot(text: &str, file: &str) -> Result<Robot, RobotFileError> {
 /// A [`RobotFileError`] naming the line, the field and what was expected.
 pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
     if file.to_ascii_lowercase().ends_with(".urdf") || text.trim_start().starts_with('<') {
-        return Err(RobotFileError {
-            file: file.to_string(),
-            line: None,
-            column: None,
-            message: format!("reading URDF is not built yet (tip {:?})", options.tip),
-        });
+        return super::parse_urdf(text, file, options);
     }
     let ctx = Ctx { file, text };
     let raw: FileRobot = toml::from_str(text).map_err(|e| {
