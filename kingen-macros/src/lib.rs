@@ -42,7 +42,8 @@
 //! | option | value | default |
 //! | --- | --- | --- |
 //! | `joints` | `[row, ...]`, base to tip (or `file`) | |
-//! | `file` | `"robots/arm.toml"`, a kingen robot file, relative to the using crate's `Cargo.toml` | |
+//! | `file` | `"robots/arm.toml"`, a kingen robot file or a URDF (`"arm.urdf"`), relative to the using crate's `Cargo.toml` | |
+//! | `tip` | `"panda_link8"`: a URDF's tip link, the chain runs from the root link to it | where the moving joints end |
 //! | `convention` | `standard` or `modified` (Craig) | `standard` |
 //! | `params` | `{ name: value, ... }`: values of the table's names | none |
 //! | `functions` | `[fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik]` | every function that can be derived for the arm |

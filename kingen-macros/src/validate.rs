@@ -6,7 +6,7 @@ use crate::ast::{list, Field, JointRow, ParamsBlock, RawOption, RobotInput, RowB
 use kingen::emit::module::{
     available_for, available_functions, bind, function, unknown_function, RustOptions, Scalar, Trig,
 };
-use kingen::robot::{parse_robot, Convention, Inertial, Joint, JointKind, Robot};
+use kingen::robot::{parse_robot_with, Convention, Inertial, Joint, JointKind, LoadOptions, Robot};
 use kingen::sym::{pi_name, Expr, Name, Q};
 use proc_macro2::{Span, TokenStream};
 use quote::ToTokens;
@@ -41,6 +41,7 @@ const OPTIONS: &[&str] = &[
     "convention",
     "joints",
     "file",
+    "tip",
     "params",
     "functions",
     "scalar",
@@ -93,6 +94,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
     let mut convention: Option<(Convention, Span)> = None;
     let mut rows: Option<Vec<Row>> = None;
     let mut file: Option<syn::LitStr> = None;
+    let mut tip: Option<syn::LitStr> = None;
     let mut params: Vec<Field> = Vec::new();
     let mut functions: Option<Vec<&'static str>> = None;
     let mut function_spans: Vec<(&'static str, Span)> = Vec::new();
@@ -141,6 +143,11 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                         &opt.value,
                         "file: expected a path in quotes, relative to the crate's Cargo.toml",
                     )
+                }))
+            }
+            "tip" => {
+                tip = errs.ok(syn::parse2::<syn::LitStr>(opt.value.clone()).map_err(|_| {
+                    syn::Error::new_spanned(&opt.value, "tip: expected the URDF's tip link in quotes, e.g. \"tool0\"")
                 }))
             }
             "params" => {
@@ -234,6 +241,9 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             None
         }
         (None, None) => {
+            if let Some(t) = &tip {
+                errs.on(t, "tip: chooses the tip link of a URDF `file`; an inline table has no links");
+            }
             errs.on(
                 &input.ident,
                 "expected the arm: `joints: [...]` (an inline DH table) or `file: \"...\"` (a robot file)",
@@ -253,7 +263,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 tool: tool.clone(),
                 chain_inertial: Vec::new(),
                 joint_labels: Vec::new(),
-        notes: Vec::new(),
+                notes: Vec::new(),
             })
         }
         (None, Some(f)) => {
@@ -278,9 +288,15 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                     );
                     None
                 }
-                Ok(text) => match parse_robot(&text, &f.value()) {
+                Ok(text) => match parse_robot_with(&text, &f.value(), &load_options(f, tip.as_ref(), &mut errs)) {
                     Err(e) => {
-                        errs.on(f, format!("malformed robot file: {e}"));
+                        // a tip that is not a link of the file is the `tip:` token's fault
+                        match &tip {
+                            Some(t) if e.message.starts_with(&format!("tip {}:", t.value())) => {
+                                errs.on(t, format!("{}: {}", e.file, e.message));
+                            }
+                            _ => errs.on(f, format!("malformed robot file: {e}")),
+                        }
                         None
                     }
                     Ok(mut r) => {
@@ -559,4 +575,15 @@ fn expr(e: &syn::Expr, errs: &mut Errors) -> Option<Expr> {
         }
         _ => bad(errs),
     }
+}
+
+/// How the robot file is read: the URDF tip link of `tip:` (a `tip:` beside a file that is not a URDF is
+/// reported at it).
+fn load_options(file: &syn::LitStr, tip: Option<&syn::LitStr>, errs: &mut Errors) -> LoadOptions {
+    if let Some(t) = tip {
+        if !file.value().to_ascii_lowercase().ends_with(".urdf") {
+            errs.on(t, "tip: chooses the tip link of a URDF file; this robot file is not a `.urdf`");
+        }
+    }
+    LoadOptions { tip: tip.map(syn::LitStr::value), angles_as_written: false }
 }

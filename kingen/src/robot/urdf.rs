@@ -464,7 +464,7 @@ pub fn parse_urdf(text: &str, file: &str, options: &LoadOptions) -> Result<Robot
             Some(t) if links.contains_key(t) => t.clone(),
             Some(t) => {
                 return Err(reader
-                    .err(root, format!("--tip {t}: there is no link {t}; the links are {}", link_order.join(", "))))
+                    .err(root, format!("tip {t}: there is no link {t} (the links are {})", link_order.join(", "))))
             }
             None => {
                 let candidates: Vec<&str> = joints

@@ -8,7 +8,7 @@
 //! ([`Num::to_expr`]), so the model stays a table of exact decimals and no digit is invented.
 
 use super::{Axis, Elementary, Inertial, Motion};
-use crate::sym::{pi_name, Expr, Name, Q};
+use crate::sym::{parse, pi_name, Expr, Name, Q};
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// A number that is exact until an irrational entry (a cosine of pi/4, say) forces a float.
@@ -132,11 +132,23 @@ impl ConstAngle {
     fn negated(&self) -> ConstAngle {
         ConstAngle { pi: -self.pi.clone(), radians: -self.radians.clone() }
     }
+    /// The angle as the user would write it (`pi/2`, `-pi`, `3*pi/4`, `0.3`): read back through the
+    /// expression parser, so that it prints as it would from a robot file.
     fn to_expr(&self) -> Expr {
         let pi = if self.pi.is_zero() {
             Expr::int(0)
         } else {
-            Expr::mul(vec![Expr::Num(self.pi.clone()), Expr::Sym(pi_name())])
+            let (n, d) = self.pi.abs().parts();
+            let head = if n == 1.into() { "pi".to_string() } else { format!("{n}*pi") };
+            let text = if d == 1.into() { head } else { format!("{head}/{d}") };
+            // `-(pi/2)` prints as `-pi/2`, where `-pi/2` parsed would print as `(-pi)/2`
+            let magnitude =
+                parse(&text).unwrap_or_else(|_| Expr::mul(vec![Expr::Num(self.pi.abs()), Expr::Sym(pi_name())]));
+            if self.pi.is_negative() {
+                Expr::neg(magnitude)
+            } else {
+                magnitude
+            }
         };
         Expr::add(vec![pi, Expr::Num(self.radians.clone())])
     }
