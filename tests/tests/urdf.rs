@@ -84,6 +84,9 @@ struct RefBody {
     inertia: Matrix3<f64>,
 }
 
+/// A moving joint at a configuration: its world axis, its world origin, the world pose of its child link.
+type JointPose = (Vector3<f64>, Vector3<f64>, Isometry3<f64>);
+
 /// The chain from the root to `tip` and one merged body per moving joint.
 struct Reference {
     joints: Vec<RefJoint>,
@@ -169,7 +172,7 @@ impl Reference {
 
     /// The world pose of the tip, and per moving joint its world axis, its world origin and the world pose of
     /// its child link.
-    fn kinematics(&self, q: &[f64]) -> (Isometry3<f64>, Vec<(Vector3<f64>, Vector3<f64>, Isometry3<f64>)>) {
+    fn kinematics(&self, q: &[f64]) -> (Isometry3<f64>, Vec<JointPose>) {
         let mut t = Isometry3::identity();
         let mut out = Vec::new();
         let mut i = 0;
