@@ -10,8 +10,9 @@
 //! Tolerances. Where kingen reads the angles as written (`--angles-as-written`) both sides compute the same
 //! numbers: 1e-8. By default the UR5's `1.570796325` (pi/2 to 9 digits, 1.8e-9 rad short) is read as pi/2,
 //! while the reference uses the file's digits, so the two describe arms 1e-9 rad apart: the pose and Jacobian
-//! still agree within 1e-8, the dynamics within 1e-8 relative to the size of the quantity (a gravity torque of
-//! 50 N m moves by 1e-7 for such a turn). The Panda's decimals are pi/2 and pi/4 to the last bit of an f64.
+//! still agree within 1e-8, the dynamics within 1e-7 relative to the size of the quantity (a `C qd` of 10 N m
+//! moves by some 1e-7 for such a turn; the test of the same arm read as written holds it to 1e-8). The Panda's
+//! decimals are pi/2 and pi/4 to the last bit of an f64: 1e-8 throughout.
 
 use kingen::dynamics::{newton_euler, Quantity};
 use kingen::kinematics::{forward_kinematics, jacobian, JacobianFrame};
@@ -475,6 +476,11 @@ fn numbers_are_read_exactly_and_the_model_is_the_urdf() {
         r.joint_labels,
         ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
     );
+    assert_eq!(
+        r.notes[0],
+        "ur5.urdf: joints q1 = shoulder_pan_joint, q2 = shoulder_lift_joint, q3 = elbow_joint, q4 = wrist_1_joint, \
+         q5 = wrist_2_joint, q6 = wrist_3_joint"
+    );
     // every UR5 body is one link (tool0 and ee_link have no mass), its inertial data exactly as written
     let upper_arm = r.inertial(1).unwrap();
     assert_eq!(upper_arm.mass, kingen::sym::Expr::Num(Q::new(8393, 1000)));
@@ -590,6 +596,11 @@ const BAD: &[(&str, Option<&str>, &[&str])] = &[
         "<robot name='x'><link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/><child link='b'/><origin xyz='0 0.1 x'/></joint></robot>",
         None,
         &["joint j origin xyz: expected 3 numbers", "`0 0.1 x`"],
+    ),
+    (
+        "<robot name='x'><link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/><child link='b'/><origin xyz='0 0 1e999999999'/></joint></robot>",
+        None,
+        &["joint j origin xyz: expected 3 numbers", "1e999999999"],
     ),
     (
         "<robot name='x'><link name='a'/><link name='b'/><joint name='j' type='hinge'><parent link='a'/><child link='b'/></joint></robot>",

@@ -153,7 +153,7 @@ impl Reader<'_, '_> {
         }
         let mut out: Vec<Written> = Vec::with_capacity(N);
         for p in parts {
-            let value = Q::parse_decimal(p).ok_or_else(bad)?;
+            let value = decimal(p).ok_or_else(bad)?;
             out.push(Written { value, text: p.to_string() });
         }
         out.try_into().map(Some).map_err(|_| bad())
@@ -162,7 +162,7 @@ impl Reader<'_, '_> {
     /// One number.
     fn number(&self, node: Node<'_, '_>, name: &str, what: &str) -> Result<Q, RobotFileError> {
         let text = self.attr(node, name, what)?;
-        Q::parse_decimal(text.trim()).ok_or_else(|| {
+        decimal(text.trim()).ok_or_else(|| {
             self.err_at(Some(Self::attr_pos(node, name)), format!("{what} {name}: expected a number, found `{text}`"))
         })
     }
@@ -291,6 +291,9 @@ impl Reader<'_, '_> {
         let [x, y, z] = j.axis.clone().map(|v| v.to_f64());
         let theta = (x.hypot(y)).atan2(z);
         let phi = y.atan2(x);
+        if !(theta.is_finite() && phi.is_finite()) {
+            return Err(self.err_at(Some(j.at), format!("joint {}: the axis has no finite direction", j.name)));
+        }
         let what = format!("joint {} axis", j.name);
         let mut turn = Vec::new();
         for (axis, value) in [(Axis::Z, phi), (Axis::Y, theta)] {
@@ -302,6 +305,291 @@ impl Reader<'_, '_> {
         let back = turn.iter().rev().map(Step::inverse).collect();
         Ok((turn, joint_step(Axis::Z), back))
     }
+}
+
+/// The links and joints of a URDF, checked to form one tree.
+struct Tree {
+    links: BTreeMap<String, Link>,
+    /// Link names in the file's order (for messages).
+    link_order: Vec<String>,
+    joints: Vec<Joint>,
+    /// The joint whose child each link is.
+    parent_of: BTreeMap<String, usize>,
+    /// The joints whose parent each link is.
+    children_of: BTreeMap<String, Vec<usize>>,
+    /// The one link that is no joint's child.
+    root: String,
+}
+
+impl Tree {
+    /// The `<link>` and `<joint>` children of `<robot>` (a `<transmission>` has `<joint>` elements of its own),
+    /// checked: names unique, every joint's links defined, one parent per link, one root, nothing unreachable.
+    fn read(reader: &Reader<'_, '_>, robot: Node<'_, '_>) -> Result<Tree, RobotFileError> {
+        let mut links: BTreeMap<String, Link> = BTreeMap::new();
+        let mut link_order: Vec<String> = Vec::new();
+        let mut joints: Vec<Joint> = Vec::new();
+        for node in robot.children().filter(Node::is_element) {
+            match node.tag_name().name() {
+                "link" => {
+                    let name = reader.attr(node, "name", "link")?.to_string();
+                    let link = Link { inertial: reader.inertial(node, &name)? };
+                    if links.insert(name.clone(), link).is_some() {
+                        return Err(reader.err(node, format!("link {name} is defined twice")));
+                    }
+                    link_order.push(name);
+                }
+                "joint" => {
+                    let j = reader.joint(node)?;
+                    if joints.iter().any(|k| k.name == j.name) {
+                        return Err(reader.err(node, format!("joint {} is defined twice", j.name)));
+                    }
+                    joints.push(j);
+                }
+                _ => {}
+            }
+        }
+        if links.is_empty() {
+            return Err(reader.err(robot, "the robot has no <link>: a URDF describes links joined by joints".into()));
+        }
+        let mut parent_of: BTreeMap<String, usize> = BTreeMap::new();
+        let mut children_of: BTreeMap<String, Vec<usize>> = BTreeMap::new();
+        for (k, j) in joints.iter().enumerate() {
+            for (end, link) in [("parent", &j.parent), ("child", &j.child)] {
+                if !links.contains_key(link) {
+                    return Err(
+                        reader.err_at(Some(j.at), format!("joint {}: its {end} link {link} is not defined", j.name))
+                    );
+                }
+            }
+            if let Some(&other) = parent_of.get(&j.child) {
+                return Err(reader.err_at(
+                    Some(j.at),
+                    format!(
+                        "link {} has two parent joints, {} and {}: a URDF is a tree (closed loops are not supported)",
+                        j.child, joints[other].name, j.name
+                    ),
+                ));
+            }
+            parent_of.insert(j.child.clone(), k);
+            children_of.entry(j.parent.clone()).or_default().push(k);
+        }
+        let roots: Vec<&str> = link_order.iter().map(String::as_str).filter(|l| !parent_of.contains_key(*l)).collect();
+        let root = match roots.as_slice() {
+            [r] => (*r).to_string(),
+            [] => {
+                return Err(reader.err(
+                    robot,
+                    "no root link: every link is the child of a joint, so the joints form a loop (not supported)"
+                        .into(),
+                ))
+            }
+            many => {
+                return Err(reader.err(
+                    robot,
+                    format!(
+                        "the links do not form one tree: several root links ({}); join them by joints",
+                        many.join(", ")
+                    ),
+                ))
+            }
+        };
+        let tree = Tree { links, link_order, joints, parent_of, children_of, root };
+        let mut reached: BTreeSet<&str> = BTreeSet::new();
+        let mut stack = vec![tree.root.as_str()];
+        while let Some(l) = stack.pop() {
+            if reached.insert(l) {
+                stack.extend(tree.below(l).map(|k| tree.joints[k].child.as_str()));
+            }
+        }
+        if reached.len() != tree.links.len() {
+            let lost: Vec<&str> = tree.link_order.iter().map(String::as_str).filter(|l| !reached.contains(l)).collect();
+            return Err(reader.err(
+                robot,
+                format!(
+                    "links {} are joined in a loop, not to the root link {} (loops are not supported)",
+                    lost.join(", "),
+                    tree.root
+                ),
+            ));
+        }
+        Ok(tree)
+    }
+
+    /// The joints whose parent is `link`.
+    fn below<'t>(&'t self, link: &str) -> impl Iterator<Item = usize> + 't {
+        self.children_of.get(link).into_iter().flatten().copied()
+    }
+
+    /// Whether any joint below `link` moves.
+    fn moves_below(&self, link: &str) -> bool {
+        let mut stack = vec![link];
+        while let Some(l) = stack.pop() {
+            for k in self.below(l) {
+                if self.joints[k].kind.moves() {
+                    return true;
+                }
+                stack.push(&self.joints[k].child);
+            }
+        }
+        false
+    }
+
+    /// Whether `link` or a link below it has an `<inertial>`.
+    fn mass_below(&self, link: &str) -> bool {
+        let mut stack = vec![link];
+        while let Some(l) = stack.pop() {
+            if self.links.get(l).is_some_and(|x| x.inertial.is_some()) {
+                return true;
+            }
+            stack.extend(self.below(l).map(|k| self.joints[k].child.as_str()));
+        }
+        false
+    }
+
+    /// The tip link: the option's, or the single link where the moving joints end (noted).
+    fn tip(&self, reader: &mut Reader<'_, '_>, robot: Node<'_, '_>) -> Result<String, RobotFileError> {
+        match &reader.options.tip {
+            Some(t) if self.links.contains_key(t) => Ok(t.clone()),
+            Some(t) => Err(reader
+                .err(robot, format!("tip {t}: there is no link {t} (the links are {})", self.link_order.join(", ")))),
+            None => {
+                let ends: Vec<&str> = self
+                    .joints
+                    .iter()
+                    .filter(|j| j.kind.moves() && !self.moves_below(&j.child))
+                    .map(|j| j.child.as_str())
+                    .collect();
+                match ends.as_slice() {
+                    [one] => {
+                        reader.notes.push(format!(
+                            "{}: the chain runs from {} to {one}, the end of the moving joints (choose another tip \
+                             link with --tip)",
+                            reader.short, self.root
+                        ));
+                        Ok((*one).to_string())
+                    }
+                    [] => Err(reader
+                        .err(robot, "no moving joint: every joint is fixed, so there is nothing to derive".into())),
+                    many => Err(reader.err(
+                        robot,
+                        format!(
+                            "the moving joints end in several links ({}): choose the tip with --tip LINK (in the \
+                             macro, `tip: \"LINK\"`)",
+                            many.join(", ")
+                        ),
+                    )),
+                }
+            }
+        }
+    }
+
+    /// The joints from the root to `tip`, checked: at least one moves, none that moves is floating, planar or
+    /// a mimic.
+    fn chain(&self, reader: &Reader<'_, '_>, robot: Node<'_, '_>, tip: &str) -> Result<Vec<usize>, RobotFileError> {
+        let mut path: Vec<usize> = Vec::new();
+        let mut at = tip;
+        while let Some(&k) = self.parent_of.get(at) {
+            path.push(k);
+            at = &self.joints[k].parent;
+        }
+        path.reverse();
+        if !path.iter().any(|&k| self.joints[k].kind.moves()) {
+            return Err(reader.err(
+                robot,
+                format!(
+                    "no moving joint between the root link {} and the tip {tip}: choose another tip with --tip",
+                    self.root
+                ),
+            ));
+        }
+        for j in path.iter().map(|&k| &self.joints[k]).filter(|j| j.kind.moves()) {
+            if matches!(j.kind, Kind::Floating | Kind::Planar) {
+                return Err(reader.err_at(
+                    Some(j.at),
+                    format!(
+                        "joint {} is {}: a serial chain is made of revolute, continuous, prismatic and fixed joints \
+                         (choose a tip before it with --tip)",
+                        j.name,
+                        j.kind.name()
+                    ),
+                ));
+            }
+            if let Some(m) = &j.mimic {
+                return Err(reader.err_at(
+                    Some(j.at),
+                    format!(
+                        "joint {} mimics joint {m}: a mimic joint on the chain has no variable of its own (not \
+                         supported; choose a tip before it with --tip)",
+                        j.name
+                    ),
+                ));
+            }
+        }
+        Ok(path)
+    }
+
+    /// The inertial data of the body moved by chain joint `k`, in its frame (`to_link` maps it to the joint's
+    /// child link): that link and every link below it up to the next moving joint of `chain`, merged. Moving
+    /// joints off the chain on the way are taken at 0 (noted); branches without mass are not walked.
+    fn body(
+        &self,
+        reader: &mut Reader<'_, '_>,
+        robot: Node<'_, '_>,
+        k: usize,
+        to_link: Pose,
+        chain: &[usize],
+        tip: &str,
+    ) -> Result<Option<Inertial>, RobotFileError> {
+        let label = &self.joints[k].name;
+        let mut blocks: Vec<MassBlock> = Vec::new();
+        let mut stack: Vec<(&str, Pose)> = vec![(&self.joints[k].child, to_link)];
+        while let Some((link, pose)) = stack.pop() {
+            if let Some(inertial) = self.links.get(link).and_then(|l| l.inertial.as_ref()) {
+                let frame = pose.then_steps(&reader.origin_steps(&inertial.origin, &format!("link {link} inertial")));
+                let [xx, yy, zz, xy, yz, xz] = inertial.inertia.clone().map(Num::Exact);
+                let block = MassBlock {
+                    mass: Num::Exact(inertial.mass.clone()),
+                    com: std::array::from_fn(|_| Num::zero()),
+                    inertia: [[xx, xy.clone(), xz.clone()], [xy, yy, yz.clone()], [xz, yz, zz]],
+                };
+                blocks.push(block.moved(&frame));
+            }
+            for c in self.below(link) {
+                let j = &self.joints[c];
+                if !j.kind.moves() || !chain.contains(&c) {
+                    if j.kind.moves() {
+                        reader.notes.push(format!(
+                            "{}: joint {} ({}, off the chain to {tip}) locked at 0; link {} is merged into the body \
+                             of joint {label}",
+                            reader.short,
+                            j.name,
+                            j.kind.name(),
+                            j.child
+                        ));
+                    }
+                    if self.mass_below(&j.child) {
+                        let at = pose.then_steps(&reader.origin_steps(&j.origin, &format!("joint {}", j.name)));
+                        stack.push((&j.child, at));
+                    }
+                }
+            }
+        }
+        MassBlock::merge(&blocks)
+            .map(|m| m.to_inertial())
+            .transpose()
+            .map_err(|why| reader.err(robot, format!("the body of joint {label}: {why}")))
+    }
+}
+
+/// A decimal read exactly; `None` for text that is not one, or whose exponent is beyond any physical quantity
+/// (`1e999999999` would otherwise be a billion-digit integer).
+fn decimal(text: &str) -> Option<Q> {
+    if let Some((_, exponent)) = text.split_once(['e', 'E']) {
+        if exponent.parse::<i32>().map_or(true, |e| e.abs() > 400) {
+            return None;
+        }
+    }
+    Q::parse_decimal(text)
 }
 
 /// The first child element named `name`.
@@ -332,7 +620,7 @@ fn child<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Node<'a, 'inp
 /// let chain: Vec<String> = r.chain.unwrap().iter().map(|e| e.to_string()).collect();
 /// assert_eq!(chain.join(" "), "Tz(0.3) Ry(pi/2) Ry(q1)");
 /// assert_eq!(r.joint_labels, ["shoulder"]);
-/// assert_eq!(r.notes[0], "arm.urdf: joint shoulder origin rpy 1.5707963 read as pi/2");
+/// assert_eq!(r.notes, ["arm.urdf: joints q1 = shoulder", "arm.urdf: joint shoulder origin rpy 1.5707963 read as pi/2"]);
 /// ```
 pub fn parse_urdf(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
     let not_urdf = |line: Option<usize>, column: Option<usize>, why: String| RobotFileError {
@@ -358,261 +646,36 @@ pub fn parse_urdf(text: &str, file: &str, options: &LoadOptions) -> Result<Robot
     let short = std::path::Path::new(file).file_name().map_or(file.to_string(), |s| s.to_string_lossy().into_owned());
     let mut reader = Reader { file, short, doc: &doc, options, notes: Vec::new() };
 
-    // links and joints, direct children of <robot> (a <transmission> has <joint> elements of its own)
-    let mut links: BTreeMap<String, Link> = BTreeMap::new();
-    let mut link_order: Vec<String> = Vec::new();
-    let mut joints: Vec<Joint> = Vec::new();
-    for node in root.children().filter(Node::is_element) {
-        match node.tag_name().name() {
-            "link" => {
-                let name = reader.attr(node, "name", "link")?.to_string();
-                let link = Link { inertial: reader.inertial(node, &name)? };
-                if links.insert(name.clone(), link).is_some() {
-                    return Err(reader.err(node, format!("link {name} is defined twice")));
-                }
-                link_order.push(name);
-            }
-            "joint" => {
-                let j = reader.joint(node)?;
-                if joints.iter().any(|k| k.name == j.name) {
-                    return Err(reader.err(node, format!("joint {} is defined twice", j.name)));
-                }
-                joints.push(j);
-            }
-            _ => {}
-        }
-    }
-    if links.is_empty() {
-        return Err(reader.err(root, "the robot has no <link>: a URDF describes links joined by joints".into()));
-    }
-
-    // the tree: each link has at most one parent joint, one root, everything reachable from it
-    let mut parent_of: BTreeMap<&str, usize> = BTreeMap::new();
-    let mut children_of: BTreeMap<&str, Vec<usize>> = BTreeMap::new();
-    for (k, j) in joints.iter().enumerate() {
-        for (end, link) in [("parent", &j.parent), ("child", &j.child)] {
-            if !links.contains_key(link) {
-                return Err(
-                    reader.err_at(Some(j.at), format!("joint {}: its {end} link {link} is not defined", j.name))
-                );
-            }
-        }
-        if let Some(&other) = parent_of.get(j.child.as_str()) {
-            return Err(reader.err_at(
-                Some(j.at),
-                format!(
-                    "link {} has two parent joints, {} and {}: a URDF is a tree (closed loops are not supported)",
-                    j.child, joints[other].name, j.name
-                ),
-            ));
-        }
-        parent_of.insert(&j.child, k);
-        children_of.entry(&j.parent).or_default().push(k);
-    }
-    let roots: Vec<&str> = link_order.iter().map(String::as_str).filter(|l| !parent_of.contains_key(l)).collect();
-    let root_link = match roots.as_slice() {
-        [r] => *r,
-        [] => {
-            return Err(reader.err(
-                root,
-                "no root link: every link is the child of a joint, so the joints form a loop (not supported)".into(),
-            ))
-        }
-        many => {
-            return Err(reader.err(
-                root,
-                format!(
-                    "the links do not form one tree: several root links ({}); join them by joints",
-                    many.join(", ")
-                ),
-            ))
-        }
-    };
-    let mut reached: BTreeSet<&str> = BTreeSet::new();
-    let mut stack = vec![root_link];
-    while let Some(l) = stack.pop() {
-        if reached.insert(l) {
-            stack.extend(children_of.get(l).into_iter().flatten().map(|&k| joints[k].child.as_str()));
-        }
-    }
-    if reached.len() != links.len() {
-        let lost: Vec<&str> = link_order.iter().map(String::as_str).filter(|l| !reached.contains(l)).collect();
-        return Err(reader.err(
-            root,
-            format!(
-                "links {} are joined in a loop, not to the root link {root_link} (loops are not supported)",
-                lost.join(", ")
-            ),
-        ));
-    }
-
-    // the tip, and the chain from the root to it
-    let subtree_moves = |link: &str| -> bool {
-        let mut stack = vec![link];
-        while let Some(l) = stack.pop() {
-            for &k in children_of.get(l).into_iter().flatten() {
-                if joints[k].kind.moves() {
-                    return true;
-                }
-                stack.push(&joints[k].child);
-            }
-        }
-        false
-    };
-    let tip: String =
-        match &options.tip {
-            Some(t) if links.contains_key(t) => t.clone(),
-            Some(t) => {
-                return Err(reader
-                    .err(root, format!("tip {t}: there is no link {t} (the links are {})", link_order.join(", "))))
-            }
-            None => {
-                let candidates: Vec<&str> = joints
-                    .iter()
-                    .filter(|j| j.kind.moves() && !subtree_moves(&j.child))
-                    .map(|j| j.child.as_str())
-                    .collect();
-                match candidates.as_slice() {
-                    [one] => {
-                        reader.notes.push(format!(
-                        "{}: the chain runs from {root_link} to {one}, the end of the moving joints (choose another \
-                         tip link with --tip)",
-                        reader.short
-                    ));
-                        (*one).to_string()
-                    }
-                    [] => {
-                        return Err(reader
-                            .err(root, "no moving joint: every joint is fixed, so there is nothing to derive".into()))
-                    }
-                    many => {
-                        return Err(reader.err(
-                            root,
-                            format!(
-                                "the moving joints end in several links ({}): choose the tip with --tip LINK (in the \
-                             macro, `tip: \"LINK\"`)",
-                                many.join(", ")
-                            ),
-                        ))
-                    }
-                }
-            }
-        };
-    let mut path: Vec<usize> = Vec::new();
-    let mut at = tip.as_str();
-    while let Some(&k) = parent_of.get(at) {
-        path.push(k);
-        at = &joints[k].parent;
-    }
-    path.reverse();
-    let on_chain: BTreeSet<usize> = path.iter().copied().collect();
-    let moving: Vec<usize> = path.iter().copied().filter(|&k| joints[k].kind.moves()).collect();
-    if moving.is_empty() {
-        return Err(reader.err(
-            root,
-            format!(
-                "no moving joint between the root link {root_link} and the tip {tip}: choose another tip with --tip"
-            ),
-        ));
-    }
-    for &k in &moving {
-        let j = &joints[k];
-        if matches!(j.kind, Kind::Floating | Kind::Planar) {
-            return Err(reader.err_at(
-                Some(j.at),
-                format!(
-                    "joint {} is {}: a serial chain is made of revolute, continuous, prismatic and fixed joints \
-                     (choose a tip before it with --tip)",
-                    j.name,
-                    j.kind.name()
-                ),
-            ));
-        }
-        if let Some(m) = &j.mimic {
-            return Err(reader.err_at(
-                Some(j.at),
-                format!(
-                    "joint {} mimics joint {m}: a mimic joint on the chain has no variable of its own (not \
-                     supported; choose a tip before it with --tip)",
-                    j.name
-                ),
-            ));
-        }
-    }
+    let tree = Tree::read(&reader, root)?;
+    let tip = tree.tip(&mut reader, root)?;
+    let path = tree.chain(&reader, root, &tip)?;
+    let moving: Vec<usize> = path.iter().copied().filter(|&k| tree.joints[k].kind.moves()).collect();
 
     // the chain's steps; each moving joint's turn back after its motion maps its body frame to its child link
     let mut steps: Vec<Step> = Vec::new();
     let mut body_to_link: Vec<Pose> = Vec::new();
     for &k in &path {
-        let j = joints[k].clone();
+        let j = &tree.joints[k];
         steps.extend(reader.origin_steps(&j.origin, &format!("joint {}", j.name)));
         if j.kind.moves() {
-            let (turn, motion, back) = reader.motion_steps(&j, body_to_link.len() + 1)?;
+            let (turn, motion, back) = reader.motion_steps(j, body_to_link.len() + 1)?;
             steps.extend(turn);
             steps.push(motion);
             body_to_link.push(Pose::identity().then_steps(&back));
             steps.extend(back);
         }
     }
-
-    // each moving body: its child link and everything rigidly attached to it, up to the next moving chain joint
-    let has_mass_below = |link: &str| -> bool {
-        let mut stack = vec![link];
-        while let Some(l) = stack.pop() {
-            if links[l].inertial.is_some() {
-                return true;
-            }
-            stack.extend(children_of.get(l).into_iter().flatten().map(|&k| joints[k].child.as_str()));
-        }
-        false
-    };
     let mut chain_inertial: Vec<Option<Inertial>> = Vec::new();
-    for (b, &k) in moving.iter().enumerate() {
-        let label = &joints[k].name;
-        let mut blocks: Vec<MassBlock> = Vec::new();
-        let mut stack: Vec<(String, Pose)> = vec![(joints[k].child.clone(), body_to_link[b].clone())];
-        while let Some((link, pose)) = stack.pop() {
-            if let Some(inertial) = links[&link].inertial.clone() {
-                let what = format!("link {link} inertial");
-                let frame = pose.then_steps(&reader.origin_steps(&inertial.origin, &what));
-                let [xx, yy, zz, xy, yz, xz] = inertial.inertia.map(Num::Exact);
-                let block = MassBlock {
-                    mass: Num::Exact(inertial.mass),
-                    com: std::array::from_fn(|_| Num::zero()),
-                    inertia: [[xx, xy.clone(), xz.clone()], [xy, yy, yz.clone()], [xz, yz, zz]],
-                };
-                blocks.push(block.moved(&frame));
-            }
-            for &c in children_of.get(link.as_str()).into_iter().flatten() {
-                let j = joints[c].clone();
-                if on_chain.contains(&c) && j.kind.moves() {
-                    continue; // the next body
-                }
-                if j.kind.moves() {
-                    reader.notes.push(format!(
-                        "{}: joint {} ({}, off the chain to {tip}) locked at 0; link {} is merged into the body \
-                         of joint {label}",
-                        reader.short,
-                        j.name,
-                        j.kind.name(),
-                        j.child
-                    ));
-                }
-                if !has_mass_below(&j.child) {
-                    continue;
-                }
-                let at = pose.then_steps(&reader.origin_steps(&j.origin, &format!("joint {}", j.name)));
-                stack.push((j.child.clone(), at));
-            }
-        }
-        let merged = MassBlock::merge(&blocks)
-            .map(|m| m.to_inertial())
-            .transpose()
-            .map_err(|why| reader.err(root, format!("the body of joint {label}: {why}")))?;
-        chain_inertial.push(merged);
+    for (k, to_link) in moving.iter().zip(body_to_link) {
+        chain_inertial.push(tree.body(&mut reader, root, *k, to_link, &path, &tip)?);
     }
+    let root_link = &tree.root;
+    let joints = &tree.joints;
 
-    let mut notes = std::mem::take(&mut reader.notes);
+    let labels: Vec<String> = moving.iter().map(|&k| joints[k].name.clone()).collect();
+    let numbering: Vec<String> = labels.iter().enumerate().map(|(i, l)| format!("q{} = {l}", i + 1)).collect();
+    let mut notes = vec![format!("{}: joints {}", reader.short, numbering.join(", "))];
+    notes.append(&mut reader.notes);
     let mut seen = BTreeSet::new();
     notes.retain(|n| seen.insert(n.clone()));
     let name = root.attribute("name").map_or_else(
@@ -629,7 +692,7 @@ pub fn parse_urdf(text: &str, file: &str, options: &LoadOptions) -> Result<Robot
         base: None,
         tool: None,
         chain_inertial,
-        joint_labels: moving.iter().map(|&k| joints[k].name.clone()).collect(),
+        joint_labels: labels,
         notes,
     })
 }
