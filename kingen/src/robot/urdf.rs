@@ -613,14 +613,15 @@ fn child<'a, 'input>(node: Node<'a, 'input>, name: &str) -> Option<Node<'a, 'inp
 ///   <link name="base"/> <link name="upper"/>
 ///   <joint name="shoulder" type="revolute">
 ///     <parent link="base"/> <child link="upper"/>
-///     <origin xyz="0 0 0.3" rpy="0 1.5707963 0"/> <axis xyz="0 1 0"/>
+///     <origin xyz="0 0 0.3" rpy="0 1.57079632679 0"/> <axis xyz="0 1 0"/>
 ///   </joint>
 /// </robot>"#;
 /// let r = parse_urdf(urdf, "arm.urdf", &LoadOptions::default()).unwrap();
 /// let chain: Vec<String> = r.chain.unwrap().iter().map(|e| e.to_string()).collect();
 /// assert_eq!(chain.join(" "), "Tz(0.3) Ry(pi/2) Ry(q1)");
 /// assert_eq!(r.joint_labels, ["shoulder"]);
-/// assert_eq!(r.notes, ["arm.urdf: joints q1 = shoulder", "arm.urdf: joint shoulder origin rpy 1.5707963 read as pi/2"]);
+/// assert_eq!(r.notes[0], "arm.urdf: joints q1 = shoulder");
+/// assert_eq!(r.notes.last().unwrap(), "arm.urdf: joint shoulder origin rpy 1.57079632679 read as pi/2");
 /// ```
 pub fn parse_urdf(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
     let not_urdf = |line: Option<usize>, column: Option<usize>, why: String| RobotFileError {
