@@ -233,6 +233,10 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
         );
     }
 
+    if let (Some(t), None) = (&tip, &file) {
+        errs.on(t, "tip: chooses the tip link of a URDF `file`; an inline table has no links");
+    }
+
     // The arm: inline or from a file.
     let mut path = None;
     let robot = match (&rows, &file) {
@@ -241,9 +245,6 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             None
         }
         (None, None) => {
-            if let Some(t) = &tip {
-                errs.on(t, "tip: chooses the tip link of a URDF `file`; an inline table has no links");
-            }
             errs.on(
                 &input.ident,
                 "expected the arm: `joints: [...]` (an inline DH table) or `file: \"...\"` (a robot file)",
