@@ -13,6 +13,12 @@ struct Args {
     /// term products); past it kingen stops with a message instead of exhausting the machine.
     #[arg(long, global = true, default_value_t = 1.0)]
     budget: f64,
+    /// A URDF's tip link: the chain runs from the root link to it (default: where the moving joints end).
+    #[arg(long, global = true, value_name = "LINK")]
+    tip: Option<String>,
+    /// Keep decimal angles as written (by default 1.5707963 is read as pi/2, and a note says so).
+    #[arg(long, global = true)]
+    angles_as_written: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -228,6 +234,7 @@ enum JacobianFrame {
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    cli::set_load_options(kingen::robot::LoadOptions { tip: args.tip, angles_as_written: args.angles_as_written });
     let budget = kingen::sym::budget::Budget::scaled(args.budget);
     let result = match kingen::sym::budget::within(budget, || run(args.command)) {
         Ok(r) => r,
@@ -237,6 +244,9 @@ fn main() -> ExitCode {
              `kingen ik --pose`), or a larger budget (--budget 4: four times the default)"
         )),
     };
+    for note in cli::take_notes() {
+        eprintln!("note: {note}");
+    }
     match result {
         Ok((out, code)) => {
             print!("{out}");

@@ -6,6 +6,8 @@ mod builtin;
 mod chain;
 mod dh;
 mod file;
+mod urdf;
+mod urdf_inertia;
 
 pub use angle::{
     exact_degrees, exact_radians, pi_multiple, pi_multiple_text, read_angle, read_table_angles, AngleReading, Snapped,
@@ -15,3 +17,4 @@ pub use builtin::{builtin, builtin_names, load, load_with, LoadOptions, BUILTIN}
 pub use chain::{elementary_motion, parse_chain, Axis, ChainError, Elementary, Motion};
 pub use dh::{Convention, Inertial, Joint, JointKind, Robot};
 pub use file::{parse_robot, parse_robot_with, RobotFileError};
+pub use urdf::parse_urdf;
