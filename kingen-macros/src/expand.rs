@@ -11,11 +11,13 @@ use quote::{format_ident, quote};
 /// The tokens `robot!` expands to.
 pub fn robot(input: &RobotInput) -> TokenStream {
     match validate(input) {
-        // under the library's default budget: an arm whose closed forms explode is a compile error, not a
-        // compiler that eats the machine
-        Ok(spec) => match kingen::sym::budget::within(kingen::sym::budget::Budget::DEFAULT, || generate(&spec))
-            .unwrap_or_else(|e| Err(format!("{e}; fewer symbolic parameters (`params`) or fewer `functions` may help")))
-        {
+        // under a budget (the library's default unless `budget:` says): an arm whose closed forms explode is a
+        // compile error, not a compiler that eats the machine
+        Ok(spec) => match kingen::sym::budget::within(spec.budget, || generate(&spec)).unwrap_or_else(|e| {
+            Err(format!(
+                "{e}; fewer symbolic parameters (`params`), fewer `functions` or a larger `budget: 4` may help"
+            ))
+        }) {
             Ok((doc, body)) => module(input, &doc, body),
             Err(msg) => {
                 let stub =

@@ -54,6 +54,7 @@
 //! | `gravity` | `[x, y, z]` in the base frame | `[0, 0, -9.81]` |
 //! | `description` | `"..."`, shown in the module's documentation | |
 //! | `source` | `true`: also emit `SOURCE` (the module as `kingen rust` writes it) and `LATEX` | `false` |
+//! | `budget` | how large the derivation may grow, a multiple of the default (`kingen::sym::budget`); past it the arm is a compile error, not a compiler eating the machine | `1` |
 //!
 //! A row is `revolute` or `prismatic`, written either with named fields, `revolute { a: .., alpha: .., d: ..,
 //! offset: .., mass: .., com: [x, y, z], inertia: [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] }` (missing fields are zero;

@@ -24,6 +24,8 @@ pub struct Spec {
     pub options: RustOptions,
     /// The robot file read, if any (the expansion makes the build depend on it).
     pub file: Option<PathBuf>,
+    /// How large the derivation may grow (`budget: 4` is four times the default).
+    pub budget: kingen::sym::budget::Budget,
 }
 
 /// What a stub needs when validation failed: enough to declare the expected items.
@@ -52,6 +54,7 @@ const OPTIONS: &[&str] = &[
     "gravity",
     "description",
     "source",
+    "budget",
 ];
 
 const FIELDS: &[&str] = &["a", "alpha", "d", "theta", "offset", "mass", "com", "inertia"];
@@ -105,6 +108,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
     let mut gravity = None;
     let mut description = None;
     let mut inline_only: Vec<(String, Span)> = Vec::new();
+    let mut budget = kingen::sym::budget::Budget::DEFAULT;
 
     for opt in &input.options {
         let key = opt.key.to_string();
@@ -204,6 +208,20 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             }
             "no_std" => options.no_std = errs.ok(boolean(opt)).unwrap_or(false),
             "source" => options.source_consts = errs.ok(boolean(opt)).unwrap_or(false),
+            "budget" => {
+                let factor = syn::parse2::<syn::Lit>(opt.value.clone()).ok().and_then(|l| match l {
+                    syn::Lit::Int(i) => i.base10_parse::<f64>().ok(),
+                    syn::Lit::Float(f) => f.base10_parse::<f64>().ok(),
+                    _ => None,
+                });
+                match factor {
+                    Some(f) if f.is_finite() && f > 0.0 => budget = kingen::sym::budget::Budget::scaled(f),
+                    _ => errs.at(
+                        opt.value_span(),
+                        "budget: expected a positive number, a multiple of the default derivation budget (e.g. `4`)",
+                    ),
+                }
+            }
             "tool" | "base" => {
                 let m = matrix(&opt.value, &key, &mut errs);
                 if key == "tool" {
@@ -374,7 +392,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
         (None, None) => available_functions(),
     };
     match (errs.0, robot) {
-        (None, Some(robot)) => Ok(Spec { robot, functions, options, file: path }),
+        (None, Some(robot)) => Ok(Spec { robot, functions, options, file: path, budget }),
         (e, robot) => {
             let dof = robot.map(|r| r.dof()).or(rows.as_ref().map(Vec::len)).unwrap_or(0);
             let e = e.unwrap_or_else(|| syn::Error::new(input.ident.span(), "the arm could not be read"));
