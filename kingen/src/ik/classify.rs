@@ -9,7 +9,12 @@
 //!
 //! The classes: every axis parallel (planar 2R and 3R; with one slide along the axes, the lecture's RRP and the
 //! SCARA), and six joints whose last three (revolute) axes meet in one point, a spherical wrist (Pieper: the
-//! PUMA 560, the Stanford arm). The spherical-wrist solver then verifies the wrist centre exactly in the algebra.
+//! PUMA 560, the Stanford arm), and six revolute joints whose axes 2, 3, 4 are parallel and axes 5, 6 meet (the
+//! Universal Robots arms). The solvers then verify what the class needs exactly in the algebra (the wrist
+//! centre; the axes 2, 3, 4 exactly parallel and the point where axes 5 and 6 meet), so a numeric table is
+//! classified with the tolerances above and solved only when its algebra agrees: a table whose axes are parallel
+//! only to `1e-6` (a calibrated arm) is not parallel here, and the message says how close it came
+//! ([`NEAR_TOLERANCE`]).
 
 use crate::kinematics::{Fk, JointAxis};
 use crate::robot::{JointKind, Robot};
@@ -21,6 +26,10 @@ use std::fmt;
 pub const PARALLEL_TOLERANCE: f64 = 1e-9;
 /// Below this length (relative to `1 + |origin|`) the common normal of two axes makes them intersect.
 pub const INTERSECT_TOLERANCE: f64 = 1e-9;
+
+/// Below this sine of their angle (and above [`PARALLEL_TOLERANCE`]) two axes that are not parallel are named in
+/// the message as nearly parallel: a calibrated table, for which the closed forms do not apply.
+pub const NEAR_TOLERANCE: f64 = 1e-3;
 
 /// How two consecutive joint axes lie.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,6 +54,9 @@ pub enum Class {
     },
     /// Six joints whose last three revolute axes meet in one point (the wrist centre).
     SphericalWrist,
+    /// Six revolute joints whose axes 2, 3, 4 are parallel and whose axes 5 and 6 meet (Pieper's second class:
+    /// the Universal Robots arms).
+    ThreeParallel,
 }
 
 impl Class {
@@ -60,6 +72,12 @@ impl Class {
             ),
             Class::SphericalWrist => "six joints with a spherical wrist (axes 4, 5, 6 meet in the wrist centre): \
                 the wrist centre's position gives q1, q2, q3, the orientation R_36 = R_03^T R gives q4, q5, q6"
+                .to_string(),
+            Class::ThreeParallel => "six revolute joints with axes 2, 3, 4 parallel and axes 5 and 6 meeting \
+                (three parallel axes; not a spherical wrist, axes 4, 5, 6 do not meet in one point, and not planar): \
+                the point w where axes 5 and 6 meet has a constant offset along the parallel axes, which gives q1; \
+                the rotation's row along those axes gives q6 and q5; the planar 3R arm of joints 2, 3, 4 gives q3, \
+                q2, q4"
                 .to_string(),
         }
     }
@@ -197,9 +215,17 @@ pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
     let kinds: Vec<JointKind> = robot.joints.iter().map(|j| j.kind).collect();
     let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
     let prismatic = kinds.len() - revolute;
-    let fail = |reason: String| NotSolvable { robot: robot.name.clone(), relations: relations.clone(), reason };
-    let classes = "the closed forms cover arms whose axes are all parallel (planar 2R and 3R, RRP, SCARA) and \
-                   six-joint arms whose last three axes meet in one point (a spherical wrist)";
+    let classes = "the closed forms cover arms whose axes are all parallel (planar 2R and 3R, RRP, SCARA), \
+                   six-joint arms whose last three axes meet in one point (a spherical wrist) and six revolute \
+                   joints with axes 2, 3, 4 parallel and axes 5, 6 meeting (the Universal Robots arms)";
+    let near = near_parallel(robot, fk);
+    let fail = |reason: String| {
+        let reason = match &near {
+            Some(n) => format!("{reason}; {n}"),
+            None => reason,
+        };
+        NotSolvable { robot: robot.name.clone(), relations: relations.clone(), reason }
+    };
     if robot.dof() >= 2 && relations.iter().all(|r| *r == Relation::Parallel) {
         if (2..=3).contains(&revolute) && prismatic <= 1 {
             return Ok(Class::ParallelAxes { revolute, prismatic });
@@ -211,6 +237,16 @@ pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
     }
     if robot.dof() == 6 && kinds[3..].iter().all(|k| *k == JointKind::Revolute) && wrist_meets(robot, fk) {
         return Ok(Class::SphericalWrist);
+    }
+    if robot.dof() == 6
+        && revolute == 6
+        && relations[1] == Relation::Parallel
+        && relations[2] == Relation::Parallel
+        && relations[0] != Relation::Parallel
+        && relations[3] != Relation::Parallel
+        && relations[4] == Relation::Intersecting
+    {
+        return Ok(Class::ThreeParallel);
     }
     let skew = skew_pairs(&relations);
     if robot.dof() == 6 {
@@ -224,7 +260,18 @@ pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
         } else {
             format!("the last three axes do not meet in one point: {}", skew_text(&wrist))
         };
-        return Err(fail(format!("{why}; {classes}")));
+        let triple = if revolute == 6 {
+            let p = |i: usize| if relations[i] == Relation::Parallel { "parallel" } else { "not parallel" };
+            format!(
+                ", nor three parallel axes (axes 2 and 3 {}, axes 3 and 4 {}, axes 5 and 6 {})",
+                p(1),
+                p(2),
+                if relations[4] == Relation::Intersecting { "meeting" } else { "not meeting" }
+            )
+        } else {
+            String::new()
+        };
+        return Err(fail(format!("{why}{triple}; {classes}")));
     }
     let why = if skew.is_empty() {
         format!("{} joints whose axes fit no class; {classes}", robot.dof())
@@ -232,6 +279,28 @@ pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
         format!("{}; {classes}", skew_text(&skew))
     };
     Err(fail(why))
+}
+
+/// Consecutive axes that are within [`NEAR_TOLERANCE`] of parallel without being parallel, in words.
+fn near_parallel(robot: &Robot, fk: &Fk) -> Option<String> {
+    let l = lines(robot, &fk.joints, 0);
+    let near: Vec<String> = l
+        .windows(2)
+        .enumerate()
+        .filter_map(|(i, p)| {
+            let sine = norm(cross(p[0].axis, p[1].axis)) / (norm(p[0].axis) * norm(p[1].axis));
+            (sine >= PARALLEL_TOLERANCE && sine < NEAR_TOLERANCE)
+                .then(|| format!("axes {} and {} are {sine:.1e} rad from parallel", i + 1, i + 2))
+        })
+        .collect();
+    (!near.is_empty()).then(|| {
+        format!(
+            "{} (a calibrated table?): the closed forms need them exactly parallel (sine of the angle below {:.0e}); \
+             solve the nominal table and refine numerically",
+            near.join(", "),
+            PARALLEL_TOLERANCE
+        )
+    })
 }
 
 /// The reason a spherical-wrist arm's first three joints have no closed form here.

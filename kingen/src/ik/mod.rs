@@ -11,6 +11,11 @@
 //! - **spherical wrist** (PUMA 560, Stanford arm): the wrist centre `w = p + R u` (where `u` is the wrist centre
 //!   in the tool frame, derived and checked exactly), whose equations give q1..q3; then `M = R_03^T R = R_36`
 //!   gives q4..q6.
+//! - **three parallel axes** (six revolute joints, axes 2, 3, 4 parallel, axes 5 and 6 meeting: the Universal
+//!   Robots arms): the point `w = p + R u` where axes 5 and 6 meet gives q1 (its offset along the parallel axes is
+//!   constant), the rotation's row along those axes q6 (up to the sign of `s5`) and q5, and the planar 3R arm of
+//!   joints 2, 3, 4 q3 (elbow), q2, q4. Branches `sigma1` (shoulder), `sigma6` (wrist), `sigma3` (elbow): 8.
+//!   Conventions at its singularities are in the notes of the three-parallel-axes solver (`s5 = 0` sets `q6 = 0`).
 //!
 //! The result is a list of [`Step`]s (printed as text or LaTeX, [`Ik::to_text`], [`Ik::to_latex`]) and one
 //! straight-line [`Program`] over the inputs `r11 .. r33, px, py, pz` (the pose) and the robot's parameters,
@@ -38,13 +43,15 @@ mod classify;
 mod derivation;
 mod equation;
 mod pattern;
+mod parallel;
 mod pieper;
 mod planar;
 mod program;
 mod solver;
 
 pub use classify::{
-    axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, PARALLEL_TOLERANCE,
+    axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, NEAR_TOLERANCE,
+    PARALLEL_TOLERANCE,
 };
 pub use derivation::{to_latex, to_text, Note, Piece, Step};
 
@@ -169,6 +176,7 @@ pub fn derive(robot: &Robot) -> Result<Ik, IkError> {
     let (steps, check) = match class {
         Class::ParallelAxes { revolute, .. } => planar::derive(robot, &fk, revolute, &ctx)?,
         Class::SphericalWrist => (pieper::derive(robot, &fk, &mut ctx)?, Vec::new()),
+        Class::ThreeParallel => (parallel::derive(robot, &fk, &mut ctx)?, Vec::new()),
     };
     let mut inputs = pose_names();
     inputs.extend(parameters.iter().copied());

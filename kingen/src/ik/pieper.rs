@@ -16,19 +16,19 @@ use crate::kinematics::{link_transform, Fk, Transform};
 use crate::robot::Robot;
 use crate::sym::{present, Name, TrigPoly, Q};
 
-type V = [TrigPoly; 3];
+pub(super) type V = [TrigPoly; 3];
 
-fn sub(a: &V, b: &V) -> V {
+pub(super) fn sub(a: &V, b: &V) -> V {
     std::array::from_fn(|i| &a[i] - &b[i])
 }
-fn dot(a: &V, b: &V) -> TrigPoly {
+pub(super) fn dot(a: &V, b: &V) -> TrigPoly {
     (0..3).fold(TrigPoly::zero(), |acc, i| &acc + &(&a[i] * &b[i]))
 }
-fn cross(a: &V, b: &V) -> V {
+pub(super) fn cross(a: &V, b: &V) -> V {
     [&(&a[1] * &b[2]) - &(&a[2] * &b[1]), &(&a[2] * &b[0]) - &(&a[0] * &b[2]), &(&a[0] * &b[1]) - &(&a[1] * &b[0])]
 }
 
-fn show(v: &V, latex_form: bool) -> String {
+pub(super) fn show(v: &V, latex_form: bool) -> String {
     let parts: Vec<String> =
         v.iter().map(|x| if latex_form { latex(&present(x)) } else { text(&present(x)) }).collect();
     format!("({})", parts.join(", "))
@@ -55,11 +55,11 @@ fn wrist_centre(robot: &Robot, fk: &Fk, ctx: &Context) -> Result<(V, V), IkError
     Ok((u, v))
 }
 
-fn unknowns(robot: &Robot, range: std::ops::Range<usize>) -> Vec<Unknown> {
+pub(super) fn unknowns(robot: &Robot, range: std::ops::Range<usize>) -> Vec<Unknown> {
     range.map(|i| Unknown { name: Name::joint(i + 1), kind: robot.joints[i].kind, index: i + 1 }).collect()
 }
 
-fn factor(robot: &Robot, i: usize) -> Result<Factor, IkError> {
+pub(super) fn factor(robot: &Robot, i: usize) -> Result<Factor, IkError> {
     Ok(Factor {
         text: format!("A{}", i + 1),
         latex: format!("A_{{{}}}", i + 1),
@@ -68,7 +68,7 @@ fn factor(robot: &Robot, i: usize) -> Result<Factor, IkError> {
 }
 
 /// Adds the values of intermediates at the generic point.
-fn remember(ctx: &mut Context, names: &[Name], values: &[TrigPoly]) {
+pub(super) fn remember(ctx: &mut Context, names: &[Name], values: &[TrigPoly]) {
     for (n, v) in names.iter().zip(values) {
         if let Ok(x) = v.eval(&|m| ctx.sample.get(&m).copied()) {
             ctx.sample.insert(*n, x);
