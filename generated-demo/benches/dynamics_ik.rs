@@ -1,9 +1,10 @@
-//! The dynamics and the inverse kinematics of the PUMA 560 with its published inertias (`puma560_dyn`): each
-//! generated function beside the numeric path on the same seeded inputs.
+//! The dynamics and the inverse kinematics of the PUMA 560 with its published inertias (`puma560_dyn`), and the
+//! inverse kinematics of the UR5 (`ur5`): each generated function beside the numeric path on the same seeded
+//! inputs.
 
 use crate::inputs::{configurations, numeric, COUNT};
 use criterion::{black_box, BenchmarkId, Criterion};
-use generated_demo::{puma560, puma560_dyn, puma560_std_trig};
+use generated_demo::{puma560, puma560_dyn, puma560_std_trig, ur5};
 use kingen::numeric::{self as num, DlsOptions};
 
 /// `mass_matrix`: generated (Newton–Euler, unrolled) vs the numeric CRBA.
@@ -84,6 +85,24 @@ pub fn ik(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & (COUNT - 1);
             num::dls_ik(&robot, black_box(&targets[i]), black_box(&seeds[i]), &opts)
+        })
+    });
+    // the UR5 (three parallel axes): all 8 branches vs damped least squares on the same poses
+    let ur = numeric("ur5");
+    let ur_qs = configurations::<6>(&ur, 26);
+    let ur_poses: Vec<[[f64; 4]; 4]> = ur_qs.iter().map(ur5::fk).collect();
+    let ur_targets: Vec<_> = ur_qs.iter().map(|q| num::fk(&ur, q)).collect();
+    let ur_seeds: Vec<[f64; 6]> = ur_qs.iter().map(|q| q.map(|v| v + 0.1)).collect();
+    g.bench_function(BenchmarkId::new("generated", "ur5"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            ur5::ik(black_box(&ur_poses[i]))
+        })
+    });
+    g.bench_function(BenchmarkId::new("numeric", "ur5"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            num::dls_ik(&ur, black_box(&ur_targets[i]), black_box(&ur_seeds[i]), &opts)
         })
     });
     g.finish();

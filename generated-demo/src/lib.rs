@@ -2,7 +2,7 @@
 //! with kingen's numeric path and the benchmarks time against it.
 //!
 //! Each module is one `kingen_macros::robot!` call: from a robot file with numeric geometry (`puma560`,
-//! `stanford`), from an inline table (`planar3r` with named constants, `scara` in DH columns), a modified-DH arm
+//! `stanford`, `ur5`), from an inline table (`planar3r` with named constants, `scara` in DH columns), a modified-DH arm
 //! with a prismatic joint and its parameters left symbolic (`rrp`, which takes a `Params`), a general chain
 //! with some parameters bound and the others symbolic (`sensor_head`), an `f32` build and a build on std's
 //! `sin_cos` for comparison. The `no_std` build is the crate in `no-std/`.
@@ -44,6 +44,15 @@ kingen_macros::robot! {
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
         functions: [fk, jacobian, ik],
         trig: std,
+    }
+}
+
+kingen_macros::robot! {
+    /// The Universal Robots UR5 with the published DH values (metres): axes 2, 3, 4 parallel, so its `ik` is the
+    /// three-parallel-axes closed form with 8 branches (shoulder, wrist, elbow).
+    pub mod ur5 {
+        file: "../kingen/robots/ur5.toml",
+        functions: [fk, fk_all, jacobian, ik],
     }
 }
 

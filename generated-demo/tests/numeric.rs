@@ -4,7 +4,7 @@
 //! and the generated `DH` consts are checked against them.
 
 use generated_demo::{
-    planar3r, puma560, puma560_dyn, puma560_f32, puma560_std_trig, rrp, scara, sensor_head, stanford,
+    planar3r, puma560, puma560_dyn, puma560_f32, puma560_std_trig, rrp, scara, sensor_head, stanford, ur5,
 };
 use generated_demo_no_std as no_std;
 use kingen::numeric::{self, JacobianFrame, NumRobot};
@@ -384,6 +384,16 @@ fn ik_of_the_other_arms_reproduces_the_pose() {
     let rrp_num = reference("rrp", &[("L1", p.L1), ("L2", p.L2), ("L3", p.L3)]);
     // a full pose fixes the rrp's orientation q1 + q2, so its second elbow root is flagged invalid: one branch
     check_ik("rrp ik", &rrp_num, 20, &|pose: &[[f64; 4]; 4]| rrp::ik(pose, &p), 1e-10, 1e-6, 0.0, SAMPLES);
+}
+
+/// The UR5 (three parallel axes): its `fk`, `fk_all`, `jacobian` against the numeric path, and every valid branch
+/// of `ik` against the numeric FK. A random configuration often puts the other shoulder's planar arm out of reach,
+/// so not every pose has 8 valid branches (the count is printed); next to a singularity (sigma_min below 1e-3) the
+/// configuration itself is only found to what the Jacobian allows, so it is looked for elsewhere.
+#[test]
+fn ur5_kinematics_and_ik() {
+    check_arm!(ur5, reference("ur5", &[]), 26);
+    check_ik("ur5 ik", &reference("ur5", &[]), 27, &ur5::ik, 1e-9, 1e-6, 1e-3, SAMPLES);
 }
 
 type M4 = [[f64; 4]; 4];

@@ -54,7 +54,8 @@ fn every_builtin_arm_with_symbolic_inertia() {
     // The PUMAs have a test of their own.
     for name in builtin_names() {
         let robot = with_symbolic_inertia(&builtin(name).unwrap());
-        if name.starts_with("puma560") {
+        // the six-joint arms' symbolic dynamics are checked numerically (dynamics_numeric), not exactly here
+        if name.starts_with("puma560") || name == "ur5" {
             continue;
         }
         check_agreement(&robot, &Quantity::ALL);

@@ -42,8 +42,8 @@
 mod classify;
 mod derivation;
 mod equation;
-mod pattern;
 mod parallel;
+mod pattern;
 mod pieper;
 mod planar;
 mod program;

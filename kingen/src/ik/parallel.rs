@@ -202,12 +202,16 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
             format!(
                 "With q1, q5, q6 known, M = inv({})*T*inv({}) = {} is the motion of a planar 3R arm; the entries \
                  that move",
-                left.0, right.0, names(&chain[first + 1..first + 4]).0
+                left.0,
+                right.0,
+                names(&chain[first + 1..first + 4]).0
             ),
             format!(
                 "With $q_1, q_5, q_6$ known, $M = ({})^{{-1}} T ({})^{{-1}} = {}$ is the motion of a planar 3R arm; \
                  the entries that move",
-                left.1, right.1, names(&chain[first + 1..first + 4]).1
+                left.1,
+                right.1,
+                names(&chain[first + 1..first + 4]).1
             ),
         ),
         entries,

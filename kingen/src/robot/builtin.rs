@@ -13,6 +13,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("scara", include_str!("../../robots/scara.toml")),
     ("planar2r-dyn", include_str!("../../robots/planar2r-dyn.toml")),
     ("puma560-dyn", include_str!("../../robots/puma560-dyn.toml")),
+    ("ur5", include_str!("../../robots/ur5.toml")),
 ];
 
 /// The names of the built-in robots.
