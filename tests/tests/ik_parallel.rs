@@ -21,7 +21,7 @@ struct Arm {
     name: &'static str,
     ik: Ik,
     num: NumRobot,
-    /// `a2, a3, d4, d5, d6` read back from the numeric model's links, for building special poses.
+    /// `a2`, `a3` of the table, for building the shoulder-singular poses.
     a2: f64,
     a3: f64,
 }
@@ -294,4 +294,65 @@ fn derivation_reads_like_a_model_answer() {
     assert!(text.contains("the elbow up or down"));
     let latex = a.ik.to_latex();
     assert!(latex.contains("\\paragraph{Step 2: $q_{1}$.}"), "{latex}");
+}
+
+/// The UR5's axes: 1-2 meet, 2-3 and 3-4 parallel, 4-5 and 5-6 meet.
+#[test]
+fn ur5_axis_relations() {
+    use kingen::ik::{axis_relations, Relation::Intersecting as I, Relation::Parallel as P};
+    let r = builtin("ur5").unwrap();
+    let fk = kingen::kinematics::forward_kinematics(&r).unwrap();
+    assert_eq!(axis_relations(&r, &fk), [I, P, P, I, I]);
+}
+
+const UR5_ROWS: &str = r#"
+[[joint]]
+type = "revolute"
+d = "0.089159"
+alpha = "pi/2"
+[[joint]]
+type = "revolute"
+a = "-0.425"
+alpha = "ALPHA2"
+[[joint]]
+type = "revolute"
+a = "-0.39225"
+[[joint]]
+type = "revolute"
+d = "0.10915"
+alpha = "pi/2"
+[[joint]]
+type = "revolute"
+d = "0.09465"
+alpha = "-pi/2"
+[[joint]]
+type = "revolute"
+d = "0.0823"
+"#;
+
+/// A calibrated table whose axes 2 and 3 are 1e-6 rad from parallel is told so, not solved as if parallel.
+#[test]
+fn nearly_parallel_axes_are_named() {
+    let text = format!("name = \"ur5-calibrated\"\n{}", UR5_ROWS.replace("ALPHA2", "0.000001"));
+    let robot = kingen::robot::parse_robot(&text, "ur5-calibrated.toml").unwrap();
+    let e = derive(&robot).unwrap_err().to_string();
+    assert!(e.contains("axes 2 and 3 are 1.0e-6 rad from parallel"), "{e}");
+    assert!(e.contains("need them exactly parallel"), "{e}");
+}
+
+/// The UR5 on a tilted pedestal with a tool flange (base and tool transforms): the same class, every valid
+/// branch through the numeric FK, the configuration found.
+#[test]
+fn mounted_ur5_with_a_tool() {
+    let text = format!(
+        "name = \"ur5-mounted\"\nbase = [[0, -1, 0, 0.2], [1, 0, 0, -0.1], [0, 0, 1, 0.75], [0, 0, 0, 1]]\n\
+         tool = [[1, 0, 0, 0.01], [0, 1, 0, 0], [0, 0, 1, 0.15], [0, 0, 0, 1]]\n{}",
+        UR5_ROWS.replace("ALPHA2", "0")
+    );
+    let robot = kingen::robot::parse_robot(&text, "ur5-mounted.toml").unwrap();
+    let ik = derive(&robot).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((ik.class, ik.branches), (Class::ThreeParallel, 8));
+    let a = Arm { name: "ur5-mounted", ik, num: robot.numeric(&|_| None).unwrap(), a2: -0.425, a3: -0.39225 };
+    let eight = round_trip(&a, 2_000, 77);
+    assert!(eight * 4 > 2_000, "{eight}");
 }

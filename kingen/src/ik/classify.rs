@@ -289,7 +289,8 @@ fn near_parallel(robot: &Robot, fk: &Fk) -> Option<String> {
         .enumerate()
         .filter_map(|(i, p)| {
             let sine = norm(cross(p[0].axis, p[1].axis)) / (norm(p[0].axis) * norm(p[1].axis));
-            (sine >= PARALLEL_TOLERANCE && sine < NEAR_TOLERANCE)
+            (PARALLEL_TOLERANCE..NEAR_TOLERANCE)
+                .contains(&sine)
                 .then(|| format!("axes {} and {} are {sine:.1e} rad from parallel", i + 1, i + 2))
         })
         .collect();

@@ -17,11 +17,15 @@
 //! forward kinematics; nothing here is specific to one arm's numbers.
 //!
 //! **Singular and edge cases** (all branch-free, no NaN):
-//! - *wrist* (`s5 = 0`, axes 4 and 6 parallel): q6 is undetermined; where the two entries giving it are both
-//!   below `1e-12` the program sets `q6 = 0` and q2, q3, q4 take the whole rotation about the parallel axes, so
-//!   the branch is still valid (the two wrist branches then coincide).
-//! - *shoulder* (`w` at distance `|d4|`-like offset from axis 1, where the root of the q1 equation vanishes): the
-//!   two shoulder branches coincide; a radicand slightly below zero from roundoff still counts as reached.
+//! - *wrist* (`s5 = 0`, axis 6 parallel to axes 2, 3, 4): q6 is undetermined; where the two entries giving it
+//!   are both below `1e-12` the program sets `q6 = 0` and q2, q3, q4 take the whole rotation about the parallel
+//!   axes (the two wrist branches then coincide). Unlike a spherical wrist, q6 here also moves the planar arm's
+//!   target (the offset `d5` turns with q2 + q3 + q4), so with `q6 = 0` that target can fall out of the planar
+//!   arm's reach where another q6 would have reached it: the branch is then flagged invalid, never wrong (in the
+//!   tests about 85% of singular poses keep both singular branches valid).
+//! - *shoulder* (`w` as close to axis 1 as the constant offset along the parallel axes lets it be, where the root
+//!   of the q1 equation vanishes): the two shoulder branches coincide; a radicand slightly below zero from
+//!   roundoff still counts as reached.
 //! - *elbow stretched or folded* (`s3 = 0`): the two elbow branches coincide.
 //! - *unreachable*: a radicand below zero (`w` too close to axis 1, or the planar arm too short) clears the
 //!   branch's flag; every root is of `max(0, ..)`, so the values stay finite.
