@@ -1,6 +1,7 @@
 //! Kinematics derived symbolically from a robot: forward kinematics (and, as they land, Jacobians, IK).
 
 mod chain;
+mod dh_fit;
 mod extract;
 mod fk;
 mod jacobian;
@@ -10,6 +11,7 @@ mod statics;
 mod transform;
 
 pub use chain::chain_fk;
+pub use dh_fit::{dh_fit, DhFit, DhFitError, FitMethod};
 pub use extract::{
     entry_name, entry_symbols, evaluate, AngleExtraction, Block, Derivation, Formula, QuaternionBranch,
     QuaternionExtraction, RotationVectorExtraction, SingularCase,
