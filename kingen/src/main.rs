@@ -208,6 +208,26 @@ enum Command {
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
     },
+    /// The DH table found from the joint axes (of a chain, or of a table in the other convention), with the
+    /// base and tool transforms that complete it; checked to give the same forward kinematics.
+    Dh {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        /// The DH convention of the table found.
+        #[arg(long, value_enum, default_value = "standard")]
+        convention: DhConvention,
+        /// Also write the table as a robot file.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum DhConvention {
+    Standard,
+    Modified,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -279,6 +299,13 @@ fn main() -> ExitCode {
         }
         Command::Draw { robot, q, set, view, output } => {
             cli::draw(&robot, q.as_deref(), set.as_deref(), view.as_deref(), output.as_deref())
+        }
+        Command::Dh { robot, convention, output, format } => {
+            let convention = match convention {
+                DhConvention::Standard => kingen::robot::Convention::Standard,
+                DhConvention::Modified => kingen::robot::Convention::Modified,
+            };
+            cli::dh(&robot, convention, output.as_deref(), cli_format(format))
         }
     };
     match result {

@@ -194,7 +194,7 @@ fn wrist_meets(robot: &Robot, fk: &Fk) -> bool {
 /// the classes.
 pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
     let relations = axis_relations(robot, fk);
-    let kinds: Vec<JointKind> = robot.joints.iter().map(|j| j.kind).collect();
+    let kinds: Vec<JointKind> = robot.joint_kinds();
     let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
     let prismatic = kinds.len() - revolute;
     let fail = |reason: String| NotSolvable { robot: robot.name.clone(), relations: relations.clone(), reason };

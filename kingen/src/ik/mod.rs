@@ -153,6 +153,9 @@ pub(crate) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Option<Tra
 /// assert_eq!(ik.branches, 2); // elbow up and down
 /// ```
 pub fn derive(robot: &Robot) -> Result<Ik, IkError> {
+    if robot.chain.is_some() {
+        return derive_chain(robot);
+    }
     let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
     let class = classify(robot, &fk).map_err(IkError::NotSolvable)?;
     let parameters = robot.parameters();
@@ -184,6 +187,31 @@ pub fn derive(robot: &Robot) -> Result<Ik, IkError> {
         dof: robot.dof(),
         program,
     })
+}
+
+/// A chain's inverse kinematics: classified and solved as its DH table ([`crate::kinematics::dh_fit`], with the
+/// base and tool that complete it) is; the joint variables are the chain's own, so the solutions are too.
+fn derive_chain(robot: &Robot) -> Result<Ik, IkError> {
+    let fit = match crate::kinematics::dh_fit(robot, crate::robot::Convention::Standard) {
+        Ok(fit) => fit,
+        Err(e) => {
+            // no table: the class still says whether a closed form exists, and the numeric path applies
+            let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
+            let class = classify(robot, &fk).map_err(IkError::NotSolvable)?;
+            return Err(IkError::NotSolvable(NotSolvable {
+                robot: robot.name.clone(),
+                relations: axis_relations(robot, &fk),
+                reason: format!(
+                    "its axes are of the class \"{}\", but the closed forms are derived on a DH table and none was \
+                     found for this chain ({e})",
+                    class.describe()
+                ),
+            }));
+        }
+    };
+    let mut ik = derive(&fit.robot)?;
+    ik.class_note = format!("{} (derived on the chain's DH table, as `kingen dh` prints it)", ik.class_note);
+    Ok(ik)
 }
 
 /// Generic values for the parameters and joints, and the pose they give.

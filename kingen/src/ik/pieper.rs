@@ -56,7 +56,8 @@ fn wrist_centre(robot: &Robot, fk: &Fk, ctx: &Context) -> Result<(V, V), IkError
 }
 
 fn unknowns(robot: &Robot, range: std::ops::Range<usize>) -> Vec<Unknown> {
-    range.map(|i| Unknown { name: Name::joint(i + 1), kind: robot.joints[i].kind, index: i + 1 }).collect()
+    let kinds = robot.joint_kinds();
+    range.map(|i| Unknown { name: Name::joint(i + 1), kind: kinds[i], index: i + 1 }).collect()
 }
 
 fn factor(robot: &Robot, i: usize) -> Result<Factor, IkError> {

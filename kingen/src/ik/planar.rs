@@ -46,10 +46,10 @@ pub(crate) fn derive(
         }
     }
     let unknowns: Vec<Unknown> = robot
-        .joints
-        .iter()
+        .joint_kinds()
+        .into_iter()
         .enumerate()
-        .map(|(i, j)| Unknown { name: Name::joint(i + 1), kind: j.kind, index: i + 1 })
+        .map(|(i, kind)| Unknown { name: Name::joint(i + 1), kind, index: i + 1 })
         .collect();
     let steps = solve(&sets, &unknowns, ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();

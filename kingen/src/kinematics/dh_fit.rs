@@ -27,7 +27,7 @@
 //! any other symbolic chain is an error saying that the construction needs numbers.
 
 use super::{elementary_transform, forward_kinematics, Fk, Transform};
-use crate::robot::{exact_radians, pi_multiple, Axis, Convention, Elementary, Joint, JointKind, Motion, Robot};
+use crate::robot::{exact_radians, Axis, Convention, Elementary, Joint, JointKind, Motion, Robot};
 use crate::sym::{present, Expr, Name, TrigPoly, Q};
 use std::fmt;
 
@@ -572,18 +572,53 @@ fn shortest_decimal(x: f64, tol: f64) -> Q {
 /// within `1e-12` of one, else the shortest decimal of its value.
 fn angle_expr<S: Num>(cs: &(S, S)) -> Expr {
     if let Some(k) = quarter(cs) {
-        return pi_multiple(6 * if k == 3 { -1 } else { k });
+        return pi_text(6 * if k == 3 { -1 } else { k });
     }
     let x = cs.1.f().atan2(cs.0.f());
     let q = shortest_decimal(x, 1e-15);
     let (snapped, what) = exact_radians(&q, &format!("{x}"), true);
-    if what.is_some() {
+    if let Some(what) = what {
         let back = snapped.eval(&|_| None, &[]).unwrap_or(f64::NAN);
         if (back - x).abs() <= 1e-12 {
-            return snapped;
+            let _ = what;
+            return snapped_text(&snapped).unwrap_or(snapped);
         }
     }
     Expr::Num(q)
+}
+
+/// A snapped multiple of pi rewritten as [`pi_text`] writes it.
+fn snapped_text(e: &Expr) -> Option<Expr> {
+    let x = e.eval(&|_| None, &[]).ok()?;
+    let k = (x * 12.0 / std::f64::consts::PI).round();
+    Some(pi_text(k as i64))
+}
+
+/// `k*pi/12` as it is written (`pi/2`, `-pi/2`, `2*pi/3`), so that it prints so.
+fn pi_text(twelfths: i64) -> Expr {
+    let k = Q::new(twelfths, 12);
+    if k.is_zero() {
+        return Expr::int(0);
+    }
+    let (n, d) = k.abs().parts();
+    let pi = Expr::Sym(crate::sym::pi_name());
+    let top = if n == 1.into() { pi } else { Expr::Mul(vec![Expr::Num(Q::from_big_parts(&n)), pi]) };
+    let e = if d == 1.into() { top } else { Expr::Div(Box::new(top), Box::new(Expr::Num(Q::from_big_parts(&d)))) };
+    if k.is_negative() {
+        Expr::Neg(Box::new(e))
+    } else {
+        e
+    }
+}
+
+/// A small whole number held as a big integer, as a rational.
+trait FromBig {
+    fn from_big_parts(n: &num_bigint::BigInt) -> Q;
+}
+impl FromBig for Q {
+    fn from_big_parts(n: &num_bigint::BigInt) -> Q {
+        Q::parse_decimal(&n.to_string()).unwrap_or_else(Q::zero)
+    }
 }
 
 fn assemble<S: Num>(robot: &Robot, convention: Convention, found: Found<S>) -> Robot {
