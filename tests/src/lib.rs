@@ -1,5 +1,7 @@
 //! Workspace integration tests live in `tests/tests/`; this library holds what several of them share.
 
+pub mod chains;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;

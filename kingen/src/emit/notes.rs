@@ -223,7 +223,54 @@ fn chain_section(robot: &Robot) -> Option<String> {
     let (mut out, tabular, caption, width) = chain_table(robot, chain);
     table_and_figure(&mut out, &tabular, &caption, width <= TABLE_SHARE * PAGE().text_width - 6.0);
     out.push_str(&fixed_transforms(robot));
+    out.push_str(&found_dh_table(robot));
     Some(out)
+}
+
+/// The standard DH table of a chain found from its joint axes (what `kingen dh` prints), on which the inverse
+/// kinematics is derived; or why there is none.
+fn found_dh_table(robot: &Robot) -> String {
+    let fit = match crate::kinematics::dh_fit(robot, Convention::Standard) {
+        Ok(fit) => fit,
+        Err(e) => {
+            return format!(
+                "\\par No Denavit--Hartenberg table was found for this chain: {}.\\par\n",
+                tex_escape(&e.to_string())
+            )
+        }
+    };
+    let t = &fit.robot;
+    let check = if fit.exact { "checked equal exactly" } else { "checked numerically to $10^{-12}$" };
+    let mut out = format!(
+        "\\par The same arm as a standard Denavit--Hartenberg table, found from the joint axes by their common \
+         normals (\\texttt{{kingen dh}}; its forward kinematics {check}){}:\n\\begin{{center}}\n\
+         \\begin{{tabular}}{{cccccc}}\n  \\toprule\n  $i$ & joint & $\\theta_i$ & $d_i$ & $a_i$ & $\\alpha_i$ \\\\\n  \\midrule\n",
+        match (&t.base, &t.tool) {
+            (None, None) => "",
+            (Some(_), None) => ", with a fixed base transform",
+            (None, Some(_)) => ", with a fixed tool transform",
+            (Some(_), Some(_)) => ", with fixed base and tool transforms",
+        }
+    );
+    for (i, j) in t.joints.iter().enumerate() {
+        let q = Expr::Sym(Name::joint(i + 1));
+        let (theta, d) = match j.kind {
+            JointKind::Revolute => (Expr::add(vec![q, j.offset.clone()]), j.d.clone()),
+            JointKind::Prismatic => (j.theta.clone(), Expr::add(vec![q, j.offset.clone()])),
+        };
+        let _ = writeln!(
+            out,
+            "  {} & {} & ${}$ & ${}$ & ${}$ & ${}$ \\\\",
+            i + 1,
+            kind_letter(j.kind),
+            cell(&theta),
+            cell(&d),
+            cell(&j.a),
+            cell(&j.alpha)
+        );
+    }
+    out.push_str("  \\bottomrule\n\\end{tabular}\n\\end{center}\n");
+    out
 }
 
 /// The DH convention and table, with the picture (`None` for a chain robot).
