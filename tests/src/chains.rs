@@ -45,7 +45,7 @@ fn angle(rng: &mut impl Rng, spec: &ChainSpec) -> String {
     if spec.degenerate && rng.gen_bool(0.3) {
         // within 1e-9 of a multiple of pi (the reader may read it as the multiple)
         let k = rng.gen_range(1..=2);
-        return format!("{:.12}", f64::from(k) * std::f64::consts::PI + 1e-9);
+        return format!("{:.10}", f64::from(k) * std::f64::consts::PI + 1e-9);
     }
     let v: i32 = rng.gen_range(150..=1400) * if rng.gen_bool(0.4) { -1 } else { 1 };
     format!("{}", f64::from(v) / 1000.0)

@@ -96,21 +96,21 @@ impl std::error::Error for DhFitError {}
 /// assert_eq!(forward_kinematics(&fit.robot).unwrap().tool, forward_kinematics(&r).unwrap().tool);
 /// ```
 pub fn dh_fit(robot: &Robot, convention: Convention) -> Result<DhFit, DhFitError> {
-    let fk = forward_kinematics(robot).map_err(|e| DhFitError(format!("{}: {e}", robot.name)))?;
+    let derive = |r: &Robot| forward_kinematics(r).map_err(|e| DhFitError(format!("{}: {e}", robot.name)));
     if robot.dof() == 0 {
         return Err(DhFitError(format!("{} has no joints", robot.name)));
     }
     if !robot.parameters().is_empty() {
-        return by_rows(robot, &fk, convention);
+        return by_rows(robot, &derive(robot)?, convention);
     }
-    let at_zero = AtZero::exact(&fk, robot.dof());
-    if let Some(z) = at_zero {
-        if let Some(fit) = construct::<Q>(&z, convention) {
+    if rational_geometry(robot) {
+        // exact: the symbolic forward kinematics is cheap (no angle atoms) and is what the result is checked against
+        let fk = derive(robot)?;
+        if let Some(fit) = AtZero::exact(&fk, robot.dof()).and_then(|z| construct::<Q>(&z, convention)) {
             let exact = fit.angles_exact;
             let out = assemble(robot, convention, fit);
             if exact {
-                let mine = forward_kinematics(&out).map_err(|e| DhFitError(format!("{}: {e}", robot.name)))?;
-                if mine.tool != fk.tool {
+                if derive(&out)?.tool != fk.tool {
                     return Err(DhFitError(format!(
                         "{}: the DH table found does not reproduce the forward kinematics (an internal error)",
                         robot.name
@@ -122,15 +122,43 @@ pub fn dh_fit(robot: &Robot, convention: Convention) -> Result<DhFit, DhFitError
             return Ok(DhFit { robot: out, method: FitMethod::ExactGeometry, exact: false, max_error });
         }
     }
-    let z = AtZero::float(&fk, robot.dof()).map_err(|n| {
-        DhFitError(format!("{}: the axes at q = 0 use `{n}`, which has no value", robot.name))
-    })?;
+    // decimal geometry: the axes from the numeric path (the symbolic product of decimal angle atoms grows with
+    // every joint), the check numeric
+    let z = AtZero::numeric(robot)?;
     let fit = construct::<f64>(&z, convention).ok_or_else(|| {
         DhFitError(format!("{}: the joint axes are degenerate (a zero direction); no DH table", robot.name))
     })?;
     let out = assemble(robot, convention, fit);
     let max_error = verify_numeric(robot, &out)?;
     Ok(DhFit { robot: out, method: FitMethod::FloatGeometry, exact: false, max_error })
+}
+
+/// True when every fixed angle of the robot (at `q = 0`) has rational cosine and sine (multiples of `pi/2`) and
+/// the base and tool are rational: then the axes at `q = 0` are rational constants.
+fn rational_geometry(robot: &Robot) -> bool {
+    let zero = zero_q(robot.dof());
+    let rational_angle = |e: &Expr| {
+        e.to_trig().ok().is_some_and(|p| {
+            TrigPoly::cos_sin_of(&zero(&p))
+                .is_ok_and(|(c, s)| c.as_constant().is_some() && s.as_constant().is_some())
+        })
+    };
+    let rational = |e: &Expr| e.to_trig().ok().is_some_and(|p| zero(&p).as_constant().is_some());
+    let fixed_ok =
+        [&robot.base, &robot.tool].into_iter().flatten().all(|m| m.iter().flatten().all(|e| rational(e)));
+    if !fixed_ok {
+        return false;
+    }
+    match &robot.chain {
+        Some(chain) => chain.iter().all(|e| match e.motion {
+            Motion::Rotation => rational_angle(&e.amount),
+            Motion::Translation => rational(&e.amount),
+        }),
+        None => robot.joints.iter().all(|j| {
+            let theta = if j.kind == JointKind::Revolute { &j.offset } else { &j.theta };
+            rational_angle(theta) && rational_angle(&j.alpha) && rational(&j.a) && rational(&j.d)
+        }),
+    }
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -318,17 +346,21 @@ impl AtZero<Q> {
 }
 
 impl AtZero<f64> {
-    /// The axes evaluated in floating point.
-    fn float(fk: &Fk, n: usize) -> Result<Self, Name> {
-        let z = zero_q(n);
-        let c = |p: &TrigPoly| z(p).eval(&|_| None);
-        let v = |p: &[TrigPoly; 3]| -> Result<V<f64>, Name> { Ok([c(&p[0])?, c(&p[1])?, c(&p[2])?]) };
-        let mut axes = Vec::with_capacity(n);
-        for j in &fk.joints {
-            axes.push((v(&j.origin)?, v(&j.axis)?, j.kind));
-        }
-        let col = |k: usize| v(&[fk.tool.r[0][k].clone(), fk.tool.r[1][k].clone(), fk.tool.r[2][k].clone()]);
-        let tool = (v(&fk.tool.p)?, col(0)?, col(2)?);
+    /// The axes from the numeric path at `q = 0`.
+    fn numeric(robot: &Robot) -> Result<Self, DhFitError> {
+        let num = robot
+            .numeric(&|_| None)
+            .map_err(|n| DhFitError(format!("{}: `{n}` has no value", robot.name)))?;
+        let q = vec![0.0; robot.dof()];
+        let frames = crate::numeric::fk_all(&num, &q);
+        let kinds = robot.joint_kinds();
+        let axes = crate::numeric::joint_axes(&num, &frames)
+            .iter()
+            .zip(kinds)
+            .map(|(a, k)| ([a.origin.x, a.origin.y, a.origin.z], [a.z.x, a.z.y, a.z.z], k))
+            .collect::<Vec<_>>();
+        let t = crate::numeric::fk(&num, &q);
+        let tool = ([t[(0, 3)], t[(1, 3)], t[(2, 3)]], [t[(0, 0)], t[(1, 0)], t[(2, 0)]], [t[(0, 2)], t[(1, 2)], t[(2, 2)]]);
         let size = size_of(&axes, &tool.0);
         Ok(AtZero { axes, tool, size })
     }
