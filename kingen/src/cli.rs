@@ -1096,7 +1096,10 @@ pub fn dh(name: &str, convention: crate::robot::Convention, output: Option<&str>
     let matrix_text = |m: &Option<[[Expr; 4]; 4]>| -> Vec<String> {
         match m {
             None => vec!["identity".into()],
-            Some(m) => m.iter().map(|row| format!("[{}]", row.iter().map(|e| dh_cell(e, false)).collect::<Vec<_>>().join(", "))).collect(),
+            Some(m) => m
+                .iter()
+                .map(|row| format!("[{}]", row.iter().map(|e| dh_cell(e, false)).collect::<Vec<_>>().join(", ")))
+                .collect(),
         }
     };
     let (a_head, alpha_head) =
@@ -1104,8 +1107,10 @@ pub fn dh(name: &str, convention: crate::robot::Convention, output: Option<&str>
     let mut out = String::new();
     match format {
         Format::Text => {
-            let _ = writeln!(out, "# {}: DH table, {words} convention, from {}; {check}", r.name, fit.method.describe());
-            let head = ["joint".to_string(), "type".into(), a_head.into(), alpha_head.into(), "d".into(), "theta".into()];
+            let _ =
+                writeln!(out, "# {}: DH table, {words} convention, from {}; {check}", r.name, fit.method.describe());
+            let head =
+                ["joint".to_string(), "type".into(), a_head.into(), alpha_head.into(), "d".into(), "theta".into()];
             let mut table: Vec<Vec<String>> = vec![head.to_vec()];
             for (i, row) in rows.iter().enumerate() {
                 let mut line = vec![(i + 1).to_string()];
@@ -1128,19 +1133,29 @@ pub fn dh(name: &str, convention: crate::robot::Convention, output: Option<&str>
             }
         }
         Format::Latex => {
-            let _ = writeln!(out, "% {}: DH table, {words} convention, from {}; {check}", r.name, fit.method.describe());
+            let _ =
+                writeln!(out, "% {}: DH table, {words} convention, from {}; {check}", r.name, fit.method.describe());
             let (a_l, alpha_l) =
                 if convention == Convention::Modified { ("a_{i-1}", "\\alpha_{i-1}") } else { ("a_i", "\\alpha_i") };
             out.push_str("\\begin{tabular}{cccccc}\n");
             let _ = writeln!(out, "$i$ & type & ${a_l}$ & ${alpha_l}$ & $d_i$ & $\\theta_i$ \\\\ \\hline");
             for (i, j) in t.joints.iter().enumerate() {
-                let joint = |offset: &Expr| joint_plus(i + 1, &dh_cell(offset, true)).replace(&format!("q{}", i + 1), &format!("q_{{{}}}", i + 1));
+                let joint = |offset: &Expr| {
+                    joint_plus(i + 1, &dh_cell(offset, true))
+                        .replace(&format!("q{}", i + 1), &format!("q_{{{}}}", i + 1))
+                };
                 let (d, theta) = match j.kind {
                     JointKind::Revolute => (dh_cell(&j.d, true), joint(&j.offset)),
                     JointKind::Prismatic => (joint(&j.offset), dh_cell(&j.theta, true)),
                 };
                 let kind = if j.kind == JointKind::Revolute { "R" } else { "P" };
-                let _ = writeln!(out, "{} & {kind} & ${}$ & ${}$ & ${d}$ & ${theta}$ \\\\", i + 1, dh_cell(&j.a, true), dh_cell(&j.alpha, true));
+                let _ = writeln!(
+                    out,
+                    "{} & {kind} & ${}$ & ${}$ & ${d}$ & ${theta}$ \\\\",
+                    i + 1,
+                    dh_cell(&j.a, true),
+                    dh_cell(&j.alpha, true)
+                );
             }
             out.push_str("\\end{tabular}\n");
             for (what, m) in [("base", &t.base), ("tool", &t.tool)] {
@@ -1184,10 +1199,16 @@ pub fn dh(name: &str, convention: crate::robot::Convention, output: Option<&str>
             });
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
         }
-        Format::Rust => return Err("--format rust: a DH table is printed as text, latex or json; `-o FILE` writes it as a robot file".into()),
+        Format::Rust => {
+            return Err(
+                "--format rust: a DH table is printed as text, latex or json; `-o FILE` writes it as a robot file"
+                    .into(),
+            )
+        }
     }
     if let Some(path) = output {
-        std::fs::write(path, crate::robot::robot_file(t)).map_err(|e| format!("-o {path}: cannot write the file: {e}"))?;
+        std::fs::write(path, crate::robot::robot_file(t))
+            .map_err(|e| format!("-o {path}: cannot write the file: {e}"))?;
         if format == Format::Text {
             let _ = writeln!(out, "wrote {path}");
         }

@@ -98,7 +98,8 @@ pub fn random_chain(rng: &mut impl Rng, spec: &ChainSpec) -> (String, Vec<Gap>) 
                 if rng.gen_bool(0.5) {
                     out.push(format!("T{}({})", AXES[ax], length(rng, spec)));
                 }
-                let turn = if spec.exact { ["pi/2", "-pi/2"][rng.gen_range(0..2)].to_string() } else { angle(rng, spec) };
+                let turn =
+                    if spec.exact { ["pi/2", "-pi/2"][rng.gen_range(0..2)].to_string() } else { angle(rng, spec) };
                 out.push(format!("R{}({turn})", AXES[b]));
             }
         }

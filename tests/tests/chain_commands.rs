@@ -134,7 +134,8 @@ fn puma_chain_gets_closed_form_ik_from_its_dh_table() {
     assert_eq!(code, Some(0), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let found = v["solutions"].as_array().unwrap().iter().any(|s| {
-        s["valid"] == true && s["q"].as_array().unwrap().iter().zip(q).all(|(a, b)| (a.as_f64().unwrap() - b).abs() < 1e-9)
+        s["valid"] == true
+            && s["q"].as_array().unwrap().iter().zip(q).all(|(a, b)| (a.as_f64().unwrap() - b).abs() < 1e-9)
     });
     assert!(found, "the configuration is among the branches: {out}");
 }

@@ -172,9 +172,14 @@ fn random_decimal_chains_are_reproduced_to_1e_12() {
 fn a_dh_table_converts_to_the_other_convention_exactly() {
     // the PUMA 560 with numbers (Craig's dimensions), standard -> modified -> standard
     let mut toml = String::from("name = \"puma\"\n");
-    for (a, alpha, d) in
-        [(0.0, "-pi/2", 0.0), (0.4318, "0", 0.15005), (0.0203, "pi/2", 0.0), (0.0, "-pi/2", 0.4318), (0.0, "pi/2", 0.0), (0.0, "0", 0.0)]
-    {
+    for (a, alpha, d) in [
+        (0.0, "-pi/2", 0.0),
+        (0.4318, "0", 0.15005),
+        (0.0203, "pi/2", 0.0),
+        (0.0, "-pi/2", 0.4318),
+        (0.0, "pi/2", 0.0),
+        (0.0, "0", 0.0),
+    ] {
         toml.push_str(&format!("[[joint]]\ntype = \"revolute\"\na = {a}\nalpha = \"{alpha}\"\nd = {d}\n"));
     }
     let r = parse_robot(&toml, "puma").unwrap();
@@ -192,12 +197,8 @@ fn symbolic_chains_are_read_as_rows_or_refused_clearly() {
     let fit = dh_fit(&r, Convention::Standard).unwrap();
     assert_eq!(fit.method, FitMethod::Rows);
     // exactly UR's table, symbol by symbol (a2 and a3 keep their signs: the rows are read as they stand)
-    let ad: Vec<String> = fit
-        .robot
-        .joints
-        .iter()
-        .map(|j| format!("{} {}", kingen::sym::text(&j.a), kingen::sym::text(&j.d)))
-        .collect();
+    let ad: Vec<String> =
+        fit.robot.joints.iter().map(|j| format!("{} {}", kingen::sym::text(&j.a), kingen::sym::text(&j.d))).collect();
     assert_eq!(ad, ["0 d1", "a2 0", "a3 0", "0 d4", "0 d5", "0 d6"]);
     assert_eq!(forward_kinematics(&fit.robot).unwrap().tool, forward_kinematics(&r).unwrap().tool);
     let alphas: Vec<TrigPoly> = fit.robot.joints.iter().map(|j| j.alpha.to_trig().unwrap()).collect();

@@ -18,7 +18,10 @@ use rand_chacha::ChaCha8Rng;
 
 /// A random DH table file of `joints` rows.
 fn random_table(rng: &mut ChaCha8Rng, joints: usize, degenerate: bool, all_prismatic: bool) -> String {
-    let mut out = format!("name = \"random-table\"\nconvention = \"{}\"\n", if rng.gen_bool(0.5) { "standard" } else { "modified" });
+    let mut out = format!(
+        "name = \"random-table\"\nconvention = \"{}\"\n",
+        if rng.gen_bool(0.5) { "standard" } else { "modified" }
+    );
     let length = |rng: &mut ChaCha8Rng| -> String {
         if degenerate && rng.gen_bool(0.4) {
             "0".into()

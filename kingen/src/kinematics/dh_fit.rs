@@ -139,13 +139,11 @@ fn rational_geometry(robot: &Robot) -> bool {
     let zero = zero_q(robot.dof());
     let rational_angle = |e: &Expr| {
         e.to_trig().ok().is_some_and(|p| {
-            TrigPoly::cos_sin_of(&zero(&p))
-                .is_ok_and(|(c, s)| c.as_constant().is_some() && s.as_constant().is_some())
+            TrigPoly::cos_sin_of(&zero(&p)).is_ok_and(|(c, s)| c.as_constant().is_some() && s.as_constant().is_some())
         })
     };
     let rational = |e: &Expr| e.to_trig().ok().is_some_and(|p| zero(&p).as_constant().is_some());
-    let fixed_ok =
-        [&robot.base, &robot.tool].into_iter().flatten().all(|m| m.iter().flatten().all(|e| rational(e)));
+    let fixed_ok = [&robot.base, &robot.tool].into_iter().flatten().all(|m| m.iter().flatten().all(&rational));
     if !fixed_ok {
         return false;
     }
@@ -321,10 +319,9 @@ struct AtZero<S> {
 
 fn zero_q(n: usize) -> impl Fn(&TrigPoly) -> TrigPoly {
     move |p: &TrigPoly| {
-        p.substitute(
-            &|m| m.joint_index().filter(|i| *i <= n).map(|_| TrigPoly::zero()),
-            &|m| m.joint_index().filter(|i| *i <= n).map(|_| (TrigPoly::one(), TrigPoly::zero())),
-        )
+        p.substitute(&|m| m.joint_index().filter(|i| *i <= n).map(|_| TrigPoly::zero()), &|m| {
+            m.joint_index().filter(|i| *i <= n).map(|_| (TrigPoly::one(), TrigPoly::zero()))
+        })
     }
 }
 
@@ -348,9 +345,7 @@ impl AtZero<Q> {
 impl AtZero<f64> {
     /// The axes from the numeric path at `q = 0`.
     fn numeric(robot: &Robot) -> Result<Self, DhFitError> {
-        let num = robot
-            .numeric(&|_| None)
-            .map_err(|n| DhFitError(format!("{}: `{n}` has no value", robot.name)))?;
+        let num = robot.numeric(&|_| None).map_err(|n| DhFitError(format!("{}: `{n}` has no value", robot.name)))?;
         let q = vec![0.0; robot.dof()];
         let frames = crate::numeric::fk_all(&num, &q);
         let kinds = robot.joint_kinds();
@@ -360,7 +355,8 @@ impl AtZero<f64> {
             .map(|(a, k)| ([a.origin.x, a.origin.y, a.origin.z], [a.z.x, a.z.y, a.z.z], k))
             .collect::<Vec<_>>();
         let t = crate::numeric::fk(&num, &q);
-        let tool = ([t[(0, 3)], t[(1, 3)], t[(2, 3)]], [t[(0, 0)], t[(1, 0)], t[(2, 0)]], [t[(0, 2)], t[(1, 2)], t[(2, 2)]]);
+        let tool =
+            ([t[(0, 3)], t[(1, 3)], t[(2, 3)]], [t[(0, 0)], t[(1, 0)], t[(2, 0)]], [t[(0, 2)], t[(1, 2)], t[(2, 2)]]);
         let size = size_of(&axes, &tool.0);
         Ok(AtZero { axes, tool, size })
     }
