@@ -8,6 +8,7 @@ mod dh;
 mod file;
 mod urdf;
 mod urdf_inertia;
+mod write;
 
 pub use angle::{
     exact_degrees, exact_radians, pi_multiple, pi_multiple_text, read_angle, read_table_angles, AngleReading, Snapped,
@@ -18,3 +19,4 @@ pub use chain::{elementary_motion, parse_chain, Axis, ChainError, Elementary, Mo
 pub use dh::{Convention, Inertial, Joint, JointKind, Robot};
 pub use file::{parse_robot, parse_robot_with, RobotFileError};
 pub use urdf::parse_urdf;
+pub use write::robot_file;
