@@ -103,19 +103,28 @@ fn singularities_and_notes_on_non_square_chains() {
 
 #[test]
 fn ur5_chain_ik_is_classified_as_its_dh_table() {
-    // the UR5's last three axes do not meet in one point: no closed form, and the numeric fallback answers
+    // axes 2, 3, 4 parallel: the three-parallel-axes class, derived on the chain's DH table
     let file = data("ur5_chain.toml");
-    let (code, _, err) = run_kingen(&["ik", &file]);
-    assert_eq!(code, Some(2));
-    assert!(err.contains("not in one point") && err.contains("--pose"), "{err}");
-    let (code, out, err) = run_kingen(&["eval", &file, "--q", "0.3,-0.7,1.1,0.2,-0.4,0.9"]);
+    let (code, out, err) = run_kingen(&["ik", &file]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("three parallel axes") && out.contains("kingen dh"), "{out}");
+    let q = [0.3, -0.7, 1.1, 0.2, -0.4, 0.9];
+    let qs: Vec<String> = q.iter().map(ToString::to_string).collect();
+    let (code, out, err) = run_kingen(&["eval", &file, "--q", &qs.join(",")]);
     assert_eq!(code, Some(0), "{err}");
     let fk = &serde_json::from_str::<serde_json::Value>(&out).unwrap()["fk"];
     let pose: Vec<String> =
         (0..3).flat_map(|i| (0..4).map(move |k| (i, k))).map(|(i, k)| fk[i][k].as_f64().unwrap().to_string()).collect();
     let (code, out, err) = run_kingen(&["ik", &file, "--pose", &pose.join(",")]);
     assert_eq!(code, Some(0), "{err}");
-    assert!(out.contains("\"method\":\"numeric\""), "{out}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let solutions = v["solutions"].as_array().unwrap();
+    assert_eq!(solutions.len(), 8, "{out}");
+    let found = solutions.iter().filter(|s| s["valid"].as_bool() == Some(true)).any(|s| {
+        let got: Vec<f64> = s["q"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        got.iter().zip(&q).all(|(a, b)| ((a - b + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs() < 1e-9)
+    });
+    assert!(found, "the configuration the pose came from is a valid branch: {out}");
 }
 
 #[test]
