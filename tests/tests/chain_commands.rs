@@ -93,7 +93,7 @@ fn every_command_on_chains_of_2_to_9_joints() {
 }
 
 #[test]
-#[ignore = "singularities and notes of 5- and 7- to 9-joint arms take minutes (the Gram determinant has no budget)"]
+#[ignore = "singularities and notes of 5- and 7- to 9-joint arms take minutes in a debug build (the Gram determinant stays under the derivation budget but is slow)"]
 fn singularities_and_notes_on_non_square_chains() {
     for (file, _) in chains().into_iter().filter(|(_, j)| *j == 5 || *j > 6) {
         runs_cleanly(&["singularities", &file]);
@@ -122,7 +122,9 @@ fn ur5_chain_ik_is_classified_as_its_dh_table() {
     assert_eq!(solutions.len(), 8, "{out}");
     let found = solutions.iter().filter(|s| s["valid"].as_bool() == Some(true)).any(|s| {
         let got: Vec<f64> = s["q"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-        got.iter().zip(&q).all(|(a, b)| ((a - b + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs() < 1e-9)
+        got.iter().zip(&q).all(|(a, b)| {
+            ((a - b + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs() < 1e-9
+        })
     });
     assert!(found, "the configuration the pose came from is a valid branch: {out}");
 }
