@@ -575,30 +575,7 @@ pub fn decimal_display(e: &Expr) -> Expr {
 
 /// The exact decimal expansion of a positive rational whose denominator is `2^a 5^b`.
 fn decimal(q: &Q) -> Option<String> {
-    use num_bigint::BigInt;
-    let (_, mut d) = q.parts();
-    let (two, five) = (BigInt::from(2), BigInt::from(5));
-    let zero = BigInt::from(0);
-    let (mut twos, mut fives) = (0u32, 0u32);
-    while &d % &two == zero {
-        d /= &two;
-        twos += 1;
-    }
-    while &d % &five == zero {
-        d /= &five;
-        fives += 1;
-    }
-    if d != BigInt::from(1) {
-        return None;
-    }
-    let digits = twos.max(fives);
-    let scaled = q.clone() * Q::from(10).pow(i32::try_from(digits).ok()?);
-    let (num, _) = scaled.parts();
-    let s = num.to_string();
-    let width = digits as usize;
-    let padded = format!("{s:0>w$}", w = width + 1);
-    let (int, frac) = padded.split_at(padded.len() - width);
-    Some(format!("{int}.{frac}"))
+    q.decimal_text()
 }
 
 /// The closed forms of every kernel as LaTeX: one `aligned` block per function, for lecture notes.

@@ -251,33 +251,11 @@ impl Printer<'_> {
 /// A terminating fraction with a denominator beyond 8 as the decimal it is (`2159/5000 -> 0.4318`), exactly:
 /// measured lengths read as written, while `1/2` or `3/4` stay fractions.
 pub(crate) fn decimal(q: &Q) -> Option<String> {
-    use num_traits::{One, Zero};
-    let (n, d) = q.parts();
-    let eight = num_bigint::BigInt::from(8);
-    if d <= eight {
+    let (_, d) = q.parts();
+    if d <= num_bigint::BigInt::from(8) {
         return None;
     }
-    let (two, five, ten) = (num_bigint::BigInt::from(2), num_bigint::BigInt::from(5), num_bigint::BigInt::from(10));
-    let mut rest = d.clone();
-    let mut digits = 0usize;
-    let (mut twos, mut fives) = (0usize, 0usize);
-    while (&rest % &two).is_zero() {
-        rest /= &two;
-        twos += 1;
-    }
-    while (&rest % &five).is_zero() {
-        rest /= &five;
-        fives += 1;
-    }
-    if !rest.is_one() {
-        return None;
-    }
-    digits += twos.max(fives);
-    let scaled = n.magnitude() * (num_traits::pow(ten.magnitude().clone(), digits) / d.magnitude());
-    let text = format!("{:0>width$}", scaled.to_string(), width = digits + 1);
-    let (int, frac) = text.split_at(text.len() - digits);
-    let sign = if q.is_negative() { "-" } else { "" };
-    Some(format!("{sign}{int}.{frac}"))
+    q.decimal_text()
 }
 
 /// Splits a leading minus off a term: `-x -> (true, x)`, `-3 -> (true, 3)`.

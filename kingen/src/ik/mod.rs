@@ -147,6 +147,18 @@ pub(crate) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Option<Tra
     Ok(Some(Transform::from_rows(&rows)))
 }
 
+/// The robot's fixed base as the first factor of a chain (`Base`), when it has one.
+pub(crate) fn base_factor(robot: &Robot) -> Result<Option<equation::Factor>, IkError> {
+    let base = fixed(&robot.base, "base")?;
+    Ok(base.map(|t| equation::Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t }))
+}
+
+/// The robot's fixed tool as the last factor of a chain (`Tool`), when it has one.
+pub(crate) fn tool_factor(robot: &Robot) -> Result<Option<equation::Factor>, IkError> {
+    let tool = fixed(&robot.tool, "tool")?;
+    Ok(tool.map(|t| equation::Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t }))
+}
+
 /// Derives the inverse kinematics of `robot`.
 ///
 /// # Errors

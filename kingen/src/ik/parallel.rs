@@ -34,7 +34,7 @@ use super::derivation::Step;
 use super::equation::{apply, matrix_sets, point_sets, EquationSet, Factor};
 use super::pieper::{cross, dot, factor, remember, show, sub, unknowns, V};
 use super::solver::{solve, Context};
-use super::{fixed, pose_transform, IkError};
+use super::{base_factor, pose_transform, tool_factor, IkError};
 use crate::kinematics::{Fk, Transform};
 use crate::robot::Robot;
 use crate::sym::{present, Name, TrigPoly, Q};
@@ -116,9 +116,7 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
 
     // q1: the offset of w along the parallel axes, in the entries of inv(A1)*w = A2*..*A5*v free of q2..q5
     let mut chain = Vec::new();
-    if let Some(base) = fixed(&robot.base, "base")? {
-        chain.push(Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t: base });
-    }
+    chain.extend(base_factor(robot)?);
     for i in 0..5 {
         chain.push(factor(robot, i)?);
     }
@@ -144,17 +142,12 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
 
     // q6, q5: the rotation's row along the parallel axes, in the entries free of q2, q3, q4
     let mut chain: Vec<Factor> = Vec::new();
-    if let Some(base) = fixed(&robot.base, "base")? {
-        chain.push(Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t: base });
-    }
+    chain.extend(base_factor(robot)?);
     let first = chain.len();
     for i in 0..6 {
         chain.push(factor(robot, i)?);
     }
-    let tool = fixed(&robot.tool, "tool")?;
-    if let Some(tool) = &tool {
-        chain.push(Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t: tool.clone() });
-    }
+    chain.extend(tool_factor(robot)?);
     let planar: BTreeSet<Name> = (2..=4).map(Name::joint).collect();
     let sets = free_of(matrix_sets(&chain, &pose, ("T", "T"), false), &planar);
     let mut wrist = solve(&sets, &unknowns(robot, 4..6), ctx).map_err(|left| {

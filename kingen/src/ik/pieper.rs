@@ -10,7 +10,7 @@ use super::classify::{axis_relations, position_failure};
 use super::derivation::Step;
 use super::equation::{apply, matrix_sets, point_sets, Factor};
 use super::solver::{solve, Context, Unknown};
-use super::{fixed, pose_transform, IkError};
+use super::{base_factor, pose_transform, tool_factor, IkError};
 use crate::emit::{latex, text};
 use crate::kinematics::{link_transform, Fk, Transform};
 use crate::robot::Robot;
@@ -103,9 +103,7 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
 
     // the position of the wrist centre: q1, q2, q3
     let mut chain = Vec::new();
-    if let Some(base) = fixed(&robot.base, "base")? {
-        chain.push(Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t: base });
-    }
+    chain.extend(base_factor(robot)?);
     for i in 0..3 {
         chain.push(factor(robot, i)?);
     }
@@ -149,9 +147,7 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
         entries,
     ));
     let mut chain: Vec<Factor> = (3..6).map(|i| factor(robot, i)).collect::<Result<_, _>>()?;
-    if let Some(tool) = fixed(&robot.tool, "tool")? {
-        chain.push(Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t: tool });
-    }
+    chain.extend(tool_factor(robot)?);
     let target = Transform {
         r: std::array::from_fn(|i| std::array::from_fn(|j| TrigPoly::sym(m_names[3 * i + j]))),
         p: std::array::from_fn(|_| TrigPoly::zero()),

@@ -12,7 +12,7 @@
 use super::derivation::Step;
 use super::equation::{matrix_sets, Factor};
 use super::solver::{solve, Context, Unknown};
-use super::{fixed, pose_names, pose_transform, IkError};
+use super::{base_factor, pose_names, pose_transform, tool_factor, IkError};
 use crate::kinematics::{link_transform, Fk, Transform};
 use crate::robot::Robot;
 use crate::sym::{present, Expr, Name};
@@ -27,16 +27,12 @@ pub(crate) fn derive(
 ) -> Result<(Vec<Step>, PoseCheck), IkError> {
     let derive_err = |e: crate::kinematics::DeriveError| IkError::Derive(format!("{}: {e}", robot.name));
     let mut chain: Vec<Factor> = Vec::new();
-    if let Some(base) = fixed(&robot.base, "base")? {
-        chain.push(Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t: base });
-    }
+    chain.extend(base_factor(robot)?);
     for i in 0..robot.dof() {
         let t = link_transform(robot, i).map_err(derive_err)?;
         chain.push(Factor { text: format!("A{}", i + 1), latex: format!("A_{{{}}}", i + 1), t });
     }
-    if let Some(tool) = fixed(&robot.tool, "tool")? {
-        chain.push(Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t: tool });
-    }
+    chain.extend(tool_factor(robot)?);
     let target = pose_transform();
     let name = ("T".to_string(), "T".to_string());
     let mut sets = matrix_sets(&chain, &target, (&name.0, &name.1), false);

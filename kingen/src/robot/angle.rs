@@ -49,16 +49,7 @@ pub fn pi_multiple(twelfths: i64) -> Expr {
 /// The text of `k*pi/12`: `pi/2`, `-pi/4`, `2*pi/3`.
 #[must_use]
 pub fn pi_multiple_text(twelfths: i64) -> String {
-    let k = Q::new(twelfths, 12);
-    let (n, d) = k.parts();
-    let sign = if k.is_negative() { "-" } else { "" };
-    let n = n.magnitude().to_string();
-    let head = if n == "1" { format!("{sign}pi") } else { format!("{sign}{n}*pi") };
-    if d == 1.into() {
-        head
-    } else {
-        format!("{head}/{d}")
-    }
+    crate::sym::name::pi_text(&Q::new(twelfths, 12))
 }
 
 /// The exact angle of a decimal number of radians: the nearest multiple of pi/12 when it is within

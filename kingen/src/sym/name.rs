@@ -47,7 +47,7 @@ fn angle_table() -> &'static RwLock<AngleTable> {
 }
 
 /// `k pi` as text: `pi`, `pi/12`, `5*pi/12`, `-pi/4`.
-fn pi_text(k: &Q) -> String {
+pub(crate) fn pi_text(k: &Q) -> String {
     let (n, d) = k.parts();
     let sign = if k.is_negative() { "-" } else { "" };
     let n = n.magnitude().to_string();
