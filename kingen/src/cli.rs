@@ -2,7 +2,7 @@
 //! tested without spawning a process. The binary only parses arguments.
 
 use crate::emit::{latex, text};
-use crate::kinematics::forward_kinematics;
+use crate::kinematics::{forward_kinematics, forward_kinematics_in, Angles};
 use crate::robot::{load_with, JointKind, LoadOptions, Robot, BUILTIN};
 use crate::sym::{present, Expr, Name, Program};
 use std::collections::BTreeMap;
@@ -72,7 +72,8 @@ pub fn robots() -> CliResult {
 
 /// The presented entries of frame `frame` (1-based; `None` for the tool frame).
 fn fk_entries(r: &Robot, frame: Option<usize>) -> Result<Vec<(String, Expr)>, String> {
-    let fk = forward_kinematics(r).map_err(|e| format!("{}: {e}", r.name))?;
+    // only presented: the cumulative angles keep a long run of parallel joints linear in size
+    let fk = forward_kinematics_in(r, Angles::Cumulative).map_err(|e| format!("{}: {e}", r.name))?;
     let t = match frame {
         None => &fk.tool,
         Some(i) if (1..=r.dof()).contains(&i) => &fk.frames[i - 1],
@@ -176,8 +177,9 @@ use crate::kinematics::{
     JacobianFrame, Measure, ROW_NAMES, WRENCH,
 };
 
+/// The Jacobian to present (printed, or evaluated through its presented form), over cumulative angles.
 fn derived_jacobian(r: &Robot, frame: JacobianFrame) -> Result<Jacobian, String> {
-    let fk = forward_kinematics(r).map_err(|e| format!("{}: {e}", r.name))?;
+    let fk = forward_kinematics_in(r, Angles::Cumulative).map_err(|e| format!("{}: {e}", r.name))?;
     Ok(derive_jacobian(&fk, frame))
 }
 

@@ -28,6 +28,23 @@ fn a_snake_that_outgrows_the_budget_stops_with_a_message() {
 }
 
 #[test]
+fn the_default_budget_stops_the_snake_within_two_gigabytes() {
+    let chain: Vec<String> = (1..=30).map(|i| format!("Rz(q{i}) Tx(0.1) Rx(pi/2)")).collect();
+    let file = temp("snake30-limited.toml", &format!("chain = \"{}\"", chain.join(" ")));
+    // under the OS's address-space limit of 2 GiB an allocation past it aborts the process (a signal, no exit
+    // code); the budget must stop it first, with its message and exit 2
+    let out = std::process::Command::new("sh")
+        .args(["-c", "ulimit -v 2097152 && exec \"$0\" fk \"$1\""])
+        .arg(kingen_tests::kingen_binary())
+        .arg(&file)
+        .output()
+        .expect("sh runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("outgrew its budget") && err.contains("the limit is 50000"), "{err}");
+}
+
+#[test]
 fn deep_nesting_is_a_clear_error_everywhere() {
     let deep = format!("{}a{}", "(".repeat(100_000), ")".repeat(100_000));
     let file = temp("deep.toml", &format!("[[joint]]\ntype = \"revolute\"\na = \"{deep}\"\n"));

@@ -2,7 +2,8 @@
 
 use super::fk::fixed;
 use super::{elementary_transform, DeriveError, Fk, JointAxis, Transform};
-use crate::robot::{Elementary, Robot};
+use crate::robot::{Elementary, JointKind, Motion, Robot};
+use crate::sym::{Name, TrigPoly};
 
 /// `base * E_1 * .. * E_m * tool` for the chain `E_1 .. E_m`. Frame `i` is the pose right after joint `i`'s
 /// motion; joint `i` turns about (or slides along) its motion's axis of the frame reached just before it, so
@@ -21,20 +22,32 @@ use crate::robot::{Elementary, Robot};
 /// assert_eq!(fk.tool.p[0], parse("L1*c1 + L2*c12").unwrap().to_trig().unwrap());
 /// assert_eq!(fk.frames.len(), 2);
 /// ```
-pub fn chain_fk(robot: &Robot, chain: &[Elementary]) -> Result<Fk, DeriveError> {
+pub(super) fn chain_fk(
+    robot: &Robot,
+    chain: &[Elementary],
+    variable: &mut dyn FnMut(usize, JointKind, &[TrigPoly; 3]) -> TrigPoly,
+) -> Result<Fk, DeriveError> {
     let mut t: Transform = fixed(&robot.base, "base")?;
     let mut frames = Vec::new();
     let mut joints = Vec::new();
     for (k, e) in chain.iter().enumerate() {
-        let motion = elementary_transform(e).map_err(|m| DeriveError(format!("chain motion {} `{e}`: {m}", k + 1)))?;
+        let what = |m: String| DeriveError(format!("chain motion {} `{e}`: {m}", k + 1));
         let before = t.clone();
+        let axis: [TrigPoly; 3] = std::array::from_fn(|i| before.r[i][e.axis.index()].clone());
+        let motion = match e.joint() {
+            Some(n) => {
+                let q = variable(n, e.kind(), &axis);
+                let amount = e.amount.to_trig().map_err(what)?.subs(Name::joint(n), &q);
+                match e.motion {
+                    Motion::Rotation => Transform::rotation(e.axis, &amount).map_err(what)?,
+                    Motion::Translation => Transform::translation(e.axis, &amount),
+                }
+            }
+            None => elementary_transform(e).map_err(what)?,
+        };
         t = t.then(&motion);
         if e.joint().is_some() {
-            joints.push(JointAxis {
-                kind: e.kind(),
-                origin: before.p.clone(),
-                axis: std::array::from_fn(|i| before.r[i][e.axis.index()].clone()),
-            });
+            joints.push(JointAxis { kind: e.kind(), origin: before.p.clone(), axis });
             frames.push(t.clone());
         }
     }

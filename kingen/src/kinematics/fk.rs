@@ -2,7 +2,7 @@
 
 use super::Transform;
 use crate::robot::{Convention, JointKind, Robot};
-use crate::sym::{Expr, TrigPoly};
+use crate::sym::{Expr, Name, TrigPoly};
 
 /// Every frame of an arm.
 #[derive(Clone, Debug)]
@@ -51,15 +51,20 @@ fn cos_sin(e: &TrigPoly, what: &str, joint: usize) -> Result<(TrigPoly, TrigPoly
 /// # Errors
 /// When a parameter is not a polynomial, or an angle not an integer combination of variables.
 pub fn link_transform(robot: &Robot, index: usize) -> Result<Transform, DeriveError> {
+    link_transform_of(robot, index, &TrigPoly::sym(Name::joint(index + 1)))
+}
+
+/// [`link_transform`] with the joint variable written as `q` (a cumulative angle's difference, see
+/// [`Angles::Cumulative`]).
+fn link_transform_of(robot: &Robot, index: usize, q: &TrigPoly) -> Result<Transform, DeriveError> {
     let Some(j) = robot.joints.get(index) else {
         return Err(DeriveError(format!("{} has no DH row {}", robot.name, index + 1)));
     };
     let n = index + 1;
-    let q = TrigPoly::sym(crate::sym::Name::joint(n));
     let offset = poly(&j.offset, "offset", n)?;
     let (theta, d) = match j.kind {
-        JointKind::Revolute => (&q + &offset, poly(&j.d, "d", n)?),
-        JointKind::Prismatic => (poly(&j.theta, "theta", n)?, &q + &offset),
+        JointKind::Revolute => (q + &offset, poly(&j.d, "d", n)?),
+        JointKind::Prismatic => (poly(&j.theta, "theta", n)?, q + &offset),
     };
     let a = poly(&j.a, "a", n)?;
     let (ct, st) = cos_sin(&theta, "theta", n)?;
@@ -91,13 +96,77 @@ pub(super) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Transform,
     Ok(Transform::from_rows(&rows))
 }
 
-/// Derives every frame of the arm (of its DH table, or of its general chain when it has one).
+/// Which angles the closed forms are written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Angles {
+    /// Single joint angles: `c12` expanded to `c1 c2 - s1 s2`, the canonical form every consumer can compare.
+    Joint,
+    /// A run of revolute joints turning about one axis (the same direction, exactly) in its cumulative angles
+    /// `q_i + .. + q_k` ([`Name::cumulative_angle`]): the size grows with the answer instead of 2^n. Exact, and
+    /// [`TrigPoly::expand_runs`] gives the [`Angles::Joint`] form back.
+    Cumulative,
+}
+
+/// Follows the runs of parallel revolute joints: the variable each joint's transform is written in.
+struct Runs {
+    angles: Angles,
+    /// The run's first joint and the last one's axis (the previous revolute joint's), when it may go on.
+    open: Option<(usize, [TrigPoly; 3])>,
+}
+
+impl Runs {
+    fn new(angles: Angles) -> Runs {
+        Runs { angles, open: None }
+    }
+    /// The variable of joint `n` (1-based), whose axis is `axis`: `q_n`, or `t_n - t_(n-1)` inside a run.
+    fn variable(&mut self, n: usize, kind: JointKind, axis: &[TrigPoly; 3]) -> TrigPoly {
+        let q = TrigPoly::sym(Name::joint(n));
+        if self.angles == Angles::Joint || kind != JointKind::Revolute {
+            self.open = None;
+            return q;
+        }
+        let run = |first: usize, last: usize| {
+            TrigPoly::sym(if first == last { Name::joint(first) } else { Name::cumulative_angle(first, last) })
+        };
+        match self.open.take() {
+            Some((first, previous)) if previous == *axis => {
+                self.open = Some((first, previous));
+                &run(first, n) - &run(first, n - 1)
+            }
+            _ => {
+                self.open = Some((n, axis.clone()));
+                q
+            }
+        }
+    }
+}
+
+/// Derives every frame of the arm (of its DH table, or of its general chain when it has one), over single joint
+/// angles ([`Angles::Joint`]).
 ///
 /// # Errors
 /// When a parameter cannot be handled (see [`link_transform`]).
 pub fn forward_kinematics(robot: &Robot) -> Result<Fk, DeriveError> {
+    forward_kinematics_in(robot, Angles::Joint)
+}
+
+/// [`forward_kinematics`] over the angles `angles`.
+///
+/// # Errors
+/// As [`forward_kinematics`].
+///
+/// # Example
+/// ```
+/// use kingen::kinematics::{forward_kinematics, forward_kinematics_in, Angles};
+/// let r = kingen::robot::builtin("planar3r").unwrap();
+/// let (short, long) = (forward_kinematics_in(&r, Angles::Cumulative).unwrap(), forward_kinematics(&r).unwrap());
+/// assert_eq!(short.tool.p[0].poly().len(), 3, "L1*c1 + L2*c12 + L3*c123");
+/// assert_eq!(short.tool.p[0].expand_runs(), long.tool.p[0]);
+/// ```
+pub fn forward_kinematics_in(robot: &Robot, angles: Angles) -> Result<Fk, DeriveError> {
+    let mut runs = Runs::new(angles);
     if let Some(chain) = &robot.chain {
-        return super::chain_fk(robot, chain);
+        return super::chain_fk(robot, chain, &mut |n, kind, axis| runs.variable(n, kind, axis));
     }
     let mut frames = Vec::with_capacity(robot.dof());
     let mut joints = Vec::with_capacity(robot.dof());
@@ -110,7 +179,13 @@ pub fn forward_kinematics(robot: &Robot) -> Result<Fk, DeriveError> {
     for (i, j) in robot.joints.iter().enumerate() {
         // standard DH: joint i moves about z_{i-1}; modified: about z_i (Rotz/Transz come last in A_i)
         let before = z_axis(&t);
-        t = t.then(&link_transform(robot, i)?);
+        // the joint's axis does not depend on its own variable: the plain transform gives it
+        let axis = match robot.convention {
+            Convention::Standard => before.axis.clone(),
+            Convention::Modified => z_axis(&t.then(&link_transform(robot, i)?)).axis,
+        };
+        let q = runs.variable(i + 1, j.kind, &axis);
+        t = t.then(&link_transform_of(robot, i, &q)?);
         let at = match robot.convention {
             Convention::Standard => before,
             Convention::Modified => z_axis(&t),

@@ -10,13 +10,13 @@ mod singularities;
 mod statics;
 mod transform;
 
-pub use chain::chain_fk;
+use chain::chain_fk;
 pub use dh_fit::{dh_fit, DhFit, DhFitError, FitMethod};
 pub use extract::{
     entry_name, entry_symbols, evaluate, AngleExtraction, Block, Derivation, Formula, QuaternionBranch,
     QuaternionExtraction, RotationVectorExtraction, SingularCase,
 };
-pub use fk::{forward_kinematics, link_transform, DeriveError, Fk, JointAxis};
+pub use fk::{forward_kinematics, forward_kinematics_in, link_transform, Angles, DeriveError, Fk, JointAxis};
 pub use jacobian::{
     jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES,
 };

@@ -171,9 +171,8 @@ impl Ctx<'_> {
                     .map(Expr::Num)
                     .ok_or_else(|| self.err(Some(span), format!("{what}: `{raw}` is not a finite number")))
             }
-            toml::Value::String(s) => {
-                parse(s).map_err(|e| self.err(Some(span), format!("{what}: cannot read the expression \"{s}\": {e}")))
-            }
+            toml::Value::String(s) => parse(s)
+                .map_err(|e| self.err(Some(span), format!("{what}: cannot read the expression {}: {e}", excerpt(s)))),
             other => Err(self.err(
                 Some(span),
                 format!(
@@ -500,6 +499,16 @@ fn body_inertial(ctx: &Ctx<'_>, body: &Spanned<FileBody>, what: &str) -> Result<
             None => Default::default(),
         },
     }))
+}
+
+/// `"text"`, or for a long text its start and its length: a message quotes what it is about, not 200 kB of it.
+pub(crate) fn excerpt(text: &str) -> String {
+    const SHOWN: usize = 60;
+    if text.chars().count() <= SHOWN {
+        return format!("\"{text}\"");
+    }
+    let head: String = text.chars().take(SHOWN).collect();
+    format!("\"{head}...\" ({} characters)", text.chars().count())
 }
 
 #[cfg(test)]

@@ -29,6 +29,8 @@ pub struct Name {
 
 /// The `len` marking a constant angle.
 const CONSTANT: u8 = u8::MAX;
+/// The `len` marking a cumulative angle (whose first and last joint are in the first four bytes, its text after).
+const RUN: u8 = u8::MAX - 1;
 
 /// The exact value of a constant angle: `radians + pi_multiple * pi`.
 #[derive(Debug)]
@@ -73,8 +75,15 @@ impl Hash for Name {
 }
 impl Ord for Name {
     /// By the text's length, then its bytes (a constant angle by its printed value), then symbols before
-    /// constants: the same order in every run, whatever order the constants were made in.
+    /// constants: the same order in every run, whatever order the constants were made in. Cumulative angles
+    /// come after every other name, by their first joint, then their last.
     fn cmp(&self, other: &Name) -> Ordering {
+        match (self.angle_run(), other.angle_run()) {
+            (Some(a), Some(b)) => return a.cmp(&b),
+            (Some(_), None) => return Ordering::Greater,
+            (None, Some(_)) => return Ordering::Less,
+            (None, None) => {}
+        }
         if self.len != CONSTANT && other.len != CONSTANT {
             return self.len.cmp(&other.len).then_with(|| self.bytes.cmp(&other.bytes));
         }
@@ -158,6 +167,32 @@ impl Name {
         Name { len: CONSTANT, bytes }
     }
 
+    /// The cumulative angle `q{first} + q{first+1} + ... + q{last}` (`first < last`, 1-based) of a run of joints
+    /// turning about one axis: an angle of the canonical algebra in its own right (see
+    /// [`super::TrigPoly::expand_runs`] for the algebra's rules), printed as `c123` by the presentation layer.
+    ///
+    /// # Panics
+    /// When `first >= last` or `last` is above 65,535.
+    #[must_use]
+    pub fn cumulative_angle(first: usize, last: usize) -> Name {
+        assert!(first < last && last <= usize::from(u16::MAX), "a run of joints q{first}..q{last}");
+        let text = if last == first + 1 { format!("q{first}+q{last}") } else { format!("q{first}+..+q{last}") };
+        let mut bytes = [0u8; MAX_NAME_LEN];
+        bytes[..2].copy_from_slice(&(first as u16).to_le_bytes());
+        bytes[2..4].copy_from_slice(&(last as u16).to_le_bytes());
+        bytes[4..4 + text.len()].copy_from_slice(text.as_bytes());
+        Name { len: RUN, bytes }
+    }
+
+    /// `Some((first, last))` for the cumulative angle `q{first} + ... + q{last}`.
+    #[must_use]
+    pub fn angle_run(&self) -> Option<(usize, usize)> {
+        (self.len == RUN).then(|| {
+            let w = |i: usize| usize::from(u16::from_le_bytes([self.bytes[i], self.bytes[i + 1]]));
+            (w(0), w(2))
+        })
+    }
+
     fn constant_entry(&self) -> Option<&'static ConstantAngle> {
         if self.len != CONSTANT {
             return None;
@@ -198,6 +233,11 @@ impl Name {
             return &c.text;
         }
         // Built only from `&str` prefixes, so always valid UTF-8.
+        if self.len == RUN {
+            let text = &self.bytes[4..];
+            let end = text.iter().position(|b| *b == 0).unwrap_or(text.len());
+            return std::str::from_utf8(&text[..end]).unwrap_or("?");
+        }
         std::str::from_utf8(&self.bytes[..self.len as usize]).unwrap_or("?")
     }
 

@@ -10,6 +10,10 @@ use super::{Angle, Atom, Expr, Mono, Name, OpCount, Poly, TrigPoly, Q};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
+/// The most terms a form over cumulative angles is expanded to before it is presented (see [`present`]): every
+/// textbook arm is far below it; a planar 9R's `p_x` (511 terms) is above.
+const EXPAND_TO_PRESENT: u64 = 400;
+
 /// An atom of the presentation layer: a symbol, or `cos`/`sin` of an angle combination.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum DAtom {
@@ -70,10 +74,15 @@ pub fn to_display(p: &TrigPoly) -> DPoly {
             .pairs()
             .iter()
             .map(|(a, e)| {
+                // a cumulative angle is the sum of its joints' angles: `c123`
+                let angle = |n: Name| match n.angle_run() {
+                    Some((i, k)) => Angle::from_terms((i..=k).map(|j| (Name::joint(j), 1)).collect()),
+                    None => Angle::single(n),
+                };
                 let d = match a {
                     Atom::Sym(n) => DAtom::Sym(*n),
-                    Atom::Cos(n) => DAtom::Cos(Angle::single(*n)),
-                    Atom::Sin(n) => DAtom::Sin(Angle::single(*n)),
+                    Atom::Cos(n) => DAtom::Cos(angle(*n)),
+                    Atom::Sin(n) => DAtom::Sin(angle(*n)),
                 };
                 (d, *e)
             })
@@ -421,6 +430,12 @@ fn positive_first(e: Expr) -> Expr {
 /// ```
 #[must_use]
 pub fn present(p: &TrigPoly) -> Expr {
+    // Over cumulative angles, a form small enough is expanded first: compaction then finds the same form as from
+    // the joint angles (the canonical form is unique), so a result never depends on how it was derived. A larger
+    // one is presented as it is, already compact.
+    if p.has_runs() && p.expanded_size() <= EXPAND_TO_PRESENT {
+        return present(&p.expand_runs());
+    }
     match factor(&compact(&to_display(p))) {
         // a negated sum at the top reads better spread out: -L1*s1 - L2*s12
         Expr::Neg(inner) if matches!(*inner, Expr::Add(_)) => positive_first(Expr::Add(vec![Expr::Neg(inner)])),

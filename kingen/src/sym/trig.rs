@@ -4,6 +4,15 @@
 //! value has exactly one representation: the exponent of each `sin x` is 0 or 1. Since the polynomials
 //! `s_x^2 + c_x^2 - 1` of distinct angles have coprime leading terms they form a Gröbner basis, and this normal form
 //! is unique; equality of trig polynomials is therefore decided exactly by comparing term maps.
+//!
+//! **Cumulative angles.** Expanding every sum doubles the terms with each joint of a run of parallel axes (a
+//! planar 32R arm's `p_x` would have 2^32 terms). Forward kinematics may therefore use the cumulative angles
+//! `t_k = q_i + ... + q_k` of a run (i < k, [`Name::cumulative_angle`]) as angles of their own, writing
+//! `q_k = t_k - t_(k-1)`: a unimodular change of variables, so the angles of one such polynomial (each run's
+//! `q_i, t_(i+1), .., t_k`, and the other joints) are still independent and the normal form above is still unique
+//! *among polynomials over the same angles*. Mixing the two forms of one joint (`c12` beside `c1 c2`) is not
+//! canonical: [`TrigPoly::expand_runs`] maps a polynomial back to single joint angles (exactly, at the old cost),
+//! which is what every consumer that compares with or substitutes into joint-angle forms takes.
 
 use super::{Mono, Name, Poly, Q};
 use std::collections::BTreeMap;
@@ -135,10 +144,49 @@ impl TrigPoly {
         self.0
             .atoms()
             .into_iter()
-            .map(|a| match a {
-                Atom::Sym(n) | Atom::Cos(n) | Atom::Sin(n) => n,
+            .flat_map(|a| match a {
+                Atom::Sym(n) | Atom::Cos(n) | Atom::Sin(n) => match n.angle_run() {
+                    Some((i, k)) => (i..=k).map(Name::joint).collect(),
+                    None => vec![n],
+                },
             })
             .collect()
+    }
+    /// True when a cumulative angle occurs (see the module's doc).
+    #[must_use]
+    pub fn has_runs(&self) -> bool {
+        self.0.atoms().iter().any(|a| matches!(a, Atom::Cos(n) | Atom::Sin(n) if n.angle_run().is_some()))
+    }
+    /// The same value over single joint angles: each cumulative angle's `cos`/`sin` expanded by the angle-sum
+    /// formulas. Exact; the cost is that of the expanded form (2^(k-1) terms for a run of k joints), under the
+    /// [`super::budget`].
+    #[must_use]
+    pub fn expand_runs(&self) -> Self {
+        if !self.has_runs() {
+            return self.clone();
+        }
+        self.substitute(&|_| None, &|n| {
+            let (i, k) = n.angle_run()?;
+            let sum = (i..=k).fold(TrigPoly::zero(), |acc, j| &acc + &TrigPoly::sym(Name::joint(j)));
+            Some(TrigPoly::cos_sin_of(&sum).expect("a sum of joint variables is linear"))
+        })
+    }
+    /// An upper bound of the number of terms of [`TrigPoly::expand_runs`] (saturating): a term with `cos^e` of a
+    /// run of `k` joints expands to at most `(2^(k-1))^e` terms.
+    #[must_use]
+    pub fn expanded_size(&self) -> u64 {
+        self.0
+            .terms()
+            .map(|(m, _)| {
+                m.pairs().iter().fold(1u64, |acc, (a, e)| match a {
+                    Atom::Cos(n) | Atom::Sin(n) => n.angle_run().map_or(acc, |(i, k)| {
+                        let per = 1u64.checked_shl(u32::try_from(k - i).unwrap_or(u32::MAX)).unwrap_or(u64::MAX);
+                        acc.saturating_mul(per.saturating_pow(*e))
+                    }),
+                    Atom::Sym(_) => acc,
+                })
+            })
+            .fold(0u64, u64::saturating_add)
     }
     /// Replaces symbols and angles: `sym(n)` gives a replacement for the symbol `n`, `angle(n)` one for the angle
     /// `n` as the pair `(cos, sin)`; `None` keeps the atom.
@@ -148,11 +196,28 @@ impl TrigPoly {
         sym: &dyn Fn(Name) -> Option<TrigPoly>,
         angle: &dyn Fn(Name) -> Option<(TrigPoly, TrigPoly)>,
     ) -> Self {
+        // a cumulative angle none of whose joints is replaced stays; otherwise it is the sum of its joints' angles
+        let run = |n: Name| -> Option<(TrigPoly, TrigPoly)> {
+            if let Some(v) = angle(n) {
+                return Some(v);
+            }
+            let (i, k) = n.angle_run()?;
+            let parts: Vec<Option<(TrigPoly, TrigPoly)>> = (i..=k).map(|j| angle(Name::joint(j))).collect();
+            if parts.iter().all(Option::is_none) {
+                return None;
+            }
+            let mut z = (TrigPoly::one(), TrigPoly::zero());
+            for (j, p) in (i..=k).zip(parts) {
+                let (c, s) = p.unwrap_or_else(|| (TrigPoly::cos(Name::joint(j)), TrigPoly::sin(Name::joint(j))));
+                z = (&(&z.0 * &c) - &(&z.1 * &s), &(&z.0 * &s) + &(&z.1 * &c));
+            }
+            Some(z)
+        };
         let mapped = self.0.map_atoms(
             |a| match *a {
                 Atom::Sym(n) => sym(n).map_or_else(|| Poly::atom(*a), |p| p.0),
-                Atom::Cos(n) => angle(n).map_or_else(|| Poly::atom(*a), |(c, _)| c.0),
-                Atom::Sin(n) => angle(n).map_or_else(|| Poly::atom(*a), |(_, s)| s.0),
+                Atom::Cos(n) => run(n).map_or_else(|| Poly::atom(*a), |(c, _)| c.0),
+                Atom::Sin(n) => run(n).map_or_else(|| Poly::atom(*a), |(_, s)| s.0),
             },
             |x, y| TrigPoly::reduce(x * y).0,
         );
@@ -169,10 +234,14 @@ impl TrigPoly {
         let mut out = Poly::zero();
         for (m, c) in self.0.terms() {
             for (i, (a, e)) in m.pairs().iter().enumerate() {
+                // a cumulative angle `q_i + .. + q_k` has derivative 1 by each of its joints
+                let depends = |x: Name| {
+                    x == n || x.angle_run().is_some_and(|(i, k)| n.joint_index().is_some_and(|j| (i..=k).contains(&j)))
+                };
                 let (factor, inner): (Q, Option<Atom>) = match *a {
                     Atom::Sym(x) if x == n => (Q::one(), None),
-                    Atom::Cos(x) if x == n => (-Q::one(), Some(Atom::Sin(x))),
-                    Atom::Sin(x) if x == n => (Q::one(), Some(Atom::Cos(x))),
+                    Atom::Cos(x) if depends(x) => (-Q::one(), Some(Atom::Sin(x))),
+                    Atom::Sin(x) if depends(x) => (Q::one(), Some(Atom::Cos(x))),
                     _ => continue,
                 };
                 let mut pairs: Vec<(Atom, u32)> = m.pairs().to_vec();
@@ -291,10 +360,13 @@ fn constant_angle(radians: Q, frac: Q) -> Option<(TrigPoly, TrigPoly)> {
     Some(atom(radians, frac))
 }
 
-/// The value of a name: from `values`, or pi, or a constant angle's own value.
+/// The value of a name: from `values`, or pi, or a constant angle's own value, or a cumulative angle's sum.
 pub fn value_of(n: Name, values: &dyn Fn(Name) -> Option<f64>) -> Result<f64, Name> {
     if let Some(v) = values(n) {
         return Ok(v);
+    }
+    if let Some((i, k)) = n.angle_run() {
+        return (i..=k).map(|j| value_of(Name::joint(j), values)).sum();
     }
     if n.as_str() == "pi" {
         return Ok(std::f64::consts::PI);
@@ -412,6 +484,32 @@ mod tests {
         assert_eq!(s23, &(&s2 * &c3) + &(&c2 * &s3));
         let half_pi = TrigPoly::sym(pi_name()).scale(&Q::new(-1, 2));
         assert_eq!(TrigPoly::cos_sin_of(&half_pi).unwrap(), (TrigPoly::zero(), TrigPoly::int(-1)));
+    }
+
+    #[test]
+    fn cumulative_angles_keep_their_meaning() {
+        let (q1, q2, q3) = (Name::joint(1), Name::joint(2), Name::joint(3));
+        let (t12, t123) = (Name::cumulative_angle(1, 2), Name::cumulative_angle(1, 3));
+        let c = |x| TrigPoly::cos(x);
+        let s = |x| TrigPoly::sin(x);
+        // c123 expanded is the angle-sum formula's
+        let sum = &(&TrigPoly::sym(q1) + &TrigPoly::sym(q2)) + &TrigPoly::sym(q3);
+        assert_eq!(c(t123).expand_runs(), TrigPoly::cos_sin_of(&sum).unwrap().0);
+        assert_eq!(c(t123).expanded_size(), 4);
+        // d/dq2 c123 = -s123, d/dq3 c12 = 0
+        assert_eq!(c(t123).diff(q2), -s(t123));
+        assert!(c(t12).diff(q3).is_zero());
+        // substituting a joint's angle opens the run
+        let half = TrigPoly::int(1).scale(&Q::new(1, 2));
+        let sub = s(t12).substitute(&|_| None, &|n| (n == q2).then(|| (TrigPoly::zero(), TrigPoly::one())));
+        assert_eq!(sub, c(q1), "sin(q1 + pi/2) = cos q1");
+        assert!(c(t12).substitute(&|_| None, &|n| (n == q3).then(|| (half.clone(), half.clone()))) == c(t12));
+        // the value is the sum's
+        let v = c(t123).eval(&|n| [0.1, 0.2, 0.3].get(n.joint_index()? - 1).copied()).unwrap();
+        assert!((v - 0.6f64.cos()).abs() < 1e-15);
+        assert_eq!(c(t123).names().into_iter().collect::<Vec<_>>(), vec![q1, q2, q3]);
+        // names order after every other name, and print as their sum
+        assert!(t12 < t123 && Name::raw("zz") < t12 && t12.as_str() == "q1+q2" && t123.as_str() == "q1+..+q3");
     }
 
     #[test]

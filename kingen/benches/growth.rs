@@ -1,0 +1,72 @@
+//! How the derivation grows with the number of joints: FK and the Jacobian of planar NR chains (one run of
+//! parallel axes: cumulative angles keep it polynomial) and of N-joint snakes (`Rz(qi) Tx(0.1) Rx(pi/2)`: no two
+//! axes parallel, so the expanded canonical form grows exponentially until the budget stops it).
+//!
+//! `cargo bench -p kingen --bench growth` runs criterion on each size, then prints the growth fitted to the
+//! medians: the exponent `k` of `time ~ N^k` between the smallest and the largest size that finished.
+
+use criterion::{black_box, Criterion};
+use kingen::kinematics::{forward_kinematics_in, jacobian, Angles, JacobianFrame};
+use kingen::robot::{parse_robot, Robot};
+use kingen::sym::{budget, present};
+use std::time::{Duration, Instant};
+
+fn chain(n: usize, link: &str) -> Robot {
+    let motions: Vec<String> = (1..=n).map(|i| format!("Rz(q{i}) {link}")).collect();
+    parse_robot(&format!("chain = \"{}\"", motions.join(" ")), &format!("chain{n}")).expect("a valid chain")
+}
+
+/// What `kingen fk` and `kingen jacobian` do: derive, then present every entry.
+fn fk_and_jacobian(r: &Robot) -> usize {
+    let fk = forward_kinematics_in(r, Angles::Cumulative).expect("derives");
+    let j = jacobian(&fk, JacobianFrame::Base);
+    let fk_entries = fk.tool.named_entries().into_iter().map(|(_, p)| present(&p));
+    let j_entries = j.named_entries().into_iter().map(|(_, p)| present(&p));
+    fk_entries.chain(j_entries).count()
+}
+
+fn median_seconds(r: &Robot) -> Option<f64> {
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        let start = Instant::now();
+        budget::within(budget::Budget::DEFAULT, || fk_and_jacobian(r)).ok()?;
+        times.push(start.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    Some(times[2])
+}
+
+fn growth(name: &str, link: &str, sizes: &[usize]) {
+    let done: Vec<(usize, f64)> = sizes.iter().filter_map(|&n| Some((n, median_seconds(&chain(n, link))?))).collect();
+    for (n, t) in &done {
+        println!("growth {name} N={n}: median {:.3} ms", t * 1e3);
+    }
+    for n in sizes.iter().filter(|n| !done.iter().any(|(m, _)| m == *n)) {
+        println!("growth {name} N={n}: stopped by the derivation budget");
+    }
+    if let (Some((n0, t0)), Some((n1, t1))) = (done.first(), done.last()) {
+        if n1 > n0 {
+            let k = (t1 / t0).ln() / (*n1 as f64 / *n0 as f64).ln();
+            println!("growth {name}: time ~ N^{k:.2} from N={n0} to N={n1}");
+        }
+    }
+}
+
+fn benches(c: &mut Criterion) {
+    let mut g = c.benchmark_group("growth");
+    g.sample_size(10).measurement_time(Duration::from_secs(2)).warm_up_time(Duration::from_millis(200));
+    for n in [4, 8, 16, 32] {
+        let r = chain(n, "Tx(0.1)");
+        g.bench_function(format!("planar {n}R fk + jacobian"), |b| b.iter(|| fk_and_jacobian(black_box(&r))));
+    }
+    for n in [6, 12] {
+        let r = chain(n, "Tx(0.1) Rx(pi/2)");
+        g.bench_function(format!("snake {n} fk + jacobian"), |b| b.iter(|| fk_and_jacobian(black_box(&r))));
+    }
+    g.finish();
+    growth("planar", "Tx(0.1)", &[4, 8, 16, 32]);
+    growth("snake", "Tx(0.1) Rx(pi/2)", &[6, 12, 24]);
+}
+
+criterion::criterion_group!(growth_benches, benches);
+criterion::criterion_main!(growth_benches);
