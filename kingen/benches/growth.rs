@@ -44,11 +44,22 @@ fn growth(name: &str, link: &str, sizes: &[usize]) {
     for n in sizes.iter().filter(|n| !done.iter().any(|(m, _)| m == *n)) {
         println!("growth {name} N={n}: stopped by the derivation budget");
     }
-    if let (Some((n0, t0)), Some((n1, t1))) = (done.first(), done.last()) {
-        if n1 > n0 {
-            let k = (t1 / t0).ln() / (*n1 as f64 / *n0 as f64).ln();
-            println!("growth {name}: time ~ N^{k:.2} from N={n0} to N={n1}");
-        }
+    if done.len() >= 2 {
+        // least squares of ln t on ln N (a power law) and on N (an exponential), over every size that finished
+        let fit = |x: &dyn Fn(f64) -> f64| {
+            let pts: Vec<(f64, f64)> = done.iter().map(|(n, t)| (x(*n as f64), t.ln())).collect();
+            let m = pts.len() as f64;
+            let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / m, pts.iter().map(|p| p.1).sum::<f64>() / m);
+            let sxy: f64 = pts.iter().map(|(a, b)| (a - mx) * (b - my)).sum();
+            let sxx: f64 = pts.iter().map(|(a, _)| (a - mx) * (a - mx)).sum();
+            sxy / sxx
+        };
+        let (k, r) = (fit(&f64::ln), fit(&|n| n));
+        let (first, last) = (done[0].0, done[done.len() - 1].0);
+        println!(
+            "growth {name}: time ~ N^{k:.2} (least squares, N = {first}..{last}); as an exponential, doubling every {:.1} joints",
+            std::f64::consts::LN_2 / r
+        );
     }
 }
 

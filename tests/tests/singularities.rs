@@ -128,3 +128,95 @@ fn printed_product_is_the_determinant_and_each_condition_is_singular() {
         }
     }
 }
+
+fn trig(s: &str) -> TrigPoly {
+    parse(s).unwrap().to_trig().unwrap()
+}
+
+/// The UR5 as a DH table with symbolic lengths.
+const UR5_SYMBOLIC: &str = r#"name = "ur5-symbolic"
+[[joint]]
+type = "revolute"
+d = "d1"
+alpha = "pi/2"
+[[joint]]
+type = "revolute"
+a = "a2"
+[[joint]]
+type = "revolute"
+a = "a3"
+[[joint]]
+type = "revolute"
+d = "d4"
+alpha = "pi/2"
+[[joint]]
+type = "revolute"
+d = "d5"
+alpha = "-pi/2"
+[[joint]]
+type = "revolute"
+d = "d6"
+"#;
+
+fn temp_robot(name: &str, text: &str) -> String {
+    let path = std::env::temp_dir().join(format!("kingen-sing-{}-{name}", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn universal_robots_split_into_elbow_wrist_and_shoulder() {
+    // symbolic: the textbook's a2 a3 s3 s5 (a2 c2 + a3 c23 + d5 s234), up to sign
+    let (det, conditions) = printed(&temp_robot("ur5.toml", UR5_SYMBOLIC));
+    let textbook = trig("a2*a3*s3*s5*(a2*c2 + a3*c23 + d5*s234)");
+    assert!(det == textbook || det == -textbook.clone(), "{det}");
+    assert_eq!(conditions[..2], [trig("s3"), trig("s5")]);
+    let shoulder = trig("a2*c2 + a3*c23 + d5*s234");
+    assert!(conditions[2] == shoulder || conditions[2] == -shoulder.clone(), "{}", conditions[2]);
+    // with the published numbers (UR5 built-in, UR10e): the same three, the shoulder a multiple of the numbers'
+    let ur10e = format!("{}/../tests/data/ur10e.toml", env!("CARGO_MANIFEST_DIR"));
+    for (robot, [a2, a3, d5]) in
+        [("ur5", ["-0.425", "-0.39225", "0.09465"]), (ur10e.as_str(), ["-0.6127", "-0.57155", "0.11985"])]
+    {
+        let (_, conditions) = printed(robot);
+        assert_eq!(conditions.len(), 3, "{robot}: {conditions:?}");
+        assert_eq!(conditions[..2], [trig("s3"), trig("s5")], "{robot}");
+        let numbers = trig(&format!("({a2})*c2 + ({a3})*c23 + ({d5})*s234"));
+        let ratio = conditions[2].exact_div(&numbers).and_then(|q| q.as_constant());
+        assert!(ratio.is_some(), "{robot}: {} is the shoulder condition times a number", conditions[2]);
+    }
+}
+
+#[test]
+fn no_printed_factor_splits_further() {
+    let mut robots: Vec<String> = builtin_names().iter().map(|s| (*s).to_string()).collect();
+    robots.push(temp_robot("ur5-split.toml", UR5_SYMBOLIC));
+    robots.push(format!("{}/../tests/data/ur10e.toml", env!("CARGO_MANIFEST_DIR")));
+    for name in &robots {
+        let robot = kingen::robot::load(name).unwrap();
+        let s = kingen::kinematics::singularities(&forward_kinematics(&robot).unwrap());
+        let factors: Vec<TrigPoly> = s.factors.iter().map(|f| f.poly.clone()).collect();
+        // s_i, c_i, s_ij, c_ij of the joints, and the other factors
+        let joints: Vec<usize> = (1..=robot.dof()).collect();
+        let mut divisors: Vec<TrigPoly> = Vec::new();
+        for (k, i) in joints.iter().enumerate() {
+            for j in std::iter::once(None).chain(joints[k + 1..].iter().map(Some)) {
+                let digits = j.map_or(format!("{i}"), |j| format!("{i}{j}"));
+                if j.is_some_and(|j| *j >= 10) || *i >= 10 {
+                    continue;
+                }
+                divisors.extend([trig(&format!("s{digits}")), trig(&format!("c{digits}"))]);
+            }
+        }
+        for (i, f) in factors.iter().enumerate() {
+            let others = factors.iter().enumerate().filter(|(k, _)| *k != i).map(|(_, g)| g);
+            for g in divisors.iter().chain(others) {
+                if g == f || f.poly().len() == 1 && g.poly().len() == 1 {
+                    continue;
+                }
+                let q = f.exact_div(g);
+                assert!(q.is_none_or(|q| q.as_constant().is_some()), "{name}: the factor {f} is divisible by {g}");
+            }
+        }
+    }
+}

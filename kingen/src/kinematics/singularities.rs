@@ -21,7 +21,8 @@
 
 use super::jacobian::{jacobian, jacobian_at, rotate_into, Vec3, ROW_NAMES};
 use super::{DeriveError, Fk, JacobianFrame, Transform};
-use crate::sym::{present, Atom, Expr, Mono, TrigPoly, Q};
+use crate::sym::{present, Atom, Expr, Mono, Name, TrigPoly, Q};
+use std::collections::BTreeSet;
 
 /// A square matrix of exact entries, by rows.
 pub type Matrix = Vec<Vec<TrigPoly>>;
@@ -390,12 +391,16 @@ fn factor_blocks(negative: bool, blocks: &[Matrix]) -> Factored {
             }
         }
     }
-    let candidates = candidate_factors(candidates);
+    let dets: Vec<TrigPoly> = blocks.iter().map(|b| determinant(b)).collect();
+    let mut candidates = candidate_factors(candidates);
+    // the angle functions a textbook pulls out (`s3`, `c5`, `s23`): in the canonical form they need not show as a
+    // monomial factor (`s2 (c3^2 - 1) + c2 s3 c3 = s3 c23`), so they are tried by exact division too
+    let angles: BTreeSet<Name> = dets.iter().flat_map(TrigPoly::names).filter(|n| n.joint_index().is_some()).collect();
+    candidates.splice(0..0, angle_functions(&angles));
     let mut constant = if negative { -Q::one() } else { Q::one() };
     let mut det = TrigPoly::constant(constant.clone());
     let mut factors: Vec<Factor> = Vec::new();
-    for b in blocks {
-        let d = determinant(b);
+    for d in dets {
         det = &det * &d;
         let (c, fs) = factor_poly(&d, &candidates);
         constant = constant * c;
@@ -462,7 +467,7 @@ pub fn singularities(fk: &Fk) -> Singularities {
         (Measure::Rows(_), Some(m)) => Split::of(&m).map(|s| (s.negative, s.blocks)),
         (Measure::Gram(rows), _) => {
             let Factored { det, constant, mut factors } = factor_gram(&gram_minors(fk, rows));
-            factors.sort_by_key(|f| (f.is_condition(), f.poly.poly().len()));
+            factors.sort_by(reading_order);
             return Singularities { measure, det, constant, factors };
         }
         (Measure::Rows(_), None) => unreachable!("a row measure has its square matrix"),
@@ -474,9 +479,27 @@ pub fn singularities(fk: &Fk) -> Singularities {
     if det.is_zero() {
         return Singularities { measure, det, constant: Q::zero(), factors: Vec::new() };
     }
-    // parameters first (they read as a coefficient), then the conditions, shorter ones first
-    factors.sort_by_key(|f| (f.is_condition(), f.poly.poly().len()));
+    factors.sort_by(reading_order);
     Singularities { measure, det, constant, factors }
+}
+
+/// Parameters first (they read as a coefficient), then the conditions, shorter ones first; single atoms as a
+/// textbook writes them: symbols before angle functions, those by joint (`q3^2 s2 s5`, `s3 s5`).
+fn reading_order(a: &Factor, b: &Factor) -> std::cmp::Ordering {
+    let atom = |f: &Factor| -> Option<(bool, Vec<Name>)> {
+        let (m, _) = f.poly.poly().terms().next().filter(|_| f.poly.poly().len() == 1)?;
+        let trig = m.pairs().iter().any(|(x, _)| !matches!(x, Atom::Sym(_)));
+        let mut names: Vec<Name> = f.poly.names().into_iter().collect();
+        names.sort_by(Name::natural_cmp);
+        Some((trig, names))
+    };
+    let key = |f: &Factor| (f.is_condition(), f.poly.poly().len());
+    key(a).cmp(&key(b)).then_with(|| match (atom(a), atom(b)) {
+        (Some((ta, na)), Some((tb, nb))) => ta.cmp(&tb).then_with(|| {
+            na.iter().zip(&nb).map(|(x, y)| x.natural_cmp(y)).find(|o| o.is_ne()).unwrap_or(na.len().cmp(&nb.len()))
+        }),
+        _ => std::cmp::Ordering::Equal,
+    })
 }
 
 fn push_factor(factors: &mut Vec<Factor>, poly: TrigPoly, exponent: u32) {
@@ -484,6 +507,25 @@ fn push_factor(factors: &mut Vec<Factor>, poly: TrigPoly, exponent: u32) {
         Some(f) => f.exponent += exponent,
         None => factors.push(Factor { poly, exponent }),
     }
+}
+
+/// `s_i, c_i` of every joint angle that occurs, then `s_ij, c_ij` of every pair of them and `s_ijk, c_ijk` of every
+/// three (joints in a run of parallel axes make such sums).
+fn angle_functions(angles: &BTreeSet<Name>) -> Vec<TrigPoly> {
+    let angles: Vec<Name> = angles.iter().copied().collect();
+    let mut sums: Vec<Vec<Name>> = angles.iter().map(|a| vec![*a]).collect();
+    for k in [2, 3] {
+        for pick in subsets(&(0..angles.len()).collect::<Vec<_>>(), k) {
+            sums.push(pick.iter().map(|i| angles[*i]).collect());
+        }
+    }
+    let mut out = Vec::new();
+    for sum in sums {
+        let angle = sum.iter().fold(TrigPoly::zero(), |acc, n| &acc + &TrigPoly::sym(*n));
+        let (c, s) = TrigPoly::cos_sin_of(&angle).expect("a sum of joint angles is linear");
+        out.extend([s, c]);
+    }
+    out
 }
 
 /// The primitive, sign-normalised, distinct candidates with at least two terms that involve a joint variable,

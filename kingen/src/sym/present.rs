@@ -11,8 +11,10 @@ use std::cmp::Ordering;
 use std::collections::HashMap;
 
 /// The most terms a form over cumulative angles is expanded to before it is presented (see [`present`]): every
-/// textbook arm is far below it; a planar 9R's `p_x` (511 terms) is above.
-const EXPAND_TO_PRESENT: u64 = 400;
+/// built-in arm is below it (13 at most, and presenting its cumulative form directly gives the same text for
+/// every FK and Jacobian entry of them); a run of seven planar joints (`p_x`: 127 terms) is above. Low, because
+/// compaction costs far more than it gains beyond it.
+const EXPAND_TO_PRESENT: u64 = 64;
 
 /// An atom of the presentation layer: a symbol, or `cos`/`sin` of an angle combination.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
