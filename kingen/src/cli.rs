@@ -199,11 +199,40 @@ fn print_named(
     latex_name: &dyn Fn(&str) -> String,
     ops: Option<&Program>,
 ) -> CliResult {
+    let shown: Vec<(String, Shown)> = entries.iter().map(|(n, e)| (n.clone(), Shown::Form(e.clone()))).collect();
+    print_shown(&shown, format, latex_name, ops)
+}
+
+/// An entry as printed: its presented form, or only its size when it is too large to be worth reading.
+enum Shown {
+    Form(Expr),
+    /// The number of terms of the expanded form.
+    TooLarge(usize),
+}
+
+/// The most terms of an expanded closed form `kingen dynamics` presents by default (the PUMA 560's largest has
+/// 313; a Panda's Coriolis terms have up to 8,497, which print as 200 kB lines and take seconds to factor).
+pub const MAX_PRESENTED_TERMS: usize = 400;
+
+fn too_large_note(n: &str, terms: usize) -> String {
+    format!("{n}: {terms} terms, too large to be worth reading (--full prints it; `kingen rust` and `kingen eval` compute it)")
+}
+
+/// [`print_named`] with entries that may be too large to print.
+fn print_shown(
+    entries: &[(String, Shown)],
+    format: Format,
+    latex_name: &dyn Fn(&str) -> String,
+    ops: Option<&Program>,
+) -> CliResult {
     let mut out = String::new();
     match format {
         Format::Text => {
             for (n, e) in entries {
-                let _ = writeln!(out, "{n} = {}", text(e));
+                let _ = match e {
+                    Shown::Form(e) => writeln!(out, "{n} = {}", text(e)),
+                    Shown::TooLarge(terms) => writeln!(out, "# {}", too_large_note(n, *terms)),
+                };
             }
             if let Some(p) = ops {
                 let _ = writeln!(out, "# ops: {}", ops_line(p));
@@ -211,9 +240,20 @@ fn print_named(
         }
         Format::Latex => {
             out.push_str("\\begin{aligned}\n");
-            for (i, (n, e)) in entries.iter().enumerate() {
-                let end = if i + 1 < entries.len() { " \\\\" } else { "" };
-                let _ = writeln!(out, "  {} &= {}{end}", latex_name(n), latex(e));
+            let forms: Vec<(&String, &Expr)> =
+                entries.iter().filter_map(|(n, e)| if let Shown::Form(e) = e { Some((n, e)) } else { None }).collect();
+            let mut printed = 0;
+            for (n, e) in entries {
+                match e {
+                    Shown::Form(e) => {
+                        printed += 1;
+                        let end = if printed < forms.len() { " \\\\" } else { "" };
+                        let _ = writeln!(out, "  {} &= {}{end}", latex_name(n), latex(e));
+                    }
+                    Shown::TooLarge(terms) => {
+                        let _ = writeln!(out, "  % {}", too_large_note(n, *terms));
+                    }
+                }
             }
             out.push_str("\\end{aligned}\n");
             if let Some(p) = ops {
@@ -221,8 +261,22 @@ fn print_named(
             }
         }
         Format::Json => {
-            let mut map: serde_json::Map<String, serde_json::Value> =
-                entries.iter().map(|(n, e)| (n.clone(), serde_json::Value::String(text(e)))).collect();
+            let mut map: serde_json::Map<String, serde_json::Value> = serde_json::Map::new();
+            let mut sizes: serde_json::Map<String, serde_json::Value> = serde_json::Map::new();
+            for (n, e) in entries {
+                match e {
+                    Shown::Form(e) => {
+                        map.insert(n.clone(), serde_json::Value::String(text(e)));
+                    }
+                    Shown::TooLarge(terms) => {
+                        map.insert(n.clone(), serde_json::Value::Null);
+                        sizes.insert(n.clone(), serde_json::json!(terms));
+                    }
+                }
+            }
+            if !sizes.is_empty() {
+                map.insert("too_large_terms".into(), serde_json::Value::Object(sizes));
+            }
             if let Some(p) = ops {
                 map.insert("ops".into(), ops_json(p));
             }
@@ -764,6 +818,35 @@ fn latex_entry(name: &str) -> String {
 /// # Errors
 /// An unknown robot, one without inertial data, a bad `--what` list.
 pub fn dynamics(name: &str, method: Method, format: Format, what: Option<&str>, stats: bool) -> CliResult {
+    dynamics_with(name, method, format, what, stats, &DynamicsOptions::default())
+}
+
+/// What `kingen dynamics` may do beyond the defaults.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DynamicsOptions {
+    /// Every inertial parameter a symbol (see [`dynamics_symbolic_inertia`]).
+    pub symbolic_inertia: bool,
+    /// Present every entry, however large (by default one of more than [`MAX_PRESENTED_TERMS`] terms is
+    /// reported by its size).
+    pub full: bool,
+}
+
+/// [`dynamics`] with [`DynamicsOptions`].
+///
+/// # Errors
+/// As [`dynamics`].
+pub fn dynamics_with(
+    name: &str,
+    method: Method,
+    format: Format,
+    what: Option<&str>,
+    stats: bool,
+    options: &DynamicsOptions,
+) -> CliResult {
+    if options.symbolic_inertia {
+        let r = crate::dynamics::with_symbolic_inertia(&robot(name)?);
+        return dynamics_of(r, method, format, what, stats, options.full);
+    }
     let r = dynamics_robot(name)?;
     if format == Format::Rust {
         // the generated functions: the same Newton–Euler programs, as Rust
@@ -780,7 +863,7 @@ pub fn dynamics(name: &str, method: Method, format: Format, what: Option<&str>, 
         let list = functions.join(",");
         return rust(name, &RustArgs { what: Some(&list), ..RustArgs::default() });
     }
-    dynamics_of(r, method, format, what, stats)
+    dynamics_of(r, method, format, what, stats, options.full)
 }
 
 /// `kingen dynamics ROBOT --symbolic-inertia ..`: as [`dynamics`] with every inertial parameter a symbol
@@ -795,10 +878,10 @@ pub fn dynamics_symbolic_inertia(
     what: Option<&str>,
     stats: bool,
 ) -> CliResult {
-    dynamics_of(crate::dynamics::with_symbolic_inertia(&robot(name)?), method, format, what, stats)
+    dynamics_with(name, method, format, what, stats, &DynamicsOptions { symbolic_inertia: true, full: false })
 }
 
-fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, stats: bool) -> CliResult {
+fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, stats: bool, full: bool) -> CliResult {
     use crate::dynamics::{lagrange, newton_euler, present_by_rates};
     use crate::emit::{Notation, Printer};
     let what = quantities(what, method)?;
@@ -812,15 +895,26 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
     match method {
         Method::Lagrange => {
             let eom = lagrange(&r).map_err(|e| format!("{}: {e}", r.name))?;
-            let entries: Vec<(String, Expr)> =
-                eom.entries(&what).into_iter().map(|(n, p)| (n, present_by_rates(&p))).collect();
+            // presenting costs far more than deriving, and a form of thousands of terms is read by nobody
+            let entries: Vec<(String, Shown)> = eom
+                .entries(&what)
+                .into_iter()
+                .map(|(n, p)| match p.poly().len() {
+                    terms if terms > MAX_PRESENTED_TERMS && !full => (n, Shown::TooLarge(terms)),
+                    _ => (n, Shown::Form(present_by_rates(&p))),
+                })
+                .collect();
             let program = stats.then(|| {
                 let mut inputs = r.joint_names();
                 inputs.extend((1..=r.dof()).map(crate::dynamics::qd));
                 inputs.extend((1..=r.dof()).map(crate::dynamics::qdd));
-                Program::build(inputs, entries.clone())
+                let forms = entries.iter().filter_map(|(n, e)| match e {
+                    Shown::Form(e) => Some((n.clone(), e.clone())),
+                    Shown::TooLarge(_) => None,
+                });
+                Program::build(inputs, forms.collect())
             });
-            out = print_named(&entries, format, &latex_entry, program.as_ref())?;
+            out = print_shown(&entries, format, &latex_entry, program.as_ref())?;
         }
         Method::NewtonEuler => {
             let ne = newton_euler(&r, &what).map_err(|e| format!("{}: {e}", r.name))?;

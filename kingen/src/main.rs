@@ -194,6 +194,9 @@ enum Command {
         /// Make every inertial parameter a symbol (m1, rx1 ry1 rz1, Ixx1 Iyy1 Izz1 Ixy1 Iyz1 Ixz1, ...).
         #[arg(long)]
         symbolic_inertia: bool,
+        /// Print every closed form, however large (by default one of more than 400 terms is reported by its size).
+        #[arg(long)]
+        full: bool,
     },
     /// Rust source: the module `kingen_macros::robot!` would generate, formatted, as a file.
     Rust {
@@ -290,13 +293,13 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Eval { robot, q, set, numeric: true, qd, qdd } => {
             cli::eval_numeric(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref())
         }
-        Command::Dynamics { robot, method, format, what, stats, symbolic_inertia } => {
+        Command::Dynamics { robot, method, format, what, stats, symbolic_inertia, full } => {
             let method = match method {
                 Method::Lagrange => cli::Method::Lagrange,
                 Method::NewtonEuler => cli::Method::NewtonEuler,
             };
-            let run = if symbolic_inertia { cli::dynamics_symbolic_inertia } else { cli::dynamics };
-            run(&robot, method, cli_format(format), what.as_deref(), stats)
+            let options = cli::DynamicsOptions { symbolic_inertia, full };
+            cli::dynamics_with(&robot, method, cli_format(format), what.as_deref(), stats, &options)
         }
         Command::Jacobian { robot, format, frame, inverse } => {
             cli::jacobian(&robot, cli_format(format), jacobian_frame(frame), inverse)

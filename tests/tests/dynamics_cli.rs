@@ -116,3 +116,50 @@ fn format_rust_generates_the_dynamics_functions() {
     let only = cli::dynamics("puma560-dyn", Method::Lagrange, Format::Rust, Some("gravity"), false).unwrap();
     assert!(only.contains("pub fn gravity") && !only.contains("pub fn mass_matrix"));
 }
+
+/// `(name, expanded form)` of every `NAME = form` line, and the `(name, terms)` of every too-large note.
+fn read_entries(out: &str) -> (Vec<(String, kingen::sym::TrigPoly)>, Vec<(String, usize)>) {
+    let mut forms = Vec::new();
+    let mut sizes = Vec::new();
+    for line in out.lines() {
+        if let Some(note) = line.strip_prefix("# ") {
+            let (name, rest) = note.split_once(": ").unwrap();
+            let terms = rest.split_once(" terms, too large").map(|(n, _)| n.parse().unwrap());
+            sizes.push((name.to_string(), terms.unwrap_or_else(|| panic!("a size note: {line}"))));
+        } else if let Some((name, form)) = line.split_once(" = ") {
+            forms.push((name.to_string(), kingen::sym::parse(form).unwrap().to_trig().unwrap()));
+        }
+    }
+    (forms, sizes)
+}
+
+#[test]
+fn entries_too_large_to_read_are_reported_by_size_and_full_prints_them() {
+    use kingen::dynamics::{lagrange, with_symbolic_inertia, Quantity};
+    // every entry of the PUMA with its published inertias is printed
+    let out = cli::dynamics("puma560-dyn", Method::Lagrange, Format::Text, None, false).unwrap();
+    assert!(!out.contains("too large"), "{out}");
+    // with every inertial parameter a symbol some are not, and `--full` prints them: each equal to the derivation
+    let what = Some("mass,gravity");
+    let short = cli::dynamics_symbolic_inertia("puma560-dyn", Method::Lagrange, Format::Text, what, false).unwrap();
+    let options = cli::DynamicsOptions { symbolic_inertia: true, full: true };
+    let full = cli::dynamics_with("puma560-dyn", Method::Lagrange, Format::Text, what, false, &options).unwrap();
+    let (printed, too_large) = read_entries(&short);
+    let (all, none) = read_entries(&full);
+    assert!(!too_large.is_empty() && none.is_empty() && !printed.is_empty(), "{short}");
+    let derived = lagrange(&with_symbolic_inertia(&builtin("puma560-dyn").unwrap())).unwrap();
+    let derived = derived.entries(&[Quantity::Mass, Quantity::Gravity]);
+    assert_eq!(all.len(), derived.len());
+    for ((name, form), (want_name, want)) in all.iter().zip(&derived) {
+        assert_eq!((name, form), (want_name, want), "{name}");
+    }
+    for (name, terms) in &too_large {
+        let (_, p) = derived.iter().find(|(n, _)| n == name).unwrap();
+        assert_eq!((*terms, p.poly().len() > cli::MAX_PRESENTED_TERMS), (p.poly().len(), true), "{name}");
+    }
+    // the JSON names them with their sizes
+    let json = cli::dynamics_symbolic_inertia("puma560-dyn", Method::Lagrange, Format::Json, what, false).unwrap();
+    let v: Value = serde_json::from_str(&json).unwrap();
+    let (name, terms) = &too_large[0];
+    assert!(v[name].is_null() && v["too_large_terms"][name] == serde_json::json!(terms), "{json}");
+}

@@ -12,13 +12,32 @@ use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// An exact rational number.
-#[derive(Clone, PartialEq, Eq, Hash)]
+#[derive(Clone, PartialEq, Eq)]
 pub struct Q(Repr);
 
-#[derive(Clone, PartialEq, Eq, Hash)]
+/// Always reduced, with a positive denominator, and `Small` whenever the value fits: so equal values have equal
+/// representations, and `==` and `Hash` can compare the parts directly.
+#[derive(Clone, PartialEq, Eq)]
 enum Repr {
     Small(Ratio<i64>),
     Big(Box<BigRational>),
+}
+
+impl std::hash::Hash for Q {
+    /// The parts of the normal form. (`Ratio`'s own hash walks a continued fraction with a division per step, to
+    /// agree for unreduced values, which never occur here: it was a fifth of a seven-joint dynamics derivation.)
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        match &self.0 {
+            Repr::Small(r) => {
+                h.write_i64(*r.numer());
+                h.write_i64(*r.denom());
+            }
+            Repr::Big(b) => {
+                b.numer().hash(h);
+                b.denom().hash(h);
+            }
+        }
+    }
 }
 
 impl Q {
