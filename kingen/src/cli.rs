@@ -4,7 +4,7 @@
 use crate::emit::{latex, text};
 use crate::kinematics::{forward_kinematics, forward_kinematics_in, Angles};
 use crate::robot::{load_with, JointKind, LoadOptions, Robot, BUILTIN};
-use crate::sym::{present, Expr, Name, Program};
+use crate::sym::{present, Expr, Name, Program, TrigPoly};
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
@@ -511,6 +511,39 @@ pub fn eval_numeric(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, qd
     Ok(format!("{json}\n"))
 }
 
+/// `kingen eval ROBOT --q .. --qd .. --tau ..` (with or without `--numeric`): everything [`eval`] prints and the
+/// accelerations `qdd` the torques `tau` give, by the forward-dynamics program (or, `--numeric`, by the
+/// articulated-body algorithm).
+///
+/// # Errors
+/// As [`eval`]; a robot without inertial data; a wrong number of torques.
+pub fn eval_forward(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, tau: &str, numeric: bool) -> CliResult {
+    let r = robot(name)?;
+    if !crate::dynamics::has_inertia(&r) {
+        return Err(format!("--tau: {} has no inertial data, so it has no dynamics to evaluate", r.name));
+    }
+    let base = if numeric { eval_numeric(name, q, set, qd, None)? } else { eval(name, q, set, qd, None)? };
+    let q = numbers(q, "--q")?;
+    let qd = rates(qd, "--qd", &r)?;
+    let tau = rates(Some(tau), "--tau", &r)?;
+    let mut values = set.map(assignments).transpose()?.unwrap_or_default();
+    let qdd: Vec<f64> = if numeric {
+        let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
+        crate::numeric::forward_dynamics(&num, &q, &qd, &tau).iter().copied().collect()
+    } else {
+        for i in 0..r.dof() {
+            values.insert(Name::joint(i + 1), q[i]);
+            values.insert(crate::dynamics::qd(i + 1), qd[i]);
+            values.insert(crate::dynamics::torque_input(i + 1), tau[i]);
+        }
+        let program = crate::dynamics::forward_dynamics_program(&r).map_err(|e| format!("{}: {e}", r.name))?;
+        program.eval(&|n| values.get(&n).copied()).map_err(no_value)?
+    };
+    let mut json: serde_json::Value = serde_json::from_str(&base).map_err(|e| e.to_string())?;
+    json["qdd"] = serde_json::json!(qdd);
+    Ok(format!("{json}\n"))
+}
+
 /// `kingen rotation NAME` (the matrix of a rotation convention, derived, and the formulas back with their
 /// singular cases) and `kingen rotation --list`.
 ///
@@ -791,8 +824,9 @@ fn quantities(what: Option<&str>, method: Method) -> Result<Vec<crate::dynamics:
     };
     let mut out = Vec::new();
     for w in list.split(',').map(str::trim).filter(|w| !w.is_empty()) {
-        let q = Quantity::parse(w)
-            .ok_or_else(|| format!("--what: expected mass, coriolis, gravity or torque, found `{w}`"))?;
+        let q = Quantity::parse(w).ok_or_else(|| {
+            format!("--what: expected mass, coriolis, gravity or torque (or forward alone), found `{w}`")
+        })?;
         if !out.contains(&q) {
             out.push(q);
         }
@@ -881,9 +915,117 @@ pub fn dynamics_symbolic_inertia(
     dynamics_with(name, method, format, what, stats, &DynamicsOptions { symbolic_inertia: true, full: false })
 }
 
+/// The most joints whose forward dynamics `kingen dynamics --what forward` prints in closed form (`adj(M) / det M`;
+/// beyond three the adjugate's entries are sums of products of five or more entries of `M`, read by nobody).
+pub const MAX_FORWARD_CLOSED_FORM: usize = 3;
+
+/// `kingen dynamics ROBOT --what forward`: `qdd = adj(M) (tau - C qd - G) / det M` in closed form (Lagrange, small
+/// arms), or the straight-line program (Newton–Euler and `L D L^T`).
+fn forward_of(r: &Robot, method: Method, format: Format, stats: bool) -> CliResult {
+    use crate::dynamics::{forward_dynamics_program, lagrange, present_by_rates, torque_input};
+    let n = r.dof();
+    if method == Method::NewtonEuler {
+        let p = forward_dynamics_program(r).map_err(|e| format!("{}: {e}", r.name))?;
+        return print_program(&p, format, stats);
+    }
+    if n > MAX_FORWARD_CLOSED_FORM {
+        return Err(format!(
+            "--what forward: the closed form is printed for arms of up to {MAX_FORWARD_CLOSED_FORM} joints ({} has {n}); \
+             `--method newton-euler` prints the program, `kingen eval --tau` evaluates it",
+            r.name
+        ));
+    }
+    let eom = lagrange(r).map_err(|e| format!("{}: {e}", r.name))?;
+    let rhs: Vec<TrigPoly> =
+        (0..n).map(|i| &(&TrigPoly::sym(torque_input(i + 1)) - &eom.coriolis[i]) - &eom.gravity[i]).collect();
+    let minor = |skip_row: usize, skip_col: usize| -> Vec<Vec<TrigPoly>> {
+        let keep = |k: usize, skip: usize| k != skip;
+        (0..n)
+            .filter(|i| keep(*i, skip_row))
+            .map(|i| (0..n).filter(|j| keep(*j, skip_col)).map(|j| eom.mass[i][j].clone()).collect())
+            .collect()
+    };
+    let det = crate::kinematics::determinant(&eom.mass);
+    let det_name = Name::raw("det_M");
+    let mut entries = vec![("det_M".to_string(), present(&det))];
+    for i in 0..n {
+        // (adj M)_ij = (-1)^(i+j) det(M without row j and column i)
+        let numerator = (0..n).fold(TrigPoly::zero(), |acc, j| {
+            let cofactor = crate::kinematics::determinant(&minor(j, i));
+            let signed = if (i + j) % 2 == 0 { cofactor } else { -cofactor };
+            &acc + &(&signed * &rhs[j])
+        });
+        entries.push((format!("qdd{}", i + 1), Expr::div(present_by_rates(&numerator), Expr::Sym(det_name))));
+    }
+    let program = stats.then(|| {
+        let mut inputs = r.joint_names();
+        inputs.extend((1..=n).map(crate::dynamics::qd));
+        inputs.extend((1..=n).map(torque_input));
+        Program::build(inputs, entries.clone())
+    });
+    print_named(&entries, format, &latex_entry, program.as_ref())
+}
+
+/// A straight-line program as `t{i} = ..` lines and its outputs (text), an `aligned` block (LaTeX).
+fn print_program(p: &Program, format: Format, stats: bool) -> CliResult {
+    use crate::emit::{Notation, Printer};
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            for (i, l) in p.lets.iter().enumerate() {
+                let _ = writeln!(out, "t{i} = {}", text(l));
+            }
+            for o in &p.outputs {
+                let _ = writeln!(out, "{} = {}", o.name, text(&o.expr));
+            }
+            if stats {
+                let _ = writeln!(out, "# ops: {}", ops_line(p));
+            }
+        }
+        Format::Latex => {
+            let var = |i: usize| format!("t_{{{i}}}");
+            let printer = Printer { notation: Notation::Latex, var_name: &var };
+            let rows: Vec<(String, String)> = p
+                .lets
+                .iter()
+                .enumerate()
+                .map(|(i, l)| (var(i), printer.print(l)))
+                .chain(p.outputs.iter().map(|o| (latex_entry(&o.name), printer.print(&o.expr))))
+                .collect();
+            out.push_str("\\begin{aligned}\n");
+            for (i, (n, e)) in rows.iter().enumerate() {
+                let end = if i + 1 < rows.len() { " \\\\" } else { "" };
+                let _ = writeln!(out, "  {n} &= {e}{end}");
+            }
+            out.push_str("\\end{aligned}\n");
+            if stats {
+                let _ = writeln!(out, "% ops: {}", ops_line(p));
+            }
+        }
+        Format::Json => {
+            let mut outputs = serde_json::Map::new();
+            for o in &p.outputs {
+                outputs.insert(o.name.clone(), serde_json::Value::String(text(&o.expr)));
+            }
+            let mut map = serde_json::Map::new();
+            map.insert("inputs".into(), p.inputs.iter().map(|n| n.to_string()).collect());
+            map.insert("lets".into(), p.lets.iter().map(text).collect());
+            map.insert("outputs".into(), serde_json::Value::Object(outputs));
+            if stats {
+                map.insert("ops".into(), ops_json(p));
+            }
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
+        }
+        Format::Rust => return Err("--format rust: see `kingen rust`".into()),
+    }
+    Ok(out)
+}
+
 fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, stats: bool, full: bool) -> CliResult {
     use crate::dynamics::{lagrange, newton_euler, present_by_rates};
-    use crate::emit::{Notation, Printer};
+    if what.map(str::trim) == Some("forward") {
+        return forward_of(&r, method, format, stats);
+    }
     let what = quantities(what, method)?;
     if format == Format::Rust {
         return Err(
@@ -891,7 +1033,6 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
                 .into(),
         );
     }
-    let mut out = String::new();
     match method {
         Method::Lagrange => {
             let eom = lagrange(&r).map_err(|e| format!("{}: {e}", r.name))?;
@@ -914,62 +1055,13 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
                 });
                 Program::build(inputs, forms.collect())
             });
-            out = print_shown(&entries, format, &latex_entry, program.as_ref())?;
+            print_shown(&entries, format, &latex_entry, program.as_ref())
         }
         Method::NewtonEuler => {
             let ne = newton_euler(&r, &what).map_err(|e| format!("{}: {e}", r.name))?;
-            let p = ne.program();
-            match format {
-                Format::Text => {
-                    for (i, l) in p.lets.iter().enumerate() {
-                        let _ = writeln!(out, "t{i} = {}", text(l));
-                    }
-                    for o in &p.outputs {
-                        let _ = writeln!(out, "{} = {}", o.name, text(&o.expr));
-                    }
-                    if stats {
-                        let _ = writeln!(out, "# ops: {}", ops_line(&p));
-                    }
-                }
-                Format::Latex => {
-                    let var = |i: usize| format!("t_{{{i}}}");
-                    let printer = Printer { notation: Notation::Latex, var_name: &var };
-                    let rows: Vec<(String, String)> = p
-                        .lets
-                        .iter()
-                        .enumerate()
-                        .map(|(i, l)| (var(i), printer.print(l)))
-                        .chain(p.outputs.iter().map(|o| (latex_entry(&o.name), printer.print(&o.expr))))
-                        .collect();
-                    out.push_str("\\begin{aligned}\n");
-                    for (i, (n, e)) in rows.iter().enumerate() {
-                        let end = if i + 1 < rows.len() { " \\\\" } else { "" };
-                        let _ = writeln!(out, "  {n} &= {e}{end}");
-                    }
-                    out.push_str("\\end{aligned}\n");
-                    if stats {
-                        let _ = writeln!(out, "% ops: {}", ops_line(&p));
-                    }
-                }
-                Format::Json => {
-                    let mut outputs = serde_json::Map::new();
-                    for o in &p.outputs {
-                        outputs.insert(o.name.clone(), serde_json::Value::String(text(&o.expr)));
-                    }
-                    let mut map = serde_json::Map::new();
-                    map.insert("inputs".into(), p.inputs.iter().map(|n| n.to_string()).collect());
-                    map.insert("lets".into(), p.lets.iter().map(text).collect());
-                    map.insert("outputs".into(), serde_json::Value::Object(outputs));
-                    if stats {
-                        map.insert("ops".into(), ops_json(&p));
-                    }
-                    let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
-                }
-                Format::Rust => unreachable!("rejected above"),
-            }
+            print_program(&ne.program(), format, stats)
         }
     }
-    Ok(out)
 }
 
 fn ops_json(p: &Program) -> serde_json::Value {

@@ -62,6 +62,9 @@ enum Command {
         /// Joint accelerations, comma-separated (default zero; robots with inertial data).
         #[arg(long, allow_hyphen_values = true)]
         qdd: Option<String>,
+        /// Joint torques, comma-separated: adds the accelerations `qdd` they give (forward dynamics).
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "qdd")]
+        tau: Option<String>,
     },
     /// The geometric Jacobian J11 .. J6n (rows vx vy vz wx wy wz), or the inverse of its square part.
     Jacobian {
@@ -287,10 +290,13 @@ fn run(command: Command) -> Result<(String, u8), String> {
     let result = match command {
         Command::Robots => cli::robots(),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
-        Command::Eval { robot, q, set, numeric: false, qd, qdd } => {
+        Command::Eval { robot, q, set, numeric, qd, tau: Some(tau), .. } => {
+            cli::eval_forward(&robot, &q, set.as_deref(), qd.as_deref(), &tau, numeric)
+        }
+        Command::Eval { robot, q, set, numeric: false, qd, qdd, tau: None } => {
             cli::eval(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref())
         }
-        Command::Eval { robot, q, set, numeric: true, qd, qdd } => {
+        Command::Eval { robot, q, set, numeric: true, qd, qdd, tau: None } => {
             cli::eval_numeric(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref())
         }
         Command::Dynamics { robot, method, format, what, stats, symbolic_inertia, full } => {

@@ -5,10 +5,14 @@
 //! - [`newton_euler`]: the recursive Newton–Euler algorithm as one straight-line program with shared
 //!   temporaries, the fast path for `tau` (and, by specialising rates and gravity, for `M`, `C qd` and `G`).
 //!
+//! [`forward_dynamics_program`] solves them for `qdd` as one straight-line program (Newton–Euler, then an
+//! unrolled `L D L^T` of `M`).
+//!
 //! Joint rates are the symbols `qd1 .. qdn`, accelerations `qdd1 .. qddn`. Both derivations read the arm from
 //! its forward kinematics (frames and joint axes), never from the DH convention.
 
 mod display;
+mod forward;
 mod lagrange;
 mod model;
 mod newton_euler;
@@ -16,6 +20,7 @@ mod recorder;
 mod vec3;
 
 pub use display::present_by_rates;
+pub use forward::{forward_dynamics_program, torque_input};
 pub use lagrange::{lagrange, Lagrange};
 pub use newton_euler::{newton_euler, NewtonEuler};
 

@@ -107,6 +107,32 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     Ok(NewtonEuler { recorder: rec, outputs, inputs })
 }
 
+/// What forward dynamics needs, by Newton–Euler: the lower triangle of `M` (outputs `M{i}{j}`, `i >= j`, as
+/// [`entry_name`] names them) and the bias `C qd + G` in one pass with `qdd = 0` (outputs `b1 .. bn`); inputs `q`
+/// and `qd`.
+///
+/// # Errors
+/// As [`newton_euler`].
+pub(crate) fn mass_and_bias(robot: &Robot) -> Result<NewtonEuler, DeriveError> {
+    let model = model(robot)?;
+    let n = robot.dof();
+    let mut rec = Recorder::default();
+    let mut outputs = Vec::new();
+    let zeros = vec![TrigPoly::zero(); n];
+    for j in 0..n {
+        let mut unit = zeros.clone();
+        unit[j] = TrigPoly::one();
+        let column = torques(&model, &mut rec, &zeros, &unit, &vec3::zero());
+        outputs.extend((j..n).map(|i| (entry_name(Quantity::Mass, i, Some(j), n), column[i].clone())));
+    }
+    let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();
+    let bias = torques(&model, &mut rec, &rates, &zeros, &model.gravity);
+    outputs.extend(bias.into_iter().enumerate().map(|(i, p)| (format!("b{}", i + 1), p)));
+    let mut inputs: Vec<Name> = robot.joint_names();
+    inputs.extend((1..=n).map(qd));
+    Ok(NewtonEuler { recorder: rec, outputs, inputs })
+}
+
 /// What the outward pass leaves for the inward one, per body.
 struct Outward {
     /// Net force on the body.

@@ -190,6 +190,69 @@ pub fn mass_matrix(robot: &NumRobot, q: &[f64]) -> DMatrix<f64> {
     DMatrix::from_fn(n, n, |i, j| subspaces[i].dot(&(composite[i.max(j)] * subspaces[j])))
 }
 
+/// `v x` on motion vectors, for the spatial motion `v = [omega; v_O]`.
+fn motion_cross(v: &Vector6<f64>) -> Matrix6<f64> {
+    let w = Vector3::new(v[0], v[1], v[2]).cross_matrix();
+    let v0 = Vector3::new(v[3], v[4], v[5]).cross_matrix();
+    let mut out = Matrix6::zeros();
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&w);
+    out.fixed_view_mut::<3, 3>(3, 0).copy_from(&v0);
+    out.fixed_view_mut::<3, 3>(3, 3).copy_from(&w);
+    out
+}
+
+/// Forward dynamics `qdd = M(q)^-1 (tau - C(q, qd) qd - G(q))` by Featherstone's articulated-body algorithm,
+/// in world coordinates (every spatial quantity about the world origin, as in [`mass_matrix`], so no transform
+/// between links is needed): an O(n) reference that shares nothing with the mass matrix or a linear solve.
+///
+/// # Panics
+/// If `q`, `qd` or `tau` does not have one value per joint.
+#[must_use]
+pub fn forward_dynamics(robot: &NumRobot, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
+    let n = robot.dof();
+    assert!(qd.len() == n && tau.len() == n, "one joint velocity and torque per joint");
+    let links = link_geometry(robot, q);
+    let s: Vec<Vector6<f64>> = links.iter().map(motion_subspace).collect();
+    // outward: velocities, velocity-product accelerations c_i = v_i x (S_i qd_i), bias forces v x* I v
+    let mut v = Vector6::zeros();
+    let mut c = Vec::with_capacity(n);
+    let mut inertia: Vec<Matrix6<f64>> = Vec::with_capacity(n);
+    let mut bias: Vec<Vector6<f64>> = Vec::with_capacity(n);
+    for (i, link) in links.iter().enumerate() {
+        let joint = s[i] * qd[i];
+        v += joint;
+        c.push(motion_cross(&v) * joint);
+        let body = spatial_inertia(link);
+        bias.push(-motion_cross(&v).transpose() * (body * v));
+        inertia.push(body);
+    }
+    // inward: articulated inertias and bias forces
+    let (mut u_vec, mut d, mut u) = (Vec::with_capacity(n), vec![0.0; n], vec![0.0; n]);
+    for i in (0..n).rev() {
+        let ui = inertia[i] * s[i];
+        d[i] = s[i].dot(&ui);
+        u[i] = tau[i] - s[i].dot(&bias[i]);
+        if i > 0 {
+            let articulated = inertia[i] - ui * ui.transpose() / d[i];
+            let passed = bias[i] + articulated * c[i] + ui * (u[i] / d[i]);
+            inertia[i - 1] += articulated;
+            bias[i - 1] += passed;
+        }
+        u_vec.push(ui);
+    }
+    u_vec.reverse();
+    // outward: accelerations, the base accelerating at -g so that gravity acts on every link
+    let g = robot.gravity;
+    let mut a = Vector6::new(0.0, 0.0, 0.0, -g.x, -g.y, -g.z);
+    let mut qdd = DVector::zeros(n);
+    for i in 0..n {
+        let a_before = a + c[i];
+        qdd[i] = (u[i] - u_vec[i].dot(&a_before)) / d[i];
+        a = a_before + s[i] * qdd[i];
+    }
+    qdd
+}
+
 #[cfg(test)]
 mod tests {
     use approx::assert_relative_eq;
@@ -240,6 +303,25 @@ mod tests {
                 let qdd = [0.9, -0.6];
                 let expected_tau = &expected_m * DVector::from_row_slice(&qdd) + expected_c + expected_g;
                 assert_relative_eq!(rnea(&robot, &q, &qd, &qdd), expected_tau, epsilon = 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn articulated_bodies_invert_newton_euler() {
+        let mut rng = ChaCha8Rng::seed_from_u64(22);
+        let mut arms = random_arms(23);
+        arms.extend(random_arms(24).iter().map(as_chain));
+        for robot in arms {
+            for _ in 0..5 {
+                let (q, qd, qdd) = (random_q(&mut rng, 6), random_q(&mut rng, 6), random_q(&mut rng, 6));
+                let tau = rnea(&robot, &q, &qd, &qdd);
+                let back = forward_dynamics(&robot, &q, &qd, tau.as_slice());
+                assert_relative_eq!(back, DVector::from_row_slice(&qdd), epsilon = 1e-9, max_relative = 1e-9);
+                // and against the mass matrix: M qdd = tau - (C qd + G)
+                let rest = &tau - rnea(&robot, &q, &qd, &[0.0; 6]);
+                let solved = mass_matrix(&robot, &q).cholesky().expect("M is positive definite").solve(&rest);
+                assert_relative_eq!(back, solved, epsilon = 1e-9, max_relative = 1e-9);
             }
         }
     }

@@ -17,7 +17,7 @@ mod rotation;
 mod test_arms;
 
 pub use chain::{fk, fk_all, joint_axes, link_transform, JointAxis};
-pub use dynamics::{coriolis_torques, gravity_torques, mass_matrix, rnea};
+pub use dynamics::{coriolis_torques, forward_dynamics, gravity_torques, mass_matrix, rnea};
 pub use ik::{dls_ik, DlsOptions, DlsResult};
 pub use jacobian::{jacobian, manipulability_det, JacobianFrame};
 pub use model::{NumElementary, NumJoint, NumRobot};

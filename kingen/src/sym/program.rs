@@ -162,7 +162,7 @@ impl Program {
     }
 
     /// Removes bindings nothing uses (after inlining, a binding may be left unused) and renumbers.
-    fn drop_unused(&mut self) {
+    pub(crate) fn drop_unused(&mut self) {
         let n = self.lets.len();
         let mut live = vec![false; n];
         let mut stack: Vec<usize> = Vec::new();
