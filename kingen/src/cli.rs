@@ -825,7 +825,7 @@ fn quantities(what: Option<&str>, method: Method) -> Result<Vec<crate::dynamics:
     let mut out = Vec::new();
     for w in list.split(',').map(str::trim).filter(|w| !w.is_empty()) {
         let q = Quantity::parse(w).ok_or_else(|| {
-            format!("--what: expected mass, coriolis, gravity or torque (or forward alone), found `{w}`")
+            format!("--what: expected mass, coriolis, gravity or torque (or forward or derivatives alone), found `{w}`")
         })?;
         if !out.contains(&q) {
             out.push(q);
@@ -1025,6 +1025,11 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
     use crate::dynamics::{lagrange, newton_euler, present_by_rates};
     if what.map(str::trim) == Some("forward") {
         return forward_of(&r, method, format, stats);
+    }
+    if what.map(str::trim) == Some("derivatives") {
+        // only as a program: the closed forms of the derivatives are the Lagrange forms' derivatives, and larger
+        let p = crate::dynamics::inverse_dynamics_derivatives_program(&r).map_err(|e| format!("{}: {e}", r.name))?;
+        return print_program(&p, format, stats);
     }
     let what = quantities(what, method)?;
     if format == Format::Rust {

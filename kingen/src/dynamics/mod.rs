@@ -6,11 +6,13 @@
 //!   temporaries, the fast path for `tau` (and, by specialising rates and gravity, for `M`, `C qd` and `G`).
 //!
 //! [`forward_dynamics_program`] solves them for `qdd` as one straight-line program (Newton–Euler, then an
-//! unrolled `L D L^T` of `M`).
+//! unrolled `L D L^T` of `M`); [`inverse_dynamics_derivatives_program`] and
+//! [`forward_dynamics_derivatives_program`] differentiate both programs by forward mode.
 //!
 //! Joint rates are the symbols `qd1 .. qdn`, accelerations `qdd1 .. qddn`. Both derivations read the arm from
 //! its forward kinematics (frames and joint axes), never from the DH convention.
 
+mod derivatives;
 mod display;
 mod forward;
 mod lagrange;
@@ -19,6 +21,7 @@ mod newton_euler;
 mod recorder;
 mod vec3;
 
+pub use derivatives::{forward_dynamics_derivatives_program, inverse_dynamics_derivatives_program};
 pub use display::present_by_rates;
 pub use forward::{forward_dynamics_program, torque_input};
 pub use lagrange::{lagrange, Lagrange};

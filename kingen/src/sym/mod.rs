@@ -8,6 +8,7 @@
 //! - presentation: [`present`] (angle-sum compaction and factoring), [`Program`] (common subexpressions), [`OpCount`].
 
 pub mod budget;
+mod derivative;
 mod divide;
 mod expr;
 mod matrix;
