@@ -12,6 +12,7 @@
 //! Joint rates are the symbols `qd1 .. qdn`, accelerations `qdd1 .. qddn`. Both derivations read the arm from
 //! its forward kinematics (frames and joint axes), never from the DH convention.
 
+mod composite;
 mod derivatives;
 mod display;
 mod forward;

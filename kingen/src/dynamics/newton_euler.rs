@@ -6,6 +6,7 @@
 //! origin in the modified convention, the previous origin in the standard one). Only the relative pose of each
 //! frame and the joint axes of the forward kinematics are used, so the convention is never consulted.
 
+use super::composite;
 use super::model::{model, Model};
 use super::recorder::Recorder;
 use super::vec3::{self, V3};
@@ -50,7 +51,8 @@ impl NewtonEuler {
 }
 
 /// Derives `what` by recursive Newton–Euler: `tau` directly; `G` with `qd = qdd = 0`; `C qd` with `qdd = 0` and
-/// no gravity; column `j` of `M` with `qdd = e_j`, `qd = 0` and no gravity.
+/// no gravity; and `M` by the composite-rigid-body algorithm over the same bodies ([`composite`]), which costs
+/// less than one Newton–Euler pass per unit acceleration.
 ///
 /// # Errors
 /// When a kinematic or inertial parameter is not a polynomial.
@@ -66,17 +68,11 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     for quantity in what {
         match quantity {
             Quantity::Mass => {
-                let mut columns = Vec::with_capacity(n);
-                for j in 0..n {
-                    let mut unit = zeros.clone();
-                    unit[j] = TrigPoly::one();
-                    columns.push(torques(&model, &mut rec, &zeros, &unit, &no_gravity));
-                }
+                let lower = composite::mass_matrix(&model, &mut rec);
                 for i in 0..n {
                     for j in 0..n {
                         // the lower triangle, mirrored: M is symmetric
-                        let (r, c) = if i >= j { (i, j) } else { (j, i) };
-                        outputs.push((entry_name(*quantity, i, Some(j), n), columns[c][r].clone()));
+                        outputs.push((entry_name(*quantity, i, Some(j), n), lower[i.max(j)][i.min(j)].clone()));
                     }
                 }
             }
@@ -119,11 +115,9 @@ pub(crate) fn mass_and_bias(robot: &Robot) -> Result<NewtonEuler, DeriveError> {
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
     let zeros = vec![TrigPoly::zero(); n];
+    let lower = composite::mass_matrix(&model, &mut rec);
     for j in 0..n {
-        let mut unit = zeros.clone();
-        unit[j] = TrigPoly::one();
-        let column = torques(&model, &mut rec, &zeros, &unit, &vec3::zero());
-        outputs.extend((j..n).map(|i| (entry_name(Quantity::Mass, i, Some(j), n), column[i].clone())));
+        outputs.extend((j..n).map(|i| (entry_name(Quantity::Mass, i, Some(j), n), lower[i][j].clone())));
     }
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();
     let bias = torques(&model, &mut rec, &rates, &zeros, &model.gravity);

@@ -1,0 +1,117 @@
+//! The mass matrix by the composite-rigid-body algorithm (Walker and Orin; Featherstone's CRBA), as a
+//! straight-line program of [`Recorder`] temporaries.
+//!
+//! From the tip inwards, the bodies `i..n` are lumped into one rigid body held in frame `i` about the point `B_i`
+//! on joint `i`'s axis: its mass `m`, first moment `h = m (c - B_i)` and rotational inertia `J` about `B_i`. Moving
+//! that composite with a unit rate of joint `i` needs the momentum `F_i = (J a_i, a_i x h)` (revolute) or
+//! `(h x a_i, m a_i)` (prismatic), whose component along `a_i` is `M_ii`; carried inwards frame by frame, its
+//! components along the earlier axes are `M_ij`. Only the upper triangle is computed; Newton–Euler's `n`
+//! passes with a unit acceleration each compute every entry twice over.
+
+use super::model::{Body, Model};
+use super::recorder::Recorder;
+use super::vec3::{self, M3, V3};
+use crate::robot::JointKind;
+use crate::sym::TrigPoly;
+
+/// A composite body in the frame of its first joint, about that joint's reference point.
+struct Composite {
+    mass: TrigPoly,
+    /// First moment of mass about the reference point.
+    moment: V3,
+    /// Rotational inertia about the reference point.
+    inertia: M3,
+}
+
+/// `J + m (|d|^2 1 - d d^T) + 2 (d.h) 1 - d h^T - h d^T`: the inertia about a point shifted by `-d` (the old point
+/// at `d` from the new one), `h` the first moment about the old point.
+fn shifted_inertia(j: &M3, m: &TrigPoly, d: &V3, h: &V3) -> M3 {
+    let dd = vec3::dot(d, d);
+    let dh = vec3::dot(d, h);
+    std::array::from_fn(|r| {
+        std::array::from_fn(|c| {
+            let mut e = &j[r][c] - &(m * &(&d[r] * &d[c]));
+            e = &e - &(&d[r] * &h[c]);
+            e = &e - &(&h[r] * &d[c]);
+            if r == c {
+                e = &(&e + &(m * &dd)) + &dh.scale(&crate::sym::Q::from(2));
+            }
+            e
+        })
+    })
+}
+
+/// `R J R^T`.
+fn rotated(r: &M3, j: &M3) -> M3 {
+    let rj: M3 = std::array::from_fn(|i| {
+        std::array::from_fn(|k| vec3::dot(&r[i], &[j[0][k].clone(), j[1][k].clone(), j[2][k].clone()]))
+    });
+    std::array::from_fn(|i| std::array::from_fn(|k| vec3::dot(&rj[i], &r[k])))
+}
+
+/// Body `i` alone, about its reference point.
+fn single(body: &Body) -> Composite {
+    let c = vec3::sub(&body.com, &body.point);
+    let moment = vec3::times(&body.mass, &c);
+    let inertia = shifted_inertia(&body.inertia, &body.mass, &c, &vec3::zero());
+    Composite { mass: body.mass.clone(), moment, inertia }
+}
+
+/// The lower triangle of `M` (`out[i][j]`, `j <= i`), every entry a temporary of `rec` or an exact polynomial.
+pub(crate) fn mass_matrix(model: &Model, rec: &mut Recorder) -> Vec<Vec<TrigPoly>> {
+    let bodies = &model.bodies;
+    let n = bodies.len();
+    // span[i]: from B_(i-1) to B_i, in frame i-1
+    let span: Vec<V3> = (0..n)
+        .map(|i| {
+            let before = if i == 0 { vec3::zero() } else { bodies[i - 1].point.clone() };
+            vec3::sub(&vec3::add(&vec3::mul(&bodies[i].rot, &bodies[i].point), &bodies[i].pos), &before)
+        })
+        .collect();
+    let mut m = vec![vec![TrigPoly::zero(); n]; n];
+    let mut outer: Option<Composite> = None;
+    for i in (0..n).rev() {
+        // the composite of i..n in frame i: body i plus the composite of i+1..n carried in
+        let mut here = single(&bodies[i]);
+        if let Some(child) = outer.take() {
+            let r = &bodies[i + 1].rot;
+            let d = &span[i + 1];
+            let h = rec.bind3(vec3::mul(r, &child.moment));
+            let j = rotated(r, &child.inertia);
+            let j = shifted_inertia(&j, &child.mass, d, &h);
+            here.mass = &here.mass + &child.mass;
+            here.moment = vec3::add(&here.moment, &vec3::add(&h, &vec3::times(&child.mass, d)));
+            here.inertia = std::array::from_fn(|r| std::array::from_fn(|c| &here.inertia[r][c] + &j[r][c]));
+        }
+        let here = Composite {
+            mass: rec.bind(here.mass),
+            moment: rec.bind3(here.moment),
+            inertia: std::array::from_fn(|r| {
+                std::array::from_fn(|c| if c < r { TrigPoly::zero() } else { rec.bind(here.inertia[r][c].clone()) })
+            }),
+        };
+        // symmetric: the lower half is the upper one
+        let inertia: M3 = std::array::from_fn(|r| std::array::from_fn(|c| here.inertia[r.min(c)][r.max(c)].clone()));
+        let a = &bodies[i].axis;
+        let (mut torque, mut force) = match bodies[i].kind {
+            JointKind::Revolute => (vec3::mul(&inertia, a), vec3::cross(a, &here.moment)),
+            JointKind::Prismatic => (vec3::cross(&here.moment, a), vec3::times(&here.mass, a)),
+        };
+        let along = |k: usize, torque: &V3, force: &V3| match bodies[k].kind {
+            JointKind::Revolute => vec3::dot(&bodies[k].axis, torque),
+            JointKind::Prismatic => vec3::dot(&bodies[k].axis, force),
+        };
+        m[i][i] = along(i, &torque, &force);
+        for k in (0..i).rev() {
+            // carry the momentum from frame k+1 about B_(k+1) to frame k about B_k
+            torque = rec.bind3(torque);
+            force = rec.bind3(force);
+            let rf = rec.bind3(vec3::mul(&bodies[k + 1].rot, &force));
+            torque = vec3::add(&vec3::mul(&bodies[k + 1].rot, &torque), &vec3::cross(&span[k + 1], &rf));
+            force = rf;
+            m[i][k] = along(k, &torque, &force);
+        }
+        outer = Some(Composite { inertia, ..here });
+    }
+    m
+}
