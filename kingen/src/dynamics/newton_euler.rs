@@ -116,8 +116,9 @@ pub(crate) fn mass_and_bias(robot: &Robot) -> Result<NewtonEuler, DeriveError> {
     let mut outputs = Vec::new();
     let zeros = vec![TrigPoly::zero(); n];
     let lower = composite::mass_matrix(&model, &mut rec);
-    for j in 0..n {
-        outputs.extend((j..n).map(|i| (entry_name(Quantity::Mass, i, Some(j), n), lower[i][j].clone())));
+    for (i, row) in lower.iter().enumerate() {
+        outputs
+            .extend(row[..=i].iter().enumerate().map(|(j, m)| (entry_name(Quantity::Mass, i, Some(j), n), m.clone())));
     }
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();
     let bias = torques(&model, &mut rec, &rates, &zeros, &model.gravity);
