@@ -5,5 +5,12 @@ mod groups;
 mod inputs;
 
 criterion_group!(benches, groups::fk, groups::fk_all, groups::jacobian);
-criterion_group!(dynamics, dynamics_ik::mass_matrix, dynamics_ik::inverse_dynamics, dynamics_ik::ik);
+criterion_group!(
+    dynamics,
+    dynamics_ik::mass_matrix,
+    dynamics_ik::inverse_dynamics,
+    dynamics_ik::forward_dynamics,
+    dynamics_ik::inverse_dynamics_derivatives,
+    dynamics_ik::ik
+);
 criterion_main!(benches, dynamics);

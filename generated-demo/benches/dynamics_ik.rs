@@ -50,6 +50,69 @@ pub fn inverse_dynamics(c: &mut Criterion) {
     g.finish();
 }
 
+/// `forward_dynamics`: generated (composite-rigid-body `M`, Newton–Euler bias, unrolled `L D L^T`) vs the numeric
+/// articulated-body algorithm.
+pub fn forward_dynamics(c: &mut Criterion) {
+    let mut g = c.benchmark_group("forward_dynamics");
+    let robot = numeric("puma560-dyn");
+    let (qs, qds) = (configurations::<6>(&robot, 26), configurations::<6>(&robot, 27));
+    let taus: Vec<[f64; 6]> = configurations::<6>(&robot, 28).iter().map(|t| t.map(|x| 10.0 * x)).collect();
+    let mut i = 0usize;
+    g.bench_function(BenchmarkId::new("generated", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            puma560_dyn::forward_dynamics(black_box(&qs[i]), black_box(&qds[i]), black_box(&taus[i]))
+        })
+    });
+    g.bench_function(BenchmarkId::new("numeric-aba", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            num::forward_dynamics(&robot, black_box(&qs[i]), black_box(&qds[i]), black_box(&taus[i]))
+        })
+    });
+    g.finish();
+}
+
+/// `inverse_dynamics_derivatives`: generated (forward mode over Newton–Euler) vs central differences of the
+/// numeric RNEA (24 evaluations: the numeric path has no derivatives of its own).
+pub fn inverse_dynamics_derivatives(c: &mut Criterion) {
+    let mut g = c.benchmark_group("inverse_dynamics_derivatives");
+    let robot = numeric("puma560-dyn");
+    let (qs, qds, qdds) =
+        (configurations::<6>(&robot, 29), configurations::<6>(&robot, 30), configurations::<6>(&robot, 31));
+    let mut i = 0usize;
+    g.bench_function(BenchmarkId::new("generated", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            puma560_dyn::inverse_dynamics_derivatives(black_box(&qs[i]), black_box(&qds[i]), black_box(&qdds[i]))
+        })
+    });
+    g.bench_function(BenchmarkId::new("numeric-central-differences", "puma560"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            let (q, qd, qdd) = (black_box(&qs[i]), black_box(&qds[i]), black_box(&qdds[i]));
+            let h = 1e-6;
+            let mut out = [[[0.0; 6]; 6]; 2];
+            for (half, slot) in out.iter_mut().enumerate() {
+                for j in 0..6 {
+                    let (mut qp, mut qm, mut vp, mut vm) = (*q, *q, *qd, *qd);
+                    if half == 0 {
+                        (qp[j], qm[j]) = (q[j] + h, q[j] - h);
+                    } else {
+                        (vp[j], vm[j]) = (qd[j] + h, qd[j] - h);
+                    }
+                    let (tp, tm) = (num::rnea(&robot, &qp, &vp, qdd), num::rnea(&robot, &qm, &vm, qdd));
+                    for (row, (a, b)) in slot.iter_mut().zip(tp.iter().zip(tm.iter())) {
+                        row[j] = (a - b) / (2.0 * h);
+                    }
+                }
+            }
+            out
+        })
+    });
+    g.finish();
+}
+
 /// `ik`: the generated closed form (all 8 branches) vs damped least squares from a seed 0.1 rad off the answer
 /// (one branch).
 pub fn ik(c: &mut Criterion) {

@@ -23,7 +23,10 @@ kingen_macros::robot! {
     /// kinematics.
     pub mod puma560_dyn {
         file: "../kingen/robots/puma560-dyn.toml",
-        functions: [fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik],
+        functions: [
+            fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, forward_dynamics,
+            inverse_dynamics_derivatives, ik,
+        ],
     }
 }
 

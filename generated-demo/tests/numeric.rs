@@ -281,6 +281,44 @@ fn puma560_dyn_kinematics_and_dynamics() {
     }
 }
 
+#[test]
+fn puma560_dyn_forward_dynamics_and_derivatives() {
+    let num = reference("puma560-dyn", &[]);
+    let mut rng = ChaCha8Rng::seed_from_u64(14);
+    let rate = |rng: &mut ChaCha8Rng, k: f64| -> [f64; 6] { std::array::from_fn(|_| rng.gen_range(-k..k)) };
+    for _ in 0..SAMPLES {
+        let q: [f64; 6] = random_q(&mut rng, &num);
+        let (qd, qdd, tau) = (rate(&mut rng, 2.0), rate(&mut rng, 2.0), rate(&mut rng, 20.0));
+        // forward dynamics against the articulated-body algorithm, and Newton–Euler of it gives tau back
+        let a = puma560_dyn::forward_dynamics(&q, &qd, &tau);
+        let ar = numeric::forward_dynamics(&num, &q, &qd, &tau);
+        let back = numeric::rnea(&num, &q, &qd, &a);
+        for i in 0..6 {
+            close(&format!("qdd[{i}]"), a[i], ar[i], 1e-9 * (1.0 + ar.amax()), &q);
+            close(&format!("tau[{i}]"), back[i], tau[i], 1e-9 * 20.0, &q);
+        }
+        // derivatives against central differences of the numeric RNEA
+        let d = puma560_dyn::inverse_dynamics_derivatives(&q, &qd, &qdd);
+        let h = 1e-6;
+        for half in 0..2 {
+            for j in 0..6 {
+                let (mut qp, mut qm, mut vp, mut vm) = (q, q, qd, qd);
+                if half == 0 {
+                    (qp[j], qm[j]) = (q[j] + h, q[j] - h);
+                } else {
+                    (vp[j], vm[j]) = (qd[j] + h, qd[j] - h);
+                }
+                let (tp, tm) = (numeric::rnea(&num, &qp, &vp, &qdd), numeric::rnea(&num, &qm, &vm, &qdd));
+                for i in 0..6 {
+                    let fd = (tp[i] - tm[i]) / (2.0 * h);
+                    let what = format!("dtau{}/d{}{}", i + 1, ["q", "qd"][half], j + 1);
+                    close(&what, d[half][i][j], fd, 1e-6 * (1.0 + fd.abs()), &q);
+                }
+            }
+        }
+    }
+}
+
 /// The angle `a - b` wrapped to `(-pi, pi]`.
 fn angle_diff(a: f64, b: f64) -> f64 {
     let tau = std::f64::consts::TAU;

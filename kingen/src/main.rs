@@ -275,8 +275,15 @@ fn main() -> ExitCode {
     }
     match result {
         Ok((out, code)) => {
-            print!("{out}");
-            ExitCode::from(code)
+            // a reader that stops early (`kingen fk puma560 | head -1`) is not an error of ours
+            use std::io::Write;
+            match std::io::stdout().lock().write_all(out.as_bytes()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("kingen: error: writing the output: {e}");
+                    ExitCode::from(2)
+                }
+                _ => ExitCode::from(code),
+            }
         }
         Err(e) => {
             eprintln!("kingen: error: {e}");

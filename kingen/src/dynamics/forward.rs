@@ -22,7 +22,8 @@ pub fn torque_input(i: usize) -> Name {
 /// `qdd1..qddn`.
 ///
 /// # Errors
-/// When a kinematic or inertial parameter is not a polynomial.
+/// When a kinematic or inertial parameter is not a polynomial, or `M` is singular for every `q` (a pivot is
+/// exactly zero: a joint that moves no inertia).
 ///
 /// # Example
 /// ```
@@ -62,6 +63,14 @@ pub fn forward_dynamics_program(robot: &Robot) -> Result<Program, DeriveError> {
         let mut terms = vec![mass[j][j].clone()];
         terms.extend((0..j).map(|k| Expr::neg(product(&l[j][k], &w[j][k]))));
         let d = bind(&mut lets, Expr::add(terms));
+        if d.is_zero() {
+            return Err(DeriveError(format!(
+                "{}: joint {} moves no inertia once the joints before it are held, so M is singular and there is \
+                 no forward dynamics",
+                robot.name,
+                j + 1
+            )));
+        }
         inv_d.push(bind(&mut lets, Expr::div(Expr::int(1), d)));
         for i in j + 1..n {
             let mut terms = vec![mass[i][j].clone()];

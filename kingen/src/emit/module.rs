@@ -169,6 +169,18 @@ pub const FUNCTIONS: &[FunctionInfo] = &[
         applies: inertial,
     },
     FunctionInfo {
+        name: "forward_dynamics",
+        summary: "the joint accelerations qdd(q, qd, tau)",
+        derive: Ok(forward_dynamics_kernel),
+        applies: invertible_mass,
+    },
+    FunctionInfo {
+        name: "inverse_dynamics_derivatives",
+        summary: "d tau / d q and d tau / d qd, a 2 x n x n array",
+        derive: Ok(inverse_dynamics_derivatives_kernel),
+        applies: inertial,
+    },
+    FunctionInfo {
         name: "ik",
         summary: "closed-form inverse kinematics, every branch",
         derive: Ok(ik_kernel),
@@ -186,6 +198,24 @@ fn inertial(robot: &Robot) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!("{} has no inertial data (mass, com, inertia), so it has no dynamics", robot.name))
+    }
+}
+
+/// Inertial data, and every joint moving some: else `M` is singular and there is no forward dynamics.
+fn invertible_mass(robot: &Robot) -> Result<(), String> {
+    inertial(robot)?;
+    let carries = |i: usize| {
+        robot.inertial(i).is_some_and(|d| {
+            std::iter::once(&d.mass).chain(&d.com).chain(&d.inertia).any(|e| !matches!(e, Expr::Num(q) if q.is_zero()))
+        })
+    };
+    match (0..robot.dof()).find(|&i| !(i..robot.dof()).any(carries)) {
+        Some(i) => Err(format!(
+            "{}: joint {} moves no mass or inertia, so M is singular and there is no forward dynamics",
+            robot.name,
+            i + 1
+        )),
+        None => Ok(()),
     }
 }
 
@@ -441,6 +471,66 @@ fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
                    Newton–Euler algorithm unrolled into straight-line code."
         .to_string();
     dynamics_kernel(d, Quantity::Torque, "inverse_dynamics", summary, 3)
+}
+
+/// The arguments `q`, `qd` and the torques `tau` of the forward dynamics.
+fn forward_args(dof: usize) -> Vec<KernelArg> {
+    let mut args = rate_args(dof, 2);
+    args.push(KernelArg::joints("tau", "tau", dof));
+    args
+}
+
+fn forward_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let robot = d.robot;
+    inertial(robot).map_err(DeriveError)?;
+    let n = robot.dof();
+    let mut program = crate::dynamics::forward_dynamics_program(robot)?;
+    let args = forward_args(n);
+    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let summary = "Forward dynamics: the joint accelerations `qdd = M(q)^-1 (tau - C(q, qd) qd - G(q))`, by the \
+                   composite-rigid-body `M`, the Newton–Euler `C qd + G` and an unrolled `L D L^T` solve (no square \
+                   root; every pivot is an effective inertia, positive for a physical arm)."
+        .to_string();
+    Ok(Kernel {
+        name: "forward_dynamics".into(),
+        summary,
+        args,
+        shape: vec![n],
+        entries: Vec::new(),
+        program,
+        flags: 0,
+    })
+}
+
+fn inverse_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let robot = d.robot;
+    inertial(robot).map_err(DeriveError)?;
+    let n = robot.dof();
+    let mut program = crate::dynamics::inverse_dynamics_derivatives_program(robot)?;
+    // the program has tau, then for each tau_i its derivatives by q_1..q_n, qd_1..qd_n; the array is
+    // [d/dq, d/dqd][i][j]
+    let derivative = |i: usize, k: usize| program.outputs[n + i * 2 * n + k].clone();
+    let outputs: Vec<_> = (0..2)
+        .flat_map(|half| (0..n).flat_map(move |i| (0..n).map(move |j| (i, half * n + j))))
+        .map(|(i, k)| derivative(i, k))
+        .collect();
+    program.outputs = outputs;
+    program.drop_unused();
+    let args = rate_args(n, 3);
+    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let summary = "The derivatives of the inverse dynamics: `[0][i][j] = d tau_i / d q_j`, `[1][i][j] = d tau_i / \
+                   d qd_j` (`d tau / d qdd` is the mass matrix), by forward mode over the Newton–Euler program: exact, \
+                   for linearising a model-predictive controller."
+        .to_string();
+    Ok(Kernel {
+        name: "inverse_dynamics_derivatives".into(),
+        summary,
+        args,
+        shape: vec![2, n, n],
+        entries: Vec::new(),
+        program,
+        flags: 0,
+    })
 }
 
 /// Closed-form IK: the pose as a 4x4 matrix (its last row unused), every branch's joint values, then one validity

@@ -118,42 +118,25 @@ impl Program {
     /// ```
     #[must_use]
     pub fn with_derivatives(&self, wrt: &[Name], name: &dyn Fn(&str, Name) -> String) -> Program {
-        let mut lets: Vec<Expr> = Vec::with_capacity(self.lets.len() * (1 + wrt.len()));
-        // for each original binding: its new index, and its derivatives (None: identically zero)
-        let mut index: Vec<usize> = Vec::with_capacity(self.lets.len());
+        // the bindings stay where they are; their derivatives follow them all, in the same order, so that each
+        // refers only to bindings and to derivatives before it (and the `sin` beside every `cos` is found)
+        let mut lets: Vec<Expr> = self.lets.clone();
+        let found: HashMap<&Expr, usize> = self.lets.iter().enumerate().map(|(i, l)| (l, i)).collect();
+        let existing = |e: &Expr| found.get(e).map_or_else(|| e.clone(), |i| Expr::Var(*i));
+        // derivs[i][k]: d(binding i)/d(wrt[k]), None when identically zero
         let mut derivs: Vec<Vec<Option<Expr>>> = Vec::with_capacity(self.lets.len());
-        let mut found: HashMap<Expr, usize> = HashMap::new();
-        let bind = |lets: &mut Vec<Expr>, e: Expr| -> Expr {
-            if matches!(e, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
-                return e;
-            }
-            lets.push(e);
-            Expr::Var(lets.len() - 1)
-        };
         for l in &self.lets {
-            let renumbered = l.map_vars(&|j| Expr::Var(index[j]));
-            lets.push(renumbered.clone());
-            let at = lets.len() - 1;
-            found.entry(renumbered.clone()).or_insert(at);
-            index.push(at);
             let mut mine = Vec::with_capacity(wrt.len());
             for (k, x) in wrt.iter().enumerate() {
-                let existing = |e: &Expr| found.get(e).map_or_else(|| e.clone(), |i| Expr::Var(*i));
-                let d = derivative(&renumbered, *x, &|j| rebased(&derivs, &index, j, k), &existing);
+                let d = derivative(l, *x, &|j| derivs[j][k].clone(), &existing);
                 mine.push((!d.is_zero()).then(|| bind(&mut lets, d)));
             }
             derivs.push(mine);
         }
-        let existing = |e: &Expr| found.get(e).map_or_else(|| e.clone(), |i| Expr::Var(*i));
-        let mut outputs: Vec<Output> = self
-            .outputs
-            .iter()
-            .map(|o| Output { name: o.name.clone(), expr: o.expr.map_vars(&|j| Expr::Var(index[j])) })
-            .collect();
+        let mut outputs = self.outputs.clone();
         for o in &self.outputs {
-            let expr = o.expr.map_vars(&|j| Expr::Var(index[j]));
             for (k, x) in wrt.iter().enumerate() {
-                let d = derivative(&expr, *x, &|j| rebased(&derivs, &index, j, k), &existing);
+                let d = derivative(&o.expr, *x, &|j| derivs[j][k].clone(), &existing);
                 outputs.push(Output { name: name(&o.name, *x), expr: d });
             }
         }
@@ -163,8 +146,11 @@ impl Program {
     }
 }
 
-/// The derivative by variable `k` of the binding whose *new* index is `new`.
-fn rebased(derivs: &[Vec<Option<Expr>>], index: &[usize], new: usize, k: usize) -> Option<Expr> {
-    let old = index.binary_search(&new).ok()?;
-    derivs.get(old)?.get(k)?.clone()
+/// `e` itself when it is a leaf, else a new binding of it.
+fn bind(lets: &mut Vec<Expr>, e: Expr) -> Expr {
+    if matches!(e, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
+        return e;
+    }
+    lets.push(e);
+    Expr::Var(lets.len() - 1)
 }
