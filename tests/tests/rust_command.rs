@@ -74,3 +74,24 @@ fn errors_say_what_was_expected() {
     let e = err(RustArgs { set: Some("a9=1"), ..RustArgs::default() });
     assert!(e.contains("no parameter `a9`") && e.contains("a2, a3, d2, d4, d6"), "{e}");
 }
+
+/// A seven-joint arm with published inertias: the module stays readable (closed forms too long to read are
+/// summarised with their size and the command that prints them) and small, and no line runs on.
+#[test]
+fn the_panda_module_summarises_what_is_too_long_to_read() {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/data/panda_dyn.toml");
+    let out = cli::rust(file, &RustArgs::default()).unwrap();
+    assert!(out.len() < 300_000, "{} bytes", out.len());
+    let longest = out.lines().map(|l| l.chars().count()).max().unwrap_or(0);
+    assert!(longest <= 200, "a line of {longest} characters");
+    for f in ["pub fn fk(", "pub fn jacobian(", "pub fn mass_matrix(", "pub fn coriolis(", "pub fn inverse_dynamics("] {
+        assert!(out.contains(f), "`{f}` missing");
+    }
+    // tau1 is far too long; its size and the command that prints it are there instead
+    let docs: String = out.lines().filter_map(|l| l.strip_prefix("/// ")).collect::<Vec<_>>().join(" ");
+    assert!(!docs.contains("tau1 = "), "the expanded tau1 is in the docs");
+    assert!(docs.contains("`tau1`") && docs.contains("`kingen dynamics ROBOT --what torque` prints them"), "{docs}");
+    assert!(docs.contains("`kingen dynamics ROBOT --what mass` prints them"), "{docs}");
+    // short entries are still shown: M76 couples only the last two joints
+    assert!(docs.contains("M76 = "), "{docs}");
+}

@@ -42,6 +42,14 @@ impl NewtonEuler {
         self.outputs.iter().map(|(n, _)| n.clone()).zip(self.recorder.expand(&polys)).collect()
     }
 
+    /// The closed forms of the outputs whose expansion stays within `max_terms` terms at every step (`None` for
+    /// the others), at a cost bounded by the limit: for documentation, where a longer form would not be shown.
+    #[must_use]
+    pub fn expand_within(&self, max_terms: usize) -> Vec<(String, Option<TrigPoly>)> {
+        let polys: Vec<TrigPoly> = self.outputs.iter().map(|(_, p)| p.clone()).collect();
+        self.outputs.iter().map(|(n, _)| n.clone()).zip(self.recorder.expand_within(&polys, max_terms)).collect()
+    }
+
     /// The number of temporaries recorded (before unused ones are dropped).
     #[must_use]
     pub fn temporaries(&self) -> usize {

@@ -79,6 +79,34 @@ impl Recorder {
         outputs.iter().map(|p| substitute(p, &expanded)).collect()
     }
 
+    /// The closed forms of `outputs` that stay within `max_terms` terms: as [`Recorder::expand`], but a binding
+    /// whose expansion grows past `max_terms` (or whose substitution passes eight times that in an intermediate
+    /// product) is abandoned, and so is every output that uses it (`None`). The cost stays bounded by the limit,
+    /// whatever the size of the full expansion; an output that would cancel back to a small form through an
+    /// abandoned binding is reported as too large too.
+    pub(crate) fn expand_within(&self, outputs: &[TrigPoly], max_terms: usize) -> Vec<Option<TrigPoly>> {
+        let needed = self.needed(outputs);
+        let limit = crate::sym::budget::Budget {
+            max_terms: max_terms.saturating_mul(8),
+            max_work: (max_terms as u64).saturating_mul(max_terms as u64).saturating_mul(64),
+        };
+        let expanded_within = |p: &TrigPoly, expanded: &[Option<TrigPoly>]| -> Option<TrigPoly> {
+            let temps = temps_of(p);
+            if temps.iter().any(|k| expanded[*k].is_none()) {
+                return None;
+            }
+            let e = crate::sym::budget::within(limit, || substitute(p, expanded)).ok()?;
+            (e.poly().len() <= max_terms).then_some(e)
+        };
+        let mut expanded: Vec<Option<TrigPoly>> = vec![None; self.bindings.len()];
+        for k in 0..self.bindings.len() {
+            if needed[k] {
+                expanded[k] = expanded_within(&self.bindings[k], &expanded);
+            }
+        }
+        outputs.iter().map(|p| expanded_within(p, &expanded)).collect()
+    }
+
     /// Which bindings the outputs use, directly or through other bindings.
     fn needed(&self, outputs: &[TrigPoly]) -> Vec<bool> {
         let mut needed = vec![false; self.bindings.len()];

@@ -82,15 +82,66 @@ pub struct KernelArg {
     pub elements: Vec<Name>,
 }
 
-/// One closed form shown in the documentation and the LaTeX listing.
+/// The longest closed form a generated function's documentation (and the LaTeX listing) shows, in characters of
+/// its text; a longer one is summarised: its size and the command that prints it.
+pub const SHOWN_CHARS: usize = 400;
+
+/// The most terms an expansion made only for the documentation may reach (the dynamics' closed forms, whose
+/// code is the Newton–Euler program): past it the expansion stops and the entry is summarised, so that the cost
+/// follows what is shown. The expanded forms of the arms seen take 10 to 25 characters a term, so nothing this
+/// large would be short enough to show.
+pub const SHOWN_TERMS: usize = 120;
+
+/// One closed form of a function, for the documentation and the LaTeX listing.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {
     /// The name in text, such as `n_x` or `J23`.
     pub name: String,
     /// The name in LaTeX, such as `n_x` or `J_{23}`.
     pub latex: String,
-    /// The presented closed form.
-    pub expr: Expr,
+    /// The presented closed form, when its text has at most [`SHOWN_CHARS`] characters; `None` when it is too
+    /// long to be worth reading.
+    pub expr: Option<Expr>,
+    /// The arithmetic operations of the presented closed form (additions, multiplications, divisions), when it
+    /// was presented; `None` when its expansion passed [`SHOWN_TERMS`] terms and was abandoned.
+    pub ops: Option<usize>,
+}
+
+impl Entry {
+    /// The entry of a presented closed form: kept when it is short enough to show, else only its size.
+    #[must_use]
+    pub fn new(name: String, latex: String, expr: Expr) -> Entry {
+        let ops = crate::sym::OpCount::of(&expr).arithmetic();
+        let short = super::text(&decimal_display(&expr)).chars().count() <= SHOWN_CHARS;
+        Entry { name, latex, expr: short.then_some(expr), ops: Some(ops) }
+    }
+
+    /// The entry of a closed form whose expansion was abandoned past [`SHOWN_TERMS`] terms.
+    #[must_use]
+    pub fn abandoned(name: String, latex: String) -> Entry {
+        Entry { name, latex, expr: None, ops: None }
+    }
+
+    /// How large the closed form is, for a summary: `1,234 operations`, or `expansion stopped past 120 terms`.
+    #[must_use]
+    pub fn size_text(&self) -> String {
+        match self.ops {
+            Some(n) => format!("{} operations", thousands(n)),
+            None => format!("expansion stopped past {SHOWN_TERMS} terms"),
+        }
+    }
+}
+
+/// `1234567 -> 1,234,567`.
+fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let first = match digits.len() % 3 {
+        0 => 3.min(digits.len()),
+        r => r,
+    };
+    let (head, rest) = digits.split_at(first);
+    let groups = rest.as_bytes().chunks(3).map(|g| String::from_utf8_lossy(g).into_owned());
+    std::iter::once(head.to_string()).chain(groups).collect::<Vec<_>>().join(",")
 }
 
 /// A function ready for an emitter.
@@ -104,8 +155,11 @@ pub struct Kernel {
     pub args: Vec<KernelArg>,
     /// Dimensions of the returned array (`[4, 4]`, `[n, 4, 4]`, `[6, n]`).
     pub shape: Vec<usize>,
-    /// The closed forms that are not constant, for documentation.
+    /// The closed forms that are not constant, for documentation (those too long to read with their size only).
     pub entries: Vec<Entry>,
+    /// The command that prints the closed forms in full, such as `kingen dynamics ROBOT --what mass` (named where
+    /// the documentation leaves long ones out); empty for a function without entries.
+    pub printed_by: String,
     /// Computes the returned array's elements in row-major order, then the flags.
     pub program: Program,
     /// How many of the program's last outputs are flags (1 or 0), returned beside the array as `[bool; flags]`
@@ -301,11 +355,11 @@ pub fn kernel_over(
     let entries = presented
         .iter()
         .filter(|(_, _, e)| !matches!(e, Expr::Num(_)))
-        .map(|(n, l, e)| Entry { name: n.clone(), latex: l.clone(), expr: e.clone() })
+        .map(|(n, l, e)| Entry::new(n.clone(), l.clone(), e.clone()))
         .collect();
     let inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
     let program = Program::build(inputs, presented.into_iter().map(|(n, _, e)| (n, e)).collect());
-    Kernel { name: name.into(), summary, args, shape, entries, program, flags: 0 }
+    Kernel { name: name.into(), summary, args, shape, entries, printed_by: String::new(), program, flags: 0 }
 }
 
 /// The 16 entries of a 4x4 transform, row-major, named `n_x .. p_z` (and `r4c1 .. r4c4` for the last row).
@@ -332,7 +386,8 @@ fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         "Forward kinematics: the tool pose `0T{n}` as a row-major 4x4 matrix `[[n s a p]; [0 0 0 1]]` (base and tool \
          transforms included)."
     );
-    Ok(kernel(d.robot, "fk", summary, vec![4, 4], matrix_outputs(&fk.tool, "", "")))
+    let k = kernel(d.robot, "fk", summary, vec![4, 4], matrix_outputs(&fk.tool, "", ""));
+    Ok(Kernel { printed_by: format!("kingen fk {}", robot_argument(d.robot)), ..k })
 }
 
 fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
@@ -346,7 +401,8 @@ fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         "Every link frame: element `k` is `0T(k+1)`, the pose of frame `k + 1` (`0T1 .. 0T{n}`, base transform \
          included, tool not), each a row-major 4x4 matrix."
     );
-    Ok(kernel(d.robot, "fk_all", summary, vec![n, 4, 4], outputs))
+    let k = kernel(d.robot, "fk_all", summary, vec![n, 4, 4], outputs);
+    Ok(Kernel { printed_by: format!("kingen fk {} --frame K", robot_argument(d.robot)), ..k })
 }
 
 fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
@@ -366,7 +422,8 @@ fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
          velocity, in the base frame; column `i` is `[z x (p - o); z]` for a revolute joint, `[z; 0]` for a \
          prismatic one."
     );
-    Ok(kernel(d.robot, "jacobian", summary, vec![6, n], outputs))
+    let k = kernel(d.robot, "jacobian", summary, vec![6, n], outputs);
+    Ok(Kernel { printed_by: format!("kingen jacobian {}", robot_argument(d.robot)), ..k })
 }
 
 /// The argument arrays `q`, `qd`, `qdd` (the first `count`).
@@ -385,8 +442,18 @@ fn dynamics_latex(name: &str) -> String {
     format!("{head}_{{{}}}", index.replace('_', ","))
 }
 
+/// How the command line names this arm: a built-in robot by its name, anything else (a robot file, a URDF, a
+/// macro's table) as `ROBOT`.
+fn robot_argument(robot: &Robot) -> String {
+    match crate::robot::builtin(&robot.name) {
+        Some(b) if b == *robot => robot.name.clone(),
+        _ => "ROBOT".into(),
+    }
+}
+
 /// A kernel from the Newton–Euler program of one quantity: the program is the recursive algorithm with its shared
-/// temporaries (cheaper than the expanded closed forms); the documentation shows the expanded closed forms.
+/// temporaries (cheaper than the expanded closed forms); the documentation shows the expanded closed forms that
+/// are short enough to read, and only those are expanded and presented (see [`SHOWN_TERMS`]).
 fn dynamics_kernel(
     d: &Derived<'_>,
     quantity: Quantity,
@@ -403,16 +470,20 @@ fn dynamics_kernel(
     // The program takes the joint values it uses; the kernel's inputs are the full argument arrays.
     program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
     let entries = ne
-        .expand()
+        .expand_within(SHOWN_TERMS)
         .into_iter()
+        .filter(|(_, p)| p.as_ref().is_none_or(|p| p.as_constant().is_none()))
         .map(|(name, p)| {
-            let expr = distribute_fractions(&present_by_rates(&p));
-            Entry { latex: dynamics_latex(&name), name, expr }
+            let latex = dynamics_latex(&name);
+            match p {
+                Some(p) => Entry::new(name, latex, distribute_fractions(&present_by_rates(&p))),
+                None => Entry::abandoned(name, latex),
+            }
         })
-        .filter(|e| !matches!(e.expr, Expr::Num(_)))
         .collect();
     let shape = if quantity == Quantity::Mass { vec![n, n] } else { vec![n] };
-    Ok(Kernel { name: name.into(), summary, args, shape, entries, program, flags: 0 })
+    let printed_by = format!("kingen dynamics {} --what {}", robot_argument(robot), quantity.word());
+    Ok(Kernel { name: name.into(), summary, args, shape, entries, printed_by, program, flags: 0 })
 }
 
 fn mass_matrix_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
@@ -482,6 +553,7 @@ fn ik_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         args: vec![KernelArg { name: "pose".into(), shape: vec![4, 4], elements }],
         shape: vec![b, n],
         entries: Vec::new(),
+        printed_by: String::new(),
         program,
         flags: b,
     })
@@ -586,12 +658,22 @@ pub fn latex(robot: &Robot, kernels: &[Kernel]) -> String {
     for k in kernels {
         let c = k.program.op_count();
         let _ = writeln!(out, "% {}: {} mul, {} add, {} div", k.name, c.muls, c.adds, c.divs);
+        let shown: Vec<(&Entry, &Expr)> = k.entries.iter().filter_map(|e| Some((e, e.expr.as_ref()?))).collect();
         out.push_str("\\begin{aligned}\n");
-        for (i, e) in k.entries.iter().enumerate() {
-            let end = if i + 1 < k.entries.len() { " \\\\" } else { "" };
-            let _ = writeln!(out, "  {} &= {}{end}", e.latex, super::latex(&decimal_display(&e.expr)));
+        for (i, (e, expr)) in shown.iter().enumerate() {
+            let end = if i + 1 < shown.len() { " \\\\" } else { "" };
+            let _ = writeln!(out, "  {} &= {}{end}", e.latex, super::latex(&decimal_display(expr)));
         }
         out.push_str("\\end{aligned}\n");
+        for e in k.entries.iter().filter(|e| e.expr.is_none()) {
+            let _ = writeln!(
+                out,
+                "% {}: too long to show ({}); `{} --format latex` prints it",
+                e.name,
+                e.size_text(),
+                k.printed_by
+            );
+        }
     }
     out
 }
@@ -709,6 +791,43 @@ mod tests {
         assert_eq!(kernels(&r, &["ik"]).unwrap()[0].flags, 2);
         assert_eq!(available_for(&r), ["fk", "fk_all", "jacobian", "ik"]);
         assert!(kernels(&r, &["fkk"]).unwrap_err().contains("unknown function `fkk`"));
+    }
+
+    #[test]
+    fn the_documentation_shows_exactly_the_short_closed_forms_and_sizes_the_others() {
+        let r = builtin("puma560-dyn").unwrap();
+        let ks = kernels(&r, &["mass_matrix", "coriolis", "inverse_dynamics"]).unwrap();
+        let quantities = [Quantity::Mass, Quantity::Coriolis, Quantity::Torque];
+        let (mut shown, mut hidden) = (0, 0);
+        for (k, q) in ks.iter().zip(quantities) {
+            let full = newton_euler(&r, &[q]).unwrap().expand();
+            let full: Vec<_> = full.into_iter().filter(|(_, p)| p.as_constant().is_none()).collect();
+            assert_eq!(k.entries.len(), full.len(), "{}", k.name);
+            for (e, (name, p)) in k.entries.iter().zip(&full) {
+                assert_eq!(&e.name, name);
+                let presented = distribute_fractions(&present_by_rates(p));
+                let long = crate::emit::text(&decimal_display(&presented)).chars().count() > SHOWN_CHARS;
+                match &e.expr {
+                    Some(x) => {
+                        assert!(!long, "{name} is longer than {SHOWN_CHARS} characters and shown");
+                        assert_eq!(x, &presented, "{name}");
+                        shown += 1;
+                    }
+                    None => {
+                        assert!(long, "{name} is short and left out ({})", e.size_text());
+                        hidden += 1;
+                    }
+                }
+                if e.ops.is_some() {
+                    assert_eq!(e.ops, Some(crate::sym::OpCount::of(&presented).arithmetic()), "{name}");
+                }
+            }
+        }
+        // M11 (725 characters), C1 .. C5 and tau1 .. tau5 are summarised; the rest of M, C6, tau6 shown
+        assert_eq!((shown, hidden), (29 + 1 + 1, 1 + 5 + 5));
+        assert_eq!(ks[0].printed_by, "kingen dynamics puma560-dyn --what mass");
+        assert_eq!(thousands(1_234_567), "1,234,567");
+        assert_eq!(thousands(999), "999");
     }
 
     #[test]

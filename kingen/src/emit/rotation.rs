@@ -149,6 +149,7 @@ fn angle_kernels(c: AngleConvention) -> Vec<Kernel> {
         args: vec![matrix_arg()],
         shape: vec![3],
         entries: Vec::new(),
+        printed_by: String::new(),
         program,
         flags: 0,
     };
@@ -209,6 +210,7 @@ fn quaternion_kernels() -> Vec<Kernel> {
         args: vec![matrix_arg()],
         shape: vec![4],
         entries: Vec::new(),
+        printed_by: String::new(),
         program,
         flags: 0,
     };
@@ -233,10 +235,7 @@ fn rotation_vector_kernels() -> Vec<Kernel> {
         .into_iter()
         .map(|(n, _, p)| (n, substitute(&super::module::distribute_fractions(&crate::sym::present(&p)), &bound)))
         .collect();
-    let entries = matrix_outputs(&m)
-        .into_iter()
-        .map(|(n, l, p)| Entry { name: n, latex: l, expr: crate::sym::present(&p) })
-        .collect();
+    let entries = matrix_outputs(&m).into_iter().map(|(n, l, p)| Entry::new(n, l, crate::sym::present(&p))).collect();
     let summary = "The rotation matrix of the rotation vector `v = theta k = [rx, ry, rz]` (Rodrigues: \
                    `R = cos(theta) I + sin(theta) [k]x + (1 - cos(theta)) k k^T` with `theta = |v|`, `k = v/theta`; \
                    `k = 0` at `v = 0`, where `R = I`), row-major."
@@ -247,6 +246,7 @@ fn rotation_vector_kernels() -> Vec<Kernel> {
         args: vec![KernelArg { name: "v".into(), shape: vec![3], elements: v.to_vec() }],
         shape: vec![3, 3],
         entries,
+        printed_by: String::new(),
         program: Program::build(v.to_vec(), presented),
         flags: 0,
     };
@@ -336,6 +336,7 @@ fn rotation_vector_kernels() -> Vec<Kernel> {
         args: vec![matrix_arg()],
         shape: vec![3],
         entries: Vec::new(),
+        printed_by: String::new(),
         program: Program::build(matrix_arg().elements, outputs),
         flags: 0,
     };

@@ -8,7 +8,7 @@
 //! sine and cosine come from one `sincos` call; angle sums (`c23 = c2*c3 - s2*s3`) are bindings, not calls;
 //! constant subexpressions (such as `cos` of a constant offset) are folded to literals at generation time.
 
-use super::module::{decimal_display, Kernel, RustOptions, Scalar, Trig};
+use super::module::{decimal_display, Entry, Kernel, RustOptions, Scalar, Trig, SHOWN_CHARS};
 use super::text;
 use crate::robot::{Convention, Elementary, JointKind, Robot};
 use crate::sym::{Expr, Func, Name, OpCount, Q};
@@ -566,19 +566,130 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
     Ok((f, Helpers { sincos: sincos_calls + calls > 0, atan2: atan2 && opts.trig == Trig::Fast }))
 }
 
-/// Doc attribute texts, one per line, each starting with a space as `///` comments do.
+/// The width of a generated file's documentation lines, `/// ` included: the workspace's rustfmt width.
+const DOC_WIDTH: usize = 120;
+
+/// Doc attribute texts, one per line, each starting with a space as `///` comments do, wrapped to [`DOC_WIDTH`].
 fn doc_lines(doc: &str) -> Vec<String> {
-    doc.lines().map(|l| if l.is_empty() { String::new() } else { format!(" {l}") }).collect()
+    wrap_doc(doc, DOC_WIDTH - 4).into_iter().map(|l| if l.is_empty() { l } else { format!(" {l}") }).collect()
+}
+
+/// The lines of the Markdown `doc`, each line longer than `width` characters broken at spaces: a paragraph goes
+/// on at its own indent (a list item's text at the item's), a line of a fenced block four spaces further in.
+/// A word longer than the width stays whole, and a paragraph line never starts with a word Markdown would read
+/// as a list item or a heading (`-`, `+`, `*`, `#`, `>`, `1.`): the line before keeps it, a little longer.
+fn wrap_doc(doc: &str, width: usize) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut fenced = false;
+    for line in doc.lines() {
+        let body = line.trim_start();
+        if body.starts_with("```") {
+            fenced = !fenced;
+            out.push(line.to_string());
+            continue;
+        }
+        let lead = line.len() - body.len();
+        let list = body.starts_with("- ") || body.starts_with("* ");
+        let indent = if fenced {
+            lead + 4
+        } else if list {
+            lead + 2
+        } else {
+            lead
+        };
+        wrap_line(line, width, indent, !fenced, &mut out);
+    }
+    out
+}
+
+fn wrap_line(line: &str, width: usize, indent: usize, markdown: bool, out: &mut Vec<String>) {
+    if line.chars().count() <= width {
+        out.push(line.to_string());
+        return;
+    }
+    let body = line.trim_start();
+    let mut current = line[..line.len() - body.len()].to_string();
+    let mut words = 0usize;
+    for word in unbroken_words(body) {
+        let word = word.as_str();
+        let fits = current.chars().count() + 1 + word.chars().count() <= width;
+        if words > 0 && !fits && !(markdown && opens_a_block(word)) {
+            out.push(std::mem::replace(&mut current, " ".repeat(indent)));
+            words = 0;
+        }
+        if words > 0 {
+            current.push(' ');
+        }
+        current.push_str(word);
+        words += 1;
+    }
+    out.push(current);
+}
+
+/// The words of `line` between spaces, a short inline code span (`` `kingen fk ROBOT` ``) kept as one word.
+fn unbroken_words(line: &str) -> Vec<String> {
+    const SHORT_SPAN: usize = 60;
+    let mut words: Vec<String> = Vec::new();
+    let mut open = false;
+    for piece in line.split(' ') {
+        let joined = matches!(words.last(), Some(last) if open && last.len() + 1 + piece.len() <= SHORT_SPAN);
+        if joined {
+            let last = words.last_mut().expect("checked");
+            last.push(' ');
+            last.push_str(piece);
+        } else {
+            words.push(piece.to_string());
+        }
+        open ^= piece.matches('`').count() % 2 == 1;
+    }
+    words
+}
+
+/// True for a word that, starting a line, would make Markdown begin a list, a heading or a quote.
+fn opens_a_block(word: &str) -> bool {
+    let numbered = word.len() > 1
+        && word[..word.len() - 1].bytes().all(|b| b.is_ascii_digit())
+        && (word.ends_with('.') || word.ends_with(')'));
+    matches!(word, "-" | "+" | "*" | "") || word.starts_with('#') || word.starts_with('>') || numbered
 }
 
 fn function_doc(k: &Kernel, sincos_calls: usize, count: &OpCount) -> String {
     let mut doc = k.summary.clone();
     if !k.entries.is_empty() {
-        doc.push_str("\n\n```text\n");
-        for e in &k.entries {
-            doc.push_str(&format!("{} = {}\n", e.name, text(&decimal_display(&e.expr))));
+        doc.push_str("\n\n");
+        let shown: Vec<(&Entry, &Expr)> = k.entries.iter().filter_map(|e| Some((e, e.expr.as_ref()?))).collect();
+        if !shown.is_empty() {
+            doc.push_str("```text\n");
+            for (e, expr) in &shown {
+                doc.push_str(&format!("{} = {}\n", e.name, text(&decimal_display(expr))));
+            }
+            doc.push_str("```\n");
         }
-        doc.push_str("```\n");
+        let hidden = hidden_list(&k.entries);
+        if !hidden.is_empty() {
+            if !shown.is_empty() {
+                doc.push('\n');
+            }
+            let others = if shown.is_empty() { "The closed forms" } else { "The other closed forms" };
+            doc.push_str(&format!("{others} are too long to read here (over {SHOWN_CHARS} characters): {hidden}."));
+            if !k.printed_by.is_empty() {
+                let single = k.entries.iter().filter(|e| e.expr.is_none()).count() == 1;
+                let them = if single { "it" } else { "them" };
+                doc.push_str(&format!(" `{}` prints {them}", k.printed_by));
+                let mut placeholders = Vec::new();
+                if k.printed_by.contains(" ROBOT") {
+                    placeholders.push("`ROBOT` is this arm's robot file");
+                }
+                if k.printed_by.contains(" K") {
+                    placeholders.push("`K` the frame");
+                }
+                if !placeholders.is_empty() {
+                    doc.push_str(&format!(" ({})", placeholders.join(", ")));
+                }
+                doc.push('.');
+            }
+            doc.push('\n');
+        }
         if k.entries.len() < k.program.outputs.len() {
             doc.push_str("\nThe other elements are constant.\n");
         }
@@ -604,6 +715,30 @@ fn function_doc(k: &Kernel, sincos_calls: usize, count: &OpCount) -> String {
     }
     doc.push_str(&format!("\nCost: {}; straight-line code.", cost.join(", ")));
     doc
+}
+
+/// The entries too long to show, with their sizes: those whose expansion was abandoned together (`M11`, `M12`
+/// (each: expansion stopped past 120 terms)), then each presented one with its operations (`M16` (211
+/// operations)).
+fn hidden_list(entries: &[Entry]) -> String {
+    let code = |e: &&Entry| format!("`{}`", e.name);
+    let abandoned: Vec<&Entry> = entries.iter().filter(|e| e.expr.is_none() && e.ops.is_none()).collect();
+    let mut parts = Vec::new();
+    match abandoned.as_slice() {
+        [] => {}
+        [one] => parts.push(format!("`{}` ({})", one.name, one.size_text())),
+        many => {
+            let names: Vec<String> = many.iter().map(code).collect();
+            parts.push(format!("{} (each: {})", names.join(", "), many[0].size_text()));
+        }
+    }
+    parts.extend(
+        entries
+            .iter()
+            .filter(|e| e.expr.is_none() && e.ops.is_some())
+            .map(|e| format!("`{}` ({})", e.name, e.size_text())),
+    );
+    parts.join("; ")
 }
 
 /// The value of an expression that uses no input: numbers, `pi`, angle constants, folded bindings.
@@ -929,6 +1064,39 @@ mod tests {
             let body = &src[src.find("pub fn fk").unwrap()..];
             assert!(!body.contains(banned), "`{banned}` in {body}");
         }
+    }
+
+    #[test]
+    fn long_doc_lines_are_wrapped_without_changing_their_words_or_their_markdown() {
+        let long_sum: Vec<String> = (1..=60).map(|i| format!("c{i}*s{i}")).collect();
+        let doc = format!(
+            "A paragraph that runs on and on about the arm, then says `kingen dynamics ROBOT --what torque` and a \
+             difference a - b - c - d - e - f - g - h - i - j - k - l - m - n - o - p - q - r - s - t - u - v - w\n\n\
+             - a list item that is long enough to need a second line, so its text goes on under the item's own text \
+             here\n\n```text\n  tau1 = {}\n```",
+            long_sum.join(" + ")
+        );
+        let lines = wrap_doc(&doc, 60);
+        let mut fenced = false;
+        for (i, l) in lines.iter().enumerate() {
+            assert!(l.chars().count() <= 64, "{l}");
+            if l.starts_with("```") {
+                fenced = !fenced;
+                continue;
+            }
+            let prev_blank = i == 0 || lines[i - 1].is_empty();
+            if !fenced && !prev_blank && !l.is_empty() {
+                let first = l.split_whitespace().next().unwrap_or("");
+                assert!(!opens_a_block(first), "a continuation line opens a block: `{l}`");
+            }
+        }
+        let words = |s: &str| s.split_whitespace().map(String::from).collect::<Vec<_>>();
+        assert_eq!(words(&lines.join("\n")), words(&doc));
+        let joined = lines.join("\n");
+        assert!(joined.contains("`kingen dynamics ROBOT --what torque`"), "{joined}");
+        assert!(lines.iter().any(|l| l.starts_with("  its text")), "the item goes on at its text: {joined}");
+        assert!(lines.iter().any(|l| l.starts_with("      c")), "a formula goes on four spaces in: {joined}");
+        assert_eq!(wrap_doc("short\n\nlines", 60), ["short", "", "lines"]);
     }
 
     #[test]
