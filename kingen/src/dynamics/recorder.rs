@@ -354,4 +354,22 @@ mod tests {
         // the temporary used once is inlined: only cos q1, sin q1 remain as bindings
         assert_eq!(program.lets.len(), 2, "{program:?}");
     }
+
+    #[test]
+    fn a_bounded_expansion_gives_the_small_outputs_and_abandons_the_large() {
+        let mut rec = Recorder::default();
+        let sum = rec.bind(poly("x*c1 + y*s1 + z*c2 + w*s2"));
+        let small = rec.bind(&sum + &poly("u"));
+        let large = rec.bind(&(&sum * &sum) * &sum);
+        let outputs = [small.clone(), large.clone(), &small * &poly("v")];
+        let full = rec.expand(&outputs);
+        assert!(full[1].poly().len() > 10, "{} terms", full[1].poly().len());
+        let bounded = rec.expand_within(&outputs, 10);
+        assert_eq!(bounded[0].as_ref(), Some(&full[0]));
+        assert_eq!(bounded[1], None, "the cube has more than 10 terms");
+        assert_eq!(bounded[2].as_ref(), Some(&full[2]));
+        // with room for everything it is the full expansion
+        let roomy: Vec<TrigPoly> = rec.expand_within(&outputs, 10_000).into_iter().map(Option::unwrap).collect();
+        assert_eq!(roomy, full);
+    }
 }
