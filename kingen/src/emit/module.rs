@@ -826,6 +826,13 @@ mod tests {
         // M11 (725 characters), C1 .. C5 and tau1 .. tau5 are summarised; the rest of M, C6, tau6 shown
         assert_eq!((shown, hidden), (29 + 1 + 1, 1 + 5 + 5));
         assert_eq!(ks[0].printed_by, "kingen dynamics puma560-dyn --what mass");
+        let listing = latex(&r, &ks[..1]);
+        assert!(listing.contains("  M_{22} &= "), "{listing}");
+        let m11 = format!(
+            "% M11: too long to show ({}); `kingen dynamics puma560-dyn --what mass --format latex`",
+            ks[0].entries[0].size_text()
+        );
+        assert!(listing.contains(&m11) && !listing.contains("M_{11} &="), "{listing}");
         assert_eq!(thousands(1_234_567), "1,234,567");
         assert_eq!(thousands(999), "999");
     }
