@@ -621,19 +621,34 @@ pub fn draw(name: &str, q: Option<&str>, set: Option<&str>, view: Option<&str>, 
     write_or_print(output, if tikz { picture.tikz(340.0, 480.0) } else { picture.svg(640.0) })
 }
 
-/// `kingen ik ROBOT [--format ..] [--pose ..] [--set ..]`: the derivation of the closed-form inverse kinematics,
-/// or with `--pose` (the top 12 entries of the 4x4, row-major) every branch as JSON
+/// `kingen ik ROBOT [--format ..] [--pose ..] [--set ..] [--free ..]`: the derivation of the closed-form inverse
+/// kinematics, or with `--pose` (the top 12 entries of the 4x4, row-major) every branch as JSON
 /// `{"solutions": [{"q": [..], "valid": true}, ..]}` in branch order (see [`crate::ik`]). A robot outside the
 /// closed-form classes gets the reason, and with `--pose` the numeric damped-least-squares solutions instead
-/// (`"method": "numeric"`, one per distinct converged seed).
+/// (`"method": "numeric"`, one per distinct converged seed). `--free q7` holds a seven-joint arm's joint fixed:
+/// the derivation takes it as a parameter, and `--free q7=0.3` gives its value for `--pose` (each branch lists
+/// all seven joints).
 ///
 /// # Errors
 /// An unknown robot, a pose that is not 12 numbers, a parameter without a value, a robot outside the classes
-/// (without `--pose`).
+/// (without `--pose`), a free joint that is not one of the arm's, or without a value for `--pose`.
 pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> CliResult {
-    use crate::ik::{derive, IkError};
+    ik_free(name, format, pose, set, None)
+}
+
+/// [`ik`] with `--free`: `q7` (the derivation with the joint as a parameter) or `q7=0.3` (its value, for
+/// `--pose`).
+///
+/// # Errors
+/// As [`ik`]; a free joint that is not one of the arm's, or without a value for `--pose`.
+pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>, free: Option<&str>) -> CliResult {
+    use crate::ik::{derive_free, IkError};
     let r = robot(name)?;
-    let derived = derive(&r);
+    let free = free.map(|f| free_joint(f, r.dof())).transpose()?;
+    if free.is_some() && format == Format::Rust {
+        return Err("--free with --format rust: use the macro's `ik(free: q7)`, or `kingen rust` on the arm".into());
+    }
+    let derived = derive_free(&r, free.map(|f| f.0));
     let Some(pose) = pose else {
         let ik = derived.map_err(|e| match e {
             IkError::NotSolvable(n) => {
@@ -654,7 +669,13 @@ pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> 
     let p: [f64; 12] = p.try_into().map_err(|v: Vec<f64>| {
         format!("--pose: expected the 12 entries r11,r12,r13,px,r21,r22,r23,py,r31,r32,r33,pz, found {}", v.len())
     })?;
-    let values = set.map(assignments).transpose()?.unwrap_or_default();
+    let mut values = set.map(assignments).transpose()?.unwrap_or_default();
+    if let Some((f, value)) = free {
+        let value = value.ok_or_else(|| {
+            format!("--free q{}: with --pose it needs the joint's value, `--free q{}=0.3` (radians)", f + 1, f + 1)
+        })?;
+        values.insert(Name::joint(f + 1), value);
+    }
     match derived {
         Ok(ik) => {
             let solutions = ik.solve(&p, &|n| values.get(&n).copied()).map_err(no_value)?;
@@ -701,6 +722,25 @@ pub fn ik(name: &str, format: Format, pose: Option<&str>, set: Option<&str>) -> 
         }
         Err(IkError::Derive(m)) => Err(m),
     }
+}
+
+/// `q7` or `q7=0.3` of `--free`: the joint (0-based) and its value.
+fn free_joint(text: &str, dof: usize) -> Result<(usize, Option<f64>), String> {
+    let (name, value) = match text.split_once('=') {
+        Some((n, v)) => (n.trim(), Some(numbers(v, &format!("--free {}", n.trim()))?)),
+        None => (text.trim(), None),
+    };
+    let joint = name
+        .strip_prefix('q')
+        .and_then(|k| k.parse::<usize>().ok())
+        .filter(|k| (1..=dof).contains(k))
+        .ok_or_else(|| format!("--free: expected a joint q1..q{dof} (optionally `=value`), found `{name}`"))?;
+    let value = match value.as_deref() {
+        None => None,
+        Some([v]) => Some(*v),
+        Some(v) => return Err(format!("--free {name}: expected one value, found {}", v.len())),
+    };
+    Ok((joint - 1, value))
 }
 
 /// How `kingen dynamics` derives the equations of motion.

@@ -174,6 +174,10 @@ enum Command {
         /// Values of symbolic parameters: a2=0.43,d4=0.43
         #[arg(long)]
         set: Option<String>,
+        /// A seven-joint arm's joint to hold fixed: `q7` (the derivation with it as a parameter) or `q7=0.3`
+        /// (its value, for --pose).
+        #[arg(long, allow_hyphen_values = true)]
+        free: Option<String>,
     },
     /// Equations of motion tau = M(q) qdd + C(q, qd) qd + G(q), by Lagrange or Newton-Euler.
     Dynamics {
@@ -321,8 +325,8 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 .map(|outcome| (outcome.text, if outcome.equal { 0 } else { 1 }))
                 .map_err(|e| e.to_string())
         }
-        Command::Ik { robot, format, pose, set } => {
-            cli::ik(&robot, cli_format(format), pose.as_deref(), set.as_deref())
+        Command::Ik { robot, format, pose, set, free } => {
+            cli::ik_free(&robot, cli_format(format), pose.as_deref(), set.as_deref(), free.as_deref())
         }
         Command::Rust { robot, what, scalar, trig, no_std, set, output } => cli::rust(
             &robot,

@@ -57,6 +57,9 @@ pub enum Class {
     /// Six revolute joints whose axes 2, 3, 4 are parallel and whose axes 5 and 6 meet (Pieper's second class:
     /// the Universal Robots arms).
     ThreeParallel,
+    /// Six joints whose first three revolute axes meet in one point (a wrist at the base, such as the Franka
+    /// Panda's shoulder with q7 held fixed): solved read backwards, as a spherical wrist.
+    BaseWrist,
 }
 
 impl Class {
@@ -74,11 +77,27 @@ impl Class {
                 the wrist centre's position gives q1, q2, q3, the orientation R_36 = R_03^T R gives q4, q5, q6"
                 .to_string(),
             Class::ThreeParallel => "six revolute joints with axes 2, 3, 4 parallel and axes 5 and 6 meeting \
-                (three parallel axes; not a spherical wrist, axes 4, 5, 6 do not meet in one point, and not planar): \
+                (three parallel axes): \
                 the point w where axes 5 and 6 meet has a constant offset along the parallel axes, which gives q1; \
                 the rotation's row along those axes gives q6 and q5; the planar 3R arm of joints 2, 3, 4 gives q3, \
                 q2, q4"
                 .to_string(),
+            Class::BaseWrist => "six joints with a wrist at the base (axes 1, 2, 3 meet in one point): read \
+                backwards, inv(T) = inv(Tool)*inv(A6)*..*inv(A1)*inv(Base) is an arm with a spherical wrist; the \
+                point where axes 1, 2, 3 meet, seen from the tool, gives the last three joints, the rotation of \
+                the first three the rest"
+                .to_string(),
+        }
+    }
+
+    /// A few words naming the class.
+    #[must_use]
+    pub fn short(&self) -> &'static str {
+        match self {
+            Class::ParallelAxes { .. } => "every axis parallel",
+            Class::SphericalWrist => "a spherical wrist",
+            Class::ThreeParallel => "three parallel axes",
+            Class::BaseWrist => "a wrist at the base",
         }
     }
 }
@@ -175,7 +194,217 @@ fn relation(a: &Line, b: &Line) -> Relation {
 #[must_use]
 pub fn axis_relations(robot: &Robot, fk: &Fk) -> Vec<Relation> {
     let samples: Vec<Vec<Line>> = (0..2).map(|s| lines(robot, &fk.joints, s)).collect();
-    (0..robot.dof().saturating_sub(1))
+    relations_of(&samples)
+}
+
+/// True when the three axes `l[k..k+3]` meet in one point.
+fn meet(l: &[Line], k: usize) -> bool {
+    let (a, b, c) = (&l[k], &l[k + 1], &l[k + 2]);
+    if relation(a, b) != Relation::Intersecting || relation(b, c) != Relation::Intersecting {
+        return false;
+    }
+    // the point of the first axis nearest the second, then its distance from the third
+    let n = cross(a.axis, b.axis);
+    let t = dot(cross(sub(b.origin, a.origin), b.axis), n) / dot(n, n);
+    let p: V3 = std::array::from_fn(|i| a.origin[i] + t * a.axis[i]);
+    let off = cross(sub(p, c.origin), c.axis);
+    norm(off) / norm(c.axis) < INTERSECT_TOLERANCE * (1.0 + norm(p))
+}
+
+/// The axes of the joints left to solve when joint `free` (0-based) is held fixed, with their joint numbers.
+fn remaining(fk: &Fk, free: Option<usize>) -> (Vec<JointAxis>, Vec<usize>) {
+    fk.joints.iter().enumerate().filter(|(i, _)| Some(*i) != free).map(|(i, a)| (a.clone(), i + 1)).unzip()
+}
+
+/// The class of an arm.
+///
+/// # Errors
+/// [`NotSolvable`] naming the axes that are neither parallel nor intersecting, or what else keeps the arm out of
+/// the classes; for a seven-joint arm, which joints can be held fixed (`--free`) to leave a solvable six.
+pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
+    classify_free(robot, fk, None)
+}
+
+/// The class of the six joints left when joint `free` (0-based) of a seven-joint arm is held fixed (`None`: the
+/// arm as it is).
+///
+/// # Errors
+/// As [`classify`]; a free joint on an arm that is not of seven joints.
+pub fn classify_free(robot: &Robot, fk: &Fk, free: Option<usize>) -> Result<Class, NotSolvable> {
+    let all = axis_relations(robot, fk);
+    let fail_all = |reason: String| NotSolvable { robot: robot.name.clone(), relations: all.clone(), reason };
+    match free {
+        Some(f) if robot.dof() != 7 || f >= 7 => {
+            return Err(fail_all(format!(
+                "a free joint (--free, `ik(free: ..)`) is for arms of seven joints, and {} has {}",
+                robot.name,
+                robot.dof()
+            )))
+        }
+        None if robot.dof() == 7 => {
+            let works = free_choices(robot, fk);
+            let list: Vec<String> = works.iter().map(|(f, c)| format!("q{} ({})", f + 1, c.short())).collect();
+            let how = if list.is_empty() {
+                "with no single joint held fixed do the other six fall into a class, so there is no closed form"
+                    .to_string()
+            } else {
+                format!(
+                    "hold one joint fixed and solve the other six: with {} given, the rest is solvable; e.g. `kingen \
+                     ik {} --free q{}` (the derivation with it as a parameter), `--free q{}=0.3 --pose ..`, or \
+                     `ik(free: q{})` in the macro",
+                    list.join(", or "),
+                    robot.name,
+                    works[0].0 + 1,
+                    works[0].0 + 1,
+                    works[0].0 + 1
+                )
+            };
+            return Err(fail_all(format!(
+                "seven joints are redundant for a six-entry pose (one joint too many): {how}"
+            )));
+        }
+        _ => {}
+    }
+    let (axes, numbers) = remaining(fk, free);
+    let mut kinds: Vec<JointKind> = robot.joint_kinds();
+    if let Some(f) = free {
+        kinds.remove(f);
+    }
+    let samples: Vec<Vec<Line>> = (0..2).map(|s| lines(robot, &axes, s)).collect();
+    let relations = relations_of(&samples);
+    let held = free.map(|f| format!("with q{} held fixed, ", f + 1)).unwrap_or_default();
+    let near = near_parallel(&samples[0], &numbers);
+    let fail = |reason: String| {
+        let reason = match &near {
+            Some(n) => format!("{held}{reason}; {n}"),
+            None => format!("{held}{reason}"),
+        };
+        NotSolvable { robot: robot.name.clone(), relations: all.clone(), reason }
+    };
+    let found = class_of(&samples, &relations, &kinds);
+    found.ok_or_else(|| fail(why_not(&relations, &kinds, &numbers, &samples, None)))
+}
+
+/// The classes whose structure `samples` have, in the order tried.
+fn class_of(samples: &[Vec<Line>], relations: &[Relation], kinds: &[JointKind]) -> Option<Class> {
+    let n = kinds.len();
+    let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
+    let prismatic = n - revolute;
+    if n >= 2 && relations.iter().all(|r| *r == Relation::Parallel) {
+        return ((2..=3).contains(&revolute) && prismatic <= 1).then_some(Class::ParallelAxes { revolute, prismatic });
+    }
+    if n != 6 {
+        return None;
+    }
+    if kinds[3..].iter().all(|k| *k == JointKind::Revolute) && samples.iter().all(|l| meet(l, 3)) {
+        return Some(Class::SphericalWrist);
+    }
+    if revolute == 6
+        && relations[1] == Relation::Parallel
+        && relations[2] == Relation::Parallel
+        && relations[0] != Relation::Parallel
+        && relations[3] != Relation::Parallel
+        && relations[4] == Relation::Intersecting
+    {
+        return Some(Class::ThreeParallel);
+    }
+    if kinds[..3].iter().all(|k| *k == JointKind::Revolute) && samples.iter().all(|l| meet(l, 0)) {
+        return Some(Class::BaseWrist);
+    }
+    None
+}
+
+/// Why the classes other than `found` do not apply, in words (joint numbers from `numbers`).
+fn why_not(
+    relations: &[Relation],
+    kinds: &[JointKind],
+    numbers: &[usize],
+    samples: &[Vec<Line>],
+    found: Option<Class>,
+) -> String {
+    let n = kinds.len();
+    let ax = |k: usize| numbers[k];
+    let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
+    let prismatic = n - revolute;
+    let mut out: Vec<String> = Vec::new();
+    if !matches!(found, Some(Class::ParallelAxes { .. })) {
+        match relations.iter().position(|r| *r != Relation::Parallel) {
+            Some(i) => out.push(format!("not every axis parallel (axes {} and {} are not)", ax(i), ax(i + 1))),
+            None if n >= 2 => out.push(format!(
+                "every axis is parallel, but {revolute} revolute and {prismatic} prismatic joints are not 2 or 3 \
+                 turning joints with at most one slide (a redundant or degenerate planar arm)"
+            )),
+            None => out.push(format!("{n} joint")),
+        }
+    }
+    if n == 6 {
+        let triple = |k: usize| format!("axes {}, {}, {}", ax(k), ax(k + 1), ax(k + 2));
+        let meets = |k: usize| {
+            if (k..k + 3).any(|i| kinds[i] != JointKind::Revolute) {
+                format!("joints {} are not all revolute", triple(k).trim_start_matches("axes "))
+            } else {
+                let skew: Vec<(usize, usize)> = relations[k..k + 2]
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, r)| **r == Relation::Skew)
+                    .map(|(i, _)| (ax(k + i), ax(k + i + 1)))
+                    .collect();
+                if skew.is_empty() {
+                    format!("{} meet pairwise (or are parallel) but not in one point", triple(k))
+                } else {
+                    format!("{} do not meet in one point: {}", triple(k), skew_text(&skew))
+                }
+            }
+        };
+        if found != Some(Class::SphericalWrist) {
+            out.push(format!("no spherical wrist ({})", meets(3)));
+        }
+        if found != Some(Class::ThreeParallel) {
+            let p = |i: usize| if relations[i] == Relation::Parallel { "parallel" } else { "not parallel" };
+            let why = if revolute < 6 {
+                "not six revolute joints".to_string()
+            } else if relations[0] == Relation::Parallel || relations[3] == Relation::Parallel {
+                "more than three consecutive axes parallel".to_string()
+            } else {
+                format!(
+                    "axes {} and {} {}, axes {} and {} {}, axes {} and {} {}",
+                    ax(1),
+                    ax(2),
+                    p(1),
+                    ax(2),
+                    ax(3),
+                    p(2),
+                    ax(4),
+                    ax(5),
+                    if relations[4] == Relation::Intersecting { "meeting" } else { "not meeting" }
+                )
+            };
+            out.push(format!("no three parallel axes ({why})"));
+        }
+        if found != Some(Class::BaseWrist) {
+            let _ = samples;
+            out.push(format!("no wrist at the base ({})", meets(0)));
+        }
+    } else if n > 3 {
+        out.push(format!(
+            "{n} joints: the six-joint classes (a spherical wrist at either end, three parallel axes) need six"
+        ));
+    }
+    let classes = "the closed forms cover arms whose axes are all parallel (planar 2R and 3R, RRP, SCARA), \
+                   six-joint arms whose last three or first three axes meet in one point (a spherical wrist, or one \
+                   at the base), six revolute joints with axes 2, 3, 4 parallel and axes 5, 6 meeting (the \
+                   Universal Robots arms), and seven-joint arms with one joint held fixed (`--free`) that leave one \
+                   of these";
+    if found.is_some() {
+        out.join("; ")
+    } else {
+        format!("{}; {classes}", out.join("; "))
+    }
+}
+
+/// The relations of consecutive axes at two samples (skew where they disagree).
+fn relations_of(samples: &[Vec<Line>]) -> Vec<Relation> {
+    (0..samples[0].len().saturating_sub(1))
         .map(|i| {
             let r0 = relation(&samples[0][i], &samples[0][i + 1]);
             let r1 = relation(&samples[1][i], &samples[1][i + 1]);
@@ -188,102 +417,46 @@ pub fn axis_relations(robot: &Robot, fk: &Fk) -> Vec<Relation> {
         .collect()
 }
 
-/// True when the axes of joints 4, 5, 6 meet in one point at both samples.
-fn wrist_meets(robot: &Robot, fk: &Fk) -> bool {
-    (0..2).all(|s| {
-        let l = lines(robot, &fk.joints, s);
-        let (a, b, c) = (&l[3], &l[4], &l[5]);
-        if relation(a, b) != Relation::Intersecting || relation(b, c) != Relation::Intersecting {
-            return false;
-        }
-        // the point of axis 4 nearest axis 5, then its distance from axis 6
-        let n = cross(a.axis, b.axis);
-        let t = dot(cross(sub(b.origin, a.origin), b.axis), n) / dot(n, n);
-        let p: V3 = std::array::from_fn(|i| a.origin[i] + t * a.axis[i]);
-        let off = cross(sub(p, c.origin), c.axis);
-        norm(off) / norm(c.axis) < INTERSECT_TOLERANCE * (1.0 + norm(p))
-    })
+/// Why the other classes did not apply to an arm of class `found` (joint `free` held fixed), for the class
+/// line.
+#[must_use]
+pub fn others(robot: &Robot, fk: &Fk, free: Option<usize>, found: Class) -> String {
+    let (axes, numbers) = remaining(fk, free);
+    let mut kinds: Vec<JointKind> = robot.joint_kinds();
+    if let Some(f) = free {
+        kinds.remove(f);
+    }
+    let samples: Vec<Vec<Line>> = (0..2).map(|s| lines(robot, &axes, s)).collect();
+    why_not(&relations_of(&samples), &kinds, &numbers, &samples, Some(found))
 }
 
-/// The class of an arm.
-///
-/// # Errors
-/// [`NotSolvable`] naming the axes that are neither parallel nor intersecting, or what else keeps the arm out of
-/// the classes.
-pub fn classify(robot: &Robot, fk: &Fk) -> Result<Class, NotSolvable> {
-    let relations = axis_relations(robot, fk);
-    let kinds: Vec<JointKind> = robot.joint_kinds();
-    let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
-    let prismatic = kinds.len() - revolute;
-    let classes = "the closed forms cover arms whose axes are all parallel (planar 2R and 3R, RRP, SCARA), \
-                   six-joint arms whose last three axes meet in one point (a spherical wrist) and six revolute \
-                   joints with axes 2, 3, 4 parallel and axes 5, 6 meeting (the Universal Robots arms)";
-    let near = near_parallel(robot, fk);
-    let fail = |reason: String| {
-        let reason = match &near {
-            Some(n) => format!("{reason}; {n}"),
-            None => reason,
-        };
-        NotSolvable { robot: robot.name.clone(), relations: relations.clone(), reason }
-    };
-    if robot.dof() >= 2 && relations.iter().all(|r| *r == Relation::Parallel) {
-        if (2..=3).contains(&revolute) && prismatic <= 1 {
-            return Ok(Class::ParallelAxes { revolute, prismatic });
-        }
-        return Err(fail(format!(
-            "every axis is parallel, but {revolute} revolute and {prismatic} prismatic joints are not 2 or 3 turning \
-             joints with at most one slide (a redundant or degenerate planar arm)"
-        )));
+/// The relations of consecutive axes of the joints left when joint `free` is held fixed.
+pub(crate) fn remaining_relations(robot: &Robot, fk: &Fk, free: Option<usize>) -> Vec<Relation> {
+    let (axes, _) = remaining(fk, free);
+    let samples: Vec<Vec<Line>> = (0..2).map(|s| lines(robot, &axes, s)).collect();
+    relations_of(&samples)
+}
+
+/// The joints of a seven-joint arm that can be held fixed, each with the class the other six then fall into.
+#[must_use]
+pub fn free_choices(robot: &Robot, fk: &Fk) -> Vec<(usize, Class)> {
+    if robot.dof() != 7 {
+        return Vec::new();
     }
-    if robot.dof() == 6 && kinds[3..].iter().all(|k| *k == JointKind::Revolute) && wrist_meets(robot, fk) {
-        return Ok(Class::SphericalWrist);
-    }
-    if robot.dof() == 6
-        && revolute == 6
-        && relations[1] == Relation::Parallel
-        && relations[2] == Relation::Parallel
-        && relations[0] != Relation::Parallel
-        && relations[3] != Relation::Parallel
-        && relations[4] == Relation::Intersecting
-    {
-        return Ok(Class::ThreeParallel);
-    }
-    let skew = skew_pairs(&relations);
-    if robot.dof() == 6 {
-        // a six-joint arm needs a spherical wrist: say what is wrong with axes 4, 5, 6
-        let wrist: Vec<(usize, usize)> = skew.iter().copied().filter(|(a, _)| *a >= 4).collect();
-        let why = if !kinds[3..].iter().all(|k| *k == JointKind::Revolute) {
-            "joints 4, 5, 6 are not all revolute, so there is no spherical wrist".to_string()
-        } else if wrist.is_empty() {
-            "axes 4, 5, 6 meet pairwise (or are parallel) but not in one point, so there is no spherical wrist"
-                .to_string()
-        } else {
-            format!("the last three axes do not meet in one point: {}", skew_text(&wrist))
-        };
-        let triple = if revolute == 6 {
-            let p = |i: usize| if relations[i] == Relation::Parallel { "parallel" } else { "not parallel" };
-            format!(
-                ", nor three parallel axes (axes 2 and 3 {}, axes 3 and 4 {}, axes 5 and 6 {})",
-                p(1),
-                p(2),
-                if relations[4] == Relation::Intersecting { "meeting" } else { "not meeting" }
-            )
-        } else {
-            String::new()
-        };
-        return Err(fail(format!("{why}{triple}; {classes}")));
-    }
-    let why = if skew.is_empty() {
-        format!("{} joints whose axes fit no class; {classes}", robot.dof())
-    } else {
-        format!("{}; {classes}", skew_text(&skew))
-    };
-    Err(fail(why))
+    (0..7)
+        .filter_map(|f| {
+            let (axes, _) = remaining(fk, Some(f));
+            let mut kinds: Vec<JointKind> = robot.joint_kinds();
+            kinds.remove(f);
+            let samples: Vec<Vec<Line>> = (0..2).map(|s| lines(robot, &axes, s)).collect();
+            // three parallel axes are derived for a plain six-joint table only
+            class_of(&samples, &relations_of(&samples), &kinds).filter(|c| *c != Class::ThreeParallel).map(|c| (f, c))
+        })
+        .collect()
 }
 
 /// Consecutive axes that are within [`NEAR_TOLERANCE`] of parallel without being parallel, in words.
-fn near_parallel(robot: &Robot, fk: &Fk) -> Option<String> {
-    let l = lines(robot, &fk.joints, 0);
+fn near_parallel(l: &[Line], numbers: &[usize]) -> Option<String> {
     let near: Vec<String> = l
         .windows(2)
         .enumerate()
@@ -291,7 +464,7 @@ fn near_parallel(robot: &Robot, fk: &Fk) -> Option<String> {
             let sine = norm(cross(p[0].axis, p[1].axis)) / (norm(p[0].axis) * norm(p[1].axis));
             (PARALLEL_TOLERANCE..NEAR_TOLERANCE)
                 .contains(&sine)
-                .then(|| format!("axes {} and {} are {sine:.1e} rad from parallel", i + 1, i + 2))
+                .then(|| format!("axes {} and {} are {sine:.1e} rad from parallel", numbers[i], numbers[i + 1]))
         })
         .collect();
     (!near.is_empty()).then(|| {
@@ -304,13 +477,17 @@ fn near_parallel(robot: &Robot, fk: &Fk) -> Option<String> {
     })
 }
 
-/// The reason a spherical-wrist arm's first three joints have no closed form here.
-pub(crate) fn position_failure(robot: &Robot, relations: &[Relation], unsolved: &[Name]) -> String {
-    let skew: Vec<(usize, usize)> = skew_pairs(&relations[..2.min(relations.len())]);
+/// The reason a spherical-wrist arm's first three joints have no closed form here (`relations[i]` relates the
+/// axes of joints `numbers[i]` and `numbers[i + 1]`).
+pub(crate) fn position_failure(robot: &str, relations: &[Relation], numbers: &[usize], unsolved: &[Name]) -> String {
+    let skew: Vec<(usize, usize)> = skew_pairs(&relations[..2.min(relations.len())])
+        .into_iter()
+        .map(|(a, b)| (numbers[a - 1], numbers[b - 1]))
+        .collect();
     let names: Vec<String> = unsolved.iter().map(ToString::to_string).collect();
     let what = format!("the wrist centre's position does not give {} by the algebraic steps", names.join(", "));
     if skew.is_empty() {
-        format!("{what} (robot {})", robot.name)
+        format!("{what} (robot {robot})")
     } else {
         format!("{what}: {}", skew_text(&skew))
     }

@@ -68,6 +68,21 @@ fn names(fs: &[Factor], latex: bool) -> String {
 }
 
 fn inverse_name(fs: &[Factor], latex: bool) -> String {
+    // a chain read backwards: the inverse of `inv(A7)*inv(A6)` is `A6*A7`
+    let undone: Option<Vec<&str>> = fs
+        .iter()
+        .rev()
+        .map(|f| {
+            if latex {
+                f.latex.strip_suffix("^{-1}")
+            } else {
+                f.text.strip_prefix("inv(").and_then(|t| t.strip_suffix(')'))
+            }
+        })
+        .collect();
+    if let Some(parts) = undone {
+        return parts.join(if latex { " " } else { "*" });
+    }
     match (fs.len(), latex) {
         (1, false) => format!("inv({})", fs[0].text),
         (1, true) => format!("{}^{{-1}}", fs[0].latex),

@@ -39,6 +39,7 @@
 //! A robot outside the classes gets [`IkError::NotSolvable`], naming the axes that are neither parallel nor
 //! intersecting; [`crate::numeric::dls_ik`] is the fallback.
 
+mod arm;
 mod classify;
 mod derivation;
 mod equation;
@@ -50,8 +51,8 @@ mod program;
 mod solver;
 
 pub use classify::{
-    axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, NEAR_TOLERANCE,
-    PARALLEL_TOLERANCE,
+    axis_relations, classify, classify_free, free_choices, others, skew_pairs, Class, NotSolvable, Relation,
+    INTERSECT_TOLERANCE, NEAR_TOLERANCE, PARALLEL_TOLERANCE,
 };
 pub use derivation::{to_latex, to_text, Note, Piece, Step};
 
@@ -80,6 +81,9 @@ pub struct Ik {
     pub branches: usize,
     /// The number of joints.
     pub dof: usize,
+    /// The joint held fixed (a seven-joint arm's free joint): an input of the program after the parameters,
+    /// copied to its place in every branch's output.
+    pub free: Option<Name>,
     /// The straight-line program: inputs [`pose_names`] then [`Ik::parameters`]; outputs `q{b}_{j}` and
     /// `valid{b}` for each branch `b`, joints `j` in order.
     pub program: Program,
@@ -172,52 +176,105 @@ pub(crate) fn tool_factor(robot: &Robot) -> Result<Option<equation::Factor>, IkE
 /// assert_eq!(ik.branches, 2); // elbow up and down
 /// ```
 pub fn derive(robot: &Robot) -> Result<Ik, IkError> {
+    derive_free(robot, None)
+}
+
+/// [`derive()`] with joint `free` (0-based) of a seven-joint arm held fixed: its variable is a parameter of the
+/// derivation (the last input of the program), and the other six are solved.
+///
+/// # Errors
+/// As [`derive()`]; a free joint on an arm that is not of seven joints, or one whose other six fall into no
+/// class ([`free_choices`] lists those that do).
+///
+/// # Example
+/// ```
+/// let robot = kingen::robot::builtin("iiwa14").unwrap();
+/// let ik = kingen::ik::derive_free(&robot, Some(2)).unwrap(); // q3 held fixed
+/// assert_eq!(ik.class, kingen::ik::Class::SphericalWrist);
+/// assert_eq!(ik.branches, 8);
+/// ```
+pub fn derive_free(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
     if robot.chain.is_some() {
-        return derive_chain(robot);
+        return derive_chain(robot, free);
     }
     let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
-    let class = classify(robot, &fk).map_err(IkError::NotSolvable)?;
+    let class = classify_free(robot, &fk, free).map_err(IkError::NotSolvable)?;
     let parameters = robot.parameters();
     let joints: Vec<Name> = robot.joint_names();
+    let free_name = free.map(|f| joints[f]);
     let mut taken: BTreeSet<Name> = parameters.iter().copied().collect();
     taken.extend(pose_names());
     taken.extend(joints.iter().copied());
     let mut ctx = solver::Context {
-        params: parameters.iter().copied().collect(),
-        joints: joints.iter().copied().collect(),
+        params: parameters.iter().copied().chain(free_name).collect(),
+        joints: joints.iter().copied().filter(|j| Some(*j) != free_name).collect(),
         taken,
         sample: generic_point(&parameters, &joints, &fk)?,
     };
-    let (steps, check) = match class {
-        Class::ParallelAxes { revolute, .. } => planar::derive(robot, &fk, revolute, &ctx)?,
-        Class::SphericalWrist => (pieper::derive(robot, &fk, &mut ctx)?, Vec::new()),
-        Class::ThreeParallel => (parallel::derive(robot, &fk, &mut ctx)?, Vec::new()),
+    let name = robot.name.as_str();
+    let (steps, check) = match (class, free) {
+        (Class::ParallelAxes { revolute, .. }, None) => planar::derive(robot, &fk, revolute, &ctx)?,
+        (Class::ThreeParallel, None) => (parallel::derive(robot, &fk, &mut ctx)?, Vec::new()),
+        (Class::SphericalWrist, _) => {
+            let arm = arm::Arm::of_robot(robot, free)?;
+            let axes: Vec<_> =
+                fk.joints.iter().enumerate().filter(|(i, _)| Some(*i) != free).map(|(_, a)| a.clone()).collect();
+            let uv = pieper::wrist_centre(name, &axes, &fk.tool.inverse(), &arm.frame(3), &ctx)?;
+            let relations = classify::remaining_relations(robot, &fk, free);
+            (pieper::derive(name, &arm, uv, &relations, &mut ctx)?, Vec::new())
+        }
+        (Class::BaseWrist, _) => {
+            let arm = arm::Arm::of_robot(robot, free)?;
+            let axes: Vec<_> =
+                fk.joints.iter().enumerate().filter(|(i, _)| Some(*i) != free).map(|(_, a)| a.clone()).collect();
+            let uv = pieper::base_centre(name, &axes, &arm.frame(3), &ctx)?;
+            let mut relations = classify::remaining_relations(robot, &fk, free);
+            relations.reverse();
+            (pieper::derive(name, &arm.reversed(), uv, &relations, &mut ctx)?, Vec::new())
+        }
+        (class, Some(f)) => {
+            return Err(IkError::Derive(format!(
+                "{name}: with q{} held fixed the other six joints have {}, which is derived for a six-joint table \
+                 only; hold another joint fixed",
+                f + 1,
+                class.short()
+            )))
+        }
     };
     let mut inputs = pose_names();
     inputs.extend(parameters.iter().copied());
+    inputs.extend(free_name);
     let (program, branches) = program::build(&steps, &joints, inputs, &check);
+    let held = free_name.map(|q| format!(" (with {q} held fixed, a parameter of the derivation)")).unwrap_or_default();
+    let others = others(robot, &fk, free, class);
+    let class_note = if others.is_empty() {
+        format!("{}{held}", class.describe())
+    } else {
+        format!("{}{held}. Not the other classes: {others}", class.describe())
+    };
     Ok(Ik {
         robot: robot.name.clone(),
         class,
-        class_note: class.describe(),
+        class_note,
         parameters,
         signs: steps.iter().filter_map(|s| s.sign).collect(),
         steps,
         branches,
         dof: robot.dof(),
+        free: free_name,
         program,
     })
 }
 
 /// A chain's inverse kinematics: classified and solved as its DH table ([`crate::kinematics::dh_fit`], with the
 /// base and tool that complete it) is; the joint variables are the chain's own, so the solutions are too.
-fn derive_chain(robot: &Robot) -> Result<Ik, IkError> {
+fn derive_chain(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
     let fit = match crate::kinematics::dh_fit(robot, crate::robot::Convention::Standard) {
         Ok(fit) => fit,
         Err(e) => {
             // no table: the class still says whether a closed form exists, and the numeric path applies
             let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
-            let class = classify(robot, &fk).map_err(IkError::NotSolvable)?;
+            let class = classify_free(robot, &fk, free).map_err(IkError::NotSolvable)?;
             return Err(IkError::NotSolvable(NotSolvable {
                 robot: robot.name.clone(),
                 relations: axis_relations(robot, &fk),
@@ -229,7 +286,7 @@ fn derive_chain(robot: &Robot) -> Result<Ik, IkError> {
             }));
         }
     };
-    let mut ik = derive(&fit.robot)?;
+    let mut ik = derive_free(&fit.robot, free)?;
     ik.class_note = format!("{} (derived on the chain's DH table, as `kingen dh` prints it)", ik.class_note);
     Ok(ik)
 }

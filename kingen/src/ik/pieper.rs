@@ -6,13 +6,14 @@
 //! in q1, q2, q3 alone (solved by [`super::solver`] from `(A1..Ak)^-1 w = A_{k+1}..A3 v` and squared lengths).
 //! With those known, `M = R_03^T R` is the rotation of the wrist, `A4 A5 A6 Tool = M` in q4, q5, q6.
 
-use super::classify::{axis_relations, position_failure};
+use super::arm::Arm;
+use super::classify::{position_failure, Relation};
 use super::derivation::Step;
 use super::equation::{apply, matrix_sets, point_sets, Factor};
 use super::solver::{solve, Context, Unknown};
-use super::{base_factor, pose_transform, tool_factor, IkError};
+use super::IkError;
 use crate::emit::{latex, text};
-use crate::kinematics::{link_transform, Fk, Transform};
+use crate::kinematics::{link_transform, JointAxis, Transform};
 use crate::robot::Robot;
 use crate::sym::{present, Name, TrigPoly, Q};
 
@@ -34,25 +35,56 @@ pub(super) fn show(v: &V, latex_form: bool) -> String {
     format!("({})", parts.join(", "))
 }
 
-/// The wrist centre in base coordinates (a function of q1..q3), in the tool frame and in frame 3.
-fn wrist_centre(robot: &Robot, fk: &Fk, ctx: &Context) -> Result<(V, V), IkError> {
-    let fail = |why: &str| IkError::Derive(format!("{}: the wrist axes 4, 5, 6 {why}", robot.name));
-    let (a4, a5, a6) = (&fk.joints[3], &fk.joints[4], &fk.joints[5]);
-    let n = cross(&a4.axis, &a5.axis);
-    let den =
-        dot(&n, &n).as_constant().filter(|d| !d.is_zero()).ok_or_else(|| fail("make a twist that is not a number"))?;
-    let t = dot(&cross(&sub(&a5.origin, &a4.origin), &a5.axis), &n).scale(&(Q::one() / den));
-    let c: V = std::array::from_fn(|i| &a4.origin[i] + &(&t * &a4.axis[i]));
-    if !cross(&sub(&c, &a6.origin), &a6.axis).iter().all(TrigPoly::is_zero) {
-        return Err(fail("do not meet in one point (checked in the algebra)"));
-    }
+/// The wrist centre of `arm` (where the axes of its joints 4, 5, 6 meet, axes in base coordinates) in the tool
+/// frame and in frame 3: `tip_inverse` is the inverse of the arm's whole forward kinematics, `frame3` its
+/// frame 3.
+pub(super) fn wrist_centre(
+    name: &str,
+    axes: &[JointAxis],
+    tip_inverse: &Transform,
+    frame3: &Transform,
+    ctx: &Context,
+) -> Result<(V, V), IkError> {
+    let fail = |why: &str| IkError::Derive(format!("{name}: the wrist axes 4, 5, 6 {why}"));
+    let c = meeting_point(&axes[3..6]).map_err(|e| fail(e))?;
     let joint_free = |v: &V| v.iter().all(|x| x.names().iter().all(|n| !ctx.joints.contains(n)));
-    let u = apply(&fk.tool.inverse(), &c);
-    let v = apply(&fk.frames[2].inverse(), &c);
+    let u = apply(tip_inverse, &c);
+    let v = apply(&frame3.inverse(), &c);
     if !joint_free(&u) || !joint_free(&v) {
         return Err(fail("meet in a point that moves against the tool or frame 3"));
     }
     Ok((u, v))
+}
+
+/// The point where three axes meet, checked exactly in the algebra.
+pub(super) fn meeting_point(axes: &[JointAxis]) -> Result<V, &'static str> {
+    let (a, b, c) = (&axes[0], &axes[1], &axes[2]);
+    let n = cross(&a.axis, &b.axis);
+    let den = dot(&n, &n).as_constant().filter(|d| !d.is_zero()).ok_or("make a twist that is not a number")?;
+    let t = dot(&cross(&sub(&b.origin, &a.origin), &b.axis), &n).scale(&(Q::one() / den));
+    let p: V = std::array::from_fn(|i| &a.origin[i] + &(&t * &a.axis[i]));
+    if !cross(&sub(&p, &c.origin), &c.axis).iter().all(TrigPoly::is_zero) {
+        return Err("do not meet in one point (checked in the algebra)");
+    }
+    Ok(p)
+}
+
+/// The point where axes 1, 2, 3 meet (a wrist at the base), in base coordinates and in frame 3; read
+/// backwards, these are the wrist centre in the tool frame and in frame 3 of [`Arm::reversed`].
+pub(super) fn base_centre(
+    name: &str,
+    axes: &[JointAxis],
+    frame3: &Transform,
+    ctx: &Context,
+) -> Result<(V, V), IkError> {
+    let fail = |why: &str| IkError::Derive(format!("{name}: the axes 1, 2, 3 {why}"));
+    let c = meeting_point(&axes[0..3]).map_err(|e| fail(e))?;
+    let joint_free = |v: &V| v.iter().all(|x| x.names().iter().all(|n| !ctx.joints.contains(n)));
+    let v = apply(&frame3.inverse(), &c);
+    if !joint_free(&c) || !joint_free(&v) {
+        return Err(fail("meet in a point that moves against the base or frame 3"));
+    }
+    Ok((c, v))
 }
 
 pub(super) fn unknowns(robot: &Robot, range: std::ops::Range<usize>) -> Vec<Unknown> {
@@ -77,15 +109,43 @@ pub(super) fn remember(ctx: &mut Context, names: &[Name], values: &[TrigPoly]) {
     }
 }
 
-/// The steps of a spherical-wrist arm.
-pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<Step>, IkError> {
-    let (u, v) = wrist_centre(robot, fk, ctx)?;
-    let pose = pose_transform();
+/// The steps of a spherical-wrist arm: `arm`'s axes 4, 5, 6 meet at `u` in its tool frame, `v` in its frame 3
+/// (for an arm read backwards, the point where the original axes 1, 2, 3 meet).
+pub(crate) fn derive(
+    name: &str,
+    arm: &Arm,
+    (u, v): (V, V),
+    relations: &[Relation],
+    ctx: &mut Context,
+) -> Result<Vec<Step>, IkError> {
+    let pose = &arm.target;
     let w_names: Vec<Name> = ["wx", "wy", "wz"].iter().map(|s| Name::new(s).expect("valid")).collect();
-    let w_value = apply(&pose, &u);
+    let w_value = apply(pose, &u);
     remember(ctx, &w_names, &w_value);
-    let mut steps = vec![Step::define(
-        "the wrist centre",
+    let (first, axes) = (arm.names(0..3), arm.numbers(3..6));
+    let chain_text: Vec<&str> = arm.base.iter().chain(&arm.factors).chain(&arm.tool).map(|f| f.text.as_str()).collect();
+    let chain_latex: Vec<&str> =
+        arm.base.iter().chain(&arm.factors).chain(&arm.tool).map(|f| f.latex.as_str()).collect();
+    let source = if arm.reversed {
+        (
+            format!(
+                "Axes {axes} meet in one point, at u = {} in the base frame (and at v = {} in frame 3). Read \
+                 backwards, inv(T) = {} is an arm whose last three axes meet there: its wrist centre, at w = \
+                 inv(T)*u = R^T*(u - p) in the tool frame, depends on {first} only",
+                show(&u, false),
+                show(&v, false),
+                chain_text.join("*")
+            ),
+            format!(
+                "Axes {axes} meet in one point, at $u = {}$ in the base frame (and at $v = {}$ in frame 3). Read \
+                 backwards, $T^{{-1}} = {}$ is an arm whose last three axes meet there: its wrist centre, at $w = \
+                 T^{{-1}} u = R^T (u - p)$ in the tool frame, depends on ${first}$ only",
+                show(&u, true),
+                show(&v, true),
+                chain_latex.join(" ")
+            ),
+        )
+    } else {
         (
             format!(
                 "It lies at u = {} in the tool frame (and at v = {} in frame 3), so w = p + R*u",
@@ -97,28 +157,31 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
                 show(&u, true),
                 show(&v, true)
             ),
-        ),
-        w_names.iter().zip(&w_value).map(|(n, e)| (*n, present(e))).collect(),
-    )];
+        )
+    };
+    let title =
+        if arm.reversed { "the point where the first three axes meet, seen from the tool" } else { "the wrist centre" };
+    let mut steps =
+        vec![Step::define(title, source, w_names.iter().zip(&w_value).map(|(n, e)| (*n, present(e))).collect())];
 
-    // the position of the wrist centre: q1, q2, q3
+    // the position of the wrist centre: the first three unknowns
     let mut chain = Vec::new();
-    chain.extend(base_factor(robot)?);
-    for i in 0..3 {
-        chain.push(factor(robot, i)?);
-    }
+    chain.extend(arm.base.clone());
+    chain.extend(arm.factors[..3].iter().cloned());
     let w: V = std::array::from_fn(|i| TrigPoly::sym(w_names[i]));
     let sets = point_sets(&chain, &v, &w);
-    let mut position = solve(&sets, &unknowns(robot, 0..3), ctx).map_err(|left| {
+    let mut position = solve(&sets, &arm.unknowns[0..3], ctx).map_err(|left| {
         let names: Vec<Name> = left.iter().map(|u| u.name).collect();
-        IkError::Derive(format!("{}: {}", robot.name, position_failure(robot, &axis_relations(robot, fk), &names)))
+        let numbers: Vec<usize> = arm.unknowns.iter().map(|u| u.index).collect();
+        IkError::Derive(format!("{name}: {}", position_failure(name, relations, &numbers, &names)))
     })?;
     for (k, step) in position.iter_mut().filter(|s| s.sign.is_some()).enumerate() {
         // a root of `a c + b s = d` (pattern shown) or the sign of a shared factor (the slide's sign)
-        let meaning = match (k, step.pattern.is_some()) {
-            (0, _) => "the shoulder left or right",
-            (_, true) => "the elbow up or down",
-            (_, false) => "the arm reaching forward or back over the shoulder",
+        let meaning = match (arm.reversed, k, step.pattern.is_some()) {
+            (true, _, _) => "the two ways the forearm and wrist reach the shoulder point from the tool",
+            (false, 0, _) => "the shoulder left or right",
+            (false, _, true) => "the elbow up or down",
+            (false, _, false) => "the arm reaching forward or back over the shoulder",
         };
         if let Some(note) = step.branch_note.take() {
             step.branch_note = Some(note.words(&format!("; for this arm: {meaning}")));
@@ -126,8 +189,8 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
     }
     steps.extend(position);
 
-    // the orientation of the wrist: q4, q5, q6
-    let r03 = &fk.frames[2].r;
+    // the orientation of the wrist: the last three unknowns
+    let r03 = arm.frame(3).r;
     let m_names: Vec<Name> =
         (1..=3).flat_map(|i| (1..=3).map(move |j| Name::new(&format!("m{i}{j}")).expect("valid"))).collect();
     let mut entries = Vec::with_capacity(9);
@@ -138,32 +201,49 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
             entries.push((m_names[3 * i + j], present(&e)));
         }
     }
+    let what = if arm.reversed { format!("axes {axes} make") } else { "the wrist makes".to_string() };
+    let (rot, rot_latex) = if arm.reversed { ("R^T", "R^T") } else { ("R", "R") };
+    let first_latex: Vec<String> = arm.unknowns[0..3].iter().map(|u| format!("q_{}", u.index)).collect();
     steps.push(Step::define(
-        "the wrist's rotation",
+        if arm.reversed { "the rotation of the first three joints" } else { "the wrist's rotation" },
         (
-            "With q1, q2, q3 known, M = R_03^T R is the rotation the wrist makes".into(),
-            "With $q_1, q_2, q_3$ known, $M = R_{03}^T R$ is the rotation the wrist makes".into(),
+            format!("With {first} known, M = R_03^T {rot} is the rotation {what} (R_03 the rotation of {})", {
+                let c: Vec<&str> = chain.iter().map(|f| f.text.as_str()).collect();
+                c.join("*")
+            }),
+            format!(
+                "With ${}$ known, $M = R_{{03}}^T {rot_latex}$ is the rotation {what} ($R_{{03}}$ the rotation of ${}$)",
+                first_latex.join(", "),
+                {
+                    let c: Vec<&str> = chain.iter().map(|f| f.latex.as_str()).collect();
+                    c.join(" ")
+                }
+            ),
         ),
         entries,
     ));
-    let mut chain: Vec<Factor> = (3..6).map(|i| factor(robot, i)).collect::<Result<_, _>>()?;
-    chain.extend(tool_factor(robot)?);
+    let mut chain: Vec<Factor> = arm.factors[3..6].to_vec();
+    chain.extend(arm.tool.clone());
     let target = Transform {
         r: std::array::from_fn(|i| std::array::from_fn(|j| TrigPoly::sym(m_names[3 * i + j]))),
         p: std::array::from_fn(|_| TrigPoly::zero()),
     };
     let sets = matrix_sets(&chain, &target, ("M", "M"), true);
-    let mut wrist = solve(&sets, &unknowns(robot, 3..6), ctx).map_err(|left| {
+    let mut wrist = solve(&sets, &arm.unknowns[3..6], ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
         IkError::Derive(format!(
-            "{}: the wrist's rotation does not give {} by the algebraic steps",
-            robot.name,
+            "{name}: the rotation of joints {axes} does not give {} by the algebraic steps",
             names.join(", ")
         ))
     })?;
     for step in wrist.iter_mut().filter(|s| s.sign.is_some()) {
         if let Some(note) = step.branch_note.take() {
-            step.branch_note = Some(note.words("; the two are the wrist flipped or not"));
+            let words = if arm.reversed {
+                "; the two are the shoulder's axes flipped or not"
+            } else {
+                "; the two are the wrist flipped or not"
+            };
+            step.branch_note = Some(note.words(words));
         }
     }
     steps.extend(wrist);

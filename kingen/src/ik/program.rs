@@ -203,7 +203,9 @@ pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &
             flags.push(dag.number(&Expr::call(Func::Ge, vec![allowed, error]), &env, &trig));
         }
         for (j, q) in joints.iter().enumerate() {
-            outputs.push((format!("q{b}_{}", j + 1), env.get(q).cloned().unwrap_or(Expr::int(0))));
+            // a joint no step solves is a free joint, an input
+            let fixed = if inputs.contains(q) { Expr::Sym(*q) } else { Expr::int(0) };
+            outputs.push((format!("q{b}_{}", j + 1), env.get(q).cloned().unwrap_or(fixed)));
         }
         let valid = if flags.is_empty() {
             Expr::int(1)

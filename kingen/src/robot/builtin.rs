@@ -14,6 +14,8 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("planar2r-dyn", include_str!("../../robots/planar2r-dyn.toml")),
     ("puma560-dyn", include_str!("../../robots/puma560-dyn.toml")),
     ("ur5", include_str!("../../robots/ur5.toml")),
+    ("panda", include_str!("../../robots/panda.toml")),
+    ("iiwa14", include_str!("../../robots/iiwa14.toml")),
 ];
 
 /// The names of the built-in robots.
