@@ -1,10 +1,10 @@
 //! The dynamics and the inverse kinematics of the PUMA 560 with its published inertias (`puma560_dyn`), and the
-//! inverse kinematics of the UR5 (`ur5`): each generated function beside the numeric path on the same seeded
+//! inverse kinematics of the UR5 (`ur5`) and of the Panda with q7 given (`panda`): each generated function beside the numeric path on the same seeded
 //! inputs.
 
 use crate::inputs::{configurations, numeric, COUNT};
 use criterion::{black_box, BenchmarkId, Criterion};
-use generated_demo::{puma560, puma560_dyn, puma560_std_trig, ur5};
+use generated_demo::{panda, puma560, puma560_dyn, puma560_std_trig, ur5};
 use kingen::numeric::{self as num, DlsOptions};
 
 /// `mass_matrix`: generated (Newton–Euler, unrolled) vs the numeric CRBA.
@@ -103,6 +103,16 @@ pub fn ik(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & (COUNT - 1);
             num::dls_ik(&ur, black_box(&ur_targets[i]), black_box(&ur_seeds[i]), &opts)
+        })
+    });
+    // the Panda with q7 given (a wrist at the base, solved read backwards): all 8 branches
+    let pa = numeric("panda");
+    let pa_qs = configurations::<7>(&pa, 27);
+    let pa_poses: Vec<[[f64; 4]; 4]> = pa_qs.iter().map(panda::fk).collect();
+    g.bench_function(BenchmarkId::new("generated", "panda-q7-given"), |b| {
+        b.iter(|| {
+            i = (i + 1) & (COUNT - 1);
+            panda::ik(black_box(&pa_poses[i]), black_box(pa_qs[i][6]))
         })
     });
     g.finish();

@@ -17,7 +17,7 @@ pub fn numeric(name: &str) -> NumRobot {
         "planar3r" => &[("L1", 0.5), ("L2", 0.4), ("L3", 0.25)],
         "scara" => &[("a1", 0.35), ("a2", 0.3), ("d1", 0.4), ("d4", 0.1)],
         "rrp" => &[("L1", 0.5), ("L2", 0.4), ("L3", 0.25)],
-        "puma560-dyn" | "ur5" => &[],
+        "puma560-dyn" | "ur5" | "panda" => &[],
         other => panic!("no values for {other}"),
     };
     builtin(name).unwrap().numeric(&|n: Name| values.iter().find(|(k, _)| *k == n.as_str()).map(|(_, v)| *v)).unwrap()

@@ -2,7 +2,7 @@
 //! with kingen's numeric path and the benchmarks time against it.
 //!
 //! Each module is one `kingen_macros::robot!` call: from a robot file with numeric geometry (`puma560`,
-//! `stanford`, `ur5`), from an inline table (`planar3r` with named constants, `scara` in DH columns), a modified-DH arm
+//! `stanford`, `ur5`, `panda` with its `ik` taking the free joint q7), from an inline table (`planar3r` with named constants, `scara` in DH columns), a modified-DH arm
 //! with a prismatic joint and its parameters left symbolic (`rrp`, which takes a `Params`), a general chain
 //! with some parameters bound and the others symbolic (`sensor_head`), an `f32` build and a build on std's
 //! `sin_cos` for comparison. The `no_std` build is the crate in `no-std/`.
@@ -53,6 +53,15 @@ kingen_macros::robot! {
     pub mod ur5 {
         file: "../kingen/robots/ur5.toml",
         functions: [fk, fk_all, jacobian, ik],
+    }
+}
+
+kingen_macros::robot! {
+    /// The Franka Emika Panda (modified DH, the flange as the tool): seven joints, so `ik` holds q7 at the value
+    /// given, `ik(pose, q7)`; the other six have their axes 1, 2, 3 meeting (a wrist at the base), 8 branches.
+    pub mod panda {
+        file: "../kingen/robots/panda.toml",
+        functions: [fk, ik(free: q7)],
     }
 }
 

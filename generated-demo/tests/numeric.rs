@@ -4,7 +4,7 @@
 //! and the generated `DH` consts are checked against them.
 
 use generated_demo::{
-    planar3r, puma560, puma560_dyn, puma560_f32, puma560_std_trig, rrp, scara, sensor_head, stanford, ur5,
+    panda, planar3r, puma560, puma560_dyn, puma560_f32, puma560_std_trig, rrp, scara, sensor_head, stanford, ur5,
 };
 use generated_demo_no_std as no_std;
 use kingen::numeric::{self, JacobianFrame, NumRobot};
@@ -471,6 +471,38 @@ fn sensor_head_chain_with_bound_and_run_time_parameters() {
             for (row, want) in want.iter().enumerate() {
                 close("sensor_head jacobian", jac[row][k], *want, 1e-8, &q);
             }
+        }
+    }
+}
+
+/// The Panda's `ik(pose, q7)` (q7 held at the configuration's value): every valid branch reproduces the pose,
+/// q7 is copied to its place, and the configuration is among the valid branches away from singularities.
+#[test]
+fn panda_ik_with_q7_given() {
+    let num = reference("panda", &[]);
+    let mut rng = ChaCha8Rng::seed_from_u64(28);
+    for _ in 0..SAMPLES {
+        let q: [f64; 7] = random_q(&mut rng, &num);
+        let t = panda::fk(&q);
+        let (branches, valid) = panda::ik(&t, q[6]);
+        let mut nearest = f64::INFINITY;
+        for (b, qb) in branches.iter().enumerate() {
+            assert!(qb.iter().all(|v| v.is_finite()), "panda: branch {b} not finite at q = {q:?}");
+            assert_eq!(qb[6], q[6], "panda: q7 is the value given");
+            if !valid[b] {
+                continue;
+            }
+            let r = numeric::fk(&num, qb);
+            for i in 0..3 {
+                for j in 0..4 {
+                    close(&format!("panda branch {b} fk[{i}][{j}]"), r[(i, j)], t[i][j], 1e-9, &q);
+                }
+            }
+            nearest = nearest.min(qb.iter().zip(&q).map(|(a, b)| angle_diff(*a, *b).abs()).fold(0.0, f64::max));
+        }
+        let j = numeric::jacobian(&num, &q, JacobianFrame::Base).remove_column(6);
+        if j.singular_values().min() > 1e-3 {
+            assert!(nearest < 1e-6, "panda: no branch equals q = {q:?}: {branches:?} {valid:?}");
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::ast::RobotInput;
 use crate::validate::{validate, Spec, Stub};
-use kingen::emit::module::{function, kernels, Scalar};
+use kingen::emit::module::{function, kernels_with, Scalar};
 use kingen::emit::rust::{module_body, module_doc};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -36,7 +36,7 @@ pub fn robot(input: &RobotInput) -> TokenStream {
 }
 
 fn generate(spec: &Spec) -> Result<(String, TokenStream), String> {
-    let ks = kernels(&spec.robot, &spec.functions)?;
+    let ks = kernels_with(&spec.robot, &spec.functions, spec.ik_free)?;
     let doc = module_doc(&spec.robot, &ks, &spec.options);
     let mut body = module_body(&spec.robot, &ks, &spec.options)?;
     if let Some(path) = &spec.file {

@@ -46,7 +46,7 @@
 //! | `tip` | `"panda_link8"`: a URDF's tip link, the chain runs from the root link to it | where the moving joints end |
 //! | `convention` | `standard` or `modified` (Craig) | `standard` |
 //! | `params` | `{ name: value, ... }`: values of the table's names | none |
-//! | `functions` | `[fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik]` | every function that can be derived for the arm |
+//! | `functions` | `[fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik]`; for a seven-joint arm `ik(free: q7)`: `ik(pose, q7)` with that joint held at the value given | every function that can be derived for the arm |
 //! | `scalar` | `f64` or `f32` | `f64` |
 //! | `trig` | `fast` (kingen's branch-free sincos and atan2, copied in), `std` or `libm` | `fast` |
 //! | `no_std` | `true`: only `core`, plus `libm` for roots and arctangents | `false` |

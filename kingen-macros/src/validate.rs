@@ -4,7 +4,7 @@
 
 use crate::ast::{list, Field, JointRow, ParamsBlock, RawOption, RobotInput, RowBody};
 use kingen::emit::module::{
-    available_for, available_functions, bind, function, unknown_function, RustOptions, Scalar, Trig,
+    available_for, available_functions, bind, function, ik_applies, unknown_function, RustOptions, Scalar, Trig,
 };
 use kingen::robot::{parse_robot_with, Convention, Inertial, Joint, JointKind, LoadOptions, Robot};
 use kingen::sym::{pi_name, Expr, Name, Q};
@@ -20,6 +20,8 @@ pub struct Spec {
     pub robot: Robot,
     /// The functions to generate.
     pub functions: Vec<&'static str>,
+    /// The joint `ik` holds fixed (0-based): `ik(free: q7)`.
+    pub ik_free: Option<usize>,
     /// The emitter's options.
     pub options: RustOptions,
     /// The robot file read, if any (the expansion makes the build depend on it).
@@ -36,6 +38,27 @@ pub struct Stub {
     pub functions: Vec<&'static str>,
     /// The scalar type.
     pub scalar: Scalar,
+}
+
+/// A name in `functions: [..]`, with `ik`'s optional `(free: q7)`.
+struct FunctionItem((syn::Ident, Option<syn::Ident>));
+
+impl syn::parse::Parse for FunctionItem {
+    fn parse(input: syn::parse::ParseStream<'_>) -> syn::Result<Self> {
+        let id: syn::Ident = input.parse()?;
+        if input.is_empty() {
+            return Ok(FunctionItem((id, None)));
+        }
+        let inner;
+        syn::parenthesized!(inner in input);
+        let key: syn::Ident = inner.parse()?;
+        if key != "free" {
+            return Err(syn::Error::new(key.span(), "expected `free: q7`"));
+        }
+        inner.parse::<syn::Token![:]>()?;
+        let q: syn::Ident = inner.parse()?;
+        Ok(FunctionItem((id, Some(q))))
+    }
 }
 
 /// Every option, for the "unknown option" message.
@@ -101,6 +124,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
     let mut params: Vec<Field> = Vec::new();
     let mut functions: Option<Vec<&'static str>> = None;
     let mut function_spans: Vec<(&'static str, Span)> = Vec::new();
+    let mut ik_free: Option<(syn::Ident, Span)> = None;
     let mut options = RustOptions::default();
     let mut trig_span = None;
     let mut tool = None;
@@ -163,11 +187,24 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 if let Some(items) = errs.ok(list(&opt.value, "functions")) {
                     let mut names = Vec::new();
                     for item in items {
-                        let Some(id) = errs.ok(syn::parse2::<syn::Ident>(item.clone()).map_err(|_| {
-                            syn::Error::new_spanned(&item, "functions: expected a function name such as `fk`")
-                        })) else {
+                        let Some(FunctionItem((id, free))) = errs.ok(syn::parse2::<FunctionItem>(item.clone())
+                            .map_err(|_| {
+                                syn::Error::new_spanned(
+                                    &item,
+                                    "functions: expected a function name such as `fk`, or `ik(free: q7)`",
+                                )
+                            }))
+                        else {
                             continue;
                         };
+                        if let Some(q) = free {
+                            if id != "ik" {
+                                errs.on(&id, format!("`{id}(free: ..)`: only `ik` takes a free joint"));
+                                continue;
+                            }
+                            let span = q.span();
+                            ik_free = Some((q, span));
+                        }
                         let name = id.to_string();
                         match function(&name) {
                             None => errs.on(&id, unknown_function(&name)),
@@ -333,6 +370,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
     };
 
     // Parameter values, checked against the arm's parameters, then each row's derivability.
+    let mut free_index: Option<usize> = None;
     let robot = robot.map(|r| {
         let known = r.parameters();
         let mut values = Vec::new();
@@ -375,10 +413,23 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 errs.at(span, format!("this row cannot be derived: {e}"));
             }
         }
+        // the free joint of `ik(free: q7)`: one of the arm's joints
+        if let Some((q, span)) = &ik_free {
+            let n = bound.dof();
+            match q.to_string().strip_prefix('q').and_then(|k| k.parse::<usize>().ok()).filter(|k| (1..=n).contains(k))
+            {
+                Some(k) => free_index = Some(k - 1),
+                None => errs.at(*span, format!("`ik(free: {q})`: expected a joint of this arm, q1 .. q{n}")),
+            }
+        }
         // a function asked for whose derivation does not exist for this arm (`ik` without a closed form)
         if errs.0.is_none() {
             for (name, span) in &function_spans {
-                if let Some(Err(why)) = function(name).map(|f| (f.applies)(&bound)) {
+                let applies = match *name {
+                    "ik" => Some(ik_applies(&bound, free_index)),
+                    _ => function(name).map(|f| (f.applies)(&bound)),
+                };
+                if let Some(Err(why)) = applies {
                     errs.at(*span, format!("`{name}`: {why}"));
                 }
             }
@@ -392,7 +443,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
         (None, None) => available_functions(),
     };
     match (errs.0, robot) {
-        (None, Some(robot)) => Ok(Spec { robot, functions, options, file: path, budget }),
+        (None, Some(robot)) => Ok(Spec { robot, functions, ik_free: free_index, options, file: path, budget }),
         (e, robot) => {
             let dof = robot.map(|r| r.dof()).or(rows.as_ref().map(Vec::len)).unwrap_or(0);
             let e = e.unwrap_or_else(|| syn::Error::new(input.ident.span(), "the arm could not be read"));

@@ -318,3 +318,25 @@ fn random_arms_with_a_wrist_at_the_base() {
         round_trip(&a, 300, 40 + k);
     }
 }
+
+/// The class line names the structure found and why each other class does not apply, with the arm's own joint
+/// numbers when a joint is held fixed.
+#[test]
+fn the_class_line_says_why_the_other_classes_do_not_apply() {
+    let ur5 = derive(&builtin("ur5").unwrap()).unwrap();
+    for want in
+        ["axes 2, 3, 4 parallel", "Not the other classes", "no spherical wrist (axes 4, 5, 6", "no wrist at the base"]
+    {
+        assert!(ur5.class_note.contains(want), "ur5: `{want}` in {}", ur5.class_note);
+    }
+    let puma = derive(&builtin("puma560").unwrap()).unwrap();
+    assert!(
+        puma.class_note.contains("no three parallel axes (axes 2 and 3 parallel, axes 3 and 4 not parallel"),
+        "{}",
+        puma.class_note
+    );
+    let iiwa = derive_free(&builtin("iiwa14").unwrap(), Some(2)).unwrap();
+    for want in ["with q3 held fixed", "no wrist at the base (axes 1, 2, 4"] {
+        assert!(iiwa.class_note.contains(want), "iiwa14: `{want}` in {}", iiwa.class_note);
+    }
+}

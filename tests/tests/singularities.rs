@@ -102,7 +102,11 @@ fn printed_product_is_the_determinant_and_each_condition_is_singular() {
         let robot = builtin(name).unwrap();
         let fk = forward_kinematics(&robot).unwrap();
         let (measure, square) = measure(&fk);
-        let square = square.unwrap_or_else(|| panic!("{name}: every built-in has a square determinant"));
+        let Some(square) = square else {
+            // the seven-joint arms (panda, iiwa14) have a 6x7 Jacobian and no determinant to factor
+            assert_eq!(robot.dof(), 7, "{name}: every built-in of six or fewer joints has a square determinant");
+            continue;
+        };
         let (det, conditions) = printed(name);
         assert_eq!(det, determinant(&square), "{name}: the printed product is det J");
         assert!(!conditions.is_empty(), "{name}");

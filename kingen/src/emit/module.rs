@@ -190,8 +190,17 @@ fn inertial(robot: &Robot) -> Result<(), String> {
 }
 
 fn solvable(robot: &Robot) -> Result<(), String> {
+    ik_applies(robot, None)
+}
+
+/// Whether `ik` can be derived for `robot` with joint `free` (0-based) held fixed (`ik(free: q7)`), before
+/// deriving: `Err(why)` otherwise.
+///
+/// # Errors
+/// Why the arm (with that joint fixed) is outside the classes.
+pub fn ik_applies(robot: &Robot, free: Option<usize>) -> Result<(), String> {
     let fk = forward_kinematics(robot).map_err(|e| format!("{}: {e}", robot.name))?;
-    crate::ik::classify(robot, &fk).map(|_| ()).map_err(|e| e.to_string())
+    crate::ik::classify_free(robot, &fk, free).map(|_| ()).map_err(|e| e.to_string())
 }
 
 /// The row of [`FUNCTIONS`] named `name`.
@@ -217,6 +226,8 @@ pub fn available_for(robot: &Robot) -> Vec<&'static str> {
 pub struct Derived<'a> {
     /// The arm.
     pub robot: &'a Robot,
+    /// The joint `ik` holds fixed (0-based), a seven-joint arm's free joint.
+    pub ik_free: Option<usize>,
     fk: OnceCell<Result<Fk, DeriveError>>,
 }
 
@@ -224,7 +235,7 @@ impl<'a> Derived<'a> {
     /// Nothing derived yet.
     #[must_use]
     pub fn new(robot: &'a Robot) -> Self {
-        Derived { robot, fk: OnceCell::new() }
+        Derived { robot, ik_free: None, fk: OnceCell::new() }
     }
     /// Forward kinematics.
     ///
@@ -240,14 +251,25 @@ impl<'a> Derived<'a> {
 /// # Errors
 /// An unknown name, a function whose derivation does not exist yet, or a failed derivation.
 pub fn kernels(robot: &Robot, names: &[&str]) -> Result<Vec<Kernel>, String> {
+    kernels_with(robot, names, None)
+}
+
+/// [`kernels`] with joint `ik_free` (0-based) of a seven-joint arm held fixed in `ik` (the macro's
+/// `ik(free: q7)`): the generated `ik` takes its value as a second argument.
+///
+/// # Errors
+/// As [`kernels`].
+pub fn kernels_with(robot: &Robot, names: &[&str], ik_free: Option<usize>) -> Result<Vec<Kernel>, String> {
     for n in names {
         match function(n) {
             None => return Err(unknown_function(n)),
             Some(FunctionInfo { derive: Err(why), .. }) => return Err(format!("`{n}`: {why}")),
+            Some(f) if f.name == "ik" => ik_applies(robot, ik_free).map_err(|why| format!("`{n}`: {why}"))?,
             Some(f) => (f.applies)(robot).map_err(|why| format!("`{n}`: {why}"))?,
         }
     }
-    let derived = Derived::new(robot);
+    let mut derived = Derived::new(robot);
+    derived.ik_free = ik_free;
     FUNCTIONS
         .iter()
         .filter(|f| names.contains(&f.name))
@@ -447,8 +469,8 @@ fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
 /// flag per branch.
 fn ik_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let robot = d.robot;
-    solvable(robot).map_err(DeriveError)?;
-    let ik = crate::ik::derive(robot).map_err(|e| DeriveError(e.to_string()))?;
+    ik_applies(robot, d.ik_free).map_err(DeriveError)?;
+    let ik = crate::ik::derive_free(robot, d.ik_free).map_err(|e| DeriveError(e.to_string()))?;
     let pose = crate::ik::pose_names();
     // pose_names is r11..r33 then px py pz; the argument is the row-major 4x4 matrix.
     let mut elements = Vec::with_capacity(16);
@@ -465,26 +487,30 @@ fn ik_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let (valid, values): (Vec<_>, Vec<_>) = program.outputs.into_iter().partition(|o| o.name.starts_with("valid"));
     program.outputs = values.into_iter().chain(valid).collect();
     program.inputs = elements.clone();
+    let mut args = vec![KernelArg { name: "pose".into(), shape: vec![4, 4], elements }];
+    let free = match ik.free {
+        Some(q) => {
+            program.inputs.push(q);
+            args.push(KernelArg { name: q.to_string(), shape: Vec::new(), elements: vec![q] });
+            format!(
+                " The free joint `{q}` is held at the value given (the second argument) and copied to its place \
+                 in every branch."
+            )
+        }
+        None => String::new(),
+    };
     let (b, n) = (ik.branches, ik.dof);
     let signs: Vec<String> = ik.signs.iter().map(|s| format!("`{s}`")).collect();
     let summary = format!(
         "Closed-form inverse kinematics ({}): every branch at the pose `pose` (a row-major 4x4 matrix whose last \
          row is not read); returns the joint values of the {b} branches, `[[q1 .. q{n}]; {b}]`, and whether each \
          reaches the pose. Branch `b` takes the binary digits of `b` as the signs {} (digit 0 is `+1`), the first \
-         the most significant. Unreachable poses give `false` and finite values.\n\n```text\n{}```",
+         the most significant. Unreachable poses give `false` and finite values.{free}\n\n```text\n{}```",
         ik.class_note,
         signs.join(", "),
         ik.to_text()
     );
-    Ok(Kernel {
-        name: "ik".into(),
-        summary,
-        args: vec![KernelArg { name: "pose".into(), shape: vec![4, 4], elements }],
-        shape: vec![b, n],
-        entries: Vec::new(),
-        program,
-        flags: b,
-    })
+    Ok(Kernel { name: "ik".into(), summary, args, shape: vec![b, n], entries: Vec::new(), program, flags: b })
 }
 
 /// Pushes fractional factors into the sums they multiply, `1/20000*(8636*c2 + 406*c23) -> 0.4318*c2 + 0.0203*c23`

@@ -480,6 +480,11 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
     let mut signature = Vec::new();
     for arg in &k.args {
         let name = ident(&arg.name)?;
+        if arg.shape.is_empty() {
+            // a scalar, by value (the free joint of `ik(free: q7)`), named as its one element
+            signature.push(quote!(#name: #t));
+            continue;
+        }
         let ty = array_type(&arg.shape, &t);
         signature.push(quote!(#name: &#ty));
         let pats: Vec<TokenStream> = arg

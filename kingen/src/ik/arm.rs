@@ -61,7 +61,7 @@ impl Arm {
         let mut tool = tool_factor(robot)?;
         let mut factors: Vec<Factor> = Vec::new();
         let mut unknowns = Vec::new();
-        for i in 0..n {
+        for (i, kind) in kinds.iter().enumerate() {
             let f = factor(robot, i)?;
             if Some(i) == free {
                 if i + 1 == n {
@@ -81,7 +81,7 @@ impl Arm {
                 continue;
             }
             factors.push(f);
-            unknowns.push(Unknown { name: Name::joint(i + 1), kind: kinds[i], index: i + 1 });
+            unknowns.push(Unknown { name: Name::joint(i + 1), kind: *kind, index: i + 1 });
         }
         Ok(Arm { factors, unknowns, base, tool, target: pose_transform(), reversed: false })
     }

@@ -17,6 +17,25 @@
 //!   joints 2, 3, 4 q3 (elbow), q2, q4. Branches `sigma1` (shoulder), `sigma6` (wrist), `sigma3` (elbow): 8.
 //!   Conventions at its singularities are in the notes of the three-parallel-axes solver (`s5 = 0` sets `q6 = 0`).
 //!
+//! - **wrist at the base** (six joints whose first three axes meet in one point, such as the Panda's shoulder):
+//!   read backwards, `inv(T) = inv(Tool) inv(A6) .. inv(A1) inv(Base)` is an arm whose last three axes meet, so
+//!   the spherical-wrist steps apply unchanged to the reversed chain: the meeting point `u` (fixed in the base
+//!   frame) seen from the tool, `w = inv(T) u = R^T (u - p)`, gives q6, q5, q4, and `M = R_03^T R^T` of the
+//!   reversed chain gives q3, q2, q1. Nothing is re-typed: the equations are the entries of the inverted link
+//!   transforms.
+//! - **seven joints with one held fixed** ([`derive_free`], `kingen ik ROBOT --free q7`, the macro's
+//!   `ik(free: q7)`): the free joint's link transform joins its neighbour (`A7*Tool`, `A2*A3`), its variable is a
+//!   parameter (the program's last input, copied to its place in every branch's output), and the other six must
+//!   fall into one of the classes above ([`free_choices`] lists the joints for which they do: the Panda with q7
+//!   given has a wrist at the base, the iiwa with q3 given a spherical wrist).
+//!
+//! **Tolerances.** The class is read from the joint axes at two generic configurations: two axes are parallel
+//! when the sine of their angle is below [`PARALLEL_TOLERANCE`] (`1e-9`), meeting when their common normal is
+//! shorter than [`INTERSECT_TOLERANCE`] (`1e-9`) times `1 + |origin|`; the solver then checks what the class
+//! needs exactly in the algebra. Axes between `1e-9` and [`NEAR_TOLERANCE`] (`1e-3`) of parallel (a calibrated
+//! table) are named in the message, not silently taken as parallel or skew. The class line ([`Ik::class_note`])
+//! says which structure was found and why each other class does not apply.
+//!
 //! The result is a list of [`Step`]s (printed as text or LaTeX, [`Ik::to_text`], [`Ik::to_latex`]) and one
 //! straight-line [`Program`] over the inputs `r11 .. r33, px, py, pz` (the pose) and the robot's parameters,
 //! with outputs `q{b}_{j}` (branch `b` from 0, joint `j` from 1) and `valid{b}` (1 or 0) for every branch.

@@ -46,7 +46,7 @@ pub(super) fn wrist_centre(
     ctx: &Context,
 ) -> Result<(V, V), IkError> {
     let fail = |why: &str| IkError::Derive(format!("{name}: the wrist axes 4, 5, 6 {why}"));
-    let c = meeting_point(&axes[3..6]).map_err(|e| fail(e))?;
+    let c = meeting_point(&axes[3..6]).map_err(&fail)?;
     let joint_free = |v: &V| v.iter().all(|x| x.names().iter().all(|n| !ctx.joints.contains(n)));
     let u = apply(tip_inverse, &c);
     let v = apply(&frame3.inverse(), &c);
@@ -78,7 +78,7 @@ pub(super) fn base_centre(
     ctx: &Context,
 ) -> Result<(V, V), IkError> {
     let fail = |why: &str| IkError::Derive(format!("{name}: the axes 1, 2, 3 {why}"));
-    let c = meeting_point(&axes[0..3]).map_err(|e| fail(e))?;
+    let c = meeting_point(&axes[0..3]).map_err(&fail)?;
     let joint_free = |v: &V| v.iter().all(|x| x.names().iter().all(|n| !ctx.joints.contains(n)));
     let v = apply(&frame3.inverse(), &c);
     if !joint_free(&c) || !joint_free(&v) {
@@ -204,20 +204,27 @@ pub(crate) fn derive(
     let what = if arm.reversed { format!("axes {axes} make") } else { "the wrist makes".to_string() };
     let (rot, rot_latex) = if arm.reversed { ("R^T", "R^T") } else { ("R", "R") };
     let first_latex: Vec<String> = arm.unknowns[0..3].iter().map(|u| format!("q_{}", u.index)).collect();
+    // which product R_03 is, when it is not plainly A1*A2*A3 (read backwards, or a free joint merged in)
+    let plain = !arm.reversed && chain.iter().all(|f| !f.text.contains(['*', '(']));
+    let of = |latex: bool| -> String {
+        if plain {
+            return String::new();
+        }
+        let c: Vec<&str> = chain.iter().map(|f| if latex { f.latex.as_str() } else { f.text.as_str() }).collect();
+        if latex {
+            format!(" ($R_{{03}}$ the rotation of ${}$)", c.join(" "))
+        } else {
+            format!(" (R_03 the rotation of {})", c.join("*"))
+        }
+    };
     steps.push(Step::define(
         if arm.reversed { "the rotation of the first three joints" } else { "the wrist's rotation" },
         (
-            format!("With {first} known, M = R_03^T {rot} is the rotation {what} (R_03 the rotation of {})", {
-                let c: Vec<&str> = chain.iter().map(|f| f.text.as_str()).collect();
-                c.join("*")
-            }),
+            format!("With {first} known, M = R_03^T {rot} is the rotation {what}{}", of(false)),
             format!(
-                "With ${}$ known, $M = R_{{03}}^T {rot_latex}$ is the rotation {what} ($R_{{03}}$ the rotation of ${}$)",
+                "With ${}$ known, $M = R_{{03}}^T {rot_latex}$ is the rotation {what}{}",
                 first_latex.join(", "),
-                {
-                    let c: Vec<&str> = chain.iter().map(|f| f.latex.as_str()).collect();
-                    c.join(" ")
-                }
+                of(true)
             ),
         ),
         entries,
