@@ -179,13 +179,21 @@ fn seven_joints_list_the_free_choices() {
     let robot = builtin("panda").unwrap();
     let fk = forward_kinematics(&robot).unwrap();
     let choices: Vec<usize> = free_choices(&robot, &fk).iter().map(|(f, _)| f + 1).collect();
-    assert!(choices.contains(&7), "{choices:?}");
-    assert!(!choices.contains(&1), "with q1 held fixed the Panda's other six fit no class: {choices:?}");
+    // q1..q3 leave no meeting axes; q5, q6 leave axes 1, 2, 3 meeting, but a position problem of skew axes
+    assert_eq!(choices, [4, 7]);
     let e = derive(&robot).unwrap_err().to_string();
     assert!(e.contains("--free q") && e.contains("q7 (a wrist at the base)"), "{e}");
+    assert!(e.contains("with q5 held fixed, the axes fit a wrist at the base but"), "{e}");
     let robot = builtin("iiwa14").unwrap();
     let fk = forward_kinematics(&robot).unwrap();
-    assert!(free_choices(&robot, &fk).contains(&(2, Class::SphericalWrist)));
+    let choices = free_choices(&robot, &fk);
+    assert!(choices.contains(&(2, Class::SphericalWrist)), "{choices:?}");
+    // with the elbow q4 held, the wrist centre keeps its distance from the shoulder: no six-joint solution
+    assert!(choices.iter().all(|(f, _)| *f != 3), "{choices:?}");
+    for (f, _) in &choices {
+        let ik = derive_free(&robot, Some(*f)).unwrap();
+        assert_eq!(ik.free, Some(Name::joint(f + 1)));
+    }
 }
 
 #[test]

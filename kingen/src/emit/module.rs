@@ -199,6 +199,10 @@ fn solvable(robot: &Robot) -> Result<(), String> {
 /// # Errors
 /// Why the arm (with that joint fixed) is outside the classes.
 pub fn ik_applies(robot: &Robot, free: Option<usize>) -> Result<(), String> {
+    if free.is_none() && robot.dof() == 7 {
+        // which joint to hold fixed: the derivations say (each a few milliseconds)
+        return crate::ik::derive(robot).map(|_| ()).map_err(|e| e.to_string());
+    }
     let fk = forward_kinematics(robot).map_err(|e| format!("{}: {e}", robot.name))?;
     crate::ik::classify_free(robot, &fk, free).map(|_| ()).map_err(|e| e.to_string())
 }

@@ -242,26 +242,8 @@ pub fn classify_free(robot: &Robot, fk: &Fk, free: Option<usize>) -> Result<Clas
             )))
         }
         None if robot.dof() == 7 => {
-            let works = free_choices(robot, fk);
-            let list: Vec<String> = works.iter().map(|(f, c)| format!("q{} ({})", f + 1, c.short())).collect();
-            let how = if list.is_empty() {
-                "with no single joint held fixed do the other six fall into a class, so there is no closed form"
-                    .to_string()
-            } else {
-                format!(
-                    "hold one joint fixed and solve the other six: with {} given, the rest is solvable; e.g. `kingen \
-                     ik {} --free q{}` (the derivation with it as a parameter), `--free q{}=0.3 --pose ..`, or \
-                     `ik(free: q{})` in the macro",
-                    list.join(", or "),
-                    robot.name,
-                    works[0].0 + 1,
-                    works[0].0 + 1,
-                    works[0].0 + 1
-                )
-            };
-            return Err(fail_all(format!(
-                "seven joints are redundant for a six-entry pose (one joint too many): {how}"
-            )));
+            let works = structural_choices(robot, fk);
+            return Err(fail_all(seven_joints(robot, &works, &[])));
         }
         _ => {}
     }
@@ -437,9 +419,9 @@ pub(crate) fn remaining_relations(robot: &Robot, fk: &Fk, free: Option<usize>) -
     relations_of(&samples)
 }
 
-/// The joints of a seven-joint arm that can be held fixed, each with the class the other six then fall into.
-#[must_use]
-pub fn free_choices(robot: &Robot, fk: &Fk) -> Vec<(usize, Class)> {
+/// The joints of a seven-joint arm that can be held fixed, each with the class the other six then fall into by
+/// their axes (whether the algebraic steps then reach every joint is [`super::free_choices`]).
+pub(crate) fn structural_choices(robot: &Robot, fk: &Fk) -> Vec<(usize, Class)> {
     if robot.dof() != 7 {
         return Vec::new();
     }
@@ -453,6 +435,27 @@ pub fn free_choices(robot: &Robot, fk: &Fk) -> Vec<(usize, Class)> {
             class_of(&samples, &relations_of(&samples), &kinds).filter(|c| *c != Class::ThreeParallel).map(|c| (f, c))
         })
         .collect()
+}
+
+/// Why a seven-joint arm needs a free joint, and which ones do (`works`), or fit a class by their axes but are
+/// not reached by the algebraic steps (`rejected`, with the reason).
+pub(crate) fn seven_joints(robot: &Robot, works: &[(usize, Class)], rejected: &[(usize, String)]) -> String {
+    let list: Vec<String> = works.iter().map(|(f, c)| format!("q{} ({})", f + 1, c.short())).collect();
+    let how = if list.is_empty() {
+        "with no single joint held fixed are the other six solved by the closed forms, so there is none".to_string()
+    } else {
+        let q = works[0].0 + 1;
+        format!(
+            "hold one joint fixed and solve the other six: with {} given, they are solved; e.g. `kingen ik {} --free \
+             q{q}` (the derivation with it as a parameter), `--free q{q}=0.3 --pose ..`, or `ik(free: q{q})` in the \
+             macro",
+            list.join(", or "),
+            robot.name,
+        )
+    };
+    let rejected: Vec<String> = rejected.iter().map(|(f, why)| format!("with q{} held fixed, {why}", f + 1)).collect();
+    let rejected = if rejected.is_empty() { String::new() } else { format!(" (the others: {})", rejected.join("; ")) };
+    format!("seven joints are redundant for a six-entry pose (one joint too many): {how}{rejected}")
 }
 
 /// Consecutive axes that are within [`NEAR_TOLERANCE`] of parallel without being parallel, in words.

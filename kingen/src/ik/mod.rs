@@ -70,8 +70,8 @@ mod program;
 mod solver;
 
 pub use classify::{
-    axis_relations, classify, classify_free, free_choices, others, skew_pairs, Class, NotSolvable, Relation,
-    INTERSECT_TOLERANCE, NEAR_TOLERANCE, PARALLEL_TOLERANCE,
+    axis_relations, classify, classify_free, others, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE,
+    NEAR_TOLERANCE, PARALLEL_TOLERANCE,
 };
 pub use derivation::{to_latex, to_text, Note, Piece, Step};
 
@@ -217,6 +217,14 @@ pub fn derive_free(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
         return derive_chain(robot, free);
     }
     let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
+    if free.is_none() && robot.dof() == 7 {
+        let (works, rejected) = tried_choices(robot, &fk);
+        return Err(IkError::NotSolvable(NotSolvable {
+            robot: robot.name.clone(),
+            relations: axis_relations(robot, &fk),
+            reason: classify::seven_joints(robot, &works, &rejected),
+        }));
+    }
     let class = classify_free(robot, &fk, free).map_err(IkError::NotSolvable)?;
     let parameters = robot.parameters();
     let joints: Vec<Name> = robot.joint_names();
@@ -283,6 +291,39 @@ pub fn derive_free(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
         free: free_name,
         program,
     })
+}
+
+/// The joints of a seven-joint arm that can be held fixed so that the closed forms solve the other six, each
+/// with the class those fall into (derived to be sure: a class read from the axes whose position problem the
+/// algebraic steps do not reach is left out).
+///
+/// # Example
+/// ```
+/// let robot = kingen::robot::builtin("panda").unwrap();
+/// let fk = kingen::kinematics::forward_kinematics(&robot).unwrap();
+/// let free: Vec<usize> = kingen::ik::free_choices(&robot, &fk).iter().map(|(f, _)| f + 1).collect();
+/// assert!(free.contains(&7));
+/// ```
+#[must_use]
+pub fn free_choices(robot: &Robot, fk: &crate::kinematics::Fk) -> Vec<(usize, Class)> {
+    tried_choices(robot, fk).0
+}
+
+/// The free joints that work, and those whose axes fit a class but whose derivation fails (with why).
+fn tried_choices(robot: &Robot, fk: &crate::kinematics::Fk) -> (Vec<(usize, Class)>, Vec<(usize, String)>) {
+    let mut works = Vec::new();
+    let mut rejected = Vec::new();
+    for (f, class) in classify::structural_choices(robot, fk) {
+        match derive_free(robot, Some(f)) {
+            Ok(_) => works.push((f, class)),
+            Err(e) => {
+                let why = e.to_string();
+                let why = why.strip_prefix(&format!("{}: ", robot.name)).unwrap_or(&why).to_string();
+                rejected.push((f, format!("the axes fit {} but {why}", class.short())));
+            }
+        }
+    }
+    (works, rejected)
 }
 
 /// A chain's inverse kinematics: classified and solved as its DH table ([`crate::kinematics::dh_fit`], with the
