@@ -309,8 +309,11 @@ pub fn free_choices(robot: &Robot, fk: &crate::kinematics::Fk) -> Vec<(usize, Cl
     tried_choices(robot, fk).0
 }
 
+/// Free joints (0-based) that work, with their class; and those that do not, with why.
+type Choices = (Vec<(usize, Class)>, Vec<(usize, String)>);
+
 /// The free joints that work, and those whose axes fit a class but whose derivation fails (with why).
-fn tried_choices(robot: &Robot, fk: &crate::kinematics::Fk) -> (Vec<(usize, Class)>, Vec<(usize, String)>) {
+fn tried_choices(robot: &Robot, fk: &crate::kinematics::Fk) -> Choices {
     let mut works = Vec::new();
     let mut rejected = Vec::new();
     for (f, class) in classify::structural_choices(robot, fk) {
