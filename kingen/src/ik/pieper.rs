@@ -123,6 +123,7 @@ pub(crate) fn derive(
     let w_value = apply(pose, &u);
     remember(ctx, &w_names, &w_value);
     let (first, axes) = (arm.names(0..3), arm.numbers(3..6));
+    let first_latex: Vec<String> = arm.unknowns[0..3].iter().map(|u| format!("q_{}", u.index)).collect();
     let chain_text: Vec<&str> = arm.base.iter().chain(&arm.factors).chain(&arm.tool).map(|f| f.text.as_str()).collect();
     let chain_latex: Vec<&str> =
         arm.base.iter().chain(&arm.factors).chain(&arm.tool).map(|f| f.latex.as_str()).collect();
@@ -139,10 +140,11 @@ pub(crate) fn derive(
             format!(
                 "Axes {axes} meet in one point, at $u = {}$ in the base frame (and at $v = {}$ in frame 3). Read \
                  backwards, $T^{{-1}} = {}$ is an arm whose last three axes meet there: its wrist centre, at $w = \
-                 T^{{-1}} u = R^T (u - p)$ in the tool frame, depends on ${first}$ only",
+                 T^{{-1}} u = R^T (u - p)$ in the tool frame, depends on ${}$ only",
                 show(&u, true),
                 show(&v, true),
-                chain_latex.join(" ")
+                chain_latex.join(" "),
+                first_latex.join(", ")
             ),
         )
     } else {
@@ -203,7 +205,6 @@ pub(crate) fn derive(
     }
     let what = if arm.reversed { format!("axes {axes} make") } else { "the wrist makes".to_string() };
     let (rot, rot_latex) = if arm.reversed { ("R^T", "R^T") } else { ("R", "R") };
-    let first_latex: Vec<String> = arm.unknowns[0..3].iter().map(|u| format!("q_{}", u.index)).collect();
     // which product R_03 is, when it is not plainly A1*A2*A3 (read backwards, or a free joint merged in)
     let plain = !arm.reversed && chain.iter().all(|f| !f.text.contains(['*', '(']));
     let of = |latex: bool| -> String {
