@@ -645,6 +645,13 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
     use crate::ik::{derive_free, IkError};
     let r = robot(name)?;
     let free = free.map(|f| free_joint(f, r.dof())).transpose()?;
+    if free.is_some() && r.dof() != 7 {
+        return Err(format!(
+            "--free holds one joint of a seven-joint arm fixed, and {} has {} joints",
+            r.name,
+            r.dof()
+        ));
+    }
     if free.is_some() && format == Format::Rust {
         return Err("--free with --format rust: use the macro's `ik(free: q7)`, or `kingen rust` on the arm".into());
     }

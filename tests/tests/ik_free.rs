@@ -211,6 +211,8 @@ fn a_wrong_free_joint_is_told_so() {
         .unwrap_err();
         assert!(e.contains(want), "--free {free}: {e}");
     }
+    let e = kingen::cli::ik_free("ur5", kingen::cli::Format::Text, None, None, Some("q3")).unwrap_err();
+    assert!(e.contains("seven-joint arm") && !e.contains("numeric"), "{e}");
     let e =
         kingen::cli::ik_free("panda", kingen::cli::Format::Json, Some("1,0,0,0.3,0,1,0,0,0,0,1,0.5"), None, Some("q7"))
             .unwrap_err();
