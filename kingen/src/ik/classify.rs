@@ -264,7 +264,7 @@ pub fn classify_free(robot: &Robot, fk: &Fk, free: Option<usize>) -> Result<Clas
         NotSolvable { robot: robot.name.clone(), relations: all.clone(), reason }
     };
     let found = class_of(&samples, &relations, &kinds);
-    found.ok_or_else(|| fail(why_not(&relations, &kinds, &numbers, &samples, None)))
+    found.ok_or_else(|| fail(why_not(&relations, &kinds, &numbers, None)))
 }
 
 /// The classes whose structure `samples` have, in the order tried.
@@ -297,13 +297,7 @@ fn class_of(samples: &[Vec<Line>], relations: &[Relation], kinds: &[JointKind]) 
 }
 
 /// Why the classes other than `found` do not apply, in words (joint numbers from `numbers`).
-fn why_not(
-    relations: &[Relation],
-    kinds: &[JointKind],
-    numbers: &[usize],
-    samples: &[Vec<Line>],
-    found: Option<Class>,
-) -> String {
+fn why_not(relations: &[Relation], kinds: &[JointKind], numbers: &[usize], found: Option<Class>) -> String {
     let n = kinds.len();
     let ax = |k: usize| numbers[k];
     let revolute = kinds.iter().filter(|k| **k == JointKind::Revolute).count();
@@ -316,7 +310,7 @@ fn why_not(
                 "every axis is parallel, but {revolute} revolute and {prismatic} prismatic joints are not 2 or 3 \
                  turning joints with at most one slide (a redundant or degenerate planar arm)"
             )),
-            None => out.push(format!("{n} joint")),
+            None => out.push("a single joint".to_string()),
         }
     }
     if n == 6 {
@@ -339,7 +333,7 @@ fn why_not(
             }
         };
         if found != Some(Class::SphericalWrist) {
-            out.push(format!("no spherical wrist ({})", meets(3)));
+            out.push(format!("not a spherical wrist ({})", meets(3)));
         }
         if found != Some(Class::ThreeParallel) {
             let p = |i: usize| if relations[i] == Relation::Parallel { "parallel" } else { "not parallel" };
@@ -361,11 +355,10 @@ fn why_not(
                     if relations[4] == Relation::Intersecting { "meeting" } else { "not meeting" }
                 )
             };
-            out.push(format!("no three parallel axes ({why})"));
+            out.push(format!("not three parallel axes ({why})"));
         }
         if found != Some(Class::BaseWrist) {
-            let _ = samples;
-            out.push(format!("no wrist at the base ({})", meets(0)));
+            out.push(format!("not a wrist at the base ({})", meets(0)));
         }
     } else if n > 3 {
         out.push(format!(
@@ -409,7 +402,7 @@ pub fn others(robot: &Robot, fk: &Fk, free: Option<usize>, found: Class) -> Stri
         kinds.remove(f);
     }
     let samples: Vec<Vec<Line>> = (0..2).map(|s| lines(robot, &axes, s)).collect();
-    why_not(&relations_of(&samples), &kinds, &numbers, &samples, Some(found))
+    why_not(&relations_of(&samples), &kinds, &numbers, Some(found))
 }
 
 /// The relations of consecutive axes of the joints left when joint `free` is held fixed.
