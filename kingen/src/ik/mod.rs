@@ -17,6 +17,25 @@
 //!   joints 2, 3, 4 q3 (elbow), q2, q4. Branches `sigma1` (shoulder), `sigma6` (wrist), `sigma3` (elbow): 8.
 //!   Conventions at its singularities are in the notes of the three-parallel-axes solver (`s5 = 0` sets `q6 = 0`).
 //!
+//! - **wrist at the base** (six joints whose first three axes meet in one point, such as the Panda's shoulder):
+//!   read backwards, `inv(T) = inv(Tool) inv(A6) .. inv(A1) inv(Base)` is an arm whose last three axes meet, so
+//!   the spherical-wrist steps apply unchanged to the reversed chain: the meeting point `u` (fixed in the base
+//!   frame) seen from the tool, `w = inv(T) u = R^T (u - p)`, gives q6, q5, q4, and `M = R_03^T R^T` of the
+//!   reversed chain gives q3, q2, q1. Nothing is re-typed: the equations are the entries of the inverted link
+//!   transforms.
+//! - **seven joints with one held fixed** ([`derive_free`], `kingen ik ROBOT --free q7`, the macro's
+//!   `ik(free: q7)`): the free joint's link transform joins its neighbour (`A7*Tool`, `A2*A3`), its variable is a
+//!   parameter (the program's last input, copied to its place in every branch's output), and the other six must
+//!   fall into one of the classes above ([`free_choices`] lists the joints for which they do: the Panda with q7
+//!   given has a wrist at the base, the iiwa with q3 given a spherical wrist).
+//!
+//! **Tolerances.** The class is read from the joint axes at two generic configurations: two axes are parallel
+//! when the sine of their angle is below [`PARALLEL_TOLERANCE`] (`1e-9`), meeting when their common normal is
+//! shorter than [`INTERSECT_TOLERANCE`] (`1e-9`) times `1 + |origin|`; the solver then checks what the class
+//! needs exactly in the algebra. Axes between `1e-9` and [`NEAR_TOLERANCE`] (`1e-3`) of parallel (a calibrated
+//! table) are named in the message, not silently taken as parallel or skew. The class line ([`Ik::class_note`])
+//! says which structure was found and why each other class does not apply.
+//!
 //! The result is a list of [`Step`]s (printed as text or LaTeX, [`Ik::to_text`], [`Ik::to_latex`]) and one
 //! straight-line [`Program`] over the inputs `r11 .. r33, px, py, pz` (the pose) and the robot's parameters,
 //! with outputs `q{b}_{j}` (branch `b` from 0, joint `j` from 1) and `valid{b}` (1 or 0) for every branch.
@@ -39,6 +58,7 @@
 //! A robot outside the classes gets [`IkError::NotSolvable`], naming the axes that are neither parallel nor
 //! intersecting; [`crate::numeric::dls_ik`] is the fallback.
 
+mod arm;
 mod classify;
 mod derivation;
 mod equation;
@@ -50,8 +70,8 @@ mod program;
 mod solver;
 
 pub use classify::{
-    axis_relations, classify, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE, NEAR_TOLERANCE,
-    PARALLEL_TOLERANCE,
+    axis_relations, classify, classify_free, others, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE,
+    NEAR_TOLERANCE, PARALLEL_TOLERANCE,
 };
 pub use derivation::{to_latex, to_text, Note, Piece, Step};
 
@@ -80,6 +100,9 @@ pub struct Ik {
     pub branches: usize,
     /// The number of joints.
     pub dof: usize,
+    /// The joint held fixed (a seven-joint arm's free joint): an input of the program after the parameters,
+    /// copied to its place in every branch's output.
+    pub free: Option<Name>,
     /// The straight-line program: inputs [`pose_names`] then [`Ik::parameters`]; outputs `q{b}_{j}` and
     /// `valid{b}` for each branch `b`, joints `j` in order.
     pub program: Program,
@@ -172,52 +195,149 @@ pub(crate) fn tool_factor(robot: &Robot) -> Result<Option<equation::Factor>, IkE
 /// assert_eq!(ik.branches, 2); // elbow up and down
 /// ```
 pub fn derive(robot: &Robot) -> Result<Ik, IkError> {
+    derive_free(robot, None)
+}
+
+/// [`derive()`] with joint `free` (0-based) of a seven-joint arm held fixed: its variable is a parameter of the
+/// derivation (the last input of the program), and the other six are solved.
+///
+/// # Errors
+/// As [`derive()`]; a free joint on an arm that is not of seven joints, or one whose other six fall into no
+/// class ([`free_choices`] lists those that do).
+///
+/// # Example
+/// ```
+/// let robot = kingen::robot::builtin("iiwa14").unwrap();
+/// let ik = kingen::ik::derive_free(&robot, Some(2)).unwrap(); // q3 held fixed
+/// assert_eq!(ik.class, kingen::ik::Class::SphericalWrist);
+/// assert_eq!(ik.branches, 8);
+/// ```
+pub fn derive_free(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
     if robot.chain.is_some() {
-        return derive_chain(robot);
+        return derive_chain(robot, free);
     }
     let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
-    let class = classify(robot, &fk).map_err(IkError::NotSolvable)?;
+    if free.is_none() && robot.dof() == 7 {
+        let (works, rejected) = tried_choices(robot, &fk);
+        return Err(IkError::NotSolvable(NotSolvable {
+            robot: robot.name.clone(),
+            relations: axis_relations(robot, &fk),
+            reason: classify::seven_joints(robot, &works, &rejected),
+        }));
+    }
+    let class = classify_free(robot, &fk, free).map_err(IkError::NotSolvable)?;
     let parameters = robot.parameters();
     let joints: Vec<Name> = robot.joint_names();
+    let free_name = free.map(|f| joints[f]);
     let mut taken: BTreeSet<Name> = parameters.iter().copied().collect();
     taken.extend(pose_names());
     taken.extend(joints.iter().copied());
     let mut ctx = solver::Context {
-        params: parameters.iter().copied().collect(),
-        joints: joints.iter().copied().collect(),
+        params: parameters.iter().copied().chain(free_name).collect(),
+        joints: joints.iter().copied().filter(|j| Some(*j) != free_name).collect(),
         taken,
         sample: generic_point(&parameters, &joints, &fk)?,
     };
-    let (steps, check) = match class {
-        Class::ParallelAxes { revolute, .. } => planar::derive(robot, &fk, revolute, &ctx)?,
-        Class::SphericalWrist => (pieper::derive(robot, &fk, &mut ctx)?, Vec::new()),
-        Class::ThreeParallel => (parallel::derive(robot, &fk, &mut ctx)?, Vec::new()),
+    let name = robot.name.as_str();
+    let (steps, check) = match (class, free) {
+        (Class::ParallelAxes { revolute, .. }, None) => planar::derive(robot, &fk, revolute, &ctx)?,
+        (Class::ThreeParallel, None) => (parallel::derive(robot, &fk, &mut ctx)?, Vec::new()),
+        (Class::SphericalWrist, _) => {
+            let arm = arm::Arm::of_robot(robot, free)?;
+            let axes: Vec<_> =
+                fk.joints.iter().enumerate().filter(|(i, _)| Some(*i) != free).map(|(_, a)| a.clone()).collect();
+            let uv = pieper::wrist_centre(name, &axes, &fk.tool.inverse(), &arm.frame(3), &ctx)?;
+            let relations = classify::remaining_relations(robot, &fk, free);
+            (pieper::derive(name, &arm, uv, &relations, &mut ctx)?, Vec::new())
+        }
+        (Class::BaseWrist, _) => {
+            let arm = arm::Arm::of_robot(robot, free)?;
+            let axes: Vec<_> =
+                fk.joints.iter().enumerate().filter(|(i, _)| Some(*i) != free).map(|(_, a)| a.clone()).collect();
+            let uv = pieper::base_centre(name, &axes, &arm.frame(3), &ctx)?;
+            let mut relations = classify::remaining_relations(robot, &fk, free);
+            relations.reverse();
+            (pieper::derive(name, &arm.reversed(), uv, &relations, &mut ctx)?, Vec::new())
+        }
+        (class, Some(f)) => {
+            return Err(IkError::Derive(format!(
+                "{name}: with q{} held fixed the other six joints have {}, which is derived for a six-joint table \
+                 only; hold another joint fixed",
+                f + 1,
+                class.short()
+            )))
+        }
     };
     let mut inputs = pose_names();
     inputs.extend(parameters.iter().copied());
+    inputs.extend(free_name);
     let (program, branches) = program::build(&steps, &joints, inputs, &check);
+    let held = free_name.map(|q| format!(" (with {q} held fixed, a parameter of the derivation)")).unwrap_or_default();
+    let others = others(robot, &fk, free, class);
+    let class_note = if others.is_empty() {
+        format!("{}{held}", class.describe())
+    } else {
+        format!("{}{held}. Not the other classes: {others}", class.describe())
+    };
     Ok(Ik {
         robot: robot.name.clone(),
         class,
-        class_note: class.describe(),
+        class_note,
         parameters,
         signs: steps.iter().filter_map(|s| s.sign).collect(),
         steps,
         branches,
         dof: robot.dof(),
+        free: free_name,
         program,
     })
 }
 
+/// The joints of a seven-joint arm that can be held fixed so that the closed forms solve the other six, each
+/// with the class those fall into (derived to be sure: a class read from the axes whose position problem the
+/// algebraic steps do not reach is left out).
+///
+/// # Example
+/// ```
+/// let robot = kingen::robot::builtin("panda").unwrap();
+/// let fk = kingen::kinematics::forward_kinematics(&robot).unwrap();
+/// let free: Vec<usize> = kingen::ik::free_choices(&robot, &fk).iter().map(|(f, _)| f + 1).collect();
+/// assert!(free.contains(&7));
+/// ```
+#[must_use]
+pub fn free_choices(robot: &Robot, fk: &crate::kinematics::Fk) -> Vec<(usize, Class)> {
+    tried_choices(robot, fk).0
+}
+
+/// Free joints (0-based) that work, with their class; and those that do not, with why.
+type Choices = (Vec<(usize, Class)>, Vec<(usize, String)>);
+
+/// The free joints that work, and those whose axes fit a class but whose derivation fails (with why).
+fn tried_choices(robot: &Robot, fk: &crate::kinematics::Fk) -> Choices {
+    let mut works = Vec::new();
+    let mut rejected = Vec::new();
+    for (f, class) in classify::structural_choices(robot, fk) {
+        match derive_free(robot, Some(f)) {
+            Ok(_) => works.push((f, class)),
+            Err(e) => {
+                let why = e.to_string();
+                let why = why.strip_prefix(&format!("{}: ", robot.name)).unwrap_or(&why).to_string();
+                rejected.push((f, format!("the axes fit {} but {why}", class.short())));
+            }
+        }
+    }
+    (works, rejected)
+}
+
 /// A chain's inverse kinematics: classified and solved as its DH table ([`crate::kinematics::dh_fit`], with the
 /// base and tool that complete it) is; the joint variables are the chain's own, so the solutions are too.
-fn derive_chain(robot: &Robot) -> Result<Ik, IkError> {
+fn derive_chain(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
     let fit = match crate::kinematics::dh_fit(robot, crate::robot::Convention::Standard) {
         Ok(fit) => fit,
         Err(e) => {
             // no table: the class still says whether a closed form exists, and the numeric path applies
             let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
-            let class = classify(robot, &fk).map_err(IkError::NotSolvable)?;
+            let class = classify_free(robot, &fk, free).map_err(IkError::NotSolvable)?;
             return Err(IkError::NotSolvable(NotSolvable {
                 robot: robot.name.clone(),
                 relations: axis_relations(robot, &fk),
@@ -229,7 +349,7 @@ fn derive_chain(robot: &Robot) -> Result<Ik, IkError> {
             }));
         }
     };
-    let mut ik = derive(&fit.robot)?;
+    let mut ik = derive_free(&fit.robot, free)?;
     ik.class_note = format!("{} (derived on the chain's DH table, as `kingen dh` prints it)", ik.class_note);
     Ok(ik)
 }
