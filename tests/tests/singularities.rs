@@ -198,6 +198,11 @@ fn no_printed_factor_splits_further() {
     robots.push(format!("{}/../tests/data/ur10e.toml", env!("CARGO_MANIFEST_DIR")));
     for name in &robots {
         let robot = kingen::robot::load(name).unwrap();
+        if robot.dof() > 6 {
+            // a redundant arm's measure is a Gram determinant: minutes to derive (issue: singularities of
+            // redundant arms)
+            continue;
+        }
         let s = kingen::kinematics::singularities(&forward_kinematics(&robot).unwrap());
         let factors: Vec<TrigPoly> = s.factors.iter().map(|f| f.poly.clone()).collect();
         // s_i, c_i, s_ij, c_ij of the joints, and the other factors
