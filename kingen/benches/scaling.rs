@@ -23,12 +23,15 @@ fn arms() -> [(&'static str, String); 3] {
 
 type Command = fn(&str) -> cli::CliResult;
 
-/// The commands timed, as `kingen` runs them: `fk`, `jacobian`, `dynamics` (Lagrange, the default),
-/// `dynamics --method newton-euler` and `rust` (every function).
-const COMMANDS: [(&str, Command); 5] = [
+/// The commands timed, as `kingen` runs them: `fk`, `jacobian`, `dynamics` (Lagrange, the default; and with every
+/// inertial parameter a symbol), `dynamics --method newton-euler` and `rust` (every function).
+const COMMANDS: [(&str, Command); 6] = [
     ("fk", |r| cli::fk(r, Format::Text, None)),
     ("jacobian", |r| cli::jacobian(r, Format::Text, JacobianFrame::Base, false)),
     ("dynamics lagrange", |r| cli::dynamics(r, Method::Lagrange, Format::Text, None, false)),
+    ("dynamics lagrange --symbolic-inertia", |r| {
+        cli::dynamics_symbolic_inertia(r, Method::Lagrange, Format::Text, None, false)
+    }),
     ("dynamics newton-euler", |r| cli::dynamics(r, Method::NewtonEuler, Format::Text, None, false)),
     ("rust module", |r| cli::rust(r, &RustArgs::default())),
 ];

@@ -334,9 +334,12 @@ fn random_arms_with_a_wrist_at_the_base() {
 #[test]
 fn the_class_line_says_why_the_other_classes_do_not_apply() {
     let ur5 = derive(&builtin("ur5").unwrap()).unwrap();
-    for want in
-        ["axes 2, 3, 4 parallel", "Not the other classes", "not a spherical wrist (axes 4, 5, 6", "not a wrist at the base"]
-    {
+    for want in [
+        "axes 2, 3, 4 parallel",
+        "Not the other classes",
+        "not a spherical wrist (axes 4, 5, 6",
+        "not a wrist at the base",
+    ] {
         assert!(ur5.class_note.contains(want), "ur5: `{want}` in {}", ur5.class_note);
     }
     let puma = derive(&builtin("puma560").unwrap()).unwrap();
