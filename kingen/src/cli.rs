@@ -1088,13 +1088,18 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
     match method {
         Method::Lagrange => {
             let eom = lagrange(&r).map_err(|e| format!("{}: {e}", r.name))?;
-            // presenting costs far more than deriving, and a form of thousands of terms is read by nobody
+            // presenting costs far more than deriving, and a form of thousands of terms is read by nobody; an
+            // entry equal to one already presented (M is symmetric) is presented once
+            let mut presented: std::collections::HashMap<TrigPoly, Expr> = std::collections::HashMap::new();
             let entries: Vec<(String, Shown)> = eom
                 .entries(&what)
                 .into_iter()
                 .map(|(n, p)| match p.poly().len() {
                     terms if terms > MAX_PRESENTED_TERMS && !full => (n, Shown::TooLarge(terms)),
-                    _ => (n, Shown::Form(present_by_rates(&p))),
+                    _ => {
+                        let form = presented.entry(p).or_insert_with_key(present_by_rates).clone();
+                        (n, Shown::Form(form))
+                    }
                 })
                 .collect();
             let program = stats.then(|| {
