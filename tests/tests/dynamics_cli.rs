@@ -117,8 +117,11 @@ fn format_rust_generates_the_dynamics_functions() {
     assert!(only.contains("pub fn gravity") && !only.contains("pub fn mass_matrix"));
 }
 
+/// The printed entries read back: `(name, expanded form)` of each `NAME = form` line.
+type Forms = Vec<(String, kingen::sym::TrigPoly)>;
+
 /// `(name, expanded form)` of every `NAME = form` line, and the `(name, terms)` of every too-large note.
-fn read_entries(out: &str) -> (Vec<(String, kingen::sym::TrigPoly)>, Vec<(String, usize)>) {
+fn read_entries(out: &str) -> (Forms, Vec<(String, usize)>) {
     let mut forms = Vec::new();
     let mut sizes = Vec::new();
     for line in out.lines() {
