@@ -282,6 +282,29 @@ fn puma560_dyn_kinematics_and_dynamics() {
 }
 
 #[test]
+fn jacobian_dot_qd_is_the_rate_of_the_jacobian() {
+    // Jdot qd = d/dt (J(q(t)) qd) along q(t) = q + t qd, by central differences of the numeric Jacobian
+    let num = reference("puma560-dyn", &[]);
+    let mut rng = ChaCha8Rng::seed_from_u64(15);
+    for _ in 0..SAMPLES {
+        let q: [f64; 6] = random_q(&mut rng, &num);
+        let qd: [f64; 6] = std::array::from_fn(|_| rng.gen_range(-2.0..2.0));
+        let got = puma560_dyn::jacobian_dot_qd(&q, &qd);
+        let h = 1e-6;
+        let at = |t: f64| -> [f64; 6] {
+            let moved: Vec<f64> = q.iter().zip(&qd).map(|(a, b)| a + t * b).collect();
+            let j = numeric::jacobian(&num, &moved, JacobianFrame::Base);
+            std::array::from_fn(|r| (0..6).map(|c| j[(r, c)] * qd[c]).sum())
+        };
+        let (plus, minus) = (at(h), at(-h));
+        let fd: [f64; 6] = std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * h));
+        for i in 0..6 {
+            close(&format!("Jdot_qd[{i}]"), got[i], fd[i], 1e-6 * (1.0 + fd[i].abs()), &q);
+        }
+    }
+}
+
+#[test]
 fn puma560_dyn_forward_dynamics_and_derivatives() {
     let num = reference("puma560-dyn", &[]);
     let mut rng = ChaCha8Rng::seed_from_u64(14);

@@ -199,6 +199,12 @@ pub const FUNCTIONS: &[FunctionInfo] = &[
         applies: always,
     },
     FunctionInfo {
+        name: "jacobian_dot_qd",
+        summary: "the 6-vector Jdot(q, qd) qd of operational-space control",
+        derive: Ok(jacobian_dot_qd_kernel),
+        applies: always,
+    },
+    FunctionInfo {
         name: "mass_matrix",
         summary: "the joint-space mass matrix M(q)",
         derive: Ok(mass_matrix_kernel),
@@ -570,6 +576,28 @@ fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     dynamics_kernel(d, Quantity::Torque, "inverse_dynamics", summary, 3)
 }
 
+/// `Jdot qd = d/dt (J qd)` at constant `qd`: `sum_k d(J qd)/dq_k qd_k`, exactly, from the Jacobian's closed form.
+fn jacobian_dot_qd_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let fk = d.fk()?;
+    let n = d.robot.dof();
+    let columns = jacobian(fk, JacobianFrame::Base).columns;
+    let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(crate::dynamics::qd(i))).collect();
+    let names = ["vx", "vy", "vz", "wx", "wy", "wz"];
+    let outputs = (0..6)
+        .map(|row| {
+            let velocity = columns.iter().zip(&rates).fold(TrigPoly::zero(), |acc, (c, r)| &acc + &(&c[row] * r));
+            let dot = (1..=n).fold(TrigPoly::zero(), |acc, k| &acc + &(&velocity.diff(Name::joint(k)) * &rates[k - 1]));
+            (format!("Jdot_qd_{}", names[row]), format!("(\\dot J \\dot q)_{{{}}}", names[row]), dot)
+        })
+        .collect();
+    let summary = "The velocity product `Jdot(q, qd) qd` of the geometric Jacobian (base frame, tool origin): the \
+                   acceleration of the tool `[a; alpha] = J qdd + Jdot qd` at `qdd = 0`, what operational-space and \
+                   task-space controllers subtract."
+        .to_string();
+    let k = kernel_over(rate_args(n, 2), "jacobian_dot_qd", summary, vec![6], outputs);
+    Ok(Kernel { printed_by: String::new(), ..k })
+}
+
 /// The arguments `q`, `qd` and the torques `tau` of the forward dynamics.
 fn forward_args(dof: usize) -> Vec<KernelArg> {
     let mut args = rate_args(dof, 2);
@@ -796,13 +824,17 @@ pub fn latex(robot: &Robot, kernels: &[Kernel]) -> String {
         }
         out.push_str("\\end{aligned}\n");
         for e in k.entries.iter().filter(|e| e.expr.is_none()) {
-            let _ = writeln!(
-                out,
-                "% {}: too long to show ({}); `{} --format latex` prints it",
-                e.name,
-                e.size_text(),
-                k.printed_by
-            );
+            let _ = if k.printed_by.is_empty() {
+                writeln!(out, "% {}: too long to show ({})", e.name, e.size_text())
+            } else {
+                writeln!(
+                    out,
+                    "% {}: too long to show ({}); `{} --format latex` prints it",
+                    e.name,
+                    e.size_text(),
+                    k.printed_by
+                )
+            };
         }
     }
     out
@@ -919,7 +951,7 @@ mod tests {
         let r = builtin("planar2r").unwrap();
         assert!(kernels(&r, &["mass_matrix"]).unwrap_err().contains("no inertial data"));
         assert_eq!(kernels(&r, &["ik"]).unwrap()[0].flags, 2);
-        assert_eq!(available_for(&r), ["fk", "fk_all", "jacobian", "ik"]);
+        assert_eq!(available_for(&r), ["fk", "fk_all", "jacobian", "jacobian_dot_qd", "ik"]);
         assert!(kernels(&r, &["fkk"]).unwrap_err().contains("unknown function `fkk`"));
     }
 
