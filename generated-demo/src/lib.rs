@@ -24,8 +24,8 @@ kingen_macros::robot! {
     pub mod puma560_dyn {
         file: "../kingen/robots/puma560-dyn.toml",
         functions: [
-            fk, fk_all, jacobian, jacobian_dot_qd, mass_matrix, gravity, coriolis, inverse_dynamics,
-            forward_dynamics, inverse_dynamics_derivatives, ik,
+            fk, fk_all, jacobian, jacobian_dot_qd, mass_matrix, mass_matrix_inverse, gravity, coriolis,
+            inverse_dynamics, forward_dynamics, inverse_dynamics_derivatives, forward_dynamics_derivatives, ik,
         ],
     }
 }

@@ -320,6 +320,38 @@ fn puma560_dyn_forward_dynamics_and_derivatives() {
             close(&format!("qdd[{i}]"), a[i], ar[i], 1e-9 * (1.0 + ar.amax()), &q);
             close(&format!("tau[{i}]"), back[i], tau[i], 1e-9 * 20.0, &q);
         }
+        // M^-1 M = 1, and d qdd / d tau = M^-1
+        let (inv, m) = (puma560_dyn::mass_matrix_inverse(&q), numeric::mass_matrix(&num, &q));
+        let fd_dyn = puma560_dyn::forward_dynamics_derivatives(&q, &qd, &tau);
+        for i in 0..6 {
+            for j in 0..6 {
+                let unit: f64 = (0..6).map(|k| inv[i][k] * m[(k, j)]).sum();
+                close(&format!("(Minv M)[{i}][{j}]"), unit, f64::from(u8::from(i == j)), 1e-9, &q);
+                close(&format!("dqdd{i}/dtau{j}"), fd_dyn[2][i][j], inv[i][j], 1e-9 * (1.0 + inv[i][j].abs()), &q);
+            }
+        }
+        // d qdd / d q and d qdd / d qd against central differences of forward_dynamics (itself equal to the
+        // articulated-body algorithm above; the algorithm's own rounding, at the wrist's qdd of 10^5, is too coarse
+        // to difference)
+        let h = 1e-4;
+        for part in 0..2 {
+            for j in 0..6 {
+                let (mut qp, mut qm, mut vp, mut vm) = (q, q, qd, qd);
+                if part == 0 {
+                    (qp[j], qm[j]) = (q[j] + h, q[j] - h);
+                } else {
+                    (vp[j], vm[j]) = (qd[j] + h, qd[j] - h);
+                }
+                let (ap, am) =
+                    (puma560_dyn::forward_dynamics(&qp, &vp, &tau), puma560_dyn::forward_dynamics(&qm, &vm, &tau));
+                let size = ap.iter().chain(&am).fold(0.0f64, |m, x| m.max(x.abs()));
+                for i in 0..6 {
+                    let fd = (ap[i] - am[i]) / (2.0 * h);
+                    let tol = 1e-6 * (1.0 + fd.abs()) + 100.0 * f64::EPSILON * size / h;
+                    close(&format!("dqdd{i}/d{}{j}", ["q", "qd"][part]), fd_dyn[part][i][j], fd, tol, &q);
+                }
+            }
+        }
         // derivatives against central differences of the numeric RNEA
         let d = puma560_dyn::inverse_dynamics_derivatives(&q, &qd, &qdd);
         let h = 1e-6;

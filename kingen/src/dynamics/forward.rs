@@ -36,63 +36,16 @@ pub fn forward_dynamics_program(robot: &Robot) -> Result<Program, DeriveError> {
     let n = robot.dof();
     let inverse = mass_and_bias(robot)?.program();
     let mut lets = inverse.lets.clone();
-    let output = |name: String| inverse.output(&name).cloned().unwrap_or_else(|| Expr::int(0));
-    // bind what is used more than once, so the program computes it once
-    let bind = |lets: &mut Vec<Expr>, e: Expr| -> Expr {
-        if matches!(e, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
-            return e;
-        }
-        lets.push(e);
-        Expr::Var(lets.len() - 1)
-    };
-    let product = |a: &Expr, b: &Expr| {
-        if a.is_zero() || b.is_zero() {
-            Expr::int(0)
-        } else {
-            Expr::mul(vec![a.clone(), b.clone()])
-        }
-    };
-    let mass: Vec<Vec<Expr>> = (0..n)
-        .map(|i| (0..n).map(|j| output(entry_name(Quantity::Mass, i.max(j), Some(i.min(j)), n))).collect())
+    let ldl = Ldl::of(robot, &inverse, &mut lets)?;
+    let rhs = (0..n)
+        .map(|i| {
+            Expr::sub(
+                Expr::Sym(torque_input(i + 1)),
+                inverse.output(&format!("b{}", i + 1)).cloned().unwrap_or_else(|| Expr::int(0)),
+            )
+        })
         .collect();
-    // M = L D L^T with w_ij = L_ij D_j kept, so that each row costs one division by D_j, shared
-    let mut l = vec![vec![Expr::int(0); n]; n];
-    let mut w = vec![vec![Expr::int(0); n]; n];
-    let mut inv_d = Vec::with_capacity(n);
-    for j in 0..n {
-        let mut terms = vec![mass[j][j].clone()];
-        terms.extend((0..j).map(|k| Expr::neg(product(&l[j][k], &w[j][k]))));
-        let d = bind(&mut lets, Expr::add(terms));
-        if d.is_zero() {
-            return Err(DeriveError(format!(
-                "{}: joint {} moves no inertia once the joints before it are held, so M is singular and there is \
-                 no forward dynamics",
-                robot.name,
-                j + 1
-            )));
-        }
-        inv_d.push(bind(&mut lets, Expr::div(Expr::int(1), d)));
-        for i in j + 1..n {
-            let mut terms = vec![mass[i][j].clone()];
-            terms.extend((0..j).map(|k| Expr::neg(product(&l[i][k], &w[j][k]))));
-            w[i][j] = bind(&mut lets, Expr::add(terms));
-            l[i][j] = bind(&mut lets, product(&w[i][j], &inv_d[j]));
-        }
-    }
-    // L y = tau - C qd - G, then z = y / D, then L^T x = z
-    let mut y = Vec::with_capacity(n);
-    for (i, row) in l.iter().enumerate() {
-        let mut terms = vec![Expr::Sym(torque_input(i + 1)), Expr::neg(output(format!("b{}", i + 1)))];
-        terms.extend((0..i).map(|k| Expr::neg(product(&row[k], &y[k]))));
-        let yi = bind(&mut lets, Expr::add(terms));
-        y.push(yi);
-    }
-    let mut x = vec![Expr::int(0); n];
-    for i in (0..n).rev() {
-        let mut terms = vec![product(&y[i], &inv_d[i])];
-        terms.extend((i + 1..n).map(|k| Expr::neg(product(&l[k][i], &x[k]))));
-        x[i] = bind(&mut lets, Expr::add(terms));
-    }
+    let x = ldl.solve(&mut lets, rhs);
     let mut inputs: Vec<Name> = robot.joint_names();
     inputs.extend((1..=n).map(qd));
     inputs.extend((1..=n).map(torque_input));
@@ -101,4 +54,106 @@ pub fn forward_dynamics_program(robot: &Robot) -> Result<Program, DeriveError> {
     let mut program = Program { inputs, lets, outputs };
     program.drop_unused();
     Ok(program)
+}
+
+/// `M(q)^-1` as a program over `q1..qn`: the same `L D L^T`, solved for each column of the identity; outputs
+/// `Minv{i}{j}` row by row (`Minv{i}_{j}` past nine joints).
+///
+/// # Errors
+/// As [`forward_dynamics_program`].
+pub fn mass_matrix_inverse_program(robot: &Robot) -> Result<Program, DeriveError> {
+    let n = robot.dof();
+    let inverse = mass_and_bias(robot)?.program();
+    let mut lets = inverse.lets.clone();
+    let ldl = Ldl::of(robot, &inverse, &mut lets)?;
+    let columns: Vec<Vec<Expr>> =
+        (0..n).map(|j| ldl.solve(&mut lets, (0..n).map(|i| Expr::int(i64::from(i == j))).collect())).collect();
+    let sep = if n > 9 { "_" } else { "" };
+    let outputs = (0..n)
+        .flat_map(|i| (0..n).map(move |j| (i, j)))
+        .map(|(i, j)| crate::sym::Output { name: format!("Minv{}{sep}{}", i + 1, j + 1), expr: columns[j][i].clone() })
+        .collect();
+    let mut program = Program { inputs: robot.joint_names(), lets, outputs };
+    program.drop_unused();
+    Ok(program)
+}
+
+/// `e` itself when it is a leaf, else a new binding of it (so that it is computed once).
+fn bind(lets: &mut Vec<Expr>, e: Expr) -> Expr {
+    if matches!(e, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
+        return e;
+    }
+    lets.push(e);
+    Expr::Var(lets.len() - 1)
+}
+
+/// `a b`, zero when either is (decoupled joints cost nothing).
+fn product(a: &Expr, b: &Expr) -> Expr {
+    if a.is_zero() || b.is_zero() {
+        Expr::int(0)
+    } else {
+        Expr::mul(vec![a.clone(), b.clone()])
+    }
+}
+
+/// `M = L D L^T`, unrolled: the unit lower triangle `L` and the pivots' reciprocals, as bindings.
+struct Ldl {
+    l: Vec<Vec<Expr>>,
+    inv_d: Vec<Expr>,
+}
+
+impl Ldl {
+    /// The factorisation of the mass matrix the program `mass` computes (outputs `M{i}{j}`, `i >= j`).
+    fn of(robot: &Robot, mass: &Program, lets: &mut Vec<Expr>) -> Result<Ldl, DeriveError> {
+        let n = robot.dof();
+        let m = |i: usize, j: usize| {
+            mass.output(&entry_name(Quantity::Mass, i.max(j), Some(i.min(j)), n))
+                .cloned()
+                .unwrap_or_else(|| Expr::int(0))
+        };
+        // w_ij = L_ij D_j is kept, so that each row costs one division by D_j, shared
+        let mut l = vec![vec![Expr::int(0); n]; n];
+        let mut w = vec![vec![Expr::int(0); n]; n];
+        let mut inv_d = Vec::with_capacity(n);
+        for j in 0..n {
+            let mut terms = vec![m(j, j)];
+            terms.extend((0..j).map(|k| Expr::neg(product(&l[j][k], &w[j][k]))));
+            let d = bind(lets, Expr::add(terms));
+            if d.is_zero() {
+                return Err(DeriveError(format!(
+                    "{}: joint {} moves no inertia once the joints before it are held, so M is singular and there \
+                     is no forward dynamics",
+                    robot.name,
+                    j + 1
+                )));
+            }
+            inv_d.push(bind(lets, Expr::div(Expr::int(1), d)));
+            for i in j + 1..n {
+                let mut terms = vec![m(i, j)];
+                terms.extend((0..j).map(|k| Expr::neg(product(&l[i][k], &w[j][k]))));
+                w[i][j] = bind(lets, Expr::add(terms));
+                l[i][j] = bind(lets, product(&w[i][j], &inv_d[j]));
+            }
+        }
+        Ok(Ldl { l, inv_d })
+    }
+
+    /// `x` with `M x = rhs`: `L y = rhs`, `z = y / D`, `L^T x = z`.
+    fn solve(&self, lets: &mut Vec<Expr>, rhs: Vec<Expr>) -> Vec<Expr> {
+        let n = rhs.len();
+        let mut y: Vec<Expr> = Vec::with_capacity(n);
+        for (i, r) in rhs.into_iter().enumerate() {
+            let mut terms = vec![r];
+            terms.extend((0..i).map(|k| Expr::neg(product(&self.l[i][k], &y[k]))));
+            let yi = bind(lets, Expr::add(terms));
+            y.push(yi);
+        }
+        let mut x = vec![Expr::int(0); n];
+        for i in (0..n).rev() {
+            let mut terms = vec![product(&y[i], &self.inv_d[i])];
+            terms.extend((i + 1..n).map(|k| Expr::neg(product(&self.l[k][i], &x[k]))));
+            x[i] = bind(lets, Expr::add(terms));
+        }
+        x
+    }
 }

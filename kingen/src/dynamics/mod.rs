@@ -24,7 +24,7 @@ mod vec3;
 
 pub use derivatives::{forward_dynamics_derivatives_program, inverse_dynamics_derivatives_program};
 pub use display::present_by_rates;
-pub use forward::{forward_dynamics_program, torque_input};
+pub use forward::{forward_dynamics_program, mass_matrix_inverse_program, torque_input};
 pub use lagrange::{lagrange, Lagrange};
 pub use newton_euler::{newton_euler, NewtonEuler};
 

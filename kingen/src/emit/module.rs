@@ -235,6 +235,18 @@ pub const FUNCTIONS: &[FunctionInfo] = &[
         applies: invertible_mass,
     },
     FunctionInfo {
+        name: "mass_matrix_inverse",
+        summary: "M(q)^-1, by the unrolled L D L^T",
+        derive: Ok(mass_matrix_inverse_kernel),
+        applies: invertible_mass,
+    },
+    FunctionInfo {
+        name: "forward_dynamics_derivatives",
+        summary: "d qdd / d q, d qdd / d qd, d qdd / d tau, a 3 x n x n array",
+        derive: Ok(forward_dynamics_derivatives_kernel),
+        applies: invertible_mass,
+    },
+    FunctionInfo {
         name: "inverse_dynamics_derivatives",
         summary: "d tau / d q and d tau / d qd, a 2 x n x n array",
         derive: Ok(inverse_dynamics_derivatives_kernel),
@@ -621,6 +633,61 @@ fn forward_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         summary,
         args,
         shape: vec![n],
+        entries: Vec::new(),
+        printed_by: String::new(),
+        program,
+        flags: 0,
+    })
+}
+
+fn mass_matrix_inverse_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let robot = d.robot;
+    invertible_mass(robot).map_err(DeriveError)?;
+    let n = robot.dof();
+    let mut program = crate::dynamics::mass_matrix_inverse_program(robot)?;
+    let args = rate_args(n, 1);
+    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let summary = format!(
+        "The inverse of the joint-space mass matrix, `M(q)^-1`, {n} x {n}, symmetric: the unrolled `L D L^T` of \
+         `forward_dynamics` solved for each column of the identity (no general solver at run time)."
+    );
+    Ok(Kernel {
+        name: "mass_matrix_inverse".into(),
+        summary,
+        args,
+        shape: vec![n, n],
+        entries: Vec::new(),
+        printed_by: String::new(),
+        program,
+        flags: 0,
+    })
+}
+
+fn forward_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let robot = d.robot;
+    invertible_mass(robot).map_err(DeriveError)?;
+    let n = robot.dof();
+    let mut program = crate::dynamics::forward_dynamics_derivatives_program(robot)?;
+    // the program has qdd, then for each qdd_i its derivatives by q, qd, tau (n each); the array is
+    // [d/dq, d/dqd, d/dtau][i][j]
+    let derivative = |i: usize, k: usize| program.outputs[n + i * 3 * n + k].clone();
+    let outputs: Vec<_> = (0..3)
+        .flat_map(|part| (0..n).flat_map(move |i| (0..n).map(move |j| (i, part * n + j))))
+        .map(|(i, k)| derivative(i, k))
+        .collect();
+    program.outputs = outputs;
+    program.drop_unused();
+    let args = forward_args(n);
+    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let summary = "The derivatives of the forward dynamics: `[0][i][j] = d qdd_i / d q_j`, `[1][i][j] = d qdd_i / d \
+                   qd_j`, `[2][i][j] = d qdd_i / d tau_j` (that is `M^-1`), by forward mode over the \
+                   forward-dynamics program: exact, for linearising a simulation step."
+        .to_string();
+    Ok(Kernel {
+        name: "forward_dynamics_derivatives".into(),
+        summary,
+        args,
+        shape: vec![3, n, n],
         entries: Vec::new(),
         printed_by: String::new(),
         program,
