@@ -10,6 +10,7 @@ use super::newton_euler::mass_and_bias;
 use super::{entry_name, qd, Quantity};
 use crate::kinematics::DeriveError;
 use crate::robot::Robot;
+use crate::sym::program::bind;
 use crate::sym::{Expr, Name, Program};
 
 /// The torque input `tau{i}` (1-based) of the forward dynamics.
@@ -76,15 +77,6 @@ pub fn mass_matrix_inverse_program(robot: &Robot) -> Result<Program, DeriveError
     let mut program = Program { inputs: robot.joint_names(), lets, outputs };
     program.drop_unused();
     Ok(program)
-}
-
-/// `e` itself when it is a leaf, else a new binding of it (so that it is computed once).
-fn bind(lets: &mut Vec<Expr>, e: Expr) -> Expr {
-    if matches!(e, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
-        return e;
-    }
-    lets.push(e);
-    Expr::Var(lets.len() - 1)
 }
 
 /// `a b`, zero when either is (decoupled joints cost nothing).

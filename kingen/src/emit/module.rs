@@ -642,114 +642,86 @@ fn forward_args(dof: usize) -> Vec<KernelArg> {
     args
 }
 
-fn forward_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
-    let robot = d.robot;
-    inertial(robot).map_err(DeriveError)?;
-    let n = robot.dof();
-    let mut program = crate::dynamics::forward_dynamics_program(robot)?;
-    let args = forward_args(n);
+/// A kernel that is a straight-line program alone (too large to document by closed forms): its inputs are the
+/// argument arrays.
+fn program_kernel(
+    name: &str,
+    summary: String,
+    args: Vec<KernelArg>,
+    shape: Vec<usize>,
+    mut program: Program,
+) -> Kernel {
     program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
-    let summary = "Forward dynamics: the joint accelerations `qdd = M(q)^-1 (tau - C(q, qd) qd - G(q))`, by the \
-                   composite-rigid-body `M`, the Newton–Euler `C qd + G` and an unrolled `L D L^T` solve (no square \
-                   root; every pivot is an effective inertia, positive for a physical arm)."
-        .to_string();
-    Ok(Kernel {
-        name: "forward_dynamics".into(),
+    Kernel {
+        name: name.into(),
         summary,
         args,
-        shape: vec![n],
+        shape,
         entries: Vec::new(),
         printed_by: String::new(),
         program,
         flags: 0,
-    })
+    }
+}
+
+/// The derivatives of a [`Program::with_derivatives`] program as the array `[part][i][j]` (`d out_i / d x_(part n + j)`):
+/// it has the `n` values, then for each value its derivatives by the `parts * n` variables.
+fn derivative_array(mut program: Program, n: usize, parts: usize) -> Program {
+    let outputs = (0..parts)
+        .flat_map(|part| (0..n).flat_map(move |i| (0..n).map(move |j| n + i * parts * n + part * n + j)))
+        .map(|k| program.outputs[k].clone())
+        .collect();
+    program.outputs = outputs;
+    program.drop_unused();
+    program
+}
+
+fn forward_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let robot = d.robot;
+    invertible_mass(robot).map_err(DeriveError)?;
+    let n = robot.dof();
+    let program = crate::dynamics::forward_dynamics_program(robot)?;
+    let summary = "Forward dynamics: the joint accelerations `qdd = M(q)^-1 (tau - C(q, qd) qd - G(q))`, by the \
+                   composite-rigid-body `M`, the Newton–Euler `C qd + G` and an unrolled `L D L^T` solve (no square \
+                   root; every pivot is an effective inertia, positive for a physical arm)."
+        .to_string();
+    Ok(program_kernel("forward_dynamics", summary, forward_args(n), vec![n], program))
 }
 
 fn mass_matrix_inverse_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let robot = d.robot;
     invertible_mass(robot).map_err(DeriveError)?;
     let n = robot.dof();
-    let mut program = crate::dynamics::mass_matrix_inverse_program(robot)?;
-    let args = rate_args(n, 1);
-    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let program = crate::dynamics::mass_matrix_inverse_program(robot)?;
     let summary = format!(
         "The inverse of the joint-space mass matrix, `M(q)^-1`, {n} x {n}, symmetric: the unrolled `L D L^T` of \
          `forward_dynamics` solved for each column of the identity (no general solver at run time)."
     );
-    Ok(Kernel {
-        name: "mass_matrix_inverse".into(),
-        summary,
-        args,
-        shape: vec![n, n],
-        entries: Vec::new(),
-        printed_by: String::new(),
-        program,
-        flags: 0,
-    })
+    Ok(program_kernel("mass_matrix_inverse", summary, rate_args(n, 1), vec![n, n], program))
 }
 
 fn forward_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let robot = d.robot;
     invertible_mass(robot).map_err(DeriveError)?;
     let n = robot.dof();
-    let mut program = crate::dynamics::forward_dynamics_derivatives_program(robot)?;
-    // the program has qdd, then for each qdd_i its derivatives by q, qd, tau (n each); the array is
-    // [d/dq, d/dqd, d/dtau][i][j]
-    let derivative = |i: usize, k: usize| program.outputs[n + i * 3 * n + k].clone();
-    let outputs: Vec<_> = (0..3)
-        .flat_map(|part| (0..n).flat_map(move |i| (0..n).map(move |j| (i, part * n + j))))
-        .map(|(i, k)| derivative(i, k))
-        .collect();
-    program.outputs = outputs;
-    program.drop_unused();
-    let args = forward_args(n);
-    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let program = derivative_array(crate::dynamics::forward_dynamics_derivatives_program(robot)?, n, 3);
     let summary = "The derivatives of the forward dynamics: `[0][i][j] = d qdd_i / d q_j`, `[1][i][j] = d qdd_i / d \
                    qd_j`, `[2][i][j] = d qdd_i / d tau_j` (that is `M^-1`), by forward mode over the \
                    forward-dynamics program: exact, for linearising a simulation step."
         .to_string();
-    Ok(Kernel {
-        name: "forward_dynamics_derivatives".into(),
-        summary,
-        args,
-        shape: vec![3, n, n],
-        entries: Vec::new(),
-        printed_by: String::new(),
-        program,
-        flags: 0,
-    })
+    Ok(program_kernel("forward_dynamics_derivatives", summary, forward_args(n), vec![3, n, n], program))
 }
 
 fn inverse_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let robot = d.robot;
     inertial(robot).map_err(DeriveError)?;
     let n = robot.dof();
-    let mut program = crate::dynamics::inverse_dynamics_derivatives_program(robot)?;
-    // the program has tau, then for each tau_i its derivatives by q_1..q_n, qd_1..qd_n; the array is
-    // [d/dq, d/dqd][i][j]
-    let derivative = |i: usize, k: usize| program.outputs[n + i * 2 * n + k].clone();
-    let outputs: Vec<_> = (0..2)
-        .flat_map(|half| (0..n).flat_map(move |i| (0..n).map(move |j| (i, half * n + j))))
-        .map(|(i, k)| derivative(i, k))
-        .collect();
-    program.outputs = outputs;
-    program.drop_unused();
-    let args = rate_args(n, 3);
-    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let program = derivative_array(crate::dynamics::inverse_dynamics_derivatives_program(robot)?, n, 2);
     let summary = "The derivatives of the inverse dynamics: `[0][i][j] = d tau_i / d q_j`, `[1][i][j] = d tau_i / \
                    d qd_j` (`d tau / d qdd` is the mass matrix), by forward mode over the Newton–Euler program: exact, \
                    for linearising a model-predictive controller."
         .to_string();
-    Ok(Kernel {
-        name: "inverse_dynamics_derivatives".into(),
-        summary,
-        args,
-        shape: vec![2, n, n],
-        entries: Vec::new(),
-        printed_by: String::new(),
-        program,
-        flags: 0,
-    })
+    Ok(program_kernel("inverse_dynamics_derivatives", summary, rate_args(n, 3), vec![2, n, n], program))
 }
 
 /// Closed-form IK: the pose as a 4x4 matrix (its last row unused), every branch's joint values, then one validity

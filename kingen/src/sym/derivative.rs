@@ -3,6 +3,7 @@
 //! program costs a small multiple of the program itself (what model-predictive control linearises around:
 //! `d tau / d q` and `d tau / d qd` of Newton–Euler, without expanding a closed form).
 
+use super::program::bind;
 use super::{Angle, Expr, Func, Name, Output, Program};
 use std::collections::HashMap;
 
@@ -144,13 +145,4 @@ impl Program {
         p.drop_unused();
         p
     }
-}
-
-/// `e` itself when it is a leaf, else a new binding of it.
-fn bind(lets: &mut Vec<Expr>, e: Expr) -> Expr {
-    if matches!(e, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
-        return e;
-    }
-    lets.push(e);
-    Expr::Var(lets.len() - 1)
 }

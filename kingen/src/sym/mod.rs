@@ -17,7 +17,7 @@ mod ops;
 mod parse;
 mod poly;
 mod present;
-mod program;
+pub(crate) mod program;
 mod rational;
 pub(crate) mod trig;
 

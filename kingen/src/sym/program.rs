@@ -104,6 +104,16 @@ impl Builder {
     }
 }
 
+/// `e` itself when it is a leaf, else a new binding of it at the end of `lets` (so that it is computed once): for
+/// programs written binding by binding.
+pub(crate) fn bind(lets: &mut Vec<Expr>, e: Expr) -> Expr {
+    if matches!(e, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
+        return e;
+    }
+    lets.push(e);
+    Expr::Var(lets.len() - 1)
+}
+
 fn refs_below(e: &Expr, n: usize) -> bool {
     let mut ok = true;
     e.visit(&mut |x| {

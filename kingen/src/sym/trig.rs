@@ -209,7 +209,7 @@ impl TrigPoly {
             let mut z = (TrigPoly::one(), TrigPoly::zero());
             for (j, p) in (i..=k).zip(parts) {
                 let (c, s) = p.unwrap_or_else(|| (TrigPoly::cos(Name::joint(j)), TrigPoly::sin(Name::joint(j))));
-                z = (&(&z.0 * &c) - &(&z.1 * &s), &(&z.0 * &s) + &(&z.1 * &c));
+                z = angle_sum(&z, &(c, s));
             }
             Some(z)
         };
@@ -279,13 +279,10 @@ impl TrigPoly {
         }
         // e^{i angle} = prod (c_x + i s_x)^k * i^(2 pi_coef) * e^{i rest}
         let mut z = (TrigPoly::one(), TrigPoly::zero());
-        let mul = |a: &(TrigPoly, TrigPoly), b: &(TrigPoly, TrigPoly)| {
-            (&(&a.0 * &b.0) - &(&a.1 * &b.1), &(&a.0 * &b.1) + &(&a.1 * &b.0))
-        };
         for (x, k) in names {
             let unit = (TrigPoly::cos(x), TrigPoly::sin(x).scale(&Q::from(k.signum())));
             for _ in 0..k.unsigned_abs() {
-                z = mul(&z, &unit);
+                z = angle_sum(&z, &unit);
             }
         }
         // angle = k * pi/2 + c: the quarter turns are applied exactly, the rest c (radians plus a multiple of pi
@@ -296,10 +293,10 @@ impl TrigPoly {
         let quarters = half_turns.floor();
         let quarter = i64::try_from(&quarters % num_bigint::BigInt::from(4)).unwrap_or(0).rem_euclid(4);
         let unit = [(1, 0), (0, 1), (-1, 0), (0, -1)][quarter as usize];
-        z = mul(&z, &(TrigPoly::int(unit.0), TrigPoly::int(unit.1)));
+        z = angle_sum(&z, &(TrigPoly::int(unit.0), TrigPoly::int(unit.1)));
         let frac = pi_coef - Q::from_bigint(quarters) * Q::new(1, 2);
         if let Some(constant) = constant_angle(rest, frac) {
-            z = mul(&z, &constant);
+            z = angle_sum(&z, &constant);
         }
         Ok(z)
     }
@@ -331,6 +328,11 @@ impl TrigPoly {
         }
         Ok(total)
     }
+}
+
+/// `(cos, sin)` of `a + b` from those of `a` and of `b` (the addition theorems).
+fn angle_sum(a: &(TrigPoly, TrigPoly), b: &(TrigPoly, TrigPoly)) -> (TrigPoly, TrigPoly) {
+    (&(&a.0 * &b.0) - &(&a.1 * &b.1), &(&a.0 * &b.1) + &(&a.1 * &b.0))
 }
 
 /// `(cos c, sin c)` of the constant angle `c = radians + frac * pi` (`0 <= frac < 1/2`) through a constant-angle
