@@ -118,13 +118,18 @@ impl Runs {
     fn new(angles: Angles) -> Runs {
         Runs { angles, open: None }
     }
-    /// The variable of joint `n` (1-based), whose axis is `axis`: `q_n`, or `t_n - t_(n-1)` inside a run.
-    fn variable(&mut self, n: usize, kind: JointKind, axis: &[TrigPoly; 3]) -> TrigPoly {
+    /// Whether a joint of this kind may join a run (only then is its axis needed).
+    fn follows(&self, kind: JointKind) -> bool {
+        self.angles == Angles::Cumulative && kind == JointKind::Revolute
+    }
+    /// The variable of joint `n` (1-based), whose axis is `axis` (given when [`Runs::follows`]): `q_n`, or
+    /// `t_n - t_(n-1)` inside a run.
+    fn variable(&mut self, n: usize, kind: JointKind, axis: Option<&[TrigPoly; 3]>) -> TrigPoly {
         let q = TrigPoly::sym(Name::joint(n));
-        if self.angles == Angles::Joint || kind != JointKind::Revolute {
+        let Some(axis) = axis.filter(|_| self.follows(kind)) else {
             self.open = None;
             return q;
-        }
+        };
         let run = |first: usize, last: usize| {
             TrigPoly::sym(if first == last { Name::joint(first) } else { Name::cumulative_angle(first, last) })
         };
@@ -166,7 +171,7 @@ pub fn forward_kinematics(robot: &Robot) -> Result<Fk, DeriveError> {
 pub fn forward_kinematics_in(robot: &Robot, angles: Angles) -> Result<Fk, DeriveError> {
     let mut runs = Runs::new(angles);
     if let Some(chain) = &robot.chain {
-        return super::chain_fk(robot, chain, &mut |n, kind, axis| runs.variable(n, kind, axis));
+        return super::chain_fk(robot, chain, &mut |n, kind, axis| runs.variable(n, kind, Some(axis)));
     }
     let mut frames = Vec::with_capacity(robot.dof());
     let mut joints = Vec::with_capacity(robot.dof());
@@ -179,12 +184,14 @@ pub fn forward_kinematics_in(robot: &Robot, angles: Angles) -> Result<Fk, Derive
     for (i, j) in robot.joints.iter().enumerate() {
         // standard DH: joint i moves about z_{i-1}; modified: about z_i (Rotz/Transz come last in A_i)
         let before = z_axis(&t);
-        // the joint's axis does not depend on its own variable: the plain transform gives it
+        // the joint's axis does not depend on its own variable: the plain transform gives it (needed only to
+        // follow a run)
         let axis = match robot.convention {
-            Convention::Standard => before.axis.clone(),
-            Convention::Modified => z_axis(&t.then(&link_transform(robot, i)?)).axis,
+            _ if !runs.follows(j.kind) => None,
+            Convention::Standard => Some(before.axis.clone()),
+            Convention::Modified => Some(z_axis(&t.then(&link_transform(robot, i)?)).axis),
         };
-        let q = runs.variable(i + 1, j.kind, &axis);
+        let q = runs.variable(i + 1, j.kind, axis.as_ref());
         t = t.then(&link_transform_of(robot, i, &q)?);
         let at = match robot.convention {
             Convention::Standard => before,
