@@ -78,6 +78,7 @@ const OPTIONS: &[&str] = &[
     "description",
     "source",
     "budget",
+    "friction",
 ];
 
 const FIELDS: &[&str] = &["a", "alpha", "d", "theta", "offset", "mass", "com", "inertia"];
@@ -133,6 +134,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
     let mut description = None;
     let mut inline_only: Vec<(String, Span)> = Vec::new();
     let mut budget = kingen::sym::budget::Budget::DEFAULT;
+    let mut friction = true;
 
     for opt in &input.options {
         let key = opt.key.to_string();
@@ -245,6 +247,8 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             }
             "no_std" => options.no_std = errs.ok(boolean(opt)).unwrap_or(false),
             "source" => options.source_consts = errs.ok(boolean(opt)).unwrap_or(false),
+            // `friction: false`: the rigid-body model, the file's motors and friction left out
+            "friction" => friction = errs.ok(boolean(opt)).unwrap_or(true),
             "budget" => {
                 let factor = syn::parse2::<syn::Lit>(opt.value.clone()).ok().and_then(|l| match l {
                     syn::Lit::Int(i) => i.base10_parse::<f64>().ok(),
@@ -321,6 +325,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
                 base: base.clone(),
                 tool: tool.clone(),
                 chain_inertial: Vec::new(),
+                drives: Vec::new(),
                 joint_labels: Vec::new(),
             })
         }
@@ -371,6 +376,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
 
     // Parameter values, checked against the arm's parameters, then each row's derivability.
     let mut free_index: Option<usize> = None;
+    let robot = robot.map(|r| if friction { r } else { r.rigid() });
     let robot = robot.map(|r| {
         let known = r.parameters();
         let mut values = Vec::new();
@@ -657,5 +663,5 @@ fn load_options(file: &syn::LitStr, tip: Option<&syn::LitStr>, errs: &mut Errors
             errs.on(t, "tip: chooses the tip link of a URDF file; this robot file is not a `.urdf`");
         }
     }
-    LoadOptions { tip: tip.map(syn::LitStr::value), angles_as_written: false }
+    LoadOptions { tip: tip.map(syn::LitStr::value), ..LoadOptions::default() }
 }

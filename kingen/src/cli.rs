@@ -861,10 +861,12 @@ fn dynamics_robot(name: &str) -> Result<Robot, String> {
     Ok(r)
 }
 
-fn quantities(what: Option<&str>, method: Method) -> Result<Vec<crate::dynamics::Quantity>, String> {
+/// The quantities of `--what` (by default `M`, `C qd`, `G` and, for an arm with `drives`, `F`).
+fn quantities(what: Option<&str>, method: Method, drives: bool) -> Result<Vec<crate::dynamics::Quantity>, String> {
     use crate::dynamics::Quantity;
     let Some(list) = what else {
         return Ok(match method {
+            Method::Lagrange if drives => vec![Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Friction],
             Method::Lagrange => vec![Quantity::Mass, Quantity::Coriolis, Quantity::Gravity],
             Method::NewtonEuler => vec![Quantity::Torque],
         });
@@ -872,7 +874,10 @@ fn quantities(what: Option<&str>, method: Method) -> Result<Vec<crate::dynamics:
     let mut out = Vec::new();
     for w in list.split(',').map(str::trim).filter(|w| !w.is_empty()) {
         let q = Quantity::parse(w).ok_or_else(|| {
-            format!("--what: expected mass, coriolis, gravity or torque (or forward or derivatives alone), found `{w}`")
+            format!(
+                "--what: expected mass, coriolis, gravity, friction or torque (or forward or derivatives alone), found \
+                 `{w}`"
+            )
         })?;
         if !out.contains(&q) {
             out.push(q);
@@ -931,13 +936,14 @@ pub fn dynamics_with(
     let r = dynamics_robot(name)?;
     if format == Format::Rust {
         // the generated functions: the same Newton–Euler programs, as Rust
-        let all = "mass,coriolis,gravity,torque";
-        let functions: Vec<&str> = quantities(Some(what.unwrap_or(all)), Method::Lagrange)?
+        let all = if r.has_drives() { "mass,coriolis,gravity,friction,torque" } else { "mass,coriolis,gravity,torque" };
+        let functions: Vec<&str> = quantities(Some(what.unwrap_or(all)), Method::Lagrange, r.has_drives())?
             .into_iter()
             .map(|q| match q {
                 crate::dynamics::Quantity::Mass => "mass_matrix",
                 crate::dynamics::Quantity::Coriolis => "coriolis",
                 crate::dynamics::Quantity::Gravity => "gravity",
+                crate::dynamics::Quantity::Friction => "friction",
                 crate::dynamics::Quantity::Torque => "inverse_dynamics",
             })
             .collect();
@@ -1078,7 +1084,7 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
         let p = crate::dynamics::inverse_dynamics_derivatives_program(&r).map_err(|e| format!("{}: {e}", r.name))?;
         return print_program(&p, format, stats);
     }
-    let what = quantities(what, method)?;
+    let what = quantities(what, method, r.has_drives())?;
     if format == Format::Rust {
         return Err(
             "--format rust: with --symbolic-inertia there is no numeric arm to generate code for; use `kingen rust`"
@@ -1091,17 +1097,21 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
             // presenting costs far more than deriving, and a form of thousands of terms is read by nobody; an
             // entry equal to one already presented (M is symmetric) is presented once
             let mut presented: std::collections::HashMap<TrigPoly, Expr> = std::collections::HashMap::new();
-            let entries: Vec<(String, Shown)> = eom
-                .entries(&what)
-                .into_iter()
-                .map(|(n, p)| match p.poly().len() {
-                    terms if terms > MAX_PRESENTED_TERMS && !full => (n, Shown::TooLarge(terms)),
-                    _ => {
-                        let form = presented.entry(p).or_insert_with_key(present_by_rates).clone();
-                        (n, Shown::Form(form))
-                    }
-                })
-                .collect();
+            let mut entries: Vec<(String, Shown)> = Vec::new();
+            for quantity in &what {
+                for (i, (n, p)) in eom.entries(&[*quantity]).into_iter().enumerate() {
+                    let shown = match p.poly().len() {
+                        terms if terms > MAX_PRESENTED_TERMS && !full => Shown::TooLarge(terms),
+                        _ => {
+                            let form = presented.entry(p).or_insert_with_key(present_by_rates).clone();
+                            // the Coulomb friction steps with the rate's sign: written after the polynomial
+                            let coulomb = eom.coulomb_in(*quantity, i).cloned();
+                            Shown::Form(coulomb.map_or(form.clone(), |c| Expr::add(vec![form, c])))
+                        }
+                    };
+                    entries.push((n, shown));
+                }
+            }
             let program = stats.then(|| {
                 let mut inputs = r.joint_names();
                 inputs.extend((1..=r.dof()).map(crate::dynamics::qd));
@@ -1165,7 +1175,8 @@ pub fn add_dynamics_json(
         map.insert("mass".into(), serde_json::json!(mass));
         map.insert("coriolis".into(), serde_json::json!(vector(0)));
         map.insert("gravity".into(), serde_json::json!(vector(1)));
-        map.insert("torque".into(), serde_json::json!(vector(2)));
+        map.insert("friction".into(), serde_json::json!(vector(2)));
+        map.insert("torque".into(), serde_json::json!(vector(3)));
     }
     Ok(())
 }
@@ -1181,7 +1192,7 @@ pub fn add_dynamics_json_numeric(
     qd: Option<&str>,
     qdd: Option<&str>,
 ) -> Result<(), String> {
-    use crate::numeric::{coriolis_torques, gravity_torques, mass_matrix, rnea};
+    use crate::numeric::{coriolis_torques, friction_torques, gravity_torques, mass_matrix, rnea};
     let Some((qd, qdd)) = dynamics_rates(r, qd, qdd)? else { return Ok(()) };
     let q: Vec<f64> = (1..=r.dof()).map(|i| values.get(&Name::joint(i)).copied().unwrap_or(0.0)).collect();
     let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
@@ -1192,6 +1203,7 @@ pub fn add_dynamics_json_numeric(
         map.insert("mass".into(), serde_json::json!(mass));
         map.insert("coriolis".into(), serde_json::json!(v(coriolis_torques(&num, &q, &qd))));
         map.insert("gravity".into(), serde_json::json!(v(gravity_torques(&num, &q))));
+        map.insert("friction".into(), serde_json::json!(v(friction_torques(&num, &qd))));
         map.insert("torque".into(), serde_json::json!(v(rnea(&num, &q, &qd, &qdd))));
     }
     Ok(())

@@ -19,6 +19,9 @@ struct Args {
     /// Keep decimal angles as written (by default 1.5707963 is read as pi/2, and a note says so).
     #[arg(long, global = true)]
     angles_as_written: bool,
+    /// Leave the joints' motors and friction out of the dynamics: the rigid-body model.
+    #[arg(long, global = true)]
+    rigid: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -264,7 +267,11 @@ enum JacobianFrame {
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    cli::set_load_options(kingen::robot::LoadOptions { tip: args.tip, angles_as_written: args.angles_as_written });
+    cli::set_load_options(kingen::robot::LoadOptions {
+        tip: args.tip,
+        angles_as_written: args.angles_as_written,
+        rigid: args.rigid,
+    });
     let budget = kingen::sym::budget::Budget::scaled(args.budget);
     let result = match kingen::sym::budget::within(budget, || run(args.command)) {
         Ok(r) => r,

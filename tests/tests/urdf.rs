@@ -288,7 +288,7 @@ fn matrix(iso: &Isometry3<f64>) -> Matrix4<f64> {
 // kingen's side.
 
 fn load(text: &str, file: &str, tip: &str, angles_as_written: bool) -> Robot {
-    let options = LoadOptions { tip: Some(tip.to_string()), angles_as_written };
+    let options = LoadOptions { tip: Some(tip.to_string()), angles_as_written, ..LoadOptions::default() };
     parse_robot_with(text, file, &options).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -620,7 +620,7 @@ const BAD: &[(&str, Option<&str>, &[&str])] = &[
 #[test]
 fn every_bad_urdf_gets_one_clear_line() {
     for (text, tip, words) in BAD {
-        let options = LoadOptions { tip: tip.map(str::to_string), angles_as_written: false };
+        let options = LoadOptions { tip: tip.map(str::to_string), ..LoadOptions::default() };
         let e = parse_robot_with(text, "bad.urdf", &options).map(|_| ()).unwrap_err();
         let line = e.to_string();
         assert!(line.starts_with("bad.urdf"), "{line}");

@@ -101,7 +101,8 @@ pub(crate) fn mass_matrix(model: &Model, rec: &mut Recorder) -> Vec<Vec<TrigPoly
             JointKind::Revolute => vec3::dot(&bodies[k].axis, torque),
             JointKind::Prismatic => vec3::dot(&bodies[k].axis, force),
         };
-        m[i][i] = along(i, &torque, &force);
+        // the rotor turns with joint i alone
+        m[i][i] = &along(i, &torque, &force) + &bodies[i].drive.armature;
         for k in (0..i).rev() {
             // carry the momentum from frame k+1 about B_(k+1) to frame k about B_k
             torque = rec.bind3(torque);

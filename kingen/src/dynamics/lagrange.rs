@@ -1,12 +1,13 @@
 //! The Lagrangian derivation: `M(q)` from the link Jacobians, `C(q, qd)` from the Christoffel symbols of `M`,
 //! `G(q)` from the potential energy. Every entry is an exact canonical polynomial.
 
+use super::friction::coulomb_torque;
 use super::model::{model, Model};
 use super::vec3::{self, V3};
 use super::{qd, qdd};
 use crate::kinematics::DeriveError;
 use crate::robot::{JointKind, Robot};
-use crate::sym::{Name, TrigPoly, Q};
+use crate::sym::{Expr, Name, TrigPoly, Q};
 
 /// `tau = M(q) qdd + C(q, qd) qd + G(q)`, derived by Lagrange's equations.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -20,16 +21,22 @@ pub struct Lagrange {
     pub coriolis: Vec<TrigPoly>,
     /// The gravity term `G(q) = dP/dq`, `P` the potential energy.
     pub gravity: Vec<TrigPoly>,
+    /// The drives' viscous friction `G^2 B qd` (zero for a rigid arm; the motors' inertia is in `mass`).
+    pub viscous: Vec<TrigPoly>,
+    /// The drives' Coulomb friction, which steps with the sign of each rate (`None` where a joint has none); an
+    /// expression in `qd_i` ([`super::friction`]), written beside the polynomial closed forms.
+    pub coulomb: Vec<Option<Expr>>,
 }
 
 impl Lagrange {
-    /// The joint torques (forces, for a prismatic joint) `M qdd + C qd + G`.
+    /// The joint torques (forces, for a prismatic joint) `M qdd + C qd + G` plus the viscous friction; the
+    /// Coulomb friction, not a polynomial, is [`Lagrange::coulomb`].
     #[must_use]
     pub fn torque(&self) -> Vec<TrigPoly> {
         let n = self.mass.len();
         (0..n)
             .map(|k| {
-                let mut t = &self.coriolis[k] + &self.gravity[k];
+                let mut t = &(&self.coriolis[k] + &self.gravity[k]) + &self.viscous[k];
                 for j in 0..n {
                     t = t + &self.mass[k][j] * &TrigPoly::sym(qdd(j + 1));
                 }
@@ -78,7 +85,9 @@ pub fn lagrange(robot: &Robot) -> Result<Lagrange, DeriveError> {
         .map(|k| (0..n).fold(TrigPoly::zero(), |acc, j| acc + &coriolis_matrix[k][j] * &TrigPoly::sym(qd(j + 1))))
         .collect();
     let gravity = gravity(&model);
-    Ok(Lagrange { mass, coriolis_matrix, coriolis, gravity })
+    let viscous = model.bodies.iter().enumerate().map(|(i, b)| &b.drive.viscous * &TrigPoly::sym(qd(i + 1))).collect();
+    let coulomb = model.bodies.iter().enumerate().map(|(i, b)| b.drive.coulomb.as_ref().map(|c| coulomb_torque(c, i))).collect();
+    Ok(Lagrange { mass, coriolis_matrix, coriolis, gravity, viscous, coulomb })
 }
 
 /// `M = sum_i m_i Jv_i^T Jv_i + Jw_i^T I_i Jw_i`, each link's Jacobians taken in its own frame, where the link's
@@ -119,6 +128,10 @@ fn mass_matrix(model: &Model) -> Vec<Vec<TrigPoly>> {
                 m[j][k] = &m[j][k] + &e;
             }
         }
+    }
+    // each rotor turns with its own joint alone: kinetic energy 1/2 G^2 Jm qd_i^2
+    for (i, body) in model.bodies.iter().enumerate() {
+        m[i][i] = &m[i][i] + &body.drive.armature;
     }
     m
 }

@@ -16,6 +16,7 @@ mod composite;
 mod derivatives;
 mod display;
 mod forward;
+mod friction;
 mod lagrange;
 mod model;
 mod newton_euler;
@@ -24,6 +25,7 @@ mod vec3;
 
 pub use derivatives::{forward_dynamics_derivatives_program, inverse_dynamics_derivatives_program};
 pub use display::present_by_rates;
+pub use friction::friction_torques;
 pub use forward::{forward_dynamics_program, mass_matrix_inverse_program, torque_input};
 pub use lagrange::{lagrange, Lagrange};
 pub use newton_euler::{newton_euler, NewtonEuler};
@@ -52,21 +54,25 @@ pub enum Quantity {
     Coriolis,
     /// The gravity term `G(q)`, entries `G1 .. Gn`.
     Gravity,
-    /// The joint torques `tau = M qdd + C qd + G`, entries `tau1 .. taun`.
+    /// The drives' friction `F(qd)`, entries `F1 .. Fn` (zero for a rigid arm; see [`crate::robot::Drive`]).
+    Friction,
+    /// The joint torques `tau = M qdd + C qd + G + F`, entries `tau1 .. taun`.
     Torque,
 }
 
 impl Quantity {
-    /// All four, in the order `tau = M qdd + C qd + G` names them.
-    pub const ALL: [Quantity; 4] = [Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Torque];
+    /// All five, in the order `tau = M qdd + C qd + G + F` names them.
+    pub const ALL: [Quantity; 5] =
+        [Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Friction, Quantity::Torque];
 
-    /// Reads `mass`, `coriolis`, `gravity` or `torque`.
+    /// Reads `mass`, `coriolis`, `gravity`, `friction` or `torque`.
     #[must_use]
     pub fn parse(s: &str) -> Option<Quantity> {
         match s {
             "mass" => Some(Quantity::Mass),
             "coriolis" => Some(Quantity::Coriolis),
             "gravity" => Some(Quantity::Gravity),
+            "friction" => Some(Quantity::Friction),
             "torque" => Some(Quantity::Torque),
             _ => None,
         }
@@ -79,6 +85,7 @@ impl Quantity {
             Quantity::Mass => "mass",
             Quantity::Coriolis => "coriolis",
             Quantity::Gravity => "gravity",
+            Quantity::Friction => "friction",
             Quantity::Torque => "torque",
         }
     }
@@ -99,6 +106,7 @@ pub fn entry_name(quantity: Quantity, i: usize, j: Option<usize>, dof: usize) ->
         }
         Quantity::Coriolis => format!("C{}", i + 1),
         Quantity::Gravity => format!("G{}", i + 1),
+        Quantity::Friction => format!("F{}", i + 1),
         Quantity::Torque => format!("tau{}", i + 1),
     }
 }
@@ -134,7 +142,18 @@ pub fn with_symbolic_inertia(robot: &Robot) -> Robot {
 }
 
 impl Lagrange {
-    /// The named entries of `what`, in the order given (a matrix row by row).
+    /// The Coulomb friction in entry `i` of `quantity` (in `F_i` and `tau_i`), which the polynomial entries of
+    /// [`Lagrange::entries`] leave out.
+    #[must_use]
+    pub fn coulomb_in(&self, quantity: Quantity, i: usize) -> Option<&Expr> {
+        match quantity {
+            Quantity::Friction | Quantity::Torque => self.coulomb.get(i).and_then(Option::as_ref),
+            _ => None,
+        }
+    }
+
+    /// The named entries of `what`, in the order given (a matrix row by row); for the friction and the torques
+    /// without the Coulomb friction ([`Lagrange::coulomb_in`]).
     #[must_use]
     pub fn entries(&self, what: &[Quantity]) -> Vec<(String, crate::sym::TrigPoly)> {
         let n = self.mass.len();
@@ -153,6 +172,9 @@ impl Lagrange {
                 }
                 Quantity::Gravity => {
                     out.extend(self.gravity.iter().enumerate().map(|(i, p)| (entry_name(*q, i, None, n), p.clone())));
+                }
+                Quantity::Friction => {
+                    out.extend(self.viscous.iter().enumerate().map(|(i, p)| (entry_name(*q, i, None, n), p.clone())));
                 }
                 Quantity::Torque => {
                     out.extend(self.torque().into_iter().enumerate().map(|(i, p)| (entry_name(*q, i, None, n), p)));

@@ -2,6 +2,7 @@
 //! that any chain of frames with known joint axes works: each body's pose relative to the one before, its joint
 //! axis in its own coordinates, and its inertial data as exact polynomials.
 
+use super::friction::{joint_drive, JointDrive};
 use super::vec3::{self, M3, V3};
 use crate::kinematics::{forward_kinematics, DeriveError, Fk, Transform};
 use crate::robot::{JointKind, Robot};
@@ -24,6 +25,8 @@ pub(crate) struct Body {
     pub com: V3,
     /// Inertia tensor about the centre of mass, in frame `i`.
     pub inertia: M3,
+    /// The joint's motor inertia and friction.
+    pub drive: JointDrive,
 }
 
 /// An arm ready for a dynamics derivation.
@@ -80,7 +83,8 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
                 (mass, com, inertia)
             }
         };
-        bodies.push(Body { kind, rot: rel.r, pos: rel.p, axis, point, mass, com, inertia });
+        let drive = joint_drive(robot, i)?;
+        bodies.push(Body { kind, rot: rel.r, pos: rel.p, axis, point, mass, com, inertia, drive });
     }
     let mut gravity = vec3::zero();
     for (k, g) in robot.gravity.iter().enumerate() {

@@ -7,13 +7,14 @@
 //! frame and the joint axes of the forward kinematics are used, so the convention is never consulted.
 
 use super::composite;
+use super::friction::coulomb_torque;
 use super::model::{model, Model};
 use super::recorder::Recorder;
 use super::vec3::{self, V3};
 use super::{entry_name, qd, qdd, Quantity};
 use crate::kinematics::DeriveError;
 use crate::robot::{JointKind, Robot};
-use crate::sym::{Name, Program, TrigPoly, Q};
+use crate::sym::{Expr, Name, Program, TrigPoly, Q};
 
 /// The Newton–Euler derivation of the chosen quantities: named outputs over shared temporaries.
 #[derive(Clone, Debug)]
@@ -21,6 +22,9 @@ pub struct NewtonEuler {
     recorder: Recorder,
     outputs: Vec<(String, TrigPoly)>,
     inputs: Vec<Name>,
+    /// The drives' Coulomb friction, added to the program's output of that index (not a polynomial, so not
+    /// in the closed forms of [`NewtonEuler::expand`]).
+    coulomb: Vec<(usize, Expr)>,
 }
 
 impl NewtonEuler {
@@ -33,10 +37,16 @@ impl NewtonEuler {
     /// The straight-line program: inputs `q`, `qd`, `qdd` (those used), parameters as free symbols.
     #[must_use]
     pub fn program(&self) -> Program {
-        self.recorder.program(self.inputs.clone(), &self.outputs)
+        let mut p = self.recorder.program(self.inputs.clone(), &self.outputs);
+        for (k, friction) in &self.coulomb {
+            let out = &mut p.outputs[*k];
+            out.expr = Expr::add(vec![std::mem::replace(&mut out.expr, Expr::int(0)), friction.clone()]);
+        }
+        p
     }
 
-    /// The exact closed form of every output, the temporaries substituted back and expanded.
+    /// The exact closed form of every output, the temporaries substituted back and expanded (without the
+    /// Coulomb friction, which [`crate::dynamics::Lagrange::coulomb`] gives apart).
     #[must_use]
     pub fn expand(&self) -> Vec<(String, TrigPoly)> {
         let polys: Vec<TrigPoly> = self.outputs.iter().map(|(_, p)| p.clone()).collect();
@@ -49,6 +59,13 @@ impl NewtonEuler {
     pub fn expand_within(&self, max_terms: usize) -> Vec<(String, Option<TrigPoly>)> {
         let polys: Vec<TrigPoly> = self.outputs.iter().map(|(_, p)| p.clone()).collect();
         self.outputs.iter().map(|(n, _)| n.clone()).zip(self.recorder.expand_within(&polys, max_terms)).collect()
+    }
+
+    /// The Coulomb friction that [`NewtonEuler::program`] adds to output `k`, which the closed forms of
+    /// [`NewtonEuler::expand`] leave out.
+    #[must_use]
+    pub fn coulomb_of(&self, k: usize) -> Option<&Expr> {
+        self.coulomb.iter().find(|(i, _)| *i == k).map(|(_, c)| c)
     }
 
     /// The number of temporaries recorded (before unused ones are dropped).
@@ -73,6 +90,7 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     let zeros = vec![TrigPoly::zero(); n];
     let no_gravity = vec3::zero();
     let (mut uses_qd, mut uses_qdd) = (false, false);
+    let mut coulomb = Vec::new();
     for quantity in what {
         match quantity {
             Quantity::Mass => {
@@ -93,10 +111,17 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
                 let g = torques(&model, &mut rec, &zeros, &zeros, &model.gravity);
                 outputs.extend(g.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
+            Quantity::Friction => {
+                uses_qd = true;
+                let rigid = vec![TrigPoly::zero(); n];
+                let f = with_drives(&model, rigid, false, outputs.len(), &mut coulomb);
+                outputs.extend(f.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
+            }
             Quantity::Torque => {
                 uses_qd = true;
                 uses_qdd = true;
                 let t = torques(&model, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity);
+                let t = with_drives(&model, t, true, outputs.len(), &mut coulomb);
                 outputs.extend(t.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
         }
@@ -108,7 +133,7 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     if uses_qdd {
         inputs.extend((1..=n).map(qdd));
     }
-    Ok(NewtonEuler { recorder: rec, outputs, inputs })
+    Ok(NewtonEuler { recorder: rec, outputs, inputs, coulomb })
 }
 
 /// What forward dynamics needs, by Newton–Euler: the lower triangle of `M` (outputs `M{i}{j}`, `i >= j`, as
@@ -130,10 +155,38 @@ pub(crate) fn mass_and_bias(robot: &Robot) -> Result<NewtonEuler, DeriveError> {
     }
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();
     let bias = torques(&model, &mut rec, &rates, &zeros, &model.gravity);
+    let mut coulomb = Vec::new();
+    let bias = with_drives(&model, bias, false, outputs.len(), &mut coulomb);
     outputs.extend(bias.into_iter().enumerate().map(|(i, p)| (format!("b{}", i + 1), p)));
     let mut inputs: Vec<Name> = robot.joint_names();
     inputs.extend((1..=n).map(qd));
-    Ok(NewtonEuler { recorder: rec, outputs, inputs })
+    Ok(NewtonEuler { recorder: rec, outputs, inputs, coulomb })
+}
+
+/// The rigid-body torques `tau` plus the drives: the rotors' `G^2 Jm qdd_i` (when `accelerating`) and the
+/// viscous `G^2 B qd_i`; the Coulomb friction goes to `coulomb`, at output index `first + i`.
+fn with_drives(
+    model: &Model,
+    tau: Vec<TrigPoly>,
+    accelerating: bool,
+    first: usize,
+    coulomb: &mut Vec<(usize, Expr)>,
+) -> Vec<TrigPoly> {
+    tau.into_iter()
+        .zip(&model.bodies)
+        .enumerate()
+        .map(|(i, (t, body))| {
+            if let Some(c) = &body.drive.coulomb {
+                coulomb.push((first + i, coulomb_torque(c, i)));
+            }
+            let t = &t + &(&body.drive.viscous * &TrigPoly::sym(qd(i + 1)));
+            if accelerating {
+                &t + &(&body.drive.armature * &TrigPoly::sym(qdd(i + 1)))
+            } else {
+                t
+            }
+        })
+        .collect()
 }
 
 /// What the outward pass leaves for the inward one, per body.

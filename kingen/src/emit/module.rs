@@ -9,7 +9,7 @@
 
 use crate::dynamics::{has_inertia, newton_euler, present_by_rates, Quantity};
 use crate::kinematics::{forward_kinematics, jacobian, DeriveError, Fk, JacobianFrame, Transform};
-use crate::robot::{Elementary, Inertial, Joint, Robot};
+use crate::robot::{Drive, Elementary, Inertial, Joint, Robot};
 use crate::sym::{present, Angle, Expr, Func, Name, Program, TrigPoly, Q};
 use std::cell::OnceCell;
 use std::fmt::Write;
@@ -238,6 +238,13 @@ pub const FUNCTIONS: &[FunctionInfo] = &[
         by_default: true,
     },
     FunctionInfo {
+        name: "friction",
+        summary: "the joints' friction torques F(qd)",
+        derive: Ok(friction_kernel),
+        applies: driven,
+        by_default: true,
+    },
+    FunctionInfo {
         name: "inverse_dynamics",
         summary: "the joint torques tau(q, qd, qdd)",
         derive: Ok(inverse_dynamics_kernel),
@@ -291,6 +298,15 @@ fn inertial(robot: &Robot) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!("{} has no inertial data (mass, com, inertia), so it has no dynamics", robot.name))
+    }
+}
+
+/// Motor or friction data on some joint.
+fn driven(robot: &Robot) -> Result<(), String> {
+    if robot.has_drives() {
+        Ok(())
+    } else {
+        Err(format!("{} has no motor or friction data (gear_ratio, viscous_friction, coulomb_friction)", robot.name))
     }
 }
 
@@ -558,24 +574,29 @@ fn dynamics_kernel(
     quantity: Quantity,
     name: &str,
     summary: String,
-    args: usize,
+    args: Vec<KernelArg>,
 ) -> Result<Kernel, DeriveError> {
     let robot = d.robot;
     inertial(robot).map_err(DeriveError)?;
     let n = robot.dof();
     let ne = newton_euler(robot, &[quantity])?;
     let mut program = ne.program();
-    let args = rate_args(n, args);
     // The program takes the joint values it uses; the kernel's inputs are the full argument arrays.
     program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
     let entries = ne
         .expand_within(SHOWN_TERMS)
         .into_iter()
-        .filter(|(_, p)| p.as_ref().is_none_or(|p| p.as_constant().is_none()))
-        .map(|(name, p)| {
+        .enumerate()
+        .filter(|(k, (_, p))| ne.coulomb_of(*k).is_some() || p.as_ref().is_none_or(|p| p.as_constant().is_none()))
+        .map(|(k, (name, p))| {
             let latex = dynamics_latex(&name);
             match p {
-                Some(p) => Entry::new(name, latex, distribute_fractions(&present_by_rates(&p))),
+                Some(p) => {
+                    let form = distribute_fractions(&present_by_rates(&p));
+                    // the Coulomb friction, a step in the rate's sign, written after the polynomial
+                    let form = ne.coulomb_of(k).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
+                    Entry::new(name, latex, form)
+                }
                 None => Entry::abandoned(name, latex),
             }
         })
@@ -591,26 +612,33 @@ fn mass_matrix_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         "The joint-space mass matrix `M(q)`, {n} x {n}, symmetric: `tau = M(q) qdd + C(q, qd) qd + G(q)`; column `j` \
          is the Newton–Euler torque of `qdd = e_j` at rest without gravity."
     );
-    dynamics_kernel(d, Quantity::Mass, "mass_matrix", summary, 1)
+    dynamics_kernel(d, Quantity::Mass, "mass_matrix", summary, rate_args(d.robot.dof(), 1))
+}
+
+fn friction_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let summary = "The drives' friction torques `F(qd)`: viscous `G^2 B qd` plus Coulomb `|G| Tc+` when `qd > 0`, `|G| \
+                   Tc-` when `qd < 0` (the Robotics Toolbox's conventions), branch-free."
+        .to_string();
+    dynamics_kernel(d, Quantity::Friction, "friction", summary, vec![KernelArg::joints("qd", "qd", d.robot.dof())])
 }
 
 fn gravity_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let summary = "The gravity torques `G(q)`: the joint torques that hold the arm at rest.".to_string();
-    dynamics_kernel(d, Quantity::Gravity, "gravity", summary, 1)
+    dynamics_kernel(d, Quantity::Gravity, "gravity", summary, rate_args(d.robot.dof(), 1))
 }
 
 fn coriolis_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let summary = "The Coriolis and centrifugal torques, the vector `C(q, qd) qd` (Newton–Euler with `qdd = 0` and no \
                    gravity)."
         .to_string();
-    dynamics_kernel(d, Quantity::Coriolis, "coriolis", summary, 2)
+    dynamics_kernel(d, Quantity::Coriolis, "coriolis", summary, rate_args(d.robot.dof(), 2))
 }
 
 fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     let summary = "Inverse dynamics: the joint torques `tau = M(q) qdd + C(q, qd) qd + G(q)`, by the recursive \
                    Newton–Euler algorithm unrolled into straight-line code."
         .to_string();
-    dynamics_kernel(d, Quantity::Torque, "inverse_dynamics", summary, 3)
+    dynamics_kernel(d, Quantity::Torque, "inverse_dynamics", summary, rate_args(d.robot.dof(), 3))
 }
 
 /// `Jdot qd = d/dt (J qd)` at constant `qd`: `sum_k d(J qd)/dq_k qd_k`, exactly, from the Jacobian's closed form.
@@ -940,6 +968,18 @@ pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
         base: matrix(&robot.base),
         tool: matrix(&robot.tool),
         chain_inertial: robot.chain_inertial.iter().map(|b| b.as_ref().map(inertial)).collect(),
+        drives: robot
+            .drives
+            .iter()
+            .map(|d| {
+                d.as_ref().map(|d| Drive {
+                    motor_inertia: s(&d.motor_inertia),
+                    gear_ratio: s(&d.gear_ratio),
+                    viscous: s(&d.viscous),
+                    coulomb: [s(&d.coulomb[0]), s(&d.coulomb[1])],
+                })
+            })
+            .collect(),
         joint_labels: robot.joint_labels.clone(),
         notes: robot.notes.clone(),
     }

@@ -187,6 +187,9 @@ impl Printer<'_> {
                     (true, Func::Cos | Func::Sin) => format!("\\{}\\left({}\\right)", f.name(), args_text[0]),
                     (true, Func::Max | Func::Min) => format!("\\{}\\left({}\\right)", f.name(), args_text.join(", ")),
                     (true, Func::Ge) => format!("\\left[{} \\ge {}\\right]", args_text[0], args_text[1]),
+                    // `[x < 0]` reads better than `[0 > x]`
+                    (true, Func::Gt) if args[0].is_zero() => format!("\\left[{} < 0\\right]", args_text[1]),
+                    (true, Func::Gt) => format!("\\left[{} > {}\\right]", args_text[0], args_text[1]),
                 }
             }
         }

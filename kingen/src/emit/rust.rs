@@ -1022,6 +1022,11 @@ impl<'a> Emitter<'a> {
                         let t = scalar(self.opts.scalar);
                         (quote!((((#a) >= (#b)) as u8 as #t)), Prec::Atom)
                     }
+                    Func::Gt => {
+                        let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
+                        let t = scalar(self.opts.scalar);
+                        (quote!((((#a) > (#b)) as u8 as #t)), Prec::Atom)
+                    }
                 }
             }
             Expr::Cos(_) | Expr::Sin(_) => {

@@ -676,6 +676,7 @@ fn assemble<S: Num>(robot: &Robot, convention: Convention, found: Found<S>) -> R
         base,
         tool,
         chain_inertial: Vec::new(),
+        drives: Vec::new(),
         joint_labels: robot.joint_labels.clone(),
         notes: Vec::new(),
     }

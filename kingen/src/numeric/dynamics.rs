@@ -1,4 +1,6 @@
-//! Rigid-body dynamics: recursive Newton–Euler inverse dynamics and the composite-rigid-body mass matrix.
+//! Dynamics: recursive Newton–Euler inverse dynamics, the composite-rigid-body mass matrix and the
+//! articulated-body forward dynamics, each with the joints' motor inertia and friction ([`NumDrive`]) where the
+//! arm has them (the velocity and gravity terms stay those of the rigid bodies).
 //!
 //! Everything is done in world coordinates (those of [`fk`](super::fk)) from the frames of [`fk_all`], with
 //! the joint axes of [`joint_axes`], so neither algorithm knows which DH convention the arm uses.
@@ -6,7 +8,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 
 use super::chain::{fk_all, joint_axes, JointAxis};
-use super::model::NumRobot;
+use super::model::{NumDrive, NumRobot};
 use crate::robot::JointKind;
 
 /// What the dynamics needs of one link at one configuration, in world coordinates.
@@ -113,14 +115,28 @@ fn rnea_with_gravity(robot: &NumRobot, q: &[f64], qd: &[f64], qdd: &[f64], gravi
     tau
 }
 
-/// Joint torques (revolute) and forces (prismatic) `tau = M(q) qdd + C(q, qd) qd + G(q)` by recursive
-/// Newton–Euler, gravity included.
+/// Joint torques (revolute) and forces (prismatic) `tau = M(q) qdd + C(q, qd) qd + G(q) + F(qd)` by recursive
+/// Newton–Euler, gravity included, plus each joint's reflected motor inertia times `qdd` and friction `F`.
 ///
 /// # Panics
 /// If `q`, `qd` or `qdd` does not have one value per joint.
 #[must_use]
 pub fn rnea(robot: &NumRobot, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
-    rnea_with_gravity(robot, q, qd, qdd, &robot.gravity)
+    let mut tau = rnea_with_gravity(robot, q, qd, qdd, &robot.gravity);
+    for (i, joint) in robot.joints.iter().enumerate() {
+        tau[i] += joint.drive.armature * qdd[i] + joint.drive.friction(qd[i]);
+    }
+    tau
+}
+
+/// The friction torques `F(qd)` of the joints' drives (zero for a rigid arm).
+///
+/// # Panics
+/// If `qd` does not have one value per joint.
+#[must_use]
+pub fn friction_torques(robot: &NumRobot, qd: &[f64]) -> DVector<f64> {
+    assert_eq!(qd.len(), robot.dof(), "one joint rate per joint");
+    DVector::from_iterator(robot.dof(), robot.joints.iter().zip(qd).map(|(j, &v)| j.drive.friction(v)))
 }
 
 /// The gravity term `G(q)`: the torques that hold the arm still.
@@ -187,7 +203,10 @@ pub fn mass_matrix(robot: &NumRobot, q: &[f64]) -> DMatrix<f64> {
         composite[i] = outboard;
     }
 
-    DMatrix::from_fn(n, n, |i, j| subspaces[i].dot(&(composite[i.max(j)] * subspaces[j])))
+    let armature = |i: usize| robot.joints[i].drive.armature;
+    DMatrix::from_fn(n, n, |i, j| {
+        subspaces[i].dot(&(composite[i.max(j)] * subspaces[j])) + if i == j { armature(i) } else { 0.0 }
+    })
 }
 
 /// `v x` on motion vectors, for the spatial motion `v = [omega; v_O]`.
@@ -230,8 +249,10 @@ pub fn forward_dynamics(robot: &NumRobot, q: &[f64], qd: &[f64], tau: &[f64]) ->
     let (mut u_vec, mut d, mut u) = (Vec::with_capacity(n), vec![0.0; n], vec![0.0; n]);
     for i in (0..n).rev() {
         let ui = inertia[i] * s[i];
-        d[i] = s[i].dot(&ui);
-        u[i] = tau[i] - s[i].dot(&bias[i]);
+        let NumDrive { armature, .. } = robot.joints[i].drive;
+        // the rotor spins with the joint alone: its reflected inertia adds to the joint's own
+        d[i] = s[i].dot(&ui) + armature;
+        u[i] = tau[i] - robot.joints[i].drive.friction(qd[i]) - s[i].dot(&bias[i]);
         if i > 0 {
             let articulated = inertia[i] - ui * ui.transpose() / d[i];
             let passed = bias[i] + articulated * c[i] + ui * (u[i] / d[i]);

@@ -17,8 +17,8 @@ mod rotation;
 mod test_arms;
 
 pub use chain::{fk, fk_all, joint_axes, link_transform, JointAxis};
-pub use dynamics::{coriolis_torques, forward_dynamics, gravity_torques, mass_matrix, rnea};
+pub use dynamics::{coriolis_torques, forward_dynamics, friction_torques, gravity_torques, mass_matrix, rnea};
 pub use ik::{dls_ik, DlsOptions, DlsResult};
 pub use jacobian::{jacobian, manipulability_det, JacobianFrame};
-pub use model::{NumElementary, NumJoint, NumRobot};
+pub use model::{NumDrive, NumElementary, NumJoint, NumRobot};
 pub use rotation::{angles_from_rotation, rotation_entries, rotation_from_angles, rotation_vector, unit_axis};

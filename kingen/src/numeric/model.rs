@@ -30,6 +30,35 @@ pub struct NumJoint {
     pub com: Vector3<f64>,
     /// Inertia tensor about the centre of mass, in the link frame.
     pub inertia: Matrix3<f64>,
+    /// The joint's motor inertia and friction, joint side.
+    pub drive: NumDrive,
+}
+
+/// A joint's motor and friction as the joint sees them (see [`crate::robot::Drive`]): all zero for a rigid joint.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NumDrive {
+    /// The reflected rotor inertia `G^2 Jm`, added to `M`'s diagonal.
+    pub armature: f64,
+    /// The viscous coefficient `G^2 B`.
+    pub viscous: f64,
+    /// The Coulomb torques `[|G| Tc+, |G| Tc-]` for positive and negative rates.
+    pub coulomb: [f64; 2],
+}
+
+impl NumDrive {
+    /// The friction torque at joint rate `qd`: `viscous qd + Tc+` when moving forwards, `+ Tc-` backwards,
+    /// `0` Coulomb at rest.
+    #[must_use]
+    pub fn friction(&self, qd: f64) -> f64 {
+        let coulomb = if qd > 0.0 {
+            self.coulomb[0]
+        } else if qd < 0.0 {
+            self.coulomb[1]
+        } else {
+            0.0
+        };
+        self.viscous * qd + coulomb
+    }
 }
 
 /// One elementary motion of a numeric general chain: `Rz(0.3)`, or joint `i`'s `Ry(q_i + offset)`.
@@ -116,6 +145,7 @@ impl NumRobot {
                     mass: 0.0,
                     com: Vector3::zeros(),
                     inertia: Matrix3::zeros(),
+                    drive: NumDrive::default(),
                 }
             })
             .collect();

@@ -4,7 +4,7 @@ use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
-use super::model::{NumElementary, NumJoint, NumRobot};
+use super::model::{NumDrive, NumElementary, NumJoint, NumRobot};
 use crate::robot::{Convention, JointKind};
 
 /// Six revolute joints.
@@ -54,6 +54,7 @@ impl Planar2r {
                 com: Vector3::new(com_x, 0.0, 0.0),
                 // Only Izz matters for planar motion; the others are there to be ignored.
                 inertia: Matrix3::from_diagonal(&Vector3::new(0.02, 0.03, self.iz[i])),
+                drive: NumDrive::default(),
             }
         };
         let tool = match convention {
@@ -111,6 +112,7 @@ pub fn random_arm(rng: &mut ChaCha8Rng, convention: Convention, kinds: &[JointKi
             mass: rng.gen_range(0.5..3.0),
             com: random_vector(rng, 0.3),
             inertia: random_inertia(rng),
+            drive: NumDrive::default(),
         })
         .collect();
     NumRobot {

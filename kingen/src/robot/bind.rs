@@ -1,7 +1,7 @@
 //! Binding a robot's symbolic parameters to numbers: the bridge from the symbolic model to the numeric path.
 
 use super::{Inertial, Robot};
-use crate::numeric::{NumElementary, NumJoint, NumRobot};
+use crate::numeric::{NumDrive, NumElementary, NumJoint, NumRobot};
 use crate::sym::{Expr, Name};
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use std::collections::BTreeSet;
@@ -29,6 +29,9 @@ impl Robot {
         for i in (0..self.dof()).filter_map(|i| self.inertial(i)) {
             add(&i.mass);
             i.com.iter().chain(&i.inertia).for_each(&mut add);
+        }
+        for d in (0..self.dof()).filter_map(|i| self.drive(i)) {
+            [&d.motor_inertia, &d.gear_ratio, &d.viscous].into_iter().chain(&d.coulomb).for_each(&mut add);
         }
         for e in self.chain.iter().flatten() {
             add(&e.amount);
@@ -90,6 +93,16 @@ impl Robot {
             let inertia = Matrix3::new(t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2]);
             Ok((ev(&i.mass)?, Vector3::new(c[0], c[1], c[2]), inertia))
         };
+        // the joint-side motor inertia and friction (see [`super::Drive`])
+        let drive = |i: usize| -> Result<NumDrive, Name> {
+            let Some(d) = self.drive(i) else { return Ok(NumDrive::default()) };
+            let [plus, minus] = d.joint_coulomb();
+            Ok(NumDrive {
+                armature: ev(&d.reflected_inertia())?,
+                viscous: ev(&d.joint_viscous())?,
+                coulomb: [ev(&plus)?, ev(&minus)?],
+            })
+        };
         if let Some(chain) = &self.chain {
             let motions = chain
                 .iter()
@@ -105,11 +118,12 @@ impl Robot {
             let mut robot = NumRobot::from_chain(motions, gravity, base, tool);
             for (k, joint) in robot.joints.iter_mut().enumerate() {
                 (joint.mass, joint.com, joint.inertia) = body(self.inertial(k))?;
+                joint.drive = drive(k)?;
             }
             return Ok(robot);
         }
         let mut joints = Vec::with_capacity(self.dof());
-        for j in &self.joints {
+        for (k, j) in self.joints.iter().enumerate() {
             let (mass, com, inertia) = body(j.inertial.as_ref())?;
             joints.push(NumJoint {
                 kind: j.kind,
@@ -121,6 +135,7 @@ impl Robot {
                 mass,
                 com,
                 inertia,
+                drive: drive(k)?,
             });
         }
         Ok(NumRobot {

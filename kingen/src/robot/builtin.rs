@@ -39,6 +39,8 @@ pub struct LoadOptions {
     pub tip: Option<String>,
     /// Keep decimal angles as written (no snapping to multiples of pi).
     pub angles_as_written: bool,
+    /// Leave the joints' motors and friction out: the rigid-body model (`--rigid`).
+    pub rigid: bool,
 }
 
 /// A built-in robot by name, or a robot file by path.
@@ -54,6 +56,11 @@ pub fn load(name_or_path: &str) -> Result<Robot, RobotFileError> {
 /// # Errors
 /// An unknown name, an unreadable file, or a malformed one.
 pub fn load_with(name_or_path: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
+    let robot = read(name_or_path, options)?;
+    Ok(if options.rigid { robot.rigid() } else { robot })
+}
+
+fn read(name_or_path: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
     if let Some(r) = builtin(name_or_path) {
         return Ok(r);
     }

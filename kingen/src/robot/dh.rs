@@ -1,6 +1,6 @@
 //! The Denavit–Hartenberg model: conventions, joint kinds, and a robot whose every parameter is an expression.
 
-use super::Elementary;
+use super::{Drive, Elementary};
 use crate::sym::{Expr, Name};
 
 /// Which DH convention a table is written in.
@@ -78,6 +78,9 @@ pub struct Robot {
     /// described in frame `i`, the pose right after joint `i`'s motion); empty for a DH table, whose rows carry
     /// their own, and for a chain without masses.
     pub chain_inertial: Vec<Option<Inertial>>,
+    /// Each joint's motor and friction ([`Drive`]), base to tip; empty, or `None` for a joint, when there are
+    /// none (a rigid-body model).
+    pub drives: Vec<Option<Drive>>,
     /// The joints' own names, base to tip (a URDF's `shoulder_pan_joint`), shown beside `q1 .. qn`; empty when
     /// the joints have no names of their own.
     pub joint_labels: Vec<String>,
@@ -107,6 +110,21 @@ impl Robot {
             Some(_) => self.chain_inertial.get(i).and_then(Option::as_ref),
             None => self.joints.get(i).and_then(|j| j.inertial.as_ref()),
         }
+    }
+    /// The motor and friction of joint `i` (0-based), when it has any.
+    #[must_use]
+    pub fn drive(&self, i: usize) -> Option<&Drive> {
+        self.drives.get(i).and_then(Option::as_ref).filter(|d| !d.is_none())
+    }
+    /// True when some joint has motor or friction data.
+    #[must_use]
+    pub fn has_drives(&self) -> bool {
+        (0..self.dof()).any(|i| self.drive(i).is_some())
+    }
+    /// The rigid-body model: the same arm without its motors and friction (`--rigid`).
+    #[must_use]
+    pub fn rigid(&self) -> Robot {
+        Robot { drives: Vec::new(), ..self.clone() }
     }
     /// Each joint's kind, base to tip (from the DH rows, or from the chain's joint motions).
     #[must_use]

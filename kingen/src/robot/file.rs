@@ -36,8 +36,8 @@
 //! chain's joints, a joint number out of range or given twice, are errors at the line of the table.
 
 use super::{
-    parse_chain, read_angle, AngleReading, Convention, Elementary, Inertial, Joint, JointKind, LoadOptions, Motion,
-    Robot,
+    parse_chain, read_angle, AngleReading, Convention, Drive, Elementary, Inertial, Joint, JointKind, LoadOptions,
+    Motion, Robot,
 };
 use crate::sym::{parse, Expr, Name, Q};
 use serde::Deserialize;
@@ -103,6 +103,10 @@ struct FileJoint {
     mass: Option<Cell>,
     com: Option<Spanned<Vec<Cell>>>,
     inertia: Option<Spanned<Vec<Cell>>>,
+    motor_inertia: Option<Cell>,
+    gear_ratio: Option<Cell>,
+    viscous_friction: Option<Cell>,
+    coulomb_friction: Option<Spanned<Vec<Cell>>>,
 }
 
 /// A `[[body]]` table: the inertial data of one moving body of a `chain`.
@@ -113,6 +117,18 @@ struct FileBody {
     mass: Option<Cell>,
     com: Option<Spanned<Vec<Cell>>>,
     inertia: Option<Spanned<Vec<Cell>>>,
+    motor_inertia: Option<Cell>,
+    gear_ratio: Option<Cell>,
+    viscous_friction: Option<Cell>,
+    coulomb_friction: Option<Spanned<Vec<Cell>>>,
+}
+
+/// The drive fields of a `[[joint]]` or `[[body]]` table.
+struct DriveCells<'a> {
+    motor_inertia: &'a Option<Cell>,
+    gear_ratio: &'a Option<Cell>,
+    viscous_friction: &'a Option<Cell>,
+    coulomb_friction: &'a Option<Spanned<Vec<Cell>>>,
 }
 
 struct Ctx<'a> {
@@ -229,6 +245,58 @@ impl Ctx<'_> {
         Ok(out)
     }
 
+    /// A joint's motor and friction (Robotics Toolbox conventions, motor side; see [`Drive`]), `None` when no
+    /// field is given. Numbers are checked for sense: no negative inertia or viscous friction, no zero gear
+    /// ratio, Coulomb friction `[Tc+ >= 0, Tc- <= 0]`.
+    fn drive(&self, cells: &DriveCells<'_>, what: &str) -> Result<Option<Drive>, RobotFileError> {
+        let DriveCells { motor_inertia, gear_ratio, viscous_friction, coulomb_friction } = cells;
+        if motor_inertia.is_none() && gear_ratio.is_none() && viscous_friction.is_none() && coulomb_friction.is_none()
+        {
+            return Ok(None);
+        }
+        let number = |c: &Option<Cell>, name: &str, default: i64, ok: &dyn Fn(&Q) -> bool, expected: &str| {
+            let Some(c) = c else { return Ok(Expr::int(default)) };
+            let e = self.value(c, &format!("{what}, field `{name}`"))?;
+            match &e {
+                Expr::Num(x) if !ok(x) => {
+                    Err(self.err(Some(c.span()), format!("{what}, field `{name}`: expected {expected}, found {x}")))
+                }
+                _ => Ok(e),
+            }
+        };
+        let motor_inertia =
+            number(motor_inertia, "motor_inertia", 0, &|x| !x.is_negative(), "a rotor inertia >= 0 (kg m^2)")?;
+        let gear_ratio = number(gear_ratio, "gear_ratio", 1, &|x| !x.is_zero(), "a non-zero gear ratio")?;
+        let viscous = number(
+            viscous_friction,
+            "viscous_friction",
+            0,
+            &|x| !x.is_negative(),
+            "a viscous coefficient >= 0 (N m s/rad, motor side)",
+        )?;
+        let coulomb = match coulomb_friction {
+            None => Default::default(),
+            Some(c) => {
+                let [plus, minus] = self.vector::<2>(c, &format!("{what}, field `coulomb_friction` [Tc+, Tc-]"))?;
+                let wrong = matches!(&plus, Expr::Num(x) if x.is_negative())
+                    || matches!(&minus, Expr::Num(x) if !x.is_negative() && !x.is_zero());
+                if wrong {
+                    return Err(self.err(
+                        Some(c.span()),
+                        format!(
+                            "{what}, field `coulomb_friction`: expected [Tc+, Tc-] with Tc+ >= 0 and Tc- <= 0 (the \
+                             friction opposes the motion), found [{}, {}]",
+                            crate::emit::text(&plus),
+                            crate::emit::text(&minus)
+                        ),
+                    ));
+                }
+                [plus, minus]
+            }
+        };
+        Ok(Some(Drive { motor_inertia, gear_ratio, viscous, coulomb }))
+    }
+
     fn matrix(&self, m: &Spanned<Vec<Spanned<Vec<Cell>>>>, what: &str) -> Result<[[Expr; 4]; 4], RobotFileError> {
         let rows = m.get_ref();
         if rows.len() != 4 {
@@ -343,6 +411,7 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         ));
     }
     let mut joints = Vec::with_capacity(raw.joint.len());
+    let mut drives = Vec::with_capacity(raw.joint.len());
     for (i, sj) in raw.joint.iter().enumerate() {
         let n = i + 1;
         let j = sj.get_ref();
@@ -382,6 +451,13 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
                 ))
             }
         };
+        let cells = DriveCells {
+            motor_inertia: &j.motor_inertia,
+            gear_ratio: &j.gear_ratio,
+            viscous_friction: &j.viscous_friction,
+            coulomb_friction: &j.coulomb_friction,
+        };
+        drives.push(ctx.drive(&cells, &format!("joint {n}"))?);
         joints.push(Joint {
             kind,
             a: field(&j.a, "a")?,
@@ -398,7 +474,13 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
     };
     let base = raw.base.as_ref().map(|m| ctx.matrix(m, "base")).transpose()?;
     let tool = raw.tool.as_ref().map(|m| ctx.matrix(m, "tool")).transpose()?;
-    let chain_inertial = chain_bodies(&ctx, &raw, chain.as_deref())?;
+    let (chain_inertial, chain_drives) = chain_bodies(&ctx, &raw, chain.as_deref())?;
+    if chain.is_some() {
+        drives = chain_drives;
+    }
+    if drives.iter().all(Option::is_none) {
+        drives.clear();
+    }
     let name = raw.name.unwrap_or_else(|| {
         std::path::Path::new(file).file_stem().map_or("robot".into(), |s| s.to_string_lossy().into_owned())
     });
@@ -412,18 +494,18 @@ pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result
         base,
         tool,
         chain_inertial,
+        drives,
         joint_labels: Vec::new(),
         notes: ctx.notes(),
     })
 }
 
+/// What a chain's `[[body]]` tables give: per joint, the inertial data and the drive.
+type Bodies = (Vec<Option<Inertial>>, Vec<Option<Drive>>);
+
 /// The `[[body]]` tables of a chain robot, one entry per joint (empty when there are none).
-fn chain_bodies(
-    ctx: &Ctx<'_>,
-    raw: &FileRobot,
-    chain: Option<&[super::Elementary]>,
-) -> Result<Vec<Option<Inertial>>, RobotFileError> {
-    let Some(first) = raw.body.first() else { return Ok(Vec::new()) };
+fn chain_bodies(ctx: &Ctx<'_>, raw: &FileRobot, chain: Option<&[super::Elementary]>) -> Result<Bodies, RobotFileError> {
+    let Some(first) = raw.body.first() else { return Ok((Vec::new(), Vec::new())) };
     let Some(chain) = chain else {
         return Err(ctx.err(
             Some(first.span()),
@@ -434,6 +516,7 @@ fn chain_bodies(
     let dof = chain.iter().filter(|e| e.joint().is_some()).count();
     let numbered = raw.body.iter().filter(|b| b.get_ref().joint.is_some()).count();
     let mut out: Vec<Option<Inertial>> = vec![None; dof];
+    let mut drives: Vec<Option<Drive>> = vec![None; dof];
     let mut given = vec![false; dof];
     if numbered == 0 {
         if raw.body.len() != dof {
@@ -449,9 +532,9 @@ fn chain_bodies(
             ));
         }
         for (i, b) in raw.body.iter().enumerate() {
-            out[i] = body_inertial(ctx, b, &format!("body {}", i + 1))?;
+            (out[i], drives[i]) = body_data(ctx, b, &format!("body {}", i + 1))?;
         }
-        return Ok(out);
+        return Ok((out, drives));
     }
     if let Some(b) = raw.body.iter().find(|b| b.get_ref().joint.is_none()) {
         return Err(ctx.err(
@@ -473,9 +556,25 @@ fn chain_bodies(
             return Err(ctx.err(Some(k.span()), format!("body `joint = {n}`: joint {n} has a [[body]] already")));
         }
         // an empty numbered body is massless, like a body not given
-        out[n - 1] = body_inertial(ctx, b, &format!("body of joint {n}"))?;
+        (out[n - 1], drives[n - 1]) = body_data(ctx, b, &format!("body of joint {n}"))?;
     }
-    Ok(out)
+    Ok((out, drives))
+}
+
+/// The inertial data and the drive of one `[[body]]`.
+fn body_data(
+    ctx: &Ctx<'_>,
+    body: &Spanned<FileBody>,
+    what: &str,
+) -> Result<(Option<Inertial>, Option<Drive>), RobotFileError> {
+    let b = body.get_ref();
+    let cells = DriveCells {
+        motor_inertia: &b.motor_inertia,
+        gear_ratio: &b.gear_ratio,
+        viscous_friction: &b.viscous_friction,
+        coulomb_friction: &b.coulomb_friction,
+    };
+    Ok((body_inertial(ctx, body, what)?, ctx.drive(&cells, what)?))
 }
 
 /// The inertial data of one `[[body]]`; `None` for an empty one (a massless link).

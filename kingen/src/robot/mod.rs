@@ -5,6 +5,7 @@ mod bind;
 mod builtin;
 mod chain;
 mod dh;
+mod drive;
 mod file;
 mod urdf;
 mod urdf_inertia;
@@ -16,6 +17,7 @@ pub use angle::{
 };
 pub use builtin::{builtin, builtin_names, load, load_with, LoadOptions, BUILTIN};
 pub use chain::{elementary_motion, parse_chain, Axis, ChainError, Elementary, Motion};
+pub use drive::Drive;
 pub use dh::{Convention, Inertial, Joint, JointKind, Robot};
 pub use file::{parse_robot, parse_robot_with, RobotFileError};
 pub use urdf::parse_urdf;

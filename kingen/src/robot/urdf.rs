@@ -22,7 +22,7 @@
 //! - links fixed to the root (before the first moving joint) have no dynamic effect and are left out.
 
 use super::urdf_inertia::{elementaries, Amount, ConstAngle, MassBlock, Num, Pose, Step};
-use super::{exact_radians, Axis, Inertial, LoadOptions, Motion, Robot, RobotFileError};
+use super::{exact_radians, Axis, Drive, Inertial, LoadOptions, Motion, Robot, RobotFileError};
 use crate::sym::{Expr, Q};
 use roxmltree::{Document, Node};
 use std::collections::{BTreeMap, BTreeSet};
@@ -93,6 +93,8 @@ struct Joint {
     axis: [Q; 3],
     /// The joint this one mimics.
     mimic: Option<String>,
+    /// `<dynamics damping=".." friction=".."/>`: viscous and Coulomb friction on the joint side.
+    drive: Option<Drive>,
     /// Where the joint element starts (for errors).
     at: usize,
 }
@@ -226,7 +228,35 @@ impl Reader<'_, '_> {
             None => None,
             Some(m) => Some(self.attr(m, "joint", &format!("{what} mimic"))?.to_string()),
         };
+        let drive = match child(node, "dynamics") {
+            None => None,
+            Some(d) => {
+                let what = format!("{what} dynamics");
+                let value = |key: &str| -> Result<Q, RobotFileError> {
+                    if d.attribute(key).is_none() {
+                        return Ok(Q::zero());
+                    }
+                    let x = self.number(d, key, &what)?;
+                    if x.is_negative() {
+                        return Err(self.err_at(
+                            Some(Self::attr_pos(d, key)),
+                            format!("{what} {key}: expected a value >= 0, found {x}"),
+                        ));
+                    }
+                    Ok(x)
+                };
+                let (damping, friction) = (value("damping")?, value("friction")?);
+                // joint side: no gearbox in between
+                Some(Drive {
+                    motor_inertia: Expr::int(0),
+                    gear_ratio: Expr::int(1),
+                    viscous: Expr::Num(damping),
+                    coulomb: [Expr::Num(friction.clone()), Expr::Num(-friction)],
+                })
+            }
+        };
         Ok(Joint {
+            drive,
             origin: self.origin(node, &what)?,
             parent: link_of("parent")?,
             child: link_of("child")?,
@@ -666,6 +696,10 @@ pub fn parse_urdf(text: &str, file: &str, options: &LoadOptions) -> Result<Robot
             steps.extend(back);
         }
     }
+    let mut drives: Vec<Option<Drive>> = moving.iter().map(|&k| tree.joints[k].drive.clone()).collect();
+    if drives.iter().all(|d| d.as_ref().is_none_or(Drive::is_none)) {
+        drives.clear();
+    }
     let mut chain_inertial: Vec<Option<Inertial>> = Vec::new();
     for (k, to_link) in moving.iter().zip(body_to_link) {
         chain_inertial.push(tree.body(&mut reader, root, *k, to_link, &path, &tip)?);
@@ -693,6 +727,7 @@ pub fn parse_urdf(text: &str, file: &str, options: &LoadOptions) -> Result<Robot
         base: None,
         tool: None,
         chain_inertial,
+        drives,
         joint_labels: labels,
         notes,
     })

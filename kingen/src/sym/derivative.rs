@@ -95,7 +95,7 @@ fn derivative(e: &Expr, x: Name, d: &dyn Fn(usize) -> Option<Expr>, existing: &d
                         Expr::mul(vec![Expr::sub(Expr::int(1), first), dargs[1].clone()]),
                     ])
                 }
-                Func::Ge => zero(),
+                Func::Ge | Func::Gt => zero(),
             }
         }
     }

@@ -106,6 +106,8 @@ pub enum Func {
     Min,
     /// The step `ge(a, b)`: 1 when `a >= b`, else 0 (a branch-free flag; products of flags are their `and`).
     Ge,
+    /// The strict step `gt(a, b)`: 1 when `a > b`, else 0 (Coulomb friction's `[qd > 0]`).
+    Gt,
 }
 
 impl Func {
@@ -121,13 +123,14 @@ impl Func {
             Func::Max => "max",
             Func::Min => "min",
             Func::Ge => "ge",
+            Func::Gt => "gt",
         }
     }
     /// How many arguments it takes.
     #[must_use]
     pub fn arity(self) -> usize {
         match self {
-            Func::Atan2 | Func::Max | Func::Min | Func::Ge => 2,
+            Func::Atan2 | Func::Max | Func::Min | Func::Ge | Func::Gt => 2,
             Func::Cos | Func::Sin | Func::Sqrt | Func::Abs => 1,
         }
     }
@@ -350,6 +353,7 @@ impl Expr {
                     Func::Max => x.max(ev(&args[1])?),
                     Func::Min => x.min(ev(&args[1])?),
                     Func::Ge => f64::from(u8::from(x >= ev(&args[1])?)),
+                    Func::Gt => f64::from(u8::from(x > ev(&args[1])?)),
                 }
             }
             Expr::Var(i) => vars[*i],

@@ -78,7 +78,7 @@ fn count(e: &Expr, c: &mut OpCount, in_sum: bool) {
                 Func::Cos | Func::Sin => c.trig += 1,
                 Func::Sqrt => c.sqrts += 1,
                 Func::Atan2 => c.atan2s += 1,
-                Func::Abs | Func::Max | Func::Min | Func::Ge => c.other += 1,
+                Func::Abs | Func::Max | Func::Min | Func::Ge | Func::Gt => c.other += 1,
             }
             args.iter().for_each(|a| count(a, c, false));
         }

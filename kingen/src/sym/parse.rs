@@ -223,6 +223,7 @@ impl Parser {
                         "max" => Func::Max,
                         "min" => Func::Min,
                         "ge" => Func::Ge,
+                        "gt" => Func::Gt,
                         _ => {
                             return Err(ParseError {
                                 offset: at,
