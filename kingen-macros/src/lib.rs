@@ -46,7 +46,7 @@
 //! | `tip` | `"panda_link8"`: a URDF's tip link, the chain runs from the root link to it | where the moving joints end |
 //! | `convention` | `standard` or `modified` (Craig) | `standard` |
 //! | `params` | `{ name: value, ... }`: values of the table's names | none |
-//! | `functions` | `[fk, fk_all, jacobian, mass_matrix, gravity, coriolis, inverse_dynamics, ik]`; for a seven-joint arm `ik(free: q7)`: `ik(pose, q7)` with that joint held at the value given | every function that can be derived for the arm |
+//! | `functions` | `[fk, fk_all, jacobian, mass_matrix, gravity, coriolis, friction, inverse_dynamics, ik]`; for a seven-joint arm `ik(free: q7)`: `ik(pose, q7)` with that joint held at the value given | every function that can be derived for the arm |
 //! | `scalar` | `f64` or `f32` | `f64` |
 //! | `trig` | `fast` (kingen's branch-free sincos and atan2, copied in), `std` or `libm` | `fast` |
 //! | `no_std` | `true`: only `core`, plus `libm` for roots and arctangents | `false` |
@@ -54,6 +54,7 @@
 //! | `gravity` | `[x, y, z]` in the base frame | `[0, 0, -9.81]` |
 //! | `description` | `"..."`, shown in the module's documentation | |
 //! | `source` | `true`: also emit `SOURCE` (the module as `kingen rust` writes it) and `LATEX` | `false` |
+//! | `friction` | `false`: the rigid-body model, the robot file's motors and friction (`motor_inertia`, `gear_ratio`, `viscous_friction`, `coulomb_friction`, a URDF's `<dynamics>`) left out of `mass_matrix`, `inverse_dynamics`, `forward_dynamics` and their derivatives | `true` |
 //! | `budget` | how large the derivation may grow, a multiple of the default (`kingen::sym::budget`); past it the arm is a compile error, not a compiler eating the machine | `1` |
 //!
 //! A row is `revolute` or `prismatic`, written either with named fields, `revolute { a: .., alpha: .., d: ..,
