@@ -968,54 +968,30 @@ pub fn dynamics_symbolic_inertia(
     dynamics_with(name, method, format, what, stats, &DynamicsOptions { symbolic_inertia: true, full: false })
 }
 
-/// The most joints whose forward dynamics `kingen dynamics --what forward` prints in closed form (`adj(M) / det M`;
-/// beyond three the adjugate's entries are sums of products of five or more entries of `M`, read by nobody).
-pub const MAX_FORWARD_CLOSED_FORM: usize = 3;
+pub use crate::dynamics::MAX_FORWARD_CLOSED_FORM;
 
 /// `kingen dynamics ROBOT --what forward`: `qdd = adj(M) (tau - C qd - G) / det M` in closed form (Lagrange, small
 /// arms), or the straight-line program (Newton–Euler and `L D L^T`).
 fn forward_of(r: &Robot, method: Method, format: Format, stats: bool) -> CliResult {
-    use crate::dynamics::{forward_dynamics_program, lagrange, present_by_rates, torque_input};
-    let n = r.dof();
+    use crate::dynamics::{closed_form_inputs, forward_dynamics_closed_form, forward_dynamics_program, lagrange};
     if method == Method::NewtonEuler {
         let p = forward_dynamics_program(r).map_err(|e| format!("{}: {e}", r.name))?;
         return print_program(&p, format, stats);
     }
-    if n > MAX_FORWARD_CLOSED_FORM {
-        return Err(format!(
-            "--what forward: the closed form is printed for arms of up to {MAX_FORWARD_CLOSED_FORM} joints ({} has {n}); \
+    let too_many = || {
+        format!(
+            "--what forward: the closed form is printed for arms of up to {MAX_FORWARD_CLOSED_FORM} joints ({} has {}); \
              `--method newton-euler` prints the program, `kingen eval --tau` evaluates it",
-            r.name
-        ));
+            r.name,
+            r.dof()
+        )
+    };
+    if r.dof() > MAX_FORWARD_CLOSED_FORM {
+        return Err(too_many());
     }
     let eom = lagrange(r).map_err(|e| format!("{}: {e}", r.name))?;
-    let rhs: Vec<TrigPoly> =
-        (0..n).map(|i| &(&TrigPoly::sym(torque_input(i + 1)) - &eom.coriolis[i]) - &eom.gravity[i]).collect();
-    let minor = |skip_row: usize, skip_col: usize| -> Vec<Vec<TrigPoly>> {
-        let keep = |k: usize, skip: usize| k != skip;
-        (0..n)
-            .filter(|i| keep(*i, skip_row))
-            .map(|i| (0..n).filter(|j| keep(*j, skip_col)).map(|j| eom.mass[i][j].clone()).collect())
-            .collect()
-    };
-    let det = crate::kinematics::determinant(&eom.mass);
-    let det_name = Name::raw("det_M");
-    let mut entries = vec![("det_M".to_string(), present(&det))];
-    for i in 0..n {
-        // (adj M)_ij = (-1)^(i+j) det(M without row j and column i)
-        let numerator = (0..n).fold(TrigPoly::zero(), |acc, j| {
-            let cofactor = crate::kinematics::determinant(&minor(j, i));
-            let signed = if (i + j) % 2 == 0 { cofactor } else { -cofactor };
-            &acc + &(&signed * &rhs[j])
-        });
-        entries.push((format!("qdd{}", i + 1), Expr::div(present_by_rates(&numerator), Expr::Sym(det_name))));
-    }
-    let program = stats.then(|| {
-        let mut inputs = r.joint_names();
-        inputs.extend((1..=n).map(crate::dynamics::qd));
-        inputs.extend((1..=n).map(torque_input));
-        Program::build(inputs, entries.clone())
-    });
+    let entries = forward_dynamics_closed_form(&eom).ok_or_else(too_many)?;
+    let program = stats.then(|| Program::build(closed_form_inputs(r.joint_names()), entries.clone()));
     print_named(&entries, format, &latex_entry, program.as_ref())
 }
 

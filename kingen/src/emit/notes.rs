@@ -944,8 +944,36 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
         let _ = writeln!(out, "\n{what}:");
         out.push_str(&align(&page, &equations));
     }
+    if robot.has_drives() {
+        // viscous plus Coulomb, the latter a step in the rate's sign (Iverson brackets)
+        let equations: Vec<Equation> = eom
+            .entries(&[Quantity::Friction])
+            .iter()
+            .enumerate()
+            .map(|(i, (name, p))| {
+                let form = present_by_rates(p);
+                let form = eom.coulomb_in(Quantity::Friction, i).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
+                Equation::new(latex_entry(name), latex(&form))
+            })
+            .collect();
+        out.push_str(concat!(
+            "\nThe joints' motors and friction (the Robotics Toolbox's conventions, motor side): the rotor inertia ",
+            "\\(G^2 J_m\\) is in \\(M\\)'s diagonal, and \\(\\tau\\) gains the friction \\(F(\\dot q)\\):\n"
+        ));
+        out.push_str(&align(&page, &equations));
+    }
+    if let Some(entries) = crate::dynamics::forward_dynamics_closed_form(&eom) {
+        let equations: Vec<Equation> =
+            entries.iter().map(|(name, e)| Equation::new(crate::emit::latex_name(name), latex(e))).collect();
+        out.push_str(concat!(
+            "\nSolved for the accelerations (forward dynamics), with the adjugate of \\(M\\): ",
+            "\\(\\ddot q = \\operatorname{adj}(M)\\,(\\tau - C(q, \\dot q)\\,\\dot q - G(q)) / \\det M\\).\n"
+        ));
+        out.push_str(&align(&page, &equations));
+    }
     Some(out)
 }
+
 
 /// `M12` is kept, `M21` (equal to it) is not.
 fn mass_upper(name: &str) -> bool {

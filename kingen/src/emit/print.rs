@@ -77,6 +77,9 @@ pub fn latex_name(n: &str) -> String {
     if let Some(hash) = n.strip_prefix('#') {
         return constant_latex(hash);
     }
+    if n == crate::dynamics::DET_M {
+        return "\\det M".into();
+    }
     for (prefix, accent) in [("qdd", "\\ddot{q}"), ("qd", "\\dot{q}")] {
         if let Some(d) = n.strip_prefix(prefix) {
             if !d.is_empty() && d.bytes().all(|b| b.is_ascii_digit()) {

@@ -187,9 +187,12 @@ impl Expr {
     pub fn add(terms: Vec<Expr>) -> Expr {
         let mut out = Vec::new();
         let mut constant = Q::zero();
-        for t in terms {
+        // a sum's own constant joins the others (`(x + 1.5) + 2` is `x + 3.5`)
+        for t in terms.into_iter().flat_map(|t| match t {
+            Expr::Add(inner) => inner,
+            t => vec![t],
+        }) {
             match t {
-                Expr::Add(inner) => out.extend(inner),
                 Expr::Num(q) => constant = constant + q,
                 t => out.push(t),
             }
