@@ -19,12 +19,12 @@ kingen_macros::robot! {
 }
 
 kingen_macros::robot! {
-    /// The PUMA 560 with the published inertias (Corke's `mdl_puma560`): kinematics, dynamics and inverse
-    /// kinematics.
+    /// The PUMA 560 with the published inertias, motors and friction (Corke's `mdl_puma560`): kinematics, dynamics
+    /// and inverse kinematics.
     pub mod puma560_dyn {
         file: "../kingen/robots/puma560-dyn.toml",
         functions: [
-            fk, fk_all, jacobian, jacobian_dot_qd, mass_matrix, mass_matrix_inverse, gravity, coriolis,
+            fk, fk_all, jacobian, jacobian_dot_qd, mass_matrix, mass_matrix_inverse, gravity, coriolis, friction,
             inverse_dynamics, forward_dynamics, inverse_dynamics_derivatives, forward_dynamics_derivatives, ik,
         ],
     }

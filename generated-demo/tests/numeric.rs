@@ -273,7 +273,9 @@ fn puma560_dyn_kinematics_and_dynamics() {
         let (g, gr) = (puma560_dyn::gravity(&q), numeric::gravity_torques(&num, &q));
         let (c, cr) = (puma560_dyn::coriolis(&q, &qd), numeric::coriolis_torques(&num, &q, &qd));
         let (tau, taur) = (puma560_dyn::inverse_dynamics(&q, &qd, &qdd), numeric::rnea(&num, &q, &qd, &qdd));
+        let (f, fr) = (puma560_dyn::friction(&qd), numeric::friction_torques(&num, &qd));
         for i in 0..6 {
+            close(&format!("F[{i}]"), f[i], fr[i], dyn_tol(fr[i]), &q);
             close(&format!("G[{i}]"), g[i], gr[i], dyn_tol(gr[i]), &q);
             close(&format!("C[{i}]"), c[i], cr[i], dyn_tol(cr[i]), &q);
             close(&format!("tau[{i}]"), tau[i], taur[i], dyn_tol(taur[i]), &q);

@@ -1142,7 +1142,8 @@ pub fn add_dynamics_json(
         values.insert(crate::dynamics::qd(i + 1), qd[i]);
         values.insert(crate::dynamics::qdd(i + 1), qdd[i]);
     }
-    let ne = newton_euler(r, &Quantity::ALL).map_err(|e| format!("{}: {e}", r.name))?;
+    let every = [Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Friction, Quantity::Torque];
+    let ne = newton_euler(r, &every).map_err(|e| format!("{}: {e}", r.name))?;
     let out = ne.program().eval(&|n| values.get(&n).copied()).map_err(no_value)?;
     let n = r.dof();
     let mass: Vec<Vec<f64>> = (0..n).map(|i| out[i * n..(i + 1) * n].to_vec()).collect();

@@ -218,7 +218,8 @@ fn read_back(out: &str) -> BTreeMap<String, TrigPoly> {
 #[test]
 fn kingen_dynamics_of_a_chain_file_prints_the_dh_tables_equations() {
     let file = data("puma560_dyn_chain.toml");
-    let (code, out, err) = run_kingen(&["dynamics", &file]);
+    // the friction's Coulomb steps are no polynomial to read back: the rigid-body terms are compared here
+    let (code, out, err) = run_kingen(&["dynamics", &file, "--what", "mass,coriolis,gravity"]);
     assert_eq!(code, Some(0), "{err}");
     let printed = read_back(&out);
     let expected = lagrange(&builtin("puma560-dyn").unwrap()).unwrap().entries(&[

@@ -63,9 +63,9 @@ pub enum Quantity {
 }
 
 impl Quantity {
-    /// All five, in the order `tau = M qdd + C qd + G + F` names them.
-    pub const ALL: [Quantity; 5] =
-        [Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Friction, Quantity::Torque];
+    /// The four every arm with inertia has, in the order `tau = M qdd + C qd + G` names them (the friction
+    /// [`Quantity::Friction`] of the drives is asked for by name).
+    pub const ALL: [Quantity; 4] = [Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Torque];
 
     /// Reads `mass`, `coriolis`, `gravity`, `friction` or `torque`.
     #[must_use]
