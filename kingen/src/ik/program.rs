@@ -98,6 +98,51 @@ impl Dag {
     ) -> (Expr, Expr, Expr) {
         let y = self.number(y, env, trig);
         let x = self.number(x, env, trig);
+        self.angle_of(y, x)
+    }
+
+    /// `e = -inner` (a negated binding, or a negated leaf): `inner`.
+    fn negated(&self, e: &Expr) -> Option<Expr> {
+        match e {
+            Expr::Neg(inner) => Some((**inner).clone()),
+            Expr::Var(i) => match &self.lets[*i] {
+                Expr::Neg(inner) => Some((**inner).clone()),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// [`Dag::angle`] of numbered `y`, `x`. A branch whose sign negates `y` or `x` (or both) reuses the angle of
+    /// the unnegated pair: `atan2(-y, x) = -a`, `atan2(-y, -x) = a -+ pi`, `atan2(y, -x) = +-pi - a` (`pi` taken
+    /// with the sign of `a`, branch-free), its cosine and sine negated to match; one root, division and `atan2`
+    /// fewer per such branch.
+    fn angle_of(&mut self, y: Expr, x: Expr) -> (Expr, Expr, Expr) {
+        let (neg_y, neg_x) = (self.negated(&y), self.negated(&x));
+        if neg_y.is_some() || neg_x.is_some() {
+            let (y0, x0) = (neg_y.clone().unwrap_or(y), neg_x.clone().unwrap_or(x));
+            let (a, c, s) = self.angle_of(y0, x0);
+            let neg = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::neg(e.clone()));
+            // pi with the sign of a (a >= 0: +pi), as 2 [a >= 0] - 1 times pi
+            let signed_pi = |d: &mut Dag, a: &Expr| {
+                let step = d.leaf_or_push(Expr::call(Func::Ge, vec![a.clone(), Expr::int(0)]));
+                let sign = d.leaf_or_push(Expr::sub(Expr::mul(vec![Expr::int(2), step]), Expr::int(1)));
+                d.leaf_or_push(Expr::mul(vec![Expr::Sym(crate::sym::pi_name()), sign]))
+            };
+            return match (neg_y.is_some(), neg_x.is_some()) {
+                (true, false) => (neg(self, &a), c, neg(self, &s)),
+                (true, true) => {
+                    let p = signed_pi(self, &a);
+                    let q = self.leaf_or_push(Expr::sub(a, p));
+                    (q, neg(self, &c), neg(self, &s))
+                }
+                _ => {
+                    let p = signed_pi(self, &a);
+                    let q = self.leaf_or_push(Expr::sub(p, a));
+                    (q, neg(self, &c), s)
+                }
+            };
+        }
         let sq = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::pow(e.clone(), 2));
         let (yy, xx) = (sq(self, &y), sq(self, &x));
         let h2 = self.leaf_or_push(Expr::add(vec![yy, xx]));
