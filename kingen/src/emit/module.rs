@@ -567,8 +567,10 @@ fn robot_argument(robot: &Robot) -> String {
 }
 
 /// A kernel from the Newton–Euler program of one quantity: the program is the recursive algorithm with its shared
-/// temporaries (cheaper than the expanded closed forms); the documentation shows the expanded closed forms that
-/// are short enough to read, and only those are expanded and presented (see [`SHOWN_TERMS`]).
+/// temporaries, or, where every entry's closed form is short enough to present and the presented forms cost fewer
+/// operations (the PUMA's `M`: 116 mul + 92 add against 195 + 91), the program of those forms; both are exact and
+/// equal. The documentation shows the expanded closed forms that are short enough to read, and only those are
+/// expanded and presented (see [`SHOWN_TERMS`]).
 fn dynamics_kernel(
     d: &Derived<'_>,
     quantity: Quantity,
@@ -580,23 +582,42 @@ fn dynamics_kernel(
     inertial(robot).map_err(DeriveError)?;
     let n = robot.dof();
     let ne = newton_euler(robot, &[quantity])?;
-    let mut program = ne.program();
     // The program takes the joint values it uses; the kernel's inputs are the full argument arrays.
-    program.inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
-    let entries = ne
+    let inputs: Vec<Name> = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
+    let mut program = ne.program();
+    program.inputs.clone_from(&inputs);
+    // every output's closed form, presented, the Coulomb friction after it (`None` past the shown size)
+    let forms: Vec<(String, Option<Expr>)> = ne
         .expand_within(SHOWN_TERMS)
         .into_iter()
         .enumerate()
-        .filter(|(k, (_, p))| ne.coulomb_of(*k).is_some() || p.as_ref().is_none_or(|p| p.as_constant().is_none()))
         .map(|(k, (name, p))| {
+            let form = p.map(|p| {
+                let form = distribute_fractions(&present_by_rates(&p));
+                // the Coulomb friction, a step in the rate's sign, written after the polynomial
+                ne.coulomb_of(k).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]))
+            });
+            (name, form)
+        })
+        .collect();
+    if let Some(all) = forms.iter().map(|(n, f)| f.clone().map(|f| (n.clone(), f))).collect::<Option<Vec<_>>>() {
+        let presented = Program::build(inputs, all);
+        let cost = |p: &Program| {
+            let c = p.op_count();
+            (c.trig, c.arithmetic() + c.negs + c.other)
+        };
+        if cost(&presented) < cost(&program) {
+            program = presented;
+        }
+    }
+    let entries = forms
+        .into_iter()
+        .enumerate()
+        .filter(|(k, (_, f))| ne.coulomb_of(*k).is_some() || f.as_ref().is_none_or(|f| !matches!(f, Expr::Num(_))))
+        .map(|(_, (name, f))| {
             let latex = dynamics_latex(&name);
-            match p {
-                Some(p) => {
-                    let form = distribute_fractions(&present_by_rates(&p));
-                    // the Coulomb friction, a step in the rate's sign, written after the polynomial
-                    let form = ne.coulomb_of(k).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
-                    Entry::new(name, latex, form)
-                }
+            match f {
+                Some(f) => Entry::new(name, latex, f),
                 None => Entry::abandoned(name, latex),
             }
         })
@@ -1101,6 +1122,24 @@ mod tests {
         assert!(listing.contains(&m11) && !listing.contains("M_{11} &="), "{listing}");
         assert_eq!(thousands(1_234_567), "1,234,567");
         assert_eq!(thousands(999), "999");
+    }
+
+    #[test]
+    fn the_puma_mass_matrix_kernel_is_lagranges_m_exactly_in_at_most_250_operations() {
+        let r = builtin("puma560-dyn").unwrap();
+        let k = &kernels(&r, &["mass_matrix"]).unwrap()[0];
+        let c = k.program.op_count();
+        assert!(c.muls + c.adds <= 250, "{} mul + {} add", c.muls, c.adds);
+        let eom = crate::dynamics::lagrange(&r).unwrap();
+        let mut inlined: Vec<Expr> = Vec::new();
+        for l in &k.program.lets {
+            let e = l.map_vars(&|i| inlined[i].clone());
+            inlined.push(e);
+        }
+        for (at, o) in k.program.outputs.iter().enumerate() {
+            let e = o.expr.map_vars(&|i| inlined[i].clone());
+            assert_eq!(e.to_trig().unwrap(), eom.mass[at / 6][at % 6], "{}", o.name);
+        }
     }
 
     #[test]
