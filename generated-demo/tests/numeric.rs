@@ -338,6 +338,10 @@ fn puma560_dyn_forward_dynamics_and_derivatives() {
         let h = 1e-4;
         for part in 0..2 {
             for j in 0..6 {
+                // a difference across qd_j = 0 measures the Coulomb friction's step, not a derivative
+                if part == 1 && qd[j].abs() <= h {
+                    continue;
+                }
                 let (mut qp, mut qm, mut vp, mut vm) = (q, q, qd, qd);
                 if part == 0 {
                     (qp[j], qm[j]) = (q[j] + h, q[j] - h);
@@ -359,6 +363,9 @@ fn puma560_dyn_forward_dynamics_and_derivatives() {
         let h = 1e-6;
         for half in 0..2 {
             for j in 0..6 {
+                if half == 1 && qd[j].abs() <= h {
+                    continue;
+                }
                 let (mut qp, mut qm, mut vp, mut vm) = (q, q, qd, qd);
                 if half == 0 {
                     (qp[j], qm[j]) = (q[j] + h, q[j] - h);

@@ -50,7 +50,9 @@ fn check_against_differences(robot: &Robot, params: &Values, count: usize, seed:
         let mut v = params.clone();
         for i in 1..=n {
             v.insert(Name::joint(i), rng.gen_range(-3.0..3.0));
-            v.insert(qd(i), rng.gen_range(-2.0..2.0));
+            // a difference across qd_i = 0 would measure the Coulomb friction's step, not a derivative
+            let rate: f64 = rng.gen_range(-2.0..2.0);
+            v.insert(qd(i), if rate.abs() < 10.0 * H { 10.0 * H } else { rate });
             v.insert(qdd(i), rng.gen_range(-2.0..2.0));
             v.insert(torque_input(i), rng.gen_range(-10.0..10.0));
         }
