@@ -10,6 +10,7 @@ pub mod cli;
 pub mod dynamics;
 pub mod emit;
 pub mod fastmath;
+pub mod identify;
 pub mod ik;
 pub mod kinematics;
 pub mod numeric;

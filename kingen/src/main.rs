@@ -242,6 +242,17 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: Format,
     },
+    /// The base inertial parameters (the combinations the torques determine), or their least-squares estimate
+    /// from measured torques.
+    Identify {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// A CSV of samples, header q1..qn,qd1..qdn,qdd1..qddn,tau1..taun: estimate the base parameters.
+        #[arg(long, value_name = "FILE")]
+        data: Option<String>,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -367,6 +378,9 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 DhConvention::Modified => kingen::robot::Convention::Modified,
             };
             cli::dh(&robot, convention, output.as_deref(), cli_format(format))
+        }
+        Command::Identify { robot, format, data } => {
+            kingen::identify::identify_command(&robot, cli_format(format), data.as_deref())
         }
     };
     result.map(|out| (out, 0)).map_err(|e| e.to_string())

@@ -20,6 +20,8 @@ mod lagrange;
 mod model;
 mod newton_euler;
 mod recorder;
+mod regressor;
+pub mod standard_parameters;
 mod vec3;
 
 pub use derivatives::{forward_dynamics_derivatives_program, inverse_dynamics_derivatives_program};
@@ -27,6 +29,7 @@ pub use display::present_by_rates;
 pub use forward::{forward_dynamics_program, mass_matrix_inverse_program, torque_input};
 pub use lagrange::{lagrange, Lagrange};
 pub use newton_euler::{newton_euler, NewtonEuler};
+pub use regressor::{regressor, regressor_entry_name, torques_of_standard_parameters, Regressor};
 
 use crate::robot::{Inertial, Robot};
 use crate::sym::{Expr, Name};

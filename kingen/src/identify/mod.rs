@@ -1,0 +1,43 @@
+//! Identification of the inertial parameters: which combinations of the standard parameters the joint torques
+//! determine (the base parameters), and their estimation from measured torques.
+//!
+//! - [`base_parameters`]: exact elimination over the regressor's columns ([`crate::dynamics::regressor`]);
+//! - [`Fraction`]: the exact coefficients of the combinations, fractions of the arm's constants.
+
+mod base;
+mod command;
+mod fraction;
+mod least_squares;
+
+pub use base::{base_parameters, elimination_order, BaseParameter, BaseParameters};
+pub use command::{identify_command, print_base_parameters};
+pub use fraction::Fraction;
+pub use least_squares::{least_squares, parse_samples, stack, Estimate, Sample, RANK_TOLERANCE};
+
+use crate::dynamics::standard_parameters::PER_BODY;
+use crate::dynamics::{regressor, Regressor};
+use crate::robot::Robot;
+use crate::sym::TrigPoly;
+
+/// The regressor of an arm, its expanded columns, and its base parameters.
+#[derive(Clone, Debug)]
+pub struct Identification {
+    /// The regressor over the standard parameters.
+    pub regressor: Regressor,
+    /// Its columns in closed form (`columns[j][i]`).
+    pub columns: Vec<Vec<TrigPoly>>,
+    /// The base parameters.
+    pub base: BaseParameters,
+}
+
+/// Derives the regressor of the arm and its base parameters.
+///
+/// # Errors
+/// When a kinematic parameter is not a polynomial.
+pub fn identify(robot: &Robot) -> Result<Identification, String> {
+    let regressor = regressor(robot).map_err(|e| format!("{}: {e}", robot.name))?;
+    let columns = regressor.expand();
+    let order = elimination_order(columns.len(), PER_BODY, robot.dof());
+    let base = base_parameters(&columns, regressor.parameters(), &order)?;
+    Ok(Identification { regressor, columns, base })
+}
