@@ -1,7 +1,7 @@
 //! `kingen identify ROBOT`: the base parameters and how the standard ones fold into them, as text, LaTeX or
 //! JSON.
 
-use super::{identify, BaseParameters, Identification};
+use super::{identify, least_squares, parse_samples, stack, BaseParameters, Identification, Sample};
 use crate::cli::{CliResult, Format};
 use crate::emit::{latex, text};
 use crate::sym::{Expr, Name};
@@ -38,6 +38,16 @@ fn latex_combination(base: &BaseParameters, index: usize) -> String {
         s = s.replace(&format!("W_{{kgparam{k}}}"), &latex_parameter(base.parameters[k].as_str()));
     }
     s
+}
+
+/// A measured value in LaTeX: `1.234568 \times 10^{-3}`.
+fn latex_number(v: f64) -> String {
+    let s = format!("{v:.6e}");
+    match s.split_once('e') {
+        Some((m, "0")) => m.to_string(),
+        Some((m, e)) => format!("{m} \\times 10^{{{e}}}"),
+        None => s,
+    }
 }
 
 fn names(base: &BaseParameters, columns: &[usize]) -> Vec<String> {
@@ -110,6 +120,72 @@ pub fn identify_command(name: &str, format: Format, data: Option<&str>) -> CliRe
     let id = identify(&robot)?;
     match data {
         None => print_base_parameters(&robot.name, &id, format),
-        Some(path) => Err(format!("--data {path}: estimation from data is not available yet")),
+        Some(path) => {
+            let csv = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+            let samples = parse_samples(&csv, robot.dof()).map_err(|e| format!("{path}: {e}"))?;
+            print_estimate(&robot.name, &id, &samples, format)
+        }
     }
+}
+
+/// The base parameters estimated by least squares from `samples`, printed.
+///
+/// # Errors
+/// Too few or too poor samples, an arm constant without a number, the Rust format.
+pub fn print_estimate(robot: &str, id: &Identification, samples: &[Sample], format: Format) -> CliResult {
+    let base = &id.base;
+    let program = id.regressor.program(Some(&base.columns()));
+    let (w, tau) = stack(&program, base.base.len(), samples, &|_| None)?;
+    let e = least_squares(&w, &tau)?;
+    let text_symbol = |k: usize| Expr::Sym(base.parameters[k]);
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            let _ = writeln!(
+                out,
+                "{robot}: {} base parameters from {} samples ({} equations)",
+                base.base.len(),
+                samples.len(),
+                w.nrows()
+            );
+            let _ = writeln!(out, "condition number: {:.6e}", e.condition_number);
+            let _ = writeln!(out, "residual: {:.6e} (relative {:.6e})", e.residual, e.relative_residual);
+            for (b, v) in base.base.iter().zip(&e.values) {
+                let _ = writeln!(out, "{} = {v:.9e}", b.name);
+            }
+        }
+        Format::Latex => {
+            out.push_str("\\begin{align*}\n");
+            let rows: Vec<String> = base
+                .base
+                .iter()
+                .zip(&e.values)
+                .map(|(b, v)| format!("{} &= {}", latex_parameter(&b.name), latex_number(*v)))
+                .collect();
+            out.push_str(&rows.join(" \\\\\n"));
+            out.push_str("\n\\end{align*}\n");
+        }
+        Format::Json => {
+            let list: Vec<serde_json::Value> = (0..base.base.len())
+                .map(|i| {
+                    serde_json::json!({
+                        "name": base.base[i].name,
+                        "combination": text(&combination(base, i, &text_symbol)),
+                        "value": e.values[i],
+                    })
+                })
+                .collect();
+            let json = serde_json::json!({
+                "robot": robot,
+                "samples": samples.len(),
+                "condition_number": e.condition_number,
+                "residual": e.residual,
+                "relative_residual": e.relative_residual,
+                "base_parameters": list,
+            });
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
+        }
+        Format::Rust => return Err("kingen identify --data prints text, latex or json".into()),
+    }
+    Ok(out)
 }

@@ -1,0 +1,283 @@
+//! Identification (#17): the regressor over the standard parameters, the base parameters, and least squares from
+//! data. Every claim is checked against an independent derivation: the COM-based Newton–Euler of
+//! `kingen::dynamics` (exactly, in the algebra) or the numeric RNEA of `kingen::numeric`.
+
+use kingen::dynamics::standard_parameters::{standard_parameters, PER_BODY};
+use kingen::dynamics::{newton_euler, Quantity};
+use kingen::identify::{identify, least_squares, stack, Identification, Sample, RANK_TOLERANCE};
+use kingen::numeric::rnea;
+use kingen::robot::{builtin, parse_robot, Robot};
+use kingen::sym::{parse, Name, TrigPoly};
+use kingen_tests::run_kingen;
+use nalgebra::DMatrix;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn t(s: &str) -> TrigPoly {
+    parse(s).unwrap().to_trig().unwrap()
+}
+
+/// The torques of the COM-based Newton–Euler, expanded over single joint angles.
+fn torques(robot: &Robot) -> Vec<TrigPoly> {
+    newton_euler(robot, &[Quantity::Torque]).unwrap().expand().into_iter().map(|(_, p)| p.expand_runs()).collect()
+}
+
+/// `sum_j columns[j] * values[j]`, row by row.
+fn times(columns: &[&Vec<TrigPoly>], values: &[TrigPoly]) -> Vec<TrigPoly> {
+    let n = columns[0].len();
+    (0..n).map(|i| columns.iter().zip(values).fold(TrigPoly::zero(), |acc, (c, v)| &acc + &(&c[i] * v))).collect()
+}
+
+/// `Y pi == tau` and `Y_b pi_b == tau`, both exactly, with `pi` converted from the robot's COM-based data.
+fn check_exact(robot: &Robot) -> Identification {
+    let id = identify(robot).unwrap();
+    let pi: Vec<TrigPoly> = standard_parameters(robot).unwrap().into_iter().flatten().collect();
+    let tau = torques(robot);
+    let all: Vec<&Vec<TrigPoly>> = id.columns.iter().collect();
+    assert_eq!(times(&all, &pi), tau, "{}: Y pi == tau", robot.name);
+    let base_columns: Vec<&Vec<TrigPoly>> = id.base.columns().iter().map(|j| &id.columns[*j]).collect();
+    let pi_b: Vec<TrigPoly> =
+        id.base.values(&pi).into_iter().map(|f| f.as_poly().expect("polynomial coefficients").clone()).collect();
+    assert_eq!(times(&base_columns, &pi_b), tau, "{}: Y_b pi_b == tau", robot.name);
+    id
+}
+
+#[test]
+fn the_regressor_and_the_base_regressor_give_the_torques_exactly_for_every_built_in_arm_with_inertia() {
+    let mut checked = Vec::new();
+    for name in kingen::robot::builtin_names() {
+        let robot = builtin(name).unwrap();
+        if kingen::dynamics::has_inertia(&robot) {
+            check_exact(&robot);
+            checked.push(name);
+        }
+    }
+    assert_eq!(checked, ["planar2r-dyn", "puma560-dyn"]);
+}
+
+fn panda() -> Robot {
+    let path = format!("{}/data/panda_dyn.toml", env!("CARGO_MANIFEST_DIR"));
+    parse_robot(&std::fs::read_to_string(&path).unwrap(), &path).unwrap()
+}
+
+/// The Panda's exact check expands its full torques, minutes in a debug build: `cargo test --release -- --ignored`.
+#[test]
+#[ignore]
+fn the_panda_regressor_gives_the_torques_exactly() {
+    check_exact(&panda());
+}
+
+/// Random joint positions, rates and accelerations.
+fn random_samples(n: usize, count: usize, seed: u64) -> Vec<Sample> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut v = |k: f64| (0..n).map(|_| rng.gen_range(-k..k)).collect::<Vec<f64>>();
+    (0..count).map(|_| Sample { q: v(3.1), qd: v(2.0), qdd: v(4.0), tau: vec![0.0; n] }).collect()
+}
+
+/// The numeric rank of the full regressor stacked over 200 random samples: singular values above
+/// [`RANK_TOLERANCE`] times the largest (1e-10; the smallest kept one of these arms is above 1e-4 of it, the
+/// largest dropped one below 1e-14).
+fn numeric_rank(id: &Identification, n: usize, constants: &dyn Fn(Name) -> Option<f64>) -> usize {
+    let program = id.regressor.program(None);
+    let (w, _) = stack(&program, id.columns.len(), &random_samples(n, 200, 7), constants).unwrap();
+    let sv = w.svd(false, false).singular_values;
+    let max = sv.max();
+    sv.iter().filter(|s| **s > max * RANK_TOLERANCE).count()
+}
+
+const PLANAR_CONSTANTS: [(&str, f64); 2] = [("L1", 0.7), ("L2", 0.45)];
+
+fn planar_constant(n: Name) -> Option<f64> {
+    match n.as_str() {
+        "g" => Some(9.81),
+        s => PLANAR_CONSTANTS.iter().find(|(k, _)| *k == s).map(|(_, v)| *v),
+    }
+}
+
+#[test]
+fn the_number_of_base_parameters_is_the_numeric_rank_of_the_stacked_regressor() {
+    let puma = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    assert_eq!(puma.base.base.len(), 36, "the PUMA 560's 36 base parameters without motors and friction");
+    assert_eq!(numeric_rank(&puma, 6, &|_| None), 36);
+    let planar = identify(&builtin("planar2r-dyn").unwrap()).unwrap();
+    assert_eq!(numeric_rank(&planar, 2, &planar_constant), planar.base.base.len());
+}
+
+/// The Panda's count against its numeric rank (the exact check is the ignored test above).
+#[test]
+#[ignore]
+fn the_panda_base_parameters_are_the_numeric_rank() {
+    let id = identify(&panda()).unwrap();
+    assert_eq!(numeric_rank(&id, 7, &|_| None), id.base.base.len());
+}
+
+/// A planar 2R in Khalil and Dombre's frames (modified DH: frame i on joint i, link lengths L1 then L2), in the
+/// vertical plane (gravity along -y) or in the horizontal one (gravity along the joint axes).
+fn khalil_planar_2r(gravity: &str) -> Robot {
+    let text = format!(
+        "name = \"planar2r-khalil\"\ndescription = \"planar 2R, modified DH\"\nconvention = \"modified\"\n\
+         gravity = {gravity}\n\
+         [[joint]]\ntype = \"revolute\"\nmass = 1\ncom = [0, 0, 0]\ninertia = [0, 0, 1, 0, 0, 0]\n\
+         [[joint]]\ntype = \"revolute\"\na = \"L1\"\nmass = 1\ncom = [0, 0, 0]\ninertia = [0, 0, 1, 0, 0, 0]\n"
+    );
+    parse_robot(&text, "planar2r-khalil").unwrap()
+}
+
+/// `(name, combination)` of every base parameter, combinations as exact polynomials in the standard
+/// parameters' symbols.
+fn combinations(id: &Identification) -> Vec<(String, TrigPoly)> {
+    let symbols: Vec<TrigPoly> = id.base.parameters.iter().map(|n| TrigPoly::sym(*n)).collect();
+    id.base
+        .base
+        .iter()
+        .zip(id.base.values(&symbols))
+        .map(|(b, v)| (b.name.clone(), v.as_poly().unwrap().clone()))
+        .collect()
+}
+
+/// The textbook result: W. Khalil and E. Dombre, *Modeling, Identification and Control of Robots* (Hermes Penton,
+/// 2002), ch. 9 "base inertial parameters", and M. Gautier and W. Khalil, "Direct calculation of minimum set of
+/// inertial parameters of serial robots", IEEE Trans. Robotics and Automation 6(3), 1990: for a revolute joint j
+/// with parallel axes the grouping relations `ZZR_{j-1} = ZZ_{j-1} + d_j^2 M_j` and `MXR_{j-1} = MX_{j-1} +
+/// d_j M_j` (here `d_2 = L1`) fold the mass of link 2 into link 1; `M1` does not act (link 1's frame is on its
+/// axis), neither do `XX YY XY XZ YZ MZ` of a planar arm. With gravity in the plane the six base parameters are
+/// `ZZ1R, MX1R, MY1, ZZ2, MX2, MY2`; in the horizontal plane `MX1R` and `MY1` act only through gravity and drop,
+/// leaving `ZZ1R, ZZ2, MX2, MY2` (the relations written by hand from the rules above, not copied from a table).
+#[test]
+fn the_planar_2r_base_parameters_are_the_textbook_ones_with_and_without_gravity() {
+    let vertical = identify(&khalil_planar_2r("[0, \"-g\", 0]")).unwrap();
+    let want = [
+        ("ZZ1R", "ZZ1 + L1^2*M2"),
+        ("MX1R", "MX1 + L1*M2"),
+        ("MY1", "MY1"),
+        ("ZZ2", "ZZ2"),
+        ("MX2", "MX2"),
+        ("MY2", "MY2"),
+    ];
+    let want: Vec<(String, TrigPoly)> = want.iter().map(|(n, c)| (n.to_string(), t(c))).collect();
+    assert_eq!(combinations(&vertical), want);
+    let horizontal = identify(&khalil_planar_2r("[0, 0, \"-g\"]")).unwrap();
+    let want = [("ZZ1R", "ZZ1 + L1^2*M2"), ("ZZ2", "ZZ2"), ("MX2", "MX2"), ("MY2", "MY2")];
+    let want: Vec<(String, TrigPoly)> = want.iter().map(|(n, c)| (n.to_string(), t(c))).collect();
+    assert_eq!(combinations(&horizontal), want);
+    // and the numeric rank agrees for both
+    let constants = |n: Name| (n.as_str() == "L1").then_some(0.7).or((n.as_str() == "g").then_some(9.81));
+    assert_eq!(numeric_rank(&vertical, 2, &constants), 6);
+    assert_eq!(numeric_rank(&horizontal, 2, &constants), 4);
+}
+
+#[test]
+fn standard_parameters_convert_back_to_the_robot_files_data() {
+    let robot = builtin("puma560-dyn").unwrap();
+    for (i, s) in standard_parameters(&robot).unwrap().iter().enumerate() {
+        let back = kingen::dynamics::standard_parameters::to_inertial(s).unwrap();
+        let data = robot.inertial(i).unwrap();
+        let same = |a: &kingen::sym::Expr, b: &kingen::sym::Expr| a.to_trig().unwrap() == b.to_trig().unwrap();
+        assert!(same(&back.mass, &data.mass), "joint {}", i + 1);
+        if !data.mass.is_zero() {
+            assert!((0..3).all(|k| same(&back.com[k], &data.com[k])), "joint {}", i + 1);
+        }
+        assert!((0..6).all(|k| same(&back.inertia[k], &data.inertia[k])), "joint {}", i + 1);
+    }
+    assert_eq!(PER_BODY, 10);
+}
+
+/// Synthetic measurements of the PUMA 560 by the numeric RNEA (independent of the regressor), optionally with
+/// seeded Gaussian-like noise of relative size `noise` on every torque.
+fn puma_measurements(count: usize, noise: f64, seed: u64) -> Vec<Sample> {
+    let robot = builtin("puma560-dyn").unwrap().numeric(&|_| None).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed + 1);
+    random_samples(6, count, seed)
+        .into_iter()
+        .map(|mut s| {
+            let tau = rnea(&robot, &s.q, &s.qd, &s.qdd);
+            // the sum of four uniforms: bell-shaped, zero mean
+            s.tau = tau.iter().map(|x| x + noise * x.abs().max(1.0) * (0..4).map(|_| rng.gen_range(-0.5..0.5)).sum::<f64>()).collect();
+            s
+        })
+        .collect()
+}
+
+/// The PUMA's true base parameters, from its robot file.
+fn puma_truth(id: &Identification) -> Vec<f64> {
+    let robot = builtin("puma560-dyn").unwrap();
+    let pi: Vec<TrigPoly> = standard_parameters(&robot).unwrap().into_iter().flatten().collect();
+    id.base.values(&pi).iter().map(|f| f.as_constant().unwrap().to_f64()).collect()
+}
+
+fn estimate(id: &Identification, samples: &[Sample]) -> kingen::identify::Estimate {
+    let program = id.regressor.program(Some(&id.base.columns()));
+    let (w, tau): (DMatrix<f64>, _) = stack(&program, id.base.base.len(), samples, &|_| None).unwrap();
+    least_squares(&w, &tau).unwrap()
+}
+
+#[test]
+fn least_squares_recovers_the_puma_base_parameters_from_synthetic_torques() {
+    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let truth = puma_truth(&id);
+    let scale = truth.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    // noise-free: exact up to rounding
+    let e = estimate(&id, &puma_measurements(300, 0.0, 11));
+    for (b, (got, want)) in id.base.base.iter().zip(e.values.iter().zip(&truth)) {
+        assert!((got - want).abs() <= 1e-9 * scale.max(1.0), "{}: {got} vs {want}", b.name);
+    }
+    assert!(e.relative_residual < 1e-12, "{}", e.relative_residual);
+    // 1% noise: each estimate within 1% of the largest parameter
+    let e = estimate(&id, &puma_measurements(2000, 0.01, 12));
+    for (b, (got, want)) in id.base.base.iter().zip(e.values.iter().zip(&truth)) {
+        assert!((got - want).abs() <= 0.01 * scale, "{}: {got} vs {want}", b.name);
+    }
+}
+
+#[test]
+fn kingen_identify_prints_the_base_parameters_as_text_latex_and_json() {
+    let (code, out, err) = run_kingen(&["identify", "planar2r-dyn"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.starts_with("planar2r-dyn: 20 standard parameters, 6 base parameters"), "{out}");
+    assert!(out.contains("MX2R = MX2 + L2*M2"), "{out}");
+    let (code, out, _) = run_kingen(&["identify", "puma560-dyn", "--format", "json"]);
+    assert_eq!(code, Some(0));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let list = v["base_parameters"].as_array().unwrap();
+    assert_eq!(list.len(), 36);
+    assert!(list.iter().all(|b| b["name"].is_string() && b["combination"].is_string()));
+    let (code, out, _) = run_kingen(&["identify", "puma560-dyn", "--format", "latex"]);
+    assert_eq!(code, Some(0));
+    assert!(out.contains("\\mathrm{XX}_{2R} &= \\mathrm{XX}_{2} - \\mathrm{YY}_{2}"), "{out}");
+    let (code, _, err) = run_kingen(&["identify", "no-such-robot"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("no-such-robot"), "{err}");
+}
+
+#[test]
+fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
+    let samples = puma_measurements(200, 0.0, 21);
+    let mut csv = String::new();
+    let names = |p: &str| (1..=6).map(|i| format!("{p}{i}")).collect::<Vec<_>>();
+    csv.push_str(&[names("q"), names("qd"), names("qdd"), names("tau")].concat().join(","));
+    csv.push('\n');
+    for s in &samples {
+        let row: Vec<String> = [&s.q, &s.qd, &s.qdd, &s.tau].iter().flat_map(|v| v.iter().map(|x| format!("{x:e}"))).collect();
+        csv.push_str(&row.join(","));
+        csv.push('\n');
+    }
+    let path = std::env::temp_dir().join(format!("kingen-identify-{}.csv", std::process::id()));
+    std::fs::write(&path, csv).unwrap();
+    let (code, out, err) = run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(code, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["condition_number"].as_f64().unwrap() > 1.0);
+    assert!(v["relative_residual"].as_f64().unwrap() < 1e-9);
+    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let truth = puma_truth(&id);
+    for (b, want) in v["base_parameters"].as_array().unwrap().iter().zip(&truth) {
+        let got = b["value"].as_f64().unwrap();
+        assert!((got - want).abs() < 1e-9, "{}: {got} vs {want}", b["name"]);
+    }
+    // a file with a bad header is refused with the line named
+    std::fs::write(&path, "q1,q2\n1,2\n").unwrap();
+    let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap()]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("line 1: no column"), "{err}");
+    std::fs::remove_file(&path).ok();
+}
