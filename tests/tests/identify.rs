@@ -103,12 +103,26 @@ fn the_number_of_base_parameters_is_the_numeric_rank_of_the_stacked_regressor() 
     assert_eq!(numeric_rank(&planar, 2, &planar_constant), planar.base.base.len());
 }
 
-/// The Panda's count against its numeric rank (the exact check is the ignored test above).
+/// The Panda, numerically (its exact check is the ignored test above): the count against the numeric rank, and
+/// `Y_b pi_b` against the numeric RNEA on random inputs.
 #[test]
-#[ignore]
-fn the_panda_base_parameters_are_the_numeric_rank() {
-    let id = identify(&panda()).unwrap();
+fn the_panda_base_parameters_are_the_numeric_rank_and_give_the_torques() {
+    let robot = panda();
+    let id = identify(&robot).unwrap();
     assert_eq!(numeric_rank(&id, 7, &|_| None), id.base.base.len());
+    let pi: Vec<TrigPoly> = standard_parameters(&robot).unwrap().into_iter().flatten().collect();
+    let pi_b: Vec<f64> = id.base.values(&pi).iter().map(|f| f.as_constant().unwrap().to_f64()).collect();
+    let program = id.regressor.program(Some(&id.base.columns()));
+    let samples = random_samples(7, 50, 5);
+    let (w, _) = stack(&program, pi_b.len(), &samples, &|_| None).unwrap();
+    let num = robot.numeric(&|_| None).unwrap();
+    for (s, sample) in samples.iter().enumerate() {
+        let tau = rnea(&num, &sample.q, &sample.qd, &sample.qdd);
+        for i in 0..7 {
+            let predicted: f64 = (0..pi_b.len()).map(|j| w[(s * 7 + i, j)] * pi_b[j]).sum();
+            assert!((predicted - tau[i]).abs() <= 1e-9 * tau[i].abs().max(1.0), "tau{}: {predicted} vs {}", i + 1, tau[i]);
+        }
+    }
 }
 
 /// A planar 2R in Khalil and Dombre's frames (modified DH: frame i on joint i, link lengths L1 then L2), in the
@@ -280,4 +294,56 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
     assert_eq!(code, Some(2));
     assert!(err.contains("line 1: no column"), "{err}");
     std::fs::remove_file(&path).ok();
+}
+
+kingen_macros::robot! {
+    /// The PUMA 560's identification kernels.
+    mod puma_ident {
+        file: "../kingen/robots/puma560-dyn.toml",
+        functions: [regressor, base_regressor],
+    }
+}
+
+/// `|x - y| <= 1e-9 max(1, |y|)`.
+fn close(x: f64, y: f64) -> bool {
+    (x - y).abs() <= 1e-9 * y.abs().max(1.0)
+}
+
+#[test]
+fn the_generated_regressor_kernels_match_the_symbolic_program_and_give_the_torques() {
+    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let full = id.regressor.program(None);
+    let base = id.regressor.program(Some(&id.base.columns()));
+    let truth = puma_truth(&id);
+    let num = builtin("puma560-dyn").unwrap().numeric(&|_| None).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    for k in 0..10_000 {
+        let mut v = || std::array::from_fn::<f64, 6, _>(|_| rng.gen_range(-3.2..3.2));
+        let (q, qd, qdd) = (v(), v(), v());
+        let y = puma_ident::regressor(&q, &qd, &qdd);
+        let yb = puma_ident::base_regressor(&q, &qd, &qdd);
+        // the symbolic programs at every 100th input (the interpreter is slow), the torques at every one
+        if k % 100 == 0 {
+            let value = |n: Name| {
+                let s = n.as_str();
+                let at = |p: &str, v: &[f64; 6]| s.strip_prefix(p).and_then(|d| d.parse::<usize>().ok()).map(|i| v[i - 1]);
+                at("qdd", &qdd).or_else(|| at("qd", &qd)).or_else(|| at("q", &q))
+            };
+            let want = full.eval(&value).unwrap();
+            let want_b = base.eval(&value).unwrap();
+            for i in 0..6 {
+                for j in 0..60 {
+                    assert!(close(y[i][j], want[i * 60 + j]), "Y[{i}][{j}]");
+                }
+                for j in 0..id.base.base.len() {
+                    assert!(close(yb[i][j], want_b[i * id.base.base.len() + j]), "Y_b[{i}][{j}]");
+                }
+            }
+        }
+        let tau = rnea(&num, &q, &qd, &qdd);
+        for i in 0..6 {
+            let predicted: f64 = yb[i].iter().zip(&truth).map(|(a, b)| a * b).sum();
+            assert!((predicted - tau[i]).abs() <= 1e-9 * tau[i].abs().max(1.0), "tau{}: {predicted} vs {}", i + 1, tau[i]);
+        }
+    }
 }

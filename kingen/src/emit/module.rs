@@ -273,6 +273,20 @@ pub const FUNCTIONS: &[FunctionInfo] = &[
         by_default: false,
     },
     FunctionInfo {
+        name: "regressor",
+        summary: "the n x 10n regressor Y(q, qd, qdd) over the standard inertial parameters: tau = Y pi",
+        derive: Ok(regressor_kernel),
+        applies: always,
+        by_default: false,
+    },
+    FunctionInfo {
+        name: "base_regressor",
+        summary: "the regressor over the base parameters (kingen identify ROBOT names them): tau = Y_b pi_b",
+        derive: Ok(base_regressor_kernel),
+        applies: always,
+        by_default: false,
+    },
+    FunctionInfo {
         name: "ik",
         summary: "closed-form inverse kinematics, every branch",
         derive: Ok(ik_kernel),
@@ -710,6 +724,34 @@ fn forward_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, Derive
                    forward-dynamics program: exact, for linearising a simulation step."
         .to_string();
     Ok(program_kernel("forward_dynamics_derivatives", summary, forward_args(n), vec![3, n, n], program))
+}
+
+fn regressor_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let n = d.robot.dof();
+    let regressor = crate::dynamics::regressor(d.robot)?;
+    let columns = regressor.parameters().len();
+    let summary = format!(
+        "The regressor `Y(q, qd, qdd)`, {n} x {columns}: `tau = Y pi` with `pi` the standard inertial parameters \
+         `XX XY XZ YY YZ ZZ MX MY MZ M` of each body in turn (inertia about the body frame's origin, first moment, \
+         mass), by one standard-parameter Newton–Euler pass per column."
+    );
+    Ok(program_kernel("regressor", summary, rate_args(n, 3), vec![n, columns], regressor.program(None)))
+}
+
+fn base_regressor_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    let n = d.robot.dof();
+    let id = crate::identify::identify(d.robot).map_err(DeriveError)?;
+    let columns = id.base.columns();
+    let names: Vec<&str> = id.base.base.iter().map(|b| b.name.as_str()).collect();
+    let summary = format!(
+        "The base regressor `Y_b(q, qd, qdd)`, {n} x {}: `tau = Y_b pi_b` over the base parameters, column by \
+         column {} (`kingen identify {}` prints what each combines).",
+        columns.len(),
+        names.join(", "),
+        robot_argument(d.robot)
+    );
+    let program = id.regressor.program(Some(&columns));
+    Ok(program_kernel("base_regressor", summary, rate_args(n, 3), vec![n, columns.len()], program))
 }
 
 fn inverse_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
