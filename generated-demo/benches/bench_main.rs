@@ -2,6 +2,7 @@ use criterion::{criterion_group, criterion_main};
 
 mod dynamics_ik;
 mod groups;
+mod identification;
 mod inputs;
 
 criterion_group!(benches, groups::fk, groups::fk_all, groups::jacobian);
@@ -13,4 +14,5 @@ criterion_group!(
     dynamics_ik::inverse_dynamics_derivatives,
     dynamics_ik::ik
 );
-criterion_main!(benches, dynamics);
+criterion_group!(identify, identification::base_regressor);
+criterion_main!(benches, dynamics, identify);

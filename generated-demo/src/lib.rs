@@ -31,6 +31,15 @@ kingen_macros::robot! {
 }
 
 kingen_macros::robot! {
+    /// The PUMA 560's identification kernels: the regressor over the standard inertial parameters and over the
+    /// base parameters (`kingen identify puma560-dyn` names them).
+    pub mod puma560_ident {
+        file: "../kingen/robots/puma560-dyn.toml",
+        functions: [regressor, base_regressor],
+    }
+}
+
+kingen_macros::robot! {
     /// The PUMA 560 in `f32`.
     pub mod puma560_f32 {
         file: "../kingen/robots/puma560.toml",

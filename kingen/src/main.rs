@@ -252,6 +252,12 @@ enum Command {
         /// A CSV of samples, header q1..qn,qd1..qdn,qdd1..qddn,tau1..taun: estimate the base parameters.
         #[arg(long, value_name = "FILE")]
         data: Option<String>,
+        /// With --data: also write a robot file whose dynamics is the identified model.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
+        /// Propose a Fourier-series trajectory that lowers the condition number of the stacked base regressor.
+        #[arg(long)]
+        excite: bool,
     },
 }
 
@@ -379,8 +385,8 @@ fn run(command: Command) -> Result<(String, u8), String> {
             };
             cli::dh(&robot, convention, output.as_deref(), cli_format(format))
         }
-        Command::Identify { robot, format, data } => {
-            kingen::identify::identify_command(&robot, cli_format(format), data.as_deref())
+        Command::Identify { robot, format, data, output, excite } => {
+            kingen::identify::identify_command(&robot, cli_format(format), data.as_deref(), output.as_deref(), excite)
         }
     };
     result.map(|out| (out, 0)).map_err(|e| e.to_string())

@@ -120,7 +120,12 @@ fn the_panda_base_parameters_are_the_numeric_rank_and_give_the_torques() {
         let tau = rnea(&num, &sample.q, &sample.qd, &sample.qdd);
         for i in 0..7 {
             let predicted: f64 = (0..pi_b.len()).map(|j| w[(s * 7 + i, j)] * pi_b[j]).sum();
-            assert!((predicted - tau[i]).abs() <= 1e-9 * tau[i].abs().max(1.0), "tau{}: {predicted} vs {}", i + 1, tau[i]);
+            assert!(
+                (predicted - tau[i]).abs() <= 1e-9 * tau[i].abs().max(1.0),
+                "tau{}: {predicted} vs {}",
+                i + 1,
+                tau[i]
+            );
         }
     }
 }
@@ -206,7 +211,10 @@ fn puma_measurements(count: usize, noise: f64, seed: u64) -> Vec<Sample> {
         .map(|mut s| {
             let tau = rnea(&robot, &s.q, &s.qd, &s.qdd);
             // the sum of four uniforms: bell-shaped, zero mean
-            s.tau = tau.iter().map(|x| x + noise * x.abs().max(1.0) * (0..4).map(|_| rng.gen_range(-0.5..0.5)).sum::<f64>()).collect();
+            s.tau = tau
+                .iter()
+                .map(|x| x + noise * x.abs().max(1.0) * (0..4).map(|_| rng.gen_range(-0.5..0.5)).sum::<f64>())
+                .collect();
             s
         })
         .collect()
@@ -271,13 +279,15 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
     csv.push_str(&[names("q"), names("qd"), names("qdd"), names("tau")].concat().join(","));
     csv.push('\n');
     for s in &samples {
-        let row: Vec<String> = [&s.q, &s.qd, &s.qdd, &s.tau].iter().flat_map(|v| v.iter().map(|x| format!("{x:e}"))).collect();
+        let row: Vec<String> =
+            [&s.q, &s.qd, &s.qdd, &s.tau].iter().flat_map(|v| v.iter().map(|x| format!("{x:e}"))).collect();
         csv.push_str(&row.join(","));
         csv.push('\n');
     }
     let path = std::env::temp_dir().join(format!("kingen-identify-{}.csv", std::process::id()));
     std::fs::write(&path, csv).unwrap();
-    let (code, out, err) = run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap(), "--format", "json"]);
+    let (code, out, err) =
+        run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, Some(0), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(v["condition_number"].as_f64().unwrap() > 1.0);
@@ -288,6 +298,33 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
         let got = b["value"].as_f64().unwrap();
         assert!((got - want).abs() < 1e-9, "{}: {got} vs {want}", b["name"]);
     }
+    // -o: a robot file whose dynamics is the identified model, evaluated by `kingen eval`
+    let toml = path.with_extension("toml");
+    let (code, _, err) =
+        run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap(), "-o", toml.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let original = builtin("puma560-dyn").unwrap().numeric(&|_| None).unwrap();
+    let join = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+    for s in random_samples(6, 3, 99) {
+        let (code, out, err) = run_kingen(&[
+            "eval",
+            toml.to_str().unwrap(),
+            "--q",
+            &join(&s.q),
+            "--qd",
+            &join(&s.qd),
+            "--qdd",
+            &join(&s.qdd),
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let want = rnea(&original, &s.q, &s.qd, &s.qdd);
+        for (i, got) in v["torque"].as_array().unwrap().iter().enumerate() {
+            let got = got.as_f64().unwrap();
+            assert!((got - want[i]).abs() <= 1e-8 * want[i].abs().max(1.0), "tau{}: {got} vs {}", i + 1, want[i]);
+        }
+    }
+    std::fs::remove_file(&toml).ok();
     // a file with a bad header is refused with the line named
     std::fs::write(&path, "q1,q2\n1,2\n").unwrap();
     let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap()]);
@@ -326,7 +363,8 @@ fn the_generated_regressor_kernels_match_the_symbolic_program_and_give_the_torqu
         if k % 100 == 0 {
             let value = |n: Name| {
                 let s = n.as_str();
-                let at = |p: &str, v: &[f64; 6]| s.strip_prefix(p).and_then(|d| d.parse::<usize>().ok()).map(|i| v[i - 1]);
+                let at =
+                    |p: &str, v: &[f64; 6]| s.strip_prefix(p).and_then(|d| d.parse::<usize>().ok()).map(|i| v[i - 1]);
                 at("qdd", &qdd).or_else(|| at("qd", &qd)).or_else(|| at("q", &q))
             };
             let want = full.eval(&value).unwrap();
@@ -343,7 +381,38 @@ fn the_generated_regressor_kernels_match_the_symbolic_program_and_give_the_torqu
         let tau = rnea(&num, &q, &qd, &qdd);
         for i in 0..6 {
             let predicted: f64 = yb[i].iter().zip(&truth).map(|(a, b)| a * b).sum();
-            assert!((predicted - tau[i]).abs() <= 1e-9 * tau[i].abs().max(1.0), "tau{}: {predicted} vs {}", i + 1, tau[i]);
+            assert!(
+                (predicted - tau[i]).abs() <= 1e-9 * tau[i].abs().max(1.0),
+                "tau{}: {predicted} vs {}",
+                i + 1,
+                tau[i]
+            );
         }
     }
+}
+
+#[test]
+fn the_excitation_search_lowers_the_condition_number_it_reports() {
+    use kingen::identify::{condition_number, excite, ExcitationOptions};
+    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let program = id.regressor.program(Some(&id.base.columns()));
+    let options = ExcitationOptions { iterations: 40, samples: 60, ..ExcitationOptions::default() };
+    let (t, first, best) = excite(&program, id.base.base.len(), 6, &options).unwrap();
+    assert!(best < first, "{best} vs {first}");
+    let again = condition_number(&program, id.base.base.len(), &t.samples(options.samples)).unwrap();
+    assert!((again - best).abs() <= 1e-9 * best, "{again} vs {best}");
+    // the trajectory is periodic and its rates are the derivative of its positions
+    let (a, b) = (t.at(0.3), t.at(0.3 + t.period));
+    assert!(a.q.iter().zip(&b.q).all(|(x, y)| (x - y).abs() < 1e-9));
+    let h = 1e-6;
+    let (p, m) = (t.at(0.3 + h), t.at(0.3 - h));
+    for i in 0..6 {
+        assert!(((p.q[i] - m.q[i]) / (2.0 * h) - a.qd[i]).abs() < 1e-6);
+        assert!(((p.qd[i] - m.qd[i]) / (2.0 * h) - a.qdd[i]).abs() < 1e-5);
+    }
+    let (code, out, err) = run_kingen(&["identify", "puma560-dyn", "--excite", "--format", "json"]);
+    assert_eq!(code, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["condition_number"].as_f64().unwrap() < v["first_condition_number"].as_f64().unwrap());
+    assert_eq!(v["a"].as_array().unwrap().len(), 6);
 }

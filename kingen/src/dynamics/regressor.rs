@@ -208,11 +208,9 @@ fn torques(
     let mut nm = vec3::zero();
     for i in (0..bodies.len()).rev() {
         let (rf, rn, span) = match bodies.get(i + 1) {
-            Some(next) => (
-                rec.bind3(vec3::mul(&next.rot, &f)),
-                rec.bind3(vec3::mul(&next.rot, &nm)),
-                wrenches[i + 1].2.clone(),
-            ),
+            Some(next) => {
+                (rec.bind3(vec3::mul(&next.rot, &f)), rec.bind3(vec3::mul(&next.rot, &nm)), wrenches[i + 1].2.clone())
+            }
             None => (vec3::zero(), vec3::zero(), vec3::zero()),
         };
         let (force, moment, _) = &wrenches[i];

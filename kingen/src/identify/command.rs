@@ -1,7 +1,10 @@
 //! `kingen identify ROBOT`: the base parameters and how the standard ones fold into them, as text, LaTeX or
 //! JSON.
 
-use super::{identify, least_squares, parse_samples, stack, BaseParameters, Identification, Sample};
+use super::{
+    excite, identified_robot, identify, least_squares, parse_samples, stack, BaseParameters, Estimate,
+    ExcitationOptions, Identification, Sample,
+};
 use crate::cli::{CliResult, Format};
 use crate::emit::{latex, text};
 use crate::sym::{Expr, Name};
@@ -111,28 +114,53 @@ pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -
     Ok(out)
 }
 
-/// `kingen identify ROBOT [--format ..] [--data samples.csv]`.
+/// `kingen identify ROBOT [--format ..] [--data samples.csv [-o identified.toml]] [--excite]`: with `-o`, also
+/// writes the robot file whose dynamics is the identified model ([`identified_robot`]); `--excite` proposes a
+/// trajectory instead ([`super::excite`]).
 ///
 /// # Errors
 /// An unknown robot, a kinematic parameter that is not a polynomial, the Rust format, a bad data file.
-pub fn identify_command(name: &str, format: Format, data: Option<&str>) -> CliResult {
+pub fn identify_command(
+    name: &str,
+    format: Format,
+    data: Option<&str>,
+    output: Option<&str>,
+    excite: bool,
+) -> CliResult {
     let robot = crate::cli::robot(name)?;
     let id = identify(&robot)?;
-    match data {
-        None => print_base_parameters(&robot.name, &id, format),
-        Some(path) => {
+    if excite {
+        if data.is_some() || output.is_some() {
+            return Err("--excite proposes a trajectory to measure; it takes no --data or -o".into());
+        }
+        return print_excitation(&robot.name, &id, robot.dof(), format);
+    }
+    match (data, output) {
+        (None, None) => print_base_parameters(&robot.name, &id, format),
+        (None, Some(_)) => Err("-o writes the identified robot: give the measurements with --data FILE".into()),
+        (Some(path), output) => {
             let csv = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
             let samples = parse_samples(&csv, robot.dof()).map_err(|e| format!("{path}: {e}"))?;
-            print_estimate(&robot.name, &id, &samples, format)
+            let (printed, estimate) = print_estimate(&robot.name, &id, &samples, format)?;
+            if let Some(file) = output {
+                let identified = identified_robot(&robot, &id.base, &estimate.values)?;
+                std::fs::write(file, crate::robot::robot_file(&identified)).map_err(|e| format!("{file}: {e}"))?;
+            }
+            Ok(printed)
         }
     }
 }
 
-/// The base parameters estimated by least squares from `samples`, printed.
+/// The base parameters estimated by least squares from `samples`, printed, and the estimate.
 ///
 /// # Errors
 /// Too few or too poor samples, an arm constant without a number, the Rust format.
-pub fn print_estimate(robot: &str, id: &Identification, samples: &[Sample], format: Format) -> CliResult {
+pub fn print_estimate(
+    robot: &str,
+    id: &Identification,
+    samples: &[Sample],
+    format: Format,
+) -> Result<(String, Estimate), String> {
     let base = &id.base;
     let program = id.regressor.program(Some(&base.columns()));
     let (w, tau) = stack(&program, base.base.len(), samples, &|_| None)?;
@@ -186,6 +214,63 @@ pub fn print_estimate(robot: &str, id: &Identification, samples: &[Sample], form
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
         }
         Format::Rust => return Err("kingen identify --data prints text, latex or json".into()),
+    }
+    Ok((out, e))
+}
+
+/// `kingen identify ROBOT --excite`: a Fourier trajectory that lowers the condition number of the stacked base
+/// regressor, printed.
+///
+/// # Errors
+/// An arm constant without a number, the Rust and LaTeX formats.
+pub fn print_excitation(robot: &str, id: &Identification, dof: usize, format: Format) -> CliResult {
+    let options = ExcitationOptions::default();
+    let program = id.regressor.program(Some(&id.base.columns()));
+    let (t, first, cond) = excite(&program, id.base.base.len(), dof, &options)?;
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            let _ = writeln!(
+                out,
+                "{robot}: a Fourier trajectory of {} harmonics, period {} s, {} samples a period",
+                options.harmonics, t.period, options.samples
+            );
+            let _ =
+                writeln!(out, "condition number of the stacked base regressor: {cond:.6e} (first guess {first:.6e})");
+            let _ = writeln!(
+                out,
+                "q_i(t) = q0_i + sum_k (a_ik/(w k)) sin(w k t) - (b_ik/(w k)) cos(w k t), w = 2 pi / {}",
+                t.period
+            );
+            let list = |v: &[f64]| v.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(", ");
+            for i in 0..dof {
+                let _ = writeln!(
+                    out,
+                    "q0_{} = {:.6}, a{} = [{}], b{} = [{}]",
+                    i + 1,
+                    t.q0[i],
+                    i + 1,
+                    list(&t.a[i]),
+                    i + 1,
+                    list(&t.b[i])
+                );
+            }
+        }
+        Format::Json => {
+            let json = serde_json::json!({
+                "robot": robot,
+                "period": t.period,
+                "harmonics": options.harmonics,
+                "samples": options.samples,
+                "condition_number": cond,
+                "first_condition_number": first,
+                "q0": t.q0,
+                "a": t.a,
+                "b": t.b,
+            });
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("numbers serialise"));
+        }
+        Format::Latex | Format::Rust => return Err("kingen identify --excite prints text or json".into()),
     }
     Ok(out)
 }

@@ -26,13 +26,16 @@ pub struct Sample {
 /// the line.
 pub fn parse_samples(csv: &str, dof: usize) -> Result<Vec<Sample>, String> {
     let mut lines = csv.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or("the data file is empty: expected a header q1..qn,qd1..qdn,qdd1..qddn,tau1..taun")?;
+    let (_, header) =
+        lines.next().ok_or("the data file is empty: expected a header q1..qn,qd1..qdn,qdd1..qddn,tau1..taun")?;
     let header: Vec<&str> = header.split(',').map(str::trim).collect();
     let column = |name: String| -> Result<usize, String> {
         let mut at = header.iter().enumerate().filter(|(_, h)| **h == name).map(|(i, _)| i);
         match (at.next(), at.next()) {
             (Some(i), None) => Ok(i),
-            (None, _) => Err(format!("line 1: no column `{name}` (expected q1..q{dof},qd1..qd{dof},qdd1..qdd{dof},tau1..tau{dof})")),
+            (None, _) => Err(format!(
+                "line 1: no column `{name}` (expected q1..q{dof},qd1..qd{dof},qdd1..qdd{dof},tau1..tau{dof})"
+            )),
             _ => Err(format!("line 1: column `{name}` appears twice")),
         }
     };
@@ -49,9 +52,11 @@ pub fn parse_samples(csv: &str, dof: usize) -> Result<Vec<Sample>, String> {
             return Err(format!("line {}: {} values for {} columns", line + 1, fields.len(), header.len()));
         }
         let value = |k: usize| -> Result<f64, String> {
-            fields[k].parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| {
-                format!("line {}: `{}` (column {}) is not a number", line + 1, fields[k], header[k])
-            })
+            fields[k]
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("line {}: `{}` (column {}) is not a number", line + 1, fields[k], header[k]))
         };
         let group = |g: usize| index[g].iter().map(|k| value(*k)).collect::<Result<Vec<f64>, String>>();
         out.push(Sample { q: group(0)?, qd: group(1)?, qdd: group(2)?, tau: group(3)? });
@@ -89,7 +94,8 @@ pub fn stack(
     for (s, sample) in samples.iter().enumerate() {
         let value = |name: Name| {
             let text = name.as_str();
-            let index = |prefix: &str| text.strip_prefix(prefix).and_then(|d| d.parse::<usize>().ok()).filter(|i| *i >= 1);
+            let index =
+                |prefix: &str| text.strip_prefix(prefix).and_then(|d| d.parse::<usize>().ok()).filter(|i| *i >= 1);
             if let Some(i) = index("qdd") {
                 return sample.qdd.get(i - 1).copied();
             }

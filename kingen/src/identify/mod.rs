@@ -2,16 +2,22 @@
 //! determine (the base parameters), and their estimation from measured torques.
 //!
 //! - [`base_parameters`]: exact elimination over the regressor's columns ([`crate::dynamics::regressor`]);
-//! - [`Fraction`]: the exact coefficients of the combinations, fractions of the arm's constants.
+//! - [`Fraction`]: the exact coefficients of the combinations, fractions of the arm's constants;
+//! - [`least_squares`] from measured samples, [`identified_robot`] to write the result back as a robot;
+//! - [`excite`]: a Fourier trajectory that lowers the condition number of the stacked base regressor.
 
 mod base;
 mod command;
+mod excitation;
 mod fraction;
+mod identified_robot;
 mod least_squares;
 
 pub use base::{base_parameters, elimination_order, BaseParameter, BaseParameters};
 pub use command::{identify_command, print_base_parameters};
+pub use excitation::{condition_number, excite, ExcitationOptions, Trajectory};
 pub use fraction::Fraction;
+pub use identified_robot::identified_robot;
 pub use least_squares::{least_squares, parse_samples, stack, Estimate, Sample, RANK_TOLERANCE};
 
 use crate::dynamics::standard_parameters::PER_BODY;
