@@ -410,9 +410,12 @@ fn the_excitation_search_lowers_the_condition_number_it_reports() {
         assert!(((p.q[i] - m.q[i]) / (2.0 * h) - a.qd[i]).abs() < 1e-6);
         assert!(((p.qd[i] - m.qd[i]) / (2.0 * h) - a.qdd[i]).abs() < 1e-5);
     }
-    let (code, out, err) = run_kingen(&["identify", "puma560-dyn", "--excite", "--format", "json"]);
-    assert_eq!(code, Some(0), "{err}");
+    // the printed form (the command's default search is longer: 300 steps of 100 samples)
+    let out = kingen::identify::print_excitation("puma560-dyn", &id, 6, &options, kingen::cli::Format::Json).unwrap();
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert!(v["condition_number"].as_f64().unwrap() < v["first_condition_number"].as_f64().unwrap());
+    assert_eq!(v["condition_number"].as_f64().unwrap(), best);
     assert_eq!(v["a"].as_array().unwrap().len(), 6);
+    let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--excite", "--data", "samples.csv"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("--excite"), "{err}");
 }

@@ -133,7 +133,7 @@ pub fn identify_command(
         if data.is_some() || output.is_some() {
             return Err("--excite proposes a trajectory to measure; it takes no --data or -o".into());
         }
-        return print_excitation(&robot.name, &id, robot.dof(), format);
+        return print_excitation(&robot.name, &id, robot.dof(), &ExcitationOptions::default(), format);
     }
     match (data, output) {
         (None, None) => print_base_parameters(&robot.name, &id, format),
@@ -218,15 +218,20 @@ pub fn print_estimate(
     Ok((out, e))
 }
 
-/// `kingen identify ROBOT --excite`: a Fourier trajectory that lowers the condition number of the stacked base
+/// `kingen identify ROBOT --excite` (with the default [`ExcitationOptions`]): a Fourier trajectory that lowers the condition number of the stacked base
 /// regressor, printed.
 ///
 /// # Errors
 /// An arm constant without a number, the Rust and LaTeX formats.
-pub fn print_excitation(robot: &str, id: &Identification, dof: usize, format: Format) -> CliResult {
-    let options = ExcitationOptions::default();
+pub fn print_excitation(
+    robot: &str,
+    id: &Identification,
+    dof: usize,
+    options: &ExcitationOptions,
+    format: Format,
+) -> CliResult {
     let program = id.regressor.program(Some(&id.base.columns()));
-    let (t, first, cond) = excite(&program, id.base.base.len(), dof, &options)?;
+    let (t, first, cond) = excite(&program, id.base.base.len(), dof, options)?;
     let mut out = String::new();
     match format {
         Format::Text => {

@@ -14,7 +14,7 @@ mod identified_robot;
 mod least_squares;
 
 pub use base::{base_parameters, elimination_order, BaseParameter, BaseParameters};
-pub use command::{identify_command, print_base_parameters};
+pub use command::{identify_command, print_base_parameters, print_estimate, print_excitation};
 pub use excitation::{condition_number, excite, ExcitationOptions, Trajectory};
 pub use fraction::Fraction;
 pub use identified_robot::identified_robot;
