@@ -44,7 +44,7 @@ pub fn take_notes() -> Vec<String> {
     NOTES.with(|n| std::mem::take(&mut *n.borrow_mut()))
 }
 
-fn robot(name: &str) -> Result<Robot, String> {
+pub(crate) fn robot(name: &str) -> Result<Robot, String> {
     let r = LOAD_OPTIONS.with(|o| load_with(name, &o.borrow())).map_err(|e| e.to_string())?;
     NOTES.with(|n| {
         let mut n = n.borrow_mut();

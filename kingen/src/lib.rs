@@ -7,6 +7,7 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod cli_emit;
 pub mod dynamics;
 pub mod emit;
 pub mod fastmath;

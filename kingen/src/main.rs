@@ -228,6 +228,43 @@ enum Command {
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
     },
+    /// C source: the generated functions as a header-only C99 file of `static inline` functions.
+    C {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
+        #[arg(long)]
+        what: Option<String>,
+        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become a run-time `PREFIX_params`.
+        #[arg(long)]
+        set: Option<String>,
+        /// The prefix of every name (default: the robot's name).
+        #[arg(long)]
+        prefix: Option<String>,
+        /// Compute in float instead of double.
+        #[arg(long)]
+        float: bool,
+        /// Sine, cosine and arctangent: fast (kingen's, copied in) or std (<math.h>).
+        #[arg(long)]
+        trig: Option<String>,
+        /// Write the header to FILE instead of printing it.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
+    },
+    /// Python source: the generated functions over NumPy arrays, batched over leading axes.
+    Python {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
+        #[arg(long)]
+        what: Option<String>,
+        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others are passed as a mapping `p`.
+        #[arg(long)]
+        set: Option<String>,
+        /// Write the module to FILE instead of printing it.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
+    },
     /// The DH table found from the joint axes (of a chain, or of a table in the other convention), with the
     /// base and tool transforms that complete it; checked to give the same forward kinematics.
     Dh {
@@ -353,6 +390,26 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 no_std,
                 set: set.as_deref(),
                 output: output.as_deref(),
+            },
+        ),
+        Command::C { robot, what, set, prefix, float, trig, output } => kingen::cli_emit::c(
+            &robot,
+            &kingen::cli_emit::EmitArgs {
+                what: what.as_deref(),
+                set: set.as_deref(),
+                output: output.as_deref(),
+                prefix: prefix.as_deref(),
+                float,
+                trig: trig.as_deref(),
+            },
+        ),
+        Command::Python { robot, what, set, output } => kingen::cli_emit::python(
+            &robot,
+            &kingen::cli_emit::EmitArgs {
+                what: what.as_deref(),
+                set: set.as_deref(),
+                output: output.as_deref(),
+                ..kingen::cli_emit::EmitArgs::default()
             },
         ),
         Command::Notes { robot, output, set, q, tikz, no_figure } => {

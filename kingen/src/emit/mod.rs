@@ -1,6 +1,9 @@
 //! Emitters: text and LaTeX printing of expressions and programs, Rust source.
 
+pub mod c;
+pub mod infix;
 pub mod module;
+pub mod python;
 pub mod precedence;
 mod print;
 pub mod rust;
