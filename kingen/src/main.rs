@@ -27,6 +27,8 @@ enum Format {
     Latex,
     Rust,
     Json,
+    /// A SymPy script of the closed forms (fk, jacobian, dynamics).
+    Sympy,
 }
 
 #[derive(Subcommand)]
@@ -337,7 +339,14 @@ fn main() -> ExitCode {
 fn run(command: Command) -> Result<(String, u8), String> {
     let result = match command {
         Command::Robots => cli::robots(),
-        Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
+        Command::Fk { robot, format: Format::Sympy, frame } => kingen::cli_emit::fk_sympy(&robot, frame),
+        Command::Jacobian { robot, format: Format::Sympy, frame, inverse: false } => {
+            kingen::cli_emit::jacobian_sympy(&robot, jacobian_frame(frame))
+        }
+        Command::Dynamics { robot, format: Format::Sympy, what, .. } => {
+            kingen::cli_emit::dynamics_sympy(&robot, what.as_deref())
+        }
+        Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format)?, frame),
         Command::Eval { robot, q, set, numeric, qd, tau: Some(tau), .. } => {
             cli::eval_forward(&robot, &q, set.as_deref(), qd.as_deref(), &tau, numeric)
         }
@@ -353,13 +362,13 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 Method::NewtonEuler => cli::Method::NewtonEuler,
             };
             let options = cli::DynamicsOptions { symbolic_inertia, full };
-            cli::dynamics_with(&robot, method, cli_format(format), what.as_deref(), stats, &options)
+            cli::dynamics_with(&robot, method, cli_format(format)?, what.as_deref(), stats, &options)
         }
         Command::Jacobian { robot, format, frame, inverse } => {
-            cli::jacobian(&robot, cli_format(format), jacobian_frame(frame), inverse)
+            cli::jacobian(&robot, cli_format(format)?, jacobian_frame(frame), inverse)
         }
-        Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)),
-        Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format), jacobian_frame(frame)),
+        Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)?),
+        Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format)?, jacobian_frame(frame)),
         Command::Rotation { name: Some(name), list: false, format: Format::Rust, scalar, trig, no_std, output } => {
             cli::rotation_rust(
                 &name,
@@ -372,14 +381,14 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 },
             )
         }
-        Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)),
+        Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)?),
         Command::Check { first, second } => {
             return cli::check(&first, &second)
                 .map(|outcome| (outcome.text, if outcome.equal { 0 } else { 1 }))
                 .map_err(|e| e.to_string())
         }
         Command::Ik { robot, format, pose, set, free } => {
-            cli::ik_free(&robot, cli_format(format), pose.as_deref(), set.as_deref(), free.as_deref())
+            cli::ik_free(&robot, cli_format(format)?, pose.as_deref(), set.as_deref(), free.as_deref())
         }
         Command::Rust { robot, what, scalar, trig, no_std, set, output } => cli::rust(
             &robot,
@@ -423,19 +432,20 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 DhConvention::Standard => kingen::robot::Convention::Standard,
                 DhConvention::Modified => kingen::robot::Convention::Modified,
             };
-            cli::dh(&robot, convention, output.as_deref(), cli_format(format))
+            cli::dh(&robot, convention, output.as_deref(), cli_format(format)?)
         }
     };
     result.map(|out| (out, 0)).map_err(|e| e.to_string())
 }
 
-fn cli_format(f: Format) -> cli::Format {
-    match f {
+fn cli_format(f: Format) -> Result<cli::Format, String> {
+    Ok(match f {
         Format::Text => cli::Format::Text,
         Format::Latex => cli::Format::Latex,
         Format::Rust => cli::Format::Rust,
         Format::Json => cli::Format::Json,
-    }
+        Format::Sympy => return Err("--format sympy: available on `kingen fk`, `kingen jacobian` and `kingen dynamics`".into()),
+    })
 }
 
 fn jacobian_frame(f: JacobianFrame) -> kingen::numeric::JacobianFrame {

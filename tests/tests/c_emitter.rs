@@ -8,7 +8,7 @@ mod emitted;
 
 use emitted::{check_outputs, doubles, flat_inputs, parameter_values, samples, Sample};
 use kingen::emit::c::{c_identifier, header, COptions};
-use kingen::emit::module::{available_for, kernels, Kernel, Scalar, Trig};
+use kingen::emit::module::{available_for, kernels, kernels_with, Kernel, Scalar, Trig};
 use kingen::robot::{builtin, Robot, BUILTIN};
 use kingen::sym::Name;
 use std::fmt::Write as _;
@@ -104,18 +104,21 @@ fn run(exe: &Path, samples: &[Sample]) -> Vec<f64> {
 }
 
 /// Compiles and runs one arm's header and checks every output; returns the kernels checked.
-fn check_arm(robot: &str, opts: &COptions, seed: u64) -> Vec<String> {
+fn check_arm(robot: &str, opts: &COptions, seed: u64, free: Option<usize>) -> Vec<String> {
     let r = builtin(robot).unwrap();
     let values = parameter_values(&r, seed);
     let num = r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n).map(|(_, v)| *v)).unwrap();
-    let names = available_for(&r);
-    let ks = kernels(&r, &names).unwrap();
+    let ks = match free {
+        None => kernels(&r, &available_for(&r)).unwrap(),
+        // a seven-joint arm's ik with one joint held at a given value (the macro's `ik(free: q7)`)
+        Some(_) => kernels_with(&r, &["fk", "jacobian", "ik"], free).unwrap(),
+    };
     let prefix = opts.prefix.clone().unwrap_or_else(|| c_identifier(robot));
     let header_name = format!("{prefix}.h");
     let text = header(&r, &ks, opts).unwrap();
     let t = if opts.scalar == Scalar::F32 { "float" } else { "double" };
     let source = harness(&prefix, &header_name, &r, &ks, &values, t);
-    let dir = std::env::temp_dir().join(format!("kingen-c-{}-{prefix}-{t}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("kingen-c-{}-{prefix}-{t}-{seed}", std::process::id()));
     let exe = compile(&dir, &source, &header_name, &text);
     let samples = samples(&num, seed);
     let out = run(&exe, &samples);
@@ -140,7 +143,7 @@ fn every_builtin_arm_in_c_equals_the_numeric_path() {
                         .iter()
                         .enumerate()
                         .filter(|(i, _)| i % 2 == h)
-                        .map(|(i, n)| (n.to_string(), check_arm(n, &COptions::default(), i as u64 + 1)))
+                        .map(|(i, n)| (n.to_string(), check_arm(n, &COptions::default(), i as u64 + 1, None)))
                         .collect::<Vec<_>>()
                 })
             })
@@ -160,9 +163,18 @@ fn float_and_math_h_builds_equal_the_numeric_path() {
         return;
     }
     let float = COptions { prefix: Some("arm".into()), scalar: Scalar::F32, trig: Trig::Fast };
-    check_arm("puma560", &float, 31);
+    check_arm("puma560", &float, 31, None);
     let std = COptions { prefix: Some("arm".into()), scalar: Scalar::F64, trig: Trig::Std };
-    check_arm("puma560-dyn", &std, 32);
+    check_arm("puma560-dyn", &std, 32, None);
+}
+
+#[test]
+fn the_pandas_ik_with_q7_given_equals_the_numeric_path() {
+    if !have_cc() {
+        return;
+    }
+    let ks = check_arm("panda", &COptions::default(), 33, Some(6));
+    assert!(ks.contains(&"ik".to_string()));
 }
 
 #[test]

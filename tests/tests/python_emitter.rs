@@ -106,8 +106,25 @@ fn every_builtin_arm_in_numpy_equals_the_numeric_path() {
     if !have_python("numpy") {
         return;
     }
-    for (i, (robot, _)) in BUILTIN.iter().enumerate() {
-        let ks = check_arm(robot, 100 + i as u64);
+    // two arms at a time: one python3 runs while the other's outputs are compared
+    let checked: Vec<(String, Vec<String>)> = std::thread::scope(|scope| {
+        let halves: Vec<_> = [0, 1]
+            .map(|h| {
+                scope.spawn(move || {
+                    BUILTIN
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| i % 2 == h)
+                        .map(|(i, (robot, _))| (robot.to_string(), check_arm(robot, 100 + i as u64)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .into_iter()
+            .collect();
+        halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(checked.len(), BUILTIN.len());
+    for (robot, ks) in &checked {
         println!("{robot}: {}", ks.join(", "));
     }
 }

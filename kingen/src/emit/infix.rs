@@ -141,11 +141,11 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
             Expr::Num(q) if self.syntax.folds_constants() => return self.number(q.to_f64()),
             Expr::Num(q) => {
                 let text = self.syntax.rational(&q.abs());
-                let p = if q.is_integer() { Prec::Atom } else { Prec::Product };
+                // the syntax writes a rational as a call or a literal: an atom
                 if q.is_negative() {
-                    (format!("-{}", if p < Prec::Atom { format!("({text})") } else { text }), Prec::Unary)
+                    (format!("-{text}"), Prec::Unary)
                 } else {
-                    (text, p)
+                    (text, Prec::Atom)
                 }
             }
             Expr::Sym(n) => (self.syntax.symbol(n.as_str()), Prec::Atom),

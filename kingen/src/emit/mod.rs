@@ -4,6 +4,7 @@ pub mod c;
 pub mod infix;
 pub mod module;
 pub mod python;
+pub mod sympy;
 pub mod precedence;
 mod print;
 pub mod rust;

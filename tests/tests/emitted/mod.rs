@@ -1,5 +1,6 @@
 //! What the emitter tests share: seeded inputs, the numeric path's value of each generated function, and the
 //! comparison of an emitted module's outputs (every kernel's values, then its flags, per sample) with it.
+#![allow(dead_code)] // each test file uses a part
 
 use kingen::emit::module::{Kernel, Scalar};
 use kingen::numeric::{self, JacobianFrame, NumRobot};
