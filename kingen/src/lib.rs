@@ -6,6 +6,7 @@
 //! emitters ([`emit`]: text, LaTeX, Rust) and the evaluator. [`numeric`] is the independent reference path.
 #![warn(missing_docs)]
 
+pub mod build;
 pub mod cli;
 pub mod cli_emit;
 pub mod dynamics;

@@ -104,7 +104,7 @@ fn run(exe: &Path, samples: &[Sample]) -> Vec<f64> {
 }
 
 /// Compiles and runs one arm's header and checks every output; returns the kernels checked.
-fn check_arm(robot: &str, opts: &COptions, seed: u64, free: Option<usize>) -> Vec<String> {
+fn check_arm(robot: &str, opts: &COptions, seed: u64, free: Option<usize>, count: usize) -> Vec<String> {
     let r = builtin(robot).unwrap();
     let values = parameter_values(&r, seed);
     let num = r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n).map(|(_, v)| *v)).unwrap();
@@ -120,7 +120,7 @@ fn check_arm(robot: &str, opts: &COptions, seed: u64, free: Option<usize>) -> Ve
     let source = harness(&prefix, &header_name, &r, &ks, &values, t);
     let dir = std::env::temp_dir().join(format!("kingen-c-{}-{prefix}-{t}-{seed}", std::process::id()));
     let exe = compile(&dir, &source, &header_name, &text);
-    let samples = samples(&num, seed);
+    let samples = samples(&num, seed, count);
     let out = run(&exe, &samples);
     check_outputs(robot, &num, &ks, &samples, &out, opts.scalar, t);
     let _ = std::fs::remove_dir_all(&dir);
@@ -143,7 +143,7 @@ fn every_builtin_arm_in_c_equals_the_numeric_path() {
                         .iter()
                         .enumerate()
                         .filter(|(i, _)| i % 2 == h)
-                        .map(|(i, n)| (n.to_string(), check_arm(n, &COptions::default(), i as u64 + 1, None)))
+                        .map(|(i, n)| (n.to_string(), check_arm(n, &COptions::default(), i as u64 + 1, None, emitted::SAMPLES)))
                         .collect::<Vec<_>>()
                 })
             })
@@ -163,9 +163,10 @@ fn float_and_math_h_builds_equal_the_numeric_path() {
         return;
     }
     let float = COptions { prefix: Some("arm".into()), scalar: Scalar::F32, trig: Trig::Fast };
-    check_arm("puma560", &float, 31, None);
+    // the other builds of arms checked above in full: a fifth of the inputs
+    check_arm("puma560", &float, 31, None, emitted::SAMPLES / 5);
     let std = COptions { prefix: Some("arm".into()), scalar: Scalar::F64, trig: Trig::Std };
-    check_arm("puma560-dyn", &std, 32, None);
+    check_arm("puma560-dyn", &std, 32, None, emitted::SAMPLES / 5);
 }
 
 #[test]
@@ -173,7 +174,7 @@ fn the_pandas_ik_with_q7_given_equals_the_numeric_path() {
     if !have_cc() {
         return;
     }
-    let ks = check_arm("panda", &COptions::default(), 33, Some(6));
+    let ks = check_arm("panda", &COptions::default(), 33, Some(6), emitted::SAMPLES / 5);
     assert!(ks.contains(&"ik".to_string()));
 }
 

@@ -91,7 +91,7 @@ fn check_arm(robot: &str, seed: u64) -> Vec<String> {
     std::fs::write(dir.join("arm.py"), kingen::emit::python::module(&r, &ks).unwrap()).unwrap();
     let script = driver(dir.to_str().unwrap(), r.dof(), &ks, &values);
     std::fs::write(dir.join("driver.py"), &script).unwrap();
-    let samples = samples(&num, seed);
+    let samples = samples(&num, seed, emitted::SAMPLES);
     std::fs::write(dir.join("in.bin"), flat_inputs(&samples)).unwrap();
     let out = Command::new("python3").current_dir(&dir).args(["driver.py", "in.bin", "out.bin"]).output().unwrap();
     assert!(out.status.success(), "{robot}: python3 failed:\n{}", String::from_utf8_lossy(&out.stderr));

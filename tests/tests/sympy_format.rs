@@ -88,7 +88,7 @@ fn check(robot: &str, what: &str, script: &str, seed: u64) -> usize {
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("forms.py"), script).unwrap();
     std::fs::write(dir.join("driver.py"), driver(dir.to_str().unwrap(), r.dof(), &values)).unwrap();
-    let samples = samples(&num, seed);
+    let samples = samples(&num, seed, emitted::SAMPLES);
     std::fs::write(dir.join("in.bin"), flat_inputs(&samples)).unwrap();
     let out = Command::new("python3").current_dir(&dir).args(["driver.py", "in.bin", "out.bin"]).output().unwrap();
     assert!(out.status.success(), "{robot} {what}: python3 failed:\n{}", String::from_utf8_lossy(&out.stderr));

@@ -28,10 +28,10 @@ pub struct Sample {
     pub pose: [f64; 16],
 }
 
-pub fn samples(num: &NumRobot, seed: u64) -> Vec<Sample> {
+pub fn samples(num: &NumRobot, seed: u64, count: usize) -> Vec<Sample> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let n = num.dof();
-    (0..SAMPLES)
+    (0..count)
         .map(|_| {
             let q: Vec<f64> = num
                 .joints
