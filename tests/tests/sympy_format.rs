@@ -24,10 +24,10 @@ fn have_sympy() -> bool {
 
 /// The driver: lambdifies `closed_forms` over `inputs`, writes every entry's value per sample (binary doubles)
 /// and prints the entries' names, one a line.
-fn driver(dir: &str, n: usize, values: &[(Name, f64)]) -> String {
+fn driver(dir: &str, n: usize, values: &[(Name, f64)], modules: &[&str]) -> String {
     let params: Vec<String> = values.iter().map(|(p, v)| format!("{:?}: {v:?}", p.as_str())).collect();
     format!(
-        "import sys\nimport numpy as np\nimport sympy as sp\nsys.path.insert(0, {dir:?})\nimport forms\n\
+        "import sys, importlib\nimport numpy as np\nimport sympy as sp\nsys.path.insert(0, {dir:?})\n\
          data = np.fromfile(sys.argv[1], dtype='<f8').reshape(-1, {width})\ncount = data.shape[0]\n\
          params = {{{params}}}\n\
          def column(s):\n\
@@ -37,11 +37,15 @@ fn driver(dir: &str, n: usize, values: &[(Name, f64)]) -> String {
          \x20       if name.startswith(prefix) and rest.isdigit():\n\
          \x20           return data[:, offset + int(rest) - 1]\n\
          \x20   return np.full(count, params[name])\n\
-         f = sp.lambdify(forms.inputs, list(forms.closed_forms.values()), 'numpy')\n\
-         cols = f(*[column(s) for s in forms.inputs])\n\
+         names, cols = [], []\n\
+         for module in {modules:?}:\n\
+         \x20   forms = importlib.import_module(module)\n\
+         \x20   f = sp.lambdify(forms.inputs, list(forms.closed_forms.values()), 'numpy')\n\
+         \x20   cols += f(*[column(s) for s in forms.inputs])\n\
+         \x20   names += list(forms.closed_forms.keys())\n\
          out = np.stack([np.broadcast_to(np.asarray(c, dtype=float), (count,)) for c in cols], axis=1)\n\
          out.astype('<f8').tofile(sys.argv[2])\n\
-         print('\\n'.join(forms.closed_forms.keys()))\n",
+         print('\\n'.join(names))\n",
         width = 4 * n + 16,
         params = params.join(", "),
         qdd = 2 * n,
@@ -80,14 +84,20 @@ impl References<'_> {
     }
 }
 
-fn check(robot: &str, what: &str, script: &str, seed: u64) -> usize {
+/// Runs the scripts `(what, text)` of one arm in one python3 and checks every entry; returns how many.
+fn check(robot: &str, scripts: &[(&str, String)], seed: u64) -> usize {
     let r = builtin(robot).unwrap();
     let values = parameter_values(&r, seed);
     let num = r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n).map(|(_, v)| *v)).unwrap();
-    let dir = std::env::temp_dir().join(format!("kingen-sympy-{}-{robot}-{what}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("kingen-sympy-{}-{robot}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("forms.py"), script).unwrap();
-    std::fs::write(dir.join("driver.py"), driver(dir.to_str().unwrap(), r.dof(), &values)).unwrap();
+    let modules: Vec<String> = scripts.iter().map(|(what, _)| format!("forms_{what}")).collect();
+    for ((_, text), module) in scripts.iter().zip(&modules) {
+        std::fs::write(dir.join(format!("{module}.py")), text).unwrap();
+    }
+    let modules: Vec<&str> = modules.iter().map(String::as_str).collect();
+    std::fs::write(dir.join("driver.py"), driver(dir.to_str().unwrap(), r.dof(), &values, &modules)).unwrap();
+    let what = modules.join(" ");
     let samples = samples(&num, seed, emitted::SAMPLES);
     std::fs::write(dir.join("in.bin"), flat_inputs(&samples)).unwrap();
     let out = Command::new("python3").current_dir(&dir).args(["driver.py", "in.bin", "out.bin"]).output().unwrap();
@@ -124,16 +134,16 @@ fn every_builtin_arm_in_sympy_equals_the_numeric_path() {
                 scope.spawn(move || {
                     for (i, (robot, _)) in BUILTIN.iter().enumerate().filter(|(i, _)| i % 2 == h) {
                         let seed = 200 + i as u64;
-                        let fk = check(robot, "fk", &fk_sympy(robot, None).unwrap(), seed);
-                        let jac = check(robot, "jacobian", &jacobian_sympy(robot, JacobianFrame::Base).unwrap(), seed);
-                        let dynamics = match dynamics_sympy(robot, None) {
-                            Ok(script) => check(robot, "dynamics", &script, seed),
-                            Err(e) => {
-                                assert!(e.contains("no inertial data"), "{e}");
-                                0
-                            }
-                        };
-                        println!("{robot}: {fk} fk, {jac} jacobian, {dynamics} dynamics entries");
+                        let mut scripts = vec![
+                            ("fk", fk_sympy(robot, None).unwrap()),
+                            ("jacobian", jacobian_sympy(robot, JacobianFrame::Base).unwrap()),
+                        ];
+                        match dynamics_sympy(robot, None) {
+                            Ok(script) => scripts.push(("dynamics", script)),
+                            Err(e) => assert!(e.contains("no inertial data"), "{e}"),
+                        }
+                        let entries = check(robot, &scripts, seed);
+                        println!("{robot}: {entries} entries of {} scripts", scripts.len());
                     }
                 })
             })
