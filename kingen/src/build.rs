@@ -120,7 +120,10 @@ impl Generator {
         }
         let dir = match &self.out_dir {
             Some(d) => d.clone(),
-            None => PathBuf::from(std::env::var_os("OUT_DIR").ok_or("OUT_DIR is not set: call generate() from a build script, or give .out_dir(..)")?),
+            None => PathBuf::from(
+                std::env::var_os("OUT_DIR")
+                    .ok_or("OUT_DIR is not set: call generate() from a build script, or give .out_dir(..)")?,
+            ),
         };
         let mut loaded = Vec::new();
         for source in &self.robots {
@@ -160,7 +163,6 @@ impl Generator {
         }
         Ok(written)
     }
-
 }
 
 /// `pub mod <name> { .. }`: the module `kingen rust` writes, as one item (an `include!`d file may not start
@@ -181,7 +183,8 @@ mod tests {
     #[test]
     fn writes_one_module_per_robot_and_refuses_bad_input() {
         let dir = std::env::temp_dir().join(format!("kingen-build-{}", std::process::id()));
-        let files = Generator::new().robot("planar2r").set("L1", 0.5).functions(&["fk"]).out_dir(&dir).generate().unwrap();
+        let files =
+            Generator::new().robot("planar2r").set("L1", 0.5).functions(&["fk"]).out_dir(&dir).generate().unwrap();
         let text = std::fs::read_to_string(&files[0]).unwrap();
         assert!(text.contains("pub mod planar2r {") && text.contains("pub fn fk(q: &[f64; 2], p: &Params)"), "{text}");
         assert!(Generator::new().out_dir(&dir).generate().unwrap_err().contains("no robots"));

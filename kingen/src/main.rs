@@ -240,6 +240,9 @@ enum Command {
         /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become a run-time `PREFIX_params`.
         #[arg(long)]
         set: Option<String>,
+        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
+        #[arg(long)]
+        free: Option<String>,
         /// The prefix of every name (default: the robot's name).
         #[arg(long)]
         prefix: Option<String>,
@@ -263,6 +266,9 @@ enum Command {
         /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others are passed as a mapping `p`.
         #[arg(long)]
         set: Option<String>,
+        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
+        #[arg(long)]
+        free: Option<String>,
         /// Write the module to FILE instead of printing it.
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
@@ -401,7 +407,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 output: output.as_deref(),
             },
         ),
-        Command::C { robot, what, set, prefix, float, trig, output } => kingen::cli_emit::c(
+        Command::C { robot, what, set, free, prefix, float, trig, output } => kingen::cli_emit::c(
             &robot,
             &kingen::cli_emit::EmitArgs {
                 what: what.as_deref(),
@@ -410,14 +416,16 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 prefix: prefix.as_deref(),
                 float,
                 trig: trig.as_deref(),
+                free: free.as_deref(),
             },
         ),
-        Command::Python { robot, what, set, output } => kingen::cli_emit::python(
+        Command::Python { robot, what, set, free, output } => kingen::cli_emit::python(
             &robot,
             &kingen::cli_emit::EmitArgs {
                 what: what.as_deref(),
                 set: set.as_deref(),
                 output: output.as_deref(),
+                free: free.as_deref(),
                 ..kingen::cli_emit::EmitArgs::default()
             },
         ),
@@ -444,7 +452,9 @@ fn cli_format(f: Format) -> Result<cli::Format, String> {
         Format::Latex => cli::Format::Latex,
         Format::Rust => cli::Format::Rust,
         Format::Json => cli::Format::Json,
-        Format::Sympy => return Err("--format sympy: available on `kingen fk`, `kingen jacobian` and `kingen dynamics`".into()),
+        Format::Sympy => {
+            return Err("--format sympy: available on `kingen fk`, `kingen jacobian` and `kingen dynamics`".into())
+        }
     })
 }
 

@@ -143,7 +143,9 @@ fn every_builtin_arm_in_c_equals_the_numeric_path() {
                         .iter()
                         .enumerate()
                         .filter(|(i, _)| i % 2 == h)
-                        .map(|(i, n)| (n.to_string(), check_arm(n, &COptions::default(), i as u64 + 1, None, emitted::SAMPLES)))
+                        .map(|(i, n)| {
+                            (n.to_string(), check_arm(n, &COptions::default(), i as u64 + 1, None, emitted::SAMPLES))
+                        })
                         .collect::<Vec<_>>()
                 })
             })
@@ -190,6 +192,8 @@ fn the_command_writes_a_header_and_refuses_bad_options() {
     assert!(err(EmitArgs { what: Some("mass_matrix"), ..EmitArgs::default() }).contains("no inertial data"));
     assert!(err(EmitArgs { set: Some("zz=1"), ..EmitArgs::default() }).contains("no parameter `zz`"));
     assert!(c("no-such-robot", &EmitArgs::default()).is_err());
+    let free = c("panda", &EmitArgs { free: Some("q7"), what: Some("ik"), ..EmitArgs::default() }).unwrap();
+    assert!(free.contains("static inline void panda_ik(const double pose[4][4], double q7, double out["), "{free}");
     let (code, _, stderr) = kingen_tests::run_kingen(&["c", "puma560", "--trig", "libm"]);
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("expected fast or std"), "{stderr}");

@@ -15,7 +15,8 @@ use std::process::Command;
 
 /// Whether `python3` can import `modules`; when it cannot, a message (or a failure when CI requires Python).
 pub fn have_python(modules: &str) -> bool {
-    let ok = Command::new("python3").args(["-c", &format!("import {modules}")]).output().is_ok_and(|o| o.status.success());
+    let ok =
+        Command::new("python3").args(["-c", &format!("import {modules}")]).output().is_ok_and(|o| o.status.success());
     if !ok {
         assert!(
             std::env::var_os("KINGEN_REQUIRE_PYTHON").is_none(),
@@ -66,13 +67,22 @@ fn driver(dir: &str, n: usize, ks: &[Kernel], values: &[(Name, f64)]) -> String 
         let name = &k.name;
         if k.flags == 0 {
             let _ = writeln!(py, "r = arm.{name}({})", call.join(", "));
-            let _ = writeln!(py, "assert r.shape == (count, {}), ('{name}', r.shape)", k.shape.iter().map(ToString::to_string).collect::<Vec<_>>().join(", "));
-            let _ = writeln!(py, "assert np.array_equal(arm.{name}({}), r[0]), '{name} of one sample'", call_one.join(", "));
+            let _ = writeln!(
+                py,
+                "assert r.shape == (count, {}), ('{name}', r.shape)",
+                k.shape.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+            );
+            let _ = writeln!(
+                py,
+                "assert np.array_equal(arm.{name}({}), r[0]), '{name} of one sample'",
+                call_one.join(", ")
+            );
             let _ = writeln!(py, "outs.append(r.reshape(count, -1))");
         } else {
             let _ = writeln!(py, "r, v = arm.{name}({})", call.join(", "));
             let _ = writeln!(py, "r1, v1 = arm.{name}({})", call_one.join(", "));
-            let _ = writeln!(py, "assert np.array_equal(r1, r[0]) and np.array_equal(v1, v[0]), '{name} of one sample'");
+            let _ =
+                writeln!(py, "assert np.array_equal(r1, r[0]) and np.array_equal(v1, v[0]), '{name} of one sample'");
             let _ = writeln!(py, "outs.append(r.reshape(count, -1))\nouts.append(v.reshape(count, -1).astype(float))");
         }
     }
@@ -81,17 +91,20 @@ fn driver(dir: &str, n: usize, ks: &[Kernel], values: &[(Name, f64)]) -> String 
 }
 
 /// Runs one arm's module through python3 and checks every output.
-fn check_arm(robot: &str, seed: u64) -> Vec<String> {
+fn check_arm(robot: &str, seed: u64, free: Option<usize>, count: usize) -> Vec<String> {
     let r = builtin(robot).unwrap();
     let values = parameter_values(&r, seed);
     let num = r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n).map(|(_, v)| *v)).unwrap();
-    let ks = kernels(&r, &available_for(&r)).unwrap();
+    let ks = match free {
+        None => kernels(&r, &available_for(&r)).unwrap(),
+        Some(_) => kingen::emit::module::kernels_with(&r, &["fk", "ik"], free).unwrap(),
+    };
     let dir = std::env::temp_dir().join(format!("kingen-py-{}-{robot}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("arm.py"), kingen::emit::python::module(&r, &ks).unwrap()).unwrap();
     let script = driver(dir.to_str().unwrap(), r.dof(), &ks, &values);
     std::fs::write(dir.join("driver.py"), &script).unwrap();
-    let samples = samples(&num, seed, emitted::SAMPLES);
+    let samples = samples(&num, seed, count);
     std::fs::write(dir.join("in.bin"), flat_inputs(&samples)).unwrap();
     let out = Command::new("python3").current_dir(&dir).args(["driver.py", "in.bin", "out.bin"]).output().unwrap();
     assert!(out.status.success(), "{robot}: python3 failed:\n{}", String::from_utf8_lossy(&out.stderr));
@@ -115,7 +128,9 @@ fn every_builtin_arm_in_numpy_equals_the_numeric_path() {
                         .iter()
                         .enumerate()
                         .filter(|(i, _)| i % 2 == h)
-                        .map(|(i, (robot, _))| (robot.to_string(), check_arm(robot, 100 + i as u64)))
+                        .map(|(i, (robot, _))| {
+                            (robot.to_string(), check_arm(robot, 100 + i as u64, None, emitted::SAMPLES))
+                        })
                         .collect::<Vec<_>>()
                 })
             })
@@ -129,12 +144,26 @@ fn every_builtin_arm_in_numpy_equals_the_numeric_path() {
     }
 }
 
+/// The Panda's `ik` with `q7` given (`--free q7`), batched: a fifth of the inputs (every arm is checked above).
+#[test]
+fn the_pandas_ik_with_q7_given_equals_the_numeric_path() {
+    if !have_python("numpy") {
+        return;
+    }
+    assert!(check_arm("panda", 140, Some(6), emitted::SAMPLES / 5).contains(&"ik".to_string()));
+}
+
 #[test]
 fn the_command_writes_a_module_and_refuses_bad_input() {
     use kingen::cli_emit::{python, EmitArgs};
     let out = python("rrp", &EmitArgs { set: Some("L1=0.7,L2=0.4,L3=0.2"), ..EmitArgs::default() }).unwrap();
     assert!(out.contains("def fk(q):") && out.contains("def ik(pose):") && out.contains("PARAMETERS = ()"), "{out}");
-    assert!(python("rrp", &EmitArgs { what: Some("gravity"), ..EmitArgs::default() }).unwrap_err().contains("no inertial data"));
+    assert!(python("rrp", &EmitArgs { what: Some("gravity"), ..EmitArgs::default() })
+        .unwrap_err()
+        .contains("no inertial data"));
+    let free = python("panda", &EmitArgs { free: Some("q7"), ..EmitArgs::default() }).unwrap();
+    assert!(free.contains("def ik(pose, q7):"), "{free}");
+    assert!(python("panda", &EmitArgs { free: Some("q9"), ..EmitArgs::default() }).unwrap_err().contains("q1 .. q7"));
     let (code, _, stderr) = kingen_tests::run_kingen(&["python", "rrp", "--set", "L1"]);
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("expected NAME=VALUE"), "{stderr}");

@@ -16,7 +16,10 @@ use std::process::Command;
 fn have_sympy() -> bool {
     let ok = Command::new("python3").args(["-c", "import numpy, sympy"]).output().is_ok_and(|o| o.status.success());
     if !ok {
-        assert!(std::env::var_os("KINGEN_REQUIRE_PYTHON").is_none(), "KINGEN_REQUIRE_PYTHON is set but SymPy is missing");
+        assert!(
+            std::env::var_os("KINGEN_REQUIRE_PYTHON").is_none(),
+            "KINGEN_REQUIRE_PYTHON is set but SymPy is missing"
+        );
         println!("skipped: python3 with numpy and sympy is not installed (pip install numpy sympy)");
     }
     ok
@@ -158,7 +161,10 @@ fn every_builtin_arm_in_sympy_equals_the_numeric_path() {
 #[test]
 fn the_script_names_the_atoms_and_the_command_refuses_other_uses() {
     let s = fk_sympy("puma560", None).unwrap();
-    assert!(s.contains("import sympy as sp") && s.contains("c23 = sp.cos(q2 + q3)") && s.contains("T = sp.Matrix("), "{s}");
+    assert!(
+        s.contains("import sympy as sp") && s.contains("c23 = sp.cos(q2 + q3)") && s.contains("T = sp.Matrix("),
+        "{s}"
+    );
     let (code, out, _) = kingen_tests::run_kingen(&["jacobian", "planar2r", "--format", "sympy"]);
     assert_eq!(code, Some(0));
     assert!(out.contains("J = sp.Matrix("), "{out}");

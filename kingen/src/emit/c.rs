@@ -31,10 +31,46 @@ pub struct COptions {
 
 /// C's reserved words and the names the header's own helpers use: a prefix or parameter may not be one.
 const RESERVED: &[&str] = &[
-    "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum", "extern",
-    "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return", "short", "signed",
-    "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void", "volatile", "while", "_Bool",
-    "_Complex", "_Imaginary", "out", "valid", "p",
+    "auto",
+    "break",
+    "case",
+    "char",
+    "const",
+    "continue",
+    "default",
+    "do",
+    "double",
+    "else",
+    "enum",
+    "extern",
+    "float",
+    "for",
+    "goto",
+    "if",
+    "inline",
+    "int",
+    "long",
+    "register",
+    "restrict",
+    "return",
+    "short",
+    "signed",
+    "sizeof",
+    "static",
+    "struct",
+    "switch",
+    "typedef",
+    "union",
+    "unsigned",
+    "void",
+    "volatile",
+    "while",
+    "_Bool",
+    "_Complex",
+    "_Imaginary",
+    "out",
+    "valid",
+    "p",
 ];
 
 /// `puma560-dyn` -> `puma560_dyn`: letters, digits and underscores, not starting with a digit, not a keyword.
@@ -77,7 +113,9 @@ impl Syntax for CSyntax {
             }
             Func::Sin => libm("sin"),
             Func::Cos => libm("cos"),
-            Func::Atan2 if self.trig == Trig::Fast => format!("kingen_atan2_{}({})", self.scalar.name(), args.join(", ")),
+            Func::Atan2 if self.trig == Trig::Fast => {
+                format!("kingen_atan2_{}({})", self.scalar.name(), args.join(", "))
+            }
             Func::Atan2 => libm("atan2"),
             Func::Sqrt => libm("sqrt"),
             Func::Abs => libm("fabs"),
@@ -135,7 +173,9 @@ pub fn header(robot: &Robot, kernels: &[Kernel], opts: &COptions) -> Result<Stri
             .into());
     }
     let prefix = match &opts.prefix {
-        Some(p) if c_identifier(p) != *p => return Err(format!("--prefix {p}: not a C identifier (try `{}`)", c_identifier(p))),
+        Some(p) if c_identifier(p) != *p => {
+            return Err(format!("--prefix {p}: not a C identifier (try `{}`)", c_identifier(p)))
+        }
         Some(p) => p.clone(),
         None => c_identifier(&robot.name),
     };
@@ -272,7 +312,12 @@ fn function(k: &Kernel, prefix: &str, syntax: &CSyntax, params: &[Name]) -> Resu
             }
             let x = printer.at(&args[0], Prec::Sum)?;
             let pair = fresh_name(format!("sc_{name}"), &mut taken);
-            let _ = writeln!(body, "    const kingen_sincos{} {pair} = kingen_sincos_{}({x});", &syntax.scalar.name()[1..], syntax.scalar.name());
+            let _ = writeln!(
+                body,
+                "    const kingen_sincos{} {pair} = kingen_sincos_{}({x});",
+                &syntax.scalar.name()[1..],
+                syntax.scalar.name()
+            );
             for (j, field) in [(s, 's'), (c, 'c')] {
                 if let Some(n) = j.and_then(|j| b.names[j].clone()) {
                     let _ = writeln!(body, "    const {t} {n} = {pair}.{field};");
@@ -295,12 +340,7 @@ fn function(k: &Kernel, prefix: &str, syntax: &CSyntax, params: &[Name]) -> Resu
     let summary = k.summary.split("\n\n").next().unwrap_or("").replace('`', "");
     let c = prog.op_count();
     let doc = format!("{summary}\nCost: {} mul, {} add; straight-line code.", c.muls, c.adds);
-    Ok(format!(
-        "{}static inline void {prefix}_{}({}) {{\n{body}}}\n",
-        comment(&doc, ""),
-        k.name,
-        signature.join(", ")
-    ))
+    Ok(format!("{}static inline void {prefix}_{}({}) {{\n{body}}}\n", comment(&doc, ""), k.name, signature.join(", ")))
 }
 
 #[cfg(test)]
@@ -322,14 +362,23 @@ mod tests {
         let ks = kernels(&r, &["fk", "ik"]).unwrap();
         let h = header(&r, &ks, &COptions::default()).unwrap();
         assert!(h.contains("#ifndef PLANAR2R_H") && h.ends_with("#endif /* PLANAR2R_H */\n"), "{h}");
-        assert!(h.contains("static inline void planar2r_fk(const double q[2], const planar2r_params *p, double out[4][4])"), "{h}");
+        assert!(
+            h.contains("static inline void planar2r_fk(const double q[2], const planar2r_params *p, double out[4][4])"),
+            "{h}"
+        );
         assert!(h.contains("int valid[2]"), "{h}");
         let bodies = &h[h.find("planar2r_fk(").unwrap()..];
         for banned in ["if (", "for (", "while", "malloc", "?"] {
             assert!(!bodies.contains(banned), "`{banned}` in {bodies}");
         }
-        let std = header(&r, &ks, &COptions { trig: Trig::Std, scalar: Scalar::F32, prefix: Some("arm".into()) }).unwrap();
-        assert!(std.contains("sinf(q1)") && !std.contains("kingen_sincos_f64(double") && std.contains("float out[4][4]"), "{std}");
-        assert!(header(&r, &ks, &COptions { prefix: Some("a-b".into()), ..COptions::default() }).unwrap_err().contains("a_b"));
+        let std =
+            header(&r, &ks, &COptions { trig: Trig::Std, scalar: Scalar::F32, prefix: Some("arm".into()) }).unwrap();
+        assert!(
+            std.contains("sinf(q1)") && !std.contains("kingen_sincos_f64(double") && std.contains("float out[4][4]"),
+            "{std}"
+        );
+        assert!(header(&r, &ks, &COptions { prefix: Some("a-b".into()), ..COptions::default() })
+            .unwrap_err()
+            .contains("a_b"));
     }
 }

@@ -189,7 +189,9 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
                     _ => (format!("{} / ({repeated})", self.syntax.number(1.0)), Prec::Product),
                 }
             }
-            Expr::Div(a, b) => (format!("{} / {}", self.at(a, Prec::Product)?, self.at(b, Prec::Unary)?), Prec::Product),
+            Expr::Div(a, b) => {
+                (format!("{} / {}", self.at(a, Prec::Product)?, self.at(b, Prec::Unary)?), Prec::Product)
+            }
             Expr::Call(f, args) => {
                 let args: Vec<String> = args.iter().map(|a| self.at(a, Prec::Sum)).collect::<Result<_, _>>()?;
                 (self.syntax.call(*f, &args), Prec::Atom)

@@ -108,7 +108,6 @@ pub fn angle_diff(a: f64, b: f64) -> f64 {
     d.min(std::f64::consts::TAU - d)
 }
 
-
 /// The inputs of every sample, flat: `q, qd, qdd, tau, pose` (row-major), as the harnesses read them.
 #[must_use]
 pub fn flat_inputs(samples: &[Sample]) -> Vec<u8> {
@@ -129,7 +128,15 @@ pub fn doubles(bytes: &[u8]) -> Vec<f64> {
 
 /// Checks an emitted module's outputs `out` (per sample, every kernel's values then flags) against the numeric
 /// path; `label` names the build in messages.
-pub fn check_outputs(robot: &str, num: &NumRobot, ks: &[Kernel], samples: &[Sample], out: &[f64], scalar: Scalar, label: &str) {
+pub fn check_outputs(
+    robot: &str,
+    num: &NumRobot,
+    ks: &[Kernel],
+    samples: &[Sample],
+    out: &[f64],
+    scalar: Scalar,
+    label: &str,
+) {
     let per_sample: usize = ks.iter().map(|k| k.shape.iter().product::<usize>() + k.flags).sum();
     assert_eq!(out.len(), per_sample * samples.len(), "{robot} ({label}): {} values written", out.len());
     let mut near = 0usize;
@@ -159,10 +166,15 @@ pub fn check_outputs(robot: &str, num: &NumRobot, ks: &[Kernel], samples: &[Samp
                         let tb = numeric::fk(num, qb);
                         let tol = if scalar == Scalar::F32 { 2e-3 } else { 1e-9 };
                         for (i, w) in s.pose.iter().enumerate() {
-                            close(&format!("{robot} ik branch {b} pose[{i}] ({label})"), tb[(i / 4, i % 4)], *w, tol, s);
+                            close(
+                                &format!("{robot} ik branch {b} pose[{i}] ({label})"),
+                                tb[(i / 4, i % 4)],
+                                *w,
+                                tol,
+                                s,
+                            );
                         }
-                        nearest =
-                            nearest.min(qb.iter().zip(&s.q).map(|(a, b)| angle_diff(*a, *b)).fold(0.0, f64::max));
+                        nearest = nearest.min(qb.iter().zip(&s.q).map(|(a, b)| angle_diff(*a, *b)).fold(0.0, f64::max));
                     }
                     near += usize::from(nearest < 1e-5);
                 }
