@@ -201,9 +201,12 @@ mod tests {
 
     #[test]
     fn atoms_are_defined_once_and_numbers_stay_exact() {
-        let e = parse("c1*(2159/5000*c2 + d4*s23) - 3*s1").unwrap();
+        let e = Expr::add(vec![
+            Expr::mul(vec![Expr::Num(Q::new(2159, 5000)), parse("c1*c2").unwrap()]),
+            parse("d4*s23 - 3*s1").unwrap(),
+        ]);
         let s = script("x", &[("p_x".into(), e)], None).unwrap();
-        assert!(s.contains("c23 = sp.cos(q2 + q3)") || s.contains("s23 = sp.sin(q2 + q3)"), "{s}");
+        assert!(s.contains("s23 = sp.sin(q2 + q3)") && s.matches("s23 = ").count() == 1, "{s}");
         assert!(s.contains("sp.Rational(2159, 5000)") && s.contains("d4 = sp.Symbol(\"d4\", real=True)"), "{s}");
         assert!(s.contains("inputs = [q1, q2, q3, d4]"), "{s}");
         assert_eq!(py_variable("J1,10"), "J1_10");
