@@ -172,7 +172,8 @@ fn module_item(r: &Robot, ks: &[crate::emit::module::Kernel], opts: &RustOptions
     let docs: Vec<String> = module_doc(r, ks, opts).lines().map(|l| format!(" {l}")).collect();
     let body = module_body(r, ks, opts)?;
     let name = quote::format_ident!("{}", c_identifier(&r.name));
-    let tokens = quote::quote! { #(#[doc = #docs])* pub mod #name { #body } };
+    // inner docs: the links to the module's functions resolve inside it
+    let tokens = quote::quote! { pub mod #name { #(#![doc = #docs])* #body } };
     Ok(format!("{GENERATED_HEADER}\n{}", format_tokens(&tokens)?))
 }
 
