@@ -59,7 +59,7 @@ impl NewtonEuler {
 }
 
 /// Derives `what` by recursive Newton–Euler: `tau` directly; `G` with `qd = qdd = 0`; `C qd` with `qdd = 0` and
-/// no gravity; and `M` by the composite-rigid-body algorithm over the same bodies (`dynamics/composite.rs`), which costs
+/// no gravity; and `M` by the composite-rigid-body algorithm over the same bodies (`composite.rs`), which costs
 /// less than one Newton–Euler pass per unit acceleration.
 ///
 /// # Errors
