@@ -6,7 +6,9 @@
 //! emitters ([`emit`]: text, LaTeX, Rust) and the evaluator. [`numeric`] is the independent reference path.
 #![warn(missing_docs)]
 
+pub mod build;
 pub mod cli;
+pub mod cli_emit;
 pub mod dynamics;
 pub mod emit;
 pub mod fastmath;

@@ -30,6 +30,8 @@ enum Format {
     Latex,
     Rust,
     Json,
+    /// A SymPy script of the closed forms (fk, jacobian, dynamics).
+    Sympy,
 }
 
 #[derive(Subcommand)]
@@ -231,6 +233,49 @@ enum Command {
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
     },
+    /// C source: the generated functions as a header-only C99 file of `static inline` functions.
+    C {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
+        #[arg(long)]
+        what: Option<String>,
+        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become a run-time `PREFIX_params`.
+        #[arg(long)]
+        set: Option<String>,
+        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
+        #[arg(long)]
+        free: Option<String>,
+        /// The prefix of every name (default: the robot's name).
+        #[arg(long)]
+        prefix: Option<String>,
+        /// Compute in float instead of double.
+        #[arg(long)]
+        float: bool,
+        /// Sine, cosine and arctangent: fast (kingen's, copied in) or std (<math.h>).
+        #[arg(long)]
+        trig: Option<String>,
+        /// Write the header to FILE instead of printing it.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
+    },
+    /// Python source: the generated functions over NumPy arrays, batched over leading axes.
+    Python {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
+        #[arg(long)]
+        what: Option<String>,
+        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others are passed as a mapping `p`.
+        #[arg(long)]
+        set: Option<String>,
+        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
+        #[arg(long)]
+        free: Option<String>,
+        /// Write the module to FILE instead of printing it.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<String>,
+    },
     /// The DH table found from the joint axes (of a chain, or of a table in the other convention), with the
     /// base and tool transforms that complete it; checked to give the same forward kinematics.
     Dh {
@@ -324,7 +369,14 @@ fn main() -> ExitCode {
 fn run(command: Command) -> Result<(String, u8), String> {
     let result = match command {
         Command::Robots => cli::robots(),
-        Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format), frame),
+        Command::Fk { robot, format: Format::Sympy, frame } => kingen::cli_emit::fk_sympy(&robot, frame),
+        Command::Jacobian { robot, format: Format::Sympy, frame, inverse: false } => {
+            kingen::cli_emit::jacobian_sympy(&robot, jacobian_frame(frame))
+        }
+        Command::Dynamics { robot, format: Format::Sympy, what, .. } => {
+            kingen::cli_emit::dynamics_sympy(&robot, what.as_deref())
+        }
+        Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format)?, frame),
         Command::Eval { robot, q, set, numeric, qd, tau: Some(tau), .. } => {
             cli::eval_forward(&robot, &q, set.as_deref(), qd.as_deref(), &tau, numeric)
         }
@@ -340,13 +392,13 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 Method::NewtonEuler => cli::Method::NewtonEuler,
             };
             let options = cli::DynamicsOptions { symbolic_inertia, full };
-            cli::dynamics_with(&robot, method, cli_format(format), what.as_deref(), stats, &options)
+            cli::dynamics_with(&robot, method, cli_format(format)?, what.as_deref(), stats, &options)
         }
         Command::Jacobian { robot, format, frame, inverse } => {
-            cli::jacobian(&robot, cli_format(format), jacobian_frame(frame), inverse)
+            cli::jacobian(&robot, cli_format(format)?, jacobian_frame(frame), inverse)
         }
-        Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)),
-        Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format), jacobian_frame(frame)),
+        Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)?),
+        Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format)?, jacobian_frame(frame)),
         Command::Rotation { name: Some(name), list: false, format: Format::Rust, scalar, trig, no_std, output } => {
             cli::rotation_rust(
                 &name,
@@ -359,14 +411,14 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 },
             )
         }
-        Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)),
+        Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)?),
         Command::Check { first, second } => {
             return cli::check(&first, &second)
                 .map(|outcome| (outcome.text, if outcome.equal { 0 } else { 1 }))
                 .map_err(|e| e.to_string())
         }
         Command::Ik { robot, format, pose, set, free } => {
-            cli::ik_free(&robot, cli_format(format), pose.as_deref(), set.as_deref(), free.as_deref())
+            cli::ik_free(&robot, cli_format(format)?, pose.as_deref(), set.as_deref(), free.as_deref())
         }
         Command::Rust { robot, what, scalar, trig, no_std, set, output } => cli::rust(
             &robot,
@@ -377,6 +429,28 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 no_std,
                 set: set.as_deref(),
                 output: output.as_deref(),
+            },
+        ),
+        Command::C { robot, what, set, free, prefix, float, trig, output } => kingen::cli_emit::c(
+            &robot,
+            &kingen::cli_emit::EmitArgs {
+                what: what.as_deref(),
+                set: set.as_deref(),
+                output: output.as_deref(),
+                prefix: prefix.as_deref(),
+                float,
+                trig: trig.as_deref(),
+                free: free.as_deref(),
+            },
+        ),
+        Command::Python { robot, what, set, free, output } => kingen::cli_emit::python(
+            &robot,
+            &kingen::cli_emit::EmitArgs {
+                what: what.as_deref(),
+                set: set.as_deref(),
+                output: output.as_deref(),
+                free: free.as_deref(),
+                ..kingen::cli_emit::EmitArgs::default()
             },
         ),
         Command::Notes { robot, output, set, q, tikz, no_figure } => {
@@ -390,22 +464,25 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 DhConvention::Standard => kingen::robot::Convention::Standard,
                 DhConvention::Modified => kingen::robot::Convention::Modified,
             };
-            cli::dh(&robot, convention, output.as_deref(), cli_format(format))
+            cli::dh(&robot, convention, output.as_deref(), cli_format(format)?)
         }
         Command::Identify { robot, format, data, output, excite } => {
-            kingen::identify::identify_command(&robot, cli_format(format), data.as_deref(), output.as_deref(), excite)
+            kingen::identify::identify_command(&robot, cli_format(format)?, data.as_deref(), output.as_deref(), excite)
         }
     };
     result.map(|out| (out, 0)).map_err(|e| e.to_string())
 }
 
-fn cli_format(f: Format) -> cli::Format {
-    match f {
+fn cli_format(f: Format) -> Result<cli::Format, String> {
+    Ok(match f {
         Format::Text => cli::Format::Text,
         Format::Latex => cli::Format::Latex,
         Format::Rust => cli::Format::Rust,
         Format::Json => cli::Format::Json,
-    }
+        Format::Sympy => {
+            return Err("--format sympy: available on `kingen fk`, `kingen jacobian` and `kingen dynamics`".into())
+        }
+    })
 }
 
 fn jacobian_frame(f: JacobianFrame) -> kingen::numeric::JacobianFrame {

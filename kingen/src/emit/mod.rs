@@ -1,6 +1,10 @@
 //! Emitters: text and LaTeX printing of expressions and programs, Rust source.
 
+pub mod c;
+pub mod infix;
 pub mod module;
+pub mod python;
+pub mod sympy;
 pub mod precedence;
 mod print;
 pub mod rust;
