@@ -36,6 +36,8 @@ kingen_macros::robot! {
     pub mod puma560_ident {
         file: "../kingen/robots/puma560-dyn.toml",
         functions: [regressor, base_regressor],
+        // the regressor's columns are the rigid-body parameters'
+        friction: false,
     }
 }
 

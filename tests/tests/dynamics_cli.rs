@@ -68,7 +68,7 @@ fn dynamics_errors_are_one_clear_line() {
         (cli::dynamics("puma560", Method::Lagrange, Format::Text, None, false).unwrap_err(), "no inertial data"),
         (
             cli::dynamics("planar2r-dyn", Method::Lagrange, Format::Text, Some("mass,inertia"), false).unwrap_err(),
-            "--what: expected mass, coriolis, gravity or torque (or forward or derivatives alone), found `inertia`",
+            "--what: expected mass, coriolis, gravity, friction or torque (or forward or derivatives alone), found `inertia`",
         ),
         (cli::dynamics("nosuchrobot", Method::Lagrange, Format::Text, None, false).unwrap_err(), "unknown robot"),
     ];

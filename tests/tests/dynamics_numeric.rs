@@ -34,12 +34,23 @@ fn check(robot: &Robot, points: usize, seed: u64, with_presentation: bool) {
     }
     let eom = lagrange(robot).unwrap();
     let closed = eom.entries(&Quantity::ALL);
+    // the drives' Coulomb friction of each torque entry, which the polynomial entries leave out
+    let coulomb: Vec<Option<kingen::sym::Expr>> = closed
+        .iter()
+        .map(|(name, _)| name.strip_prefix("tau").and_then(|i| eom.coulomb_in(Quantity::Torque, i.parse::<usize>().ok()? - 1)).cloned())
+        .collect();
     let ne = newton_euler(robot, &Quantity::ALL).unwrap().program();
     let mut inputs = robot.joint_names();
     inputs.extend((1..=n).map(qd));
     inputs.extend((1..=n).map(qdd));
     let presented = with_presentation
-        .then(|| Program::build(inputs, closed.iter().map(|(name, p)| (name.clone(), present_by_rates(p))).collect()));
+        .then(|| {
+            let forms = closed.iter().zip(&coulomb).map(|((name, p), c)| {
+                let form = present_by_rates(p);
+                (name.clone(), c.clone().map_or(form.clone(), |c| kingen::sym::Expr::add(vec![form, c])))
+            });
+            Program::build(inputs, forms.collect())
+        });
     for _ in 0..points {
         let mut v = values.clone();
         let draw = |f: fn(usize) -> Name, v: &mut BTreeMap<Name, f64>, rng: &mut ChaCha8Rng| -> Vec<f64> {
@@ -59,7 +70,8 @@ fn check(robot: &Robot, points: usize, seed: u64, with_presentation: bool) {
         let by_ne = ne.eval(&lookup).unwrap();
         let by_presented = presented.as_ref().map(|p| p.eval(&lookup).unwrap());
         for (k, (name, p)) in closed.iter().enumerate() {
-            let by_lagrange = p.eval(&lookup).unwrap();
+            let friction = coulomb[k].as_ref().map_or(0.0, |c| c.eval(&lookup, &[]).unwrap());
+            let by_lagrange = p.eval(&lookup).unwrap() + friction;
             let want = expected[k];
             let mut got = vec![("lagrange", by_lagrange), ("newton-euler", by_ne[k])];
             if let Some(bp) = &by_presented {

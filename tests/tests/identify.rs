@@ -46,7 +46,7 @@ fn check_exact(robot: &Robot) -> Identification {
 fn the_regressor_and_the_base_regressor_give_the_torques_exactly_for_every_built_in_arm_with_inertia() {
     let mut checked = Vec::new();
     for name in kingen::robot::builtin_names() {
-        let robot = builtin(name).unwrap();
+        let robot = builtin(name).unwrap().rigid();
         if kingen::dynamics::has_inertia(&robot) {
             check_exact(&robot);
             checked.push(name);
@@ -96,7 +96,7 @@ fn planar_constant(n: Name) -> Option<f64> {
 
 #[test]
 fn the_number_of_base_parameters_is_the_numeric_rank_of_the_stacked_regressor() {
-    let puma = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let puma = identify(&builtin("puma560-dyn").unwrap().rigid()).unwrap();
     assert_eq!(puma.base.base.len(), 36, "the PUMA 560's 36 base parameters without motors and friction");
     assert_eq!(numeric_rank(&puma, 6, &|_| None), 36);
     let planar = identify(&builtin("planar2r-dyn").unwrap()).unwrap();
@@ -187,7 +187,7 @@ fn the_planar_2r_base_parameters_are_the_textbook_ones_with_and_without_gravity(
 
 #[test]
 fn standard_parameters_convert_back_to_the_robot_files_data() {
-    let robot = builtin("puma560-dyn").unwrap();
+    let robot = builtin("puma560-dyn").unwrap().rigid();
     for (i, s) in standard_parameters(&robot).unwrap().iter().enumerate() {
         let back = kingen::dynamics::standard_parameters::to_inertial(s).unwrap();
         let data = robot.inertial(i).unwrap();
@@ -204,7 +204,7 @@ fn standard_parameters_convert_back_to_the_robot_files_data() {
 /// Synthetic measurements of the PUMA 560 by the numeric RNEA (independent of the regressor), optionally with
 /// seeded Gaussian-like noise of relative size `noise` on every torque.
 fn puma_measurements(count: usize, noise: f64, seed: u64) -> Vec<Sample> {
-    let robot = builtin("puma560-dyn").unwrap().numeric(&|_| None).unwrap();
+    let robot = builtin("puma560-dyn").unwrap().rigid().numeric(&|_| None).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(seed + 1);
     random_samples(6, count, seed)
         .into_iter()
@@ -222,7 +222,7 @@ fn puma_measurements(count: usize, noise: f64, seed: u64) -> Vec<Sample> {
 
 /// The PUMA's true base parameters, from its robot file.
 fn puma_truth(id: &Identification) -> Vec<f64> {
-    let robot = builtin("puma560-dyn").unwrap();
+    let robot = builtin("puma560-dyn").unwrap().rigid();
     let pi: Vec<TrigPoly> = standard_parameters(&robot).unwrap().into_iter().flatten().collect();
     id.base.values(&pi).iter().map(|f| f.as_constant().unwrap().to_f64()).collect()
 }
@@ -235,7 +235,7 @@ fn estimate(id: &Identification, samples: &[Sample]) -> kingen::identify::Estima
 
 #[test]
 fn least_squares_recovers_the_puma_base_parameters_from_synthetic_torques() {
-    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let id = identify(&builtin("puma560-dyn").unwrap().rigid()).unwrap();
     let truth = puma_truth(&id);
     let scale = truth.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     // noise-free: exact up to rounding
@@ -257,13 +257,13 @@ fn kingen_identify_prints_the_base_parameters_as_text_latex_and_json() {
     assert_eq!(code, Some(0), "{err}");
     assert!(out.starts_with("planar2r-dyn: 20 standard parameters, 6 base parameters"), "{out}");
     assert!(out.contains("MX2R = MX2 + L2*M2"), "{out}");
-    let (code, out, _) = run_kingen(&["identify", "puma560-dyn", "--format", "json"]);
+    let (code, out, _) = run_kingen(&["identify", "puma560-dyn", "--rigid", "--format", "json"]);
     assert_eq!(code, Some(0));
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let list = v["base_parameters"].as_array().unwrap();
     assert_eq!(list.len(), 36);
     assert!(list.iter().all(|b| b["name"].is_string() && b["combination"].is_string()));
-    let (code, out, _) = run_kingen(&["identify", "puma560-dyn", "--format", "latex"]);
+    let (code, out, _) = run_kingen(&["identify", "puma560-dyn", "--rigid", "--format", "latex"]);
     assert_eq!(code, Some(0));
     assert!(out.contains("\\mathrm{XX}_{2R} &= \\mathrm{XX}_{2} - \\mathrm{YY}_{2}"), "{out}");
     let (code, _, err) = run_kingen(&["identify", "no-such-robot"]);
@@ -287,12 +287,12 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
     let path = std::env::temp_dir().join(format!("kingen-identify-{}.csv", std::process::id()));
     std::fs::write(&path, csv).unwrap();
     let (code, out, err) =
-        run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap(), "--format", "json"]);
+        run_kingen(&["identify", "puma560-dyn", "--rigid", "--data", path.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, Some(0), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(v["condition_number"].as_f64().unwrap() > 1.0);
     assert!(v["relative_residual"].as_f64().unwrap() < 1e-9);
-    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let id = identify(&builtin("puma560-dyn").unwrap().rigid()).unwrap();
     let truth = puma_truth(&id);
     for (b, want) in v["base_parameters"].as_array().unwrap().iter().zip(&truth) {
         let got = b["value"].as_f64().unwrap();
@@ -301,9 +301,9 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
     // -o: a robot file whose dynamics is the identified model, evaluated by `kingen eval`
     let toml = path.with_extension("toml");
     let (code, _, err) =
-        run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap(), "-o", toml.to_str().unwrap()]);
+        run_kingen(&["identify", "puma560-dyn", "--rigid", "--data", path.to_str().unwrap(), "-o", toml.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{err}");
-    let original = builtin("puma560-dyn").unwrap().numeric(&|_| None).unwrap();
+    let original = builtin("puma560-dyn").unwrap().rigid().numeric(&|_| None).unwrap();
     let join = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
     for s in random_samples(6, 3, 99) {
         let (code, out, err) = run_kingen(&[
@@ -327,7 +327,7 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
     std::fs::remove_file(&toml).ok();
     // a file with a bad header is refused with the line named
     std::fs::write(&path, "q1,q2\n1,2\n").unwrap();
-    let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap()]);
+    let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--rigid", "--data", path.to_str().unwrap()]);
     assert_eq!(code, Some(2));
     assert!(err.contains("line 1: no column"), "{err}");
     std::fs::remove_file(&path).ok();
@@ -338,6 +338,7 @@ kingen_macros::robot! {
     mod puma_ident {
         file: "../kingen/robots/puma560-dyn.toml",
         functions: [regressor, base_regressor],
+        friction: false,
     }
 }
 
@@ -348,11 +349,11 @@ fn close(x: f64, y: f64) -> bool {
 
 #[test]
 fn the_generated_regressor_kernels_match_the_symbolic_program_and_give_the_torques() {
-    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let id = identify(&builtin("puma560-dyn").unwrap().rigid()).unwrap();
     let full = id.regressor.program(None);
     let base = id.regressor.program(Some(&id.base.columns()));
     let truth = puma_truth(&id);
-    let num = builtin("puma560-dyn").unwrap().numeric(&|_| None).unwrap();
+    let num = builtin("puma560-dyn").unwrap().rigid().numeric(&|_| None).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     for k in 0..10_000 {
         let mut v = || std::array::from_fn::<f64, 6, _>(|_| rng.gen_range(-3.2..3.2));
@@ -394,7 +395,7 @@ fn the_generated_regressor_kernels_match_the_symbolic_program_and_give_the_torqu
 #[test]
 fn the_excitation_search_lowers_the_condition_number_it_reports() {
     use kingen::identify::{condition_number, excite, ExcitationOptions};
-    let id = identify(&builtin("puma560-dyn").unwrap()).unwrap();
+    let id = identify(&builtin("puma560-dyn").unwrap().rigid()).unwrap();
     let program = id.regressor.program(Some(&id.base.columns()));
     let options = ExcitationOptions { iterations: 40, samples: 60, ..ExcitationOptions::default() };
     let (t, first, best) = excite(&program, id.base.base.len(), 6, &options).unwrap();
@@ -415,7 +416,7 @@ fn the_excitation_search_lowers_the_condition_number_it_reports() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["condition_number"].as_f64().unwrap(), best);
     assert_eq!(v["a"].as_array().unwrap().len(), 6);
-    let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--excite", "--data", "samples.csv"]);
+    let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--rigid", "--excite", "--data", "samples.csv"]);
     assert_eq!(code, Some(2));
     assert!(err.contains("--excite"), "{err}");
 }

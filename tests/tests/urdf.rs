@@ -288,7 +288,8 @@ fn matrix(iso: &Isometry3<f64>) -> Matrix4<f64> {
 // kingen's side.
 
 fn load(text: &str, file: &str, tip: &str, angles_as_written: bool) -> Robot {
-    let options = LoadOptions { tip: Some(tip.to_string()), angles_as_written, ..LoadOptions::default() };
+    // the reference below is rigid-body: the URDF's <dynamics> friction is checked in motors_friction.rs
+    let options = LoadOptions { tip: Some(tip.to_string()), angles_as_written, rigid: true };
     parse_robot_with(text, file, &options).unwrap_or_else(|e| panic!("{e}"))
 }
 

@@ -81,6 +81,14 @@ impl Regressor {
 /// # Errors
 /// When a kinematic parameter is not a polynomial.
 pub fn regressor(robot: &Robot) -> Result<Regressor, DeriveError> {
+    if robot.has_drives() {
+        // their columns (G^2 Jm, viscous, Coulomb per joint) are not there yet: a rigid-body Y would not give tau
+        return Err(DeriveError(
+            "the regressor has columns for the rigid-body parameters only, and this arm has motors and friction: \
+             give --rigid (macro: `friction: false`) to identify the rigid-body model"
+                .into(),
+        ));
+    }
     let model = model(robot)?;
     let n = robot.dof();
     let mut rec = Recorder::default();

@@ -1129,12 +1129,14 @@ mod tests {
         let quantities = [Quantity::Mass, Quantity::Coriolis, Quantity::Torque];
         let (mut shown, mut hidden) = (0, 0);
         for (k, q) in ks.iter().zip(quantities) {
-            let full = newton_euler(&r, &[q]).unwrap().expand();
-            let full: Vec<_> = full.into_iter().filter(|(_, p)| p.as_constant().is_none()).collect();
+            let ne = newton_euler(&r, &[q]).unwrap();
+            let full: Vec<_> = ne.expand().into_iter().enumerate().filter(|(_, (_, p))| p.as_constant().is_none()).collect();
             assert_eq!(k.entries.len(), full.len(), "{}", k.name);
-            for (e, (name, p)) in k.entries.iter().zip(&full) {
+            for (e, (at, (name, p))) in k.entries.iter().zip(&full) {
                 assert_eq!(&e.name, name);
                 let presented = distribute_fractions(&present_by_rates(p));
+                // the drives' Coulomb friction is written after the polynomial
+                let presented = ne.coulomb_of(*at).map_or(presented.clone(), |c| Expr::add(vec![presented, c.clone()]));
                 let long = crate::emit::text(&decimal_display(&presented)).chars().count() > SHOWN_CHARS;
                 match &e.expr {
                     Some(x) => {

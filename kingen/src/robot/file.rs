@@ -354,9 +354,16 @@ fn angle_reading(
 /// # Errors
 /// A [`RobotFileError`] naming the line, the field and what was expected.
 pub fn parse_robot_with(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
-    if file.to_ascii_lowercase().ends_with(".urdf") || text.trim_start().starts_with('<') {
-        return super::parse_urdf(text, file, options);
-    }
+    let robot = if file.to_ascii_lowercase().ends_with(".urdf") || text.trim_start().starts_with('<') {
+        super::parse_urdf(text, file, options)?
+    } else {
+        parse_toml(text, file, options)?
+    };
+    Ok(if options.rigid { robot.rigid() } else { robot })
+}
+
+/// [`parse_robot_with`] of a kingen robot file (TOML).
+fn parse_toml(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, RobotFileError> {
     let mut ctx = Ctx { file, text, reading: AngleReading::default(), snapped: RefCell::new(Vec::new()) };
     let raw: FileRobot = toml::from_str(text).map_err(|e| {
         let msg = e.message().trim().lines().map(str::trim).collect::<Vec<_>>().join("; ");

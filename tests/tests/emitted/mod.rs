@@ -86,6 +86,7 @@ pub fn reference(name: &str, num: &NumRobot, s: &Sample) -> Option<Vec<f64>> {
         "mass_matrix_inverse" => matrix(&numeric::mass_matrix(num, &s.q).try_inverse().expect("M invertible")),
         "gravity" => numeric::gravity_torques(num, &s.q).iter().copied().collect(),
         "coriolis" => numeric::coriolis_torques(num, &s.q, &s.qd).iter().copied().collect(),
+        "friction" => numeric::friction_torques(num, &s.qd).iter().copied().collect(),
         "inverse_dynamics" => numeric::rnea(num, &s.q, &s.qd, &s.qdd).iter().copied().collect(),
         "forward_dynamics" => numeric::forward_dynamics(num, &s.q, &s.qd, &s.tau).iter().copied().collect(),
         "ik" => return None,
