@@ -7,7 +7,7 @@
 //! time, so the solve does only the work the arm's structure needs.
 
 use super::newton_euler::mass_and_bias;
-use super::{entry_name, qd, Quantity};
+use super::{entry_name, present_by_rates, qd, Quantity};
 use crate::kinematics::DeriveError;
 use crate::robot::Robot;
 use crate::sym::program::bind;
@@ -35,7 +35,7 @@ pub fn torque_input(i: usize) -> Name {
 /// ```
 pub fn forward_dynamics_program(robot: &Robot) -> Result<Program, DeriveError> {
     let n = robot.dof();
-    let inverse = mass_and_bias(robot)?.program();
+    let inverse = mass_and_bias_program(robot)?;
     let mut lets = inverse.lets.clone();
     let ldl = Ldl::of(robot, &inverse, &mut lets)?;
     let rhs = (0..n)
@@ -64,7 +64,7 @@ pub fn forward_dynamics_program(robot: &Robot) -> Result<Program, DeriveError> {
 /// As [`forward_dynamics_program`].
 pub fn mass_matrix_inverse_program(robot: &Robot) -> Result<Program, DeriveError> {
     let n = robot.dof();
-    let inverse = mass_and_bias(robot)?.program();
+    let inverse = mass_and_bias_program(robot)?;
     let mut lets = inverse.lets.clone();
     let ldl = Ldl::of(robot, &inverse, &mut lets)?;
     let columns: Vec<Vec<Expr>> =
@@ -77,6 +77,28 @@ pub fn mass_matrix_inverse_program(robot: &Robot) -> Result<Program, DeriveError
     let mut program = Program { inputs: robot.joint_names(), lets, outputs };
     program.drop_unused();
     Ok(program)
+}
+
+/// Newton–Euler's lower triangle of `M` and bias `C qd + G + F` as one program, `M` taken from its presented
+/// closed forms where every entry has a short one and the whole then costs less (the PUMA: 116 mul + 92 add for
+/// `M` against the composite rigid bodies' 195 + 91).
+fn mass_and_bias_program(robot: &Robot) -> Result<Program, DeriveError> {
+    const SHOWN_TERMS: usize = 400;
+    let ne = mass_and_bias(robot)?;
+    let recursive = ne.program();
+    let forms: Option<Vec<(String, Expr)>> = ne
+        .expand_within(SHOWN_TERMS)
+        .into_iter()
+        .filter(|(name, _)| name.starts_with('M'))
+        .map(|(name, p)| p.map(|p| (name, present_by_rates(&p))))
+        .collect();
+    let Some(forms) = forms else { return Ok(recursive) };
+    let combined = recursive.with_outputs_of(&Program::build(robot.joint_names(), forms));
+    let cost = |p: &Program| {
+        let c = p.op_count();
+        (c.trig, c.arithmetic() + c.negs + c.other)
+    };
+    Ok(if cost(&combined) < cost(&recursive) { combined } else { recursive })
 }
 
 /// `a b`, zero when either is (decoupled joints cost nothing).

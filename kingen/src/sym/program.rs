@@ -172,6 +172,42 @@ impl Program {
     }
 
     /// Removes bindings nothing uses (after inlining, a binding may be left unused) and renumbers.
+    /// The program with `other`'s bindings appended, `other`'s outputs replacing this one's of the same name, equal
+    /// bindings merged (the same `cos(q2)` computed once) and unused ones dropped: a cheaper form of some outputs
+    /// put in place.
+    #[must_use]
+    pub(crate) fn with_outputs_of(&self, other: &Program) -> Program {
+        let mut lets: Vec<Expr> = Vec::with_capacity(self.lets.len() + other.lets.len());
+        let mut seen: HashMap<Expr, usize> = HashMap::new();
+        let mut merge = |e: Expr, lets: &mut Vec<Expr>| -> usize {
+            *seen.entry(e.clone()).or_insert_with(|| {
+                lets.push(e);
+                lets.len() - 1
+            })
+        };
+        let mut mine = Vec::with_capacity(self.lets.len());
+        for l in &self.lets {
+            let e = l.map_vars(&|i| Expr::Var(mine[i]));
+            mine.push(merge(e, &mut lets));
+        }
+        let mut theirs = Vec::with_capacity(other.lets.len());
+        for l in &other.lets {
+            let e = l.map_vars(&|i| Expr::Var(theirs[i]));
+            theirs.push(merge(e, &mut lets));
+        }
+        let outputs = self
+            .outputs
+            .iter()
+            .map(|o| match other.output(&o.name) {
+                Some(e) => Output { name: o.name.clone(), expr: e.map_vars(&|i| Expr::Var(theirs[i])) },
+                None => Output { name: o.name.clone(), expr: o.expr.map_vars(&|i| Expr::Var(mine[i])) },
+            })
+            .collect();
+        let mut out = Program { inputs: self.inputs.clone(), lets, outputs };
+        out.drop_unused();
+        out
+    }
+
     pub(crate) fn drop_unused(&mut self) {
         let n = self.lets.len();
         let mut live = vec![false; n];
