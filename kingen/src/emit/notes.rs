@@ -962,15 +962,6 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
         ));
         out.push_str(&align(&page, &equations));
     }
-    if let Some(entries) = crate::dynamics::forward_dynamics_closed_form(&eom) {
-        let equations: Vec<Equation> =
-            entries.iter().map(|(name, e)| Equation::new(crate::emit::latex_name(name), latex(e))).collect();
-        out.push_str(concat!(
-            "\nSolved for the accelerations (forward dynamics), with the adjugate of \\(M\\): ",
-            "\\(\\ddot q = \\operatorname{adj}(M)\\,(\\tau - C(q, \\dot q)\\,\\dot q - G(q)) / \\det M\\).\n"
-        ));
-        out.push_str(&align(&page, &equations));
-    }
     Some(out)
 }
 
