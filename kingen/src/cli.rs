@@ -866,7 +866,9 @@ fn quantities(what: Option<&str>, method: Method, drives: bool) -> Result<Vec<cr
     use crate::dynamics::Quantity;
     let Some(list) = what else {
         return Ok(match method {
-            Method::Lagrange if drives => vec![Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Friction],
+            Method::Lagrange if drives => {
+                vec![Quantity::Mass, Quantity::Coriolis, Quantity::Gravity, Quantity::Friction]
+            }
             Method::Lagrange => vec![Quantity::Mass, Quantity::Coriolis, Quantity::Gravity],
             Method::NewtonEuler => vec![Quantity::Torque],
         });
@@ -1238,21 +1240,8 @@ impl RustArgs<'_> {
 /// # Errors
 /// An unknown robot or function, a function not derivable yet, a bad option or `--set` value, an unwritable file.
 pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
-    use crate::emit::module::{bind, kernels};
-    let r = robot(name)?;
-    let params = r.parameters();
-    let mut values = Vec::new();
-    for item in args.set.unwrap_or("").split(',').filter(|s| !s.trim().is_empty()) {
-        let (k, v) = item.split_once('=').ok_or_else(|| format!("--set: expected NAME=VALUE, found `{item}`"))?;
-        let k = k.trim();
-        let n = params.iter().copied().find(|p| p.as_str() == k).ok_or_else(|| {
-            let known: Vec<&str> = params.iter().map(Name::as_str).collect();
-            format!("--set {k}: {} has no parameter `{k}`; its parameters are {}", r.name, known.join(", "))
-        })?;
-        let e = crate::sym::parse(v.trim()).map_err(|e| format!("--set {k}: {e}"))?;
-        values.push((n, e));
-    }
-    let r = bind(&r, &values);
+    use crate::emit::module::kernels;
+    let r = crate::cli_emit::bound_robot(name, args.set)?;
     let all = crate::emit::module::available_for(&r);
     let names: Vec<&str> = match args.what {
         None => all,

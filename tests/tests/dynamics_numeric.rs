@@ -37,20 +37,23 @@ fn check(robot: &Robot, points: usize, seed: u64, with_presentation: bool) {
     // the drives' Coulomb friction of each torque entry, which the polynomial entries leave out
     let coulomb: Vec<Option<kingen::sym::Expr>> = closed
         .iter()
-        .map(|(name, _)| name.strip_prefix("tau").and_then(|i| eom.coulomb_in(Quantity::Torque, i.parse::<usize>().ok()? - 1)).cloned())
+        .map(|(name, _)| {
+            name.strip_prefix("tau")
+                .and_then(|i| eom.coulomb_in(Quantity::Torque, i.parse::<usize>().ok()? - 1))
+                .cloned()
+        })
         .collect();
     let ne = newton_euler(robot, &Quantity::ALL).unwrap().program();
     let mut inputs = robot.joint_names();
     inputs.extend((1..=n).map(qd));
     inputs.extend((1..=n).map(qdd));
-    let presented = with_presentation
-        .then(|| {
-            let forms = closed.iter().zip(&coulomb).map(|((name, p), c)| {
-                let form = present_by_rates(p);
-                (name.clone(), c.clone().map_or(form.clone(), |c| kingen::sym::Expr::add(vec![form, c])))
-            });
-            Program::build(inputs, forms.collect())
+    let presented = with_presentation.then(|| {
+        let forms = closed.iter().zip(&coulomb).map(|((name, p), c)| {
+            let form = present_by_rates(p);
+            (name.clone(), c.clone().map_or(form.clone(), |c| kingen::sym::Expr::add(vec![form, c])))
         });
+        Program::build(inputs, forms.collect())
+    });
     for _ in 0..points {
         let mut v = values.clone();
         let draw = |f: fn(usize) -> Name, v: &mut BTreeMap<Name, f64>, rng: &mut ChaCha8Rng| -> Vec<f64> {

@@ -300,8 +300,15 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
     }
     // -o: a robot file whose dynamics is the identified model, evaluated by `kingen eval`
     let toml = path.with_extension("toml");
-    let (code, _, err) =
-        run_kingen(&["identify", "puma560-dyn", "--rigid", "--data", path.to_str().unwrap(), "-o", toml.to_str().unwrap()]);
+    let (code, _, err) = run_kingen(&[
+        "identify",
+        "puma560-dyn",
+        "--rigid",
+        "--data",
+        path.to_str().unwrap(),
+        "-o",
+        toml.to_str().unwrap(),
+    ]);
     assert_eq!(code, Some(0), "{err}");
     let original = builtin("puma560-dyn").unwrap().rigid().numeric(&|_| None).unwrap();
     let join = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");

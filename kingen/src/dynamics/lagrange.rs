@@ -86,7 +86,8 @@ pub fn lagrange(robot: &Robot) -> Result<Lagrange, DeriveError> {
         .collect();
     let gravity = gravity(&model);
     let viscous = model.bodies.iter().enumerate().map(|(i, b)| &b.drive.viscous * &TrigPoly::sym(qd(i + 1))).collect();
-    let coulomb = model.bodies.iter().enumerate().map(|(i, b)| b.drive.coulomb.as_ref().map(|c| coulomb_torque(c, i))).collect();
+    let coulomb =
+        model.bodies.iter().enumerate().map(|(i, b)| b.drive.coulomb.as_ref().map(|c| coulomb_torque(c, i))).collect();
     Ok(Lagrange { mass, coriolis_matrix, coriolis, gravity, viscous, coulomb })
 }
 

@@ -28,9 +28,9 @@ mod vec3;
 
 pub use derivatives::{forward_dynamics_derivatives_program, inverse_dynamics_derivatives_program};
 pub use display::present_by_rates;
-pub use friction::friction_torques;
-pub use forward_closed_form::{closed_form_inputs, forward_dynamics_closed_form, DET_M, MAX_FORWARD_CLOSED_FORM};
 pub use forward::{forward_dynamics_program, mass_matrix_inverse_program, torque_input};
+pub use forward_closed_form::{closed_form_inputs, forward_dynamics_closed_form, DET_M, MAX_FORWARD_CLOSED_FORM};
+pub use friction::friction_torques;
 pub use lagrange::{lagrange, Lagrange};
 pub use newton_euler::{newton_euler, NewtonEuler};
 pub use regressor::{regressor, regressor_entry_name, torques_of_standard_parameters, Regressor};

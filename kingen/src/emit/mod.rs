@@ -3,11 +3,11 @@
 pub mod c;
 pub mod infix;
 pub mod module;
-pub mod python;
-pub mod sympy;
 pub mod precedence;
 mod print;
+pub mod python;
 pub mod rust;
+pub mod sympy;
 
 pub use print::{latex, latex_name, text, Notation, Printer};
 pub mod draw;

@@ -651,9 +651,10 @@ fn mass_matrix_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
 }
 
 fn friction_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
-    let summary = "The drives' friction torques `F(qd)`: viscous `G^2 B qd` plus Coulomb `|G| Tc+` when `qd > 0`, `|G| \
+    let summary =
+        "The drives' friction torques `F(qd)`: viscous `G^2 B qd` plus Coulomb `|G| Tc+` when `qd > 0`, `|G| \
                    Tc-` when `qd < 0` (the Robotics Toolbox's conventions), branch-free."
-        .to_string();
+            .to_string();
     dynamics_kernel(d, Quantity::Friction, "friction", summary, vec![KernelArg::joints("qd", "qd", d.robot.dof())])
 }
 
@@ -1130,7 +1131,8 @@ mod tests {
         let (mut shown, mut hidden) = (0, 0);
         for (k, q) in ks.iter().zip(quantities) {
             let ne = newton_euler(&r, &[q]).unwrap();
-            let full: Vec<_> = ne.expand().into_iter().enumerate().filter(|(_, (_, p))| p.as_constant().is_none()).collect();
+            let full: Vec<_> =
+                ne.expand().into_iter().enumerate().filter(|(_, (_, p))| p.as_constant().is_none()).collect();
             assert_eq!(k.entries.len(), full.len(), "{}", k.name);
             for (e, (at, (name, p))) in k.entries.iter().zip(&full) {
                 assert_eq!(&e.name, name);

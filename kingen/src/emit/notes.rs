@@ -952,7 +952,8 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
             .enumerate()
             .map(|(i, (name, p))| {
                 let form = present_by_rates(p);
-                let form = eom.coulomb_in(Quantity::Friction, i).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
+                let form =
+                    eom.coulomb_in(Quantity::Friction, i).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
                 Equation::new(latex_entry(name), latex(&form))
             })
             .collect();
@@ -964,7 +965,6 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
     }
     Some(out)
 }
-
 
 /// `M12` is kept, `M21` (equal to it) is not.
 fn mass_upper(name: &str) -> bool {

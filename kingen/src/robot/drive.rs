@@ -28,7 +28,12 @@ impl Drive {
     /// No motor and no friction: what a joint without drive data has.
     #[must_use]
     pub fn none() -> Drive {
-        Drive { motor_inertia: Expr::int(0), gear_ratio: Expr::int(1), viscous: Expr::int(0), coulomb: Default::default() }
+        Drive {
+            motor_inertia: Expr::int(0),
+            gear_ratio: Expr::int(1),
+            viscous: Expr::int(0),
+            coulomb: Default::default(),
+        }
     }
 
     /// `|G|`: exact for a number, `abs(G)` for an expression.
@@ -66,4 +71,3 @@ impl Drive {
         zero(&self.motor_inertia) && zero(&self.viscous) && self.coulomb.iter().all(zero)
     }
 }
-

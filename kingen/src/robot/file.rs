@@ -250,8 +250,7 @@ impl Ctx<'_> {
     /// ratio, Coulomb friction `[Tc+ >= 0, Tc- <= 0]`.
     fn drive(&self, cells: &DriveCells<'_>, what: &str) -> Result<Option<Drive>, RobotFileError> {
         let DriveCells { motor_inertia, gear_ratio, viscous_friction, coulomb_friction } = cells;
-        if motor_inertia.is_none() && gear_ratio.is_none() && viscous_friction.is_none() && coulomb_friction.is_none()
-        {
+        if motor_inertia.is_none() && gear_ratio.is_none() && viscous_friction.is_none() && coulomb_friction.is_none() {
             return Ok(None);
         }
         let number = |c: &Option<Cell>, name: &str, default: i64, ok: &dyn Fn(&Q) -> bool, expected: &str| {

@@ -17,8 +17,8 @@ pub use angle::{
 };
 pub use builtin::{builtin, builtin_names, load, load_with, LoadOptions, BUILTIN};
 pub use chain::{elementary_motion, parse_chain, Axis, ChainError, Elementary, Motion};
-pub use drive::Drive;
 pub use dh::{Convention, Inertial, Joint, JointKind, Robot};
+pub use drive::Drive;
 pub use file::{parse_robot, parse_robot_with, RobotFileError};
 pub use urdf::parse_urdf;
 pub use write::robot_file;
