@@ -4,6 +4,8 @@ mod dynamics_ik;
 mod groups;
 mod identification;
 mod inputs;
+#[cfg(feature = "peer-ik-geo")]
+mod peer_ik_geo;
 
 criterion_group!(benches, groups::fk, groups::fk_all, groups::jacobian);
 criterion_group!(
@@ -15,4 +17,9 @@ criterion_group!(
     dynamics_ik::ik
 );
 criterion_group!(identify, identification::base_regressor);
+#[cfg(feature = "peer-ik-geo")]
+criterion_group!(peers, peer_ik_geo::ik_peer);
+#[cfg(not(feature = "peer-ik-geo"))]
 criterion_main!(benches, dynamics, identify);
+#[cfg(feature = "peer-ik-geo")]
+criterion_main!(benches, dynamics, identify, peers);

@@ -187,3 +187,34 @@ fn modified_dh_base_and_tool_are_solved_too() {
     let scara = parse_robot(TILTED_SCARA, "tilted_scara.toml").unwrap();
     assert_eq!(round_trip(&scara, 1000, 2), 2);
 }
+
+/// The last joint of a run of parallel axes is read off the angle sum, as a textbook does (`q3 = phi - q1 - q2`
+/// for the planar 3R arm, `q4 = atan2(m13, m11) - q2 - q3` for the UR5, `q4 = q1 + q2 - atan2(r12, r11)` for
+/// SCARA): the formula is the atan2 of the sum's cosine and sine entries less the solved joints.
+#[test]
+fn angle_sums_are_read_off_at_once() {
+    let atan2 = |y: &str, x: &str| Expr::call(kingen::sym::Func::Atan2, vec![parse(y).unwrap(), parse(x).unwrap()]);
+    let sym = |n: &str| Expr::Sym(Name::new(n).unwrap());
+    for (robot, unknown, y, x, sign, others) in [
+        ("planar3r", "q3", "r21", "r11", 1, ["q1", "q2"]),
+        ("ur5", "q4", "m13", "m11", 1, ["q2", "q3"]),
+        ("scara", "q4", "r12", "r11", -1, ["q1", "q2"]),
+    ] {
+        let ik = derive(&builtin(robot).unwrap()).unwrap();
+        let (name, formula) = &step(&ik.steps, unknown).formula[0];
+        assert_eq!(name.as_str(), unknown);
+        let a = if sign < 0 { Expr::neg(atan2(y, x)) } else { atan2(y, x) };
+        let mut terms = vec![a];
+        terms.extend(others.iter().map(|n| if sign < 0 { sym(n) } else { Expr::neg(sym(n)) }));
+        // compared as sums of the same terms (the printer's order aside)
+        let key = |e: &Expr| {
+            let mut ts: Vec<String> = match e {
+                Expr::Add(ts) => ts.iter().map(|t| format!("{t:?}")).collect(),
+                e => vec![format!("{e:?}")],
+            };
+            ts.sort();
+            ts
+        };
+        assert_eq!(key(formula), key(&Expr::add(terms)), "{robot}: {unknown} = {formula:?}");
+    }
+}

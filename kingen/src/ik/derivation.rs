@@ -3,7 +3,7 @@
 
 use super::Ik;
 use crate::emit::{latex, latex_name, text};
-use crate::sym::{Expr, Name};
+use crate::sym::{Angle, Expr, Name};
 use std::fmt::Write;
 
 /// One step of a derivation.
@@ -103,6 +103,10 @@ impl Note {
 pub(crate) struct Eval {
     pub lets: Vec<(Name, Expr)>,
     pub conditions: Vec<Expr>,
+    /// `Some((K, u))` when the step reads off an angle sum: its unknown's binding is `atan2(..)` of `u q + K`
+    /// (`u` = 1 or -1), and the program subtracts `K` (a sum of solved joints), multiplies by `u` and brings `q`
+    /// back into `(-pi, pi]`.
+    pub sum: Option<(Angle, i64)>,
 }
 
 impl Step {
@@ -118,7 +122,7 @@ impl Step {
             formula: entries.clone(),
             branch_note: None,
             sign: None,
-            eval: Eval { lets: entries, conditions: Vec::new() },
+            eval: Eval { lets: entries, conditions: Vec::new(), sum: None },
         }
     }
 }

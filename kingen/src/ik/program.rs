@@ -101,6 +101,41 @@ impl Dag {
         self.angle_of(y, x)
     }
 
+    /// The angle `a - K` for an angle `a` with cosine `c` and sine `s` (from [`Dag::angle`]) and a sum `K` of
+    /// solved joints: its cosine and sine by the addition theorem, the angle brought back into `(-pi, pi]` by whole
+    /// turns with branch-free steps (`a` and every joint of `K` lie in `(-pi, pi]`, so `|a - K| <= (1 + |K|) pi`
+    /// bounds how many turns can be needed).
+    fn minus_angle(
+        &mut self,
+        (a, c, s): (Expr, Expr, Expr),
+        k: &Angle,
+        env: &HashMap<Name, Expr>,
+        trig: &HashMap<Name, (Expr, Expr)>,
+    ) -> (Expr, Expr, Expr) {
+        let (ck, sk) = self.cos_sin(k, env, trig);
+        let prod = |d: &mut Dag, x: &Expr, y: &Expr| d.leaf_or_push(Expr::mul(vec![x.clone(), y.clone()]));
+        let (cc, ss, sc, cs) = (prod(self, &c, &ck), prod(self, &s, &sk), prod(self, &s, &ck), prod(self, &c, &sk));
+        let cos = self.leaf_or_push(Expr::add(vec![cc, ss]));
+        let sin = self.leaf_or_push(Expr::sub(sc, cs));
+        let mut terms = vec![a];
+        for (n, kn) in k.terms() {
+            let v = env.get(n).cloned().unwrap_or(Expr::Sym(*n));
+            terms.push(self.leaf_or_push(Expr::mul(vec![Expr::int(-kn), v])));
+        }
+        let d = self.leaf_or_push(Expr::add(terms));
+        let pi = Expr::Sym(crate::sym::pi_name());
+        let turns: i64 = k.terms().iter().map(|(_, kn)| kn.abs()).sum();
+        let mut parts = vec![d.clone()];
+        for m in 1..=(turns + 1) / 2 {
+            let bound = Expr::mul(vec![Expr::int(2 * m - 1), pi.clone()]);
+            let above = self.leaf_or_push(Expr::call(Func::Gt, vec![d.clone(), bound.clone()]));
+            let below = self.leaf_or_push(Expr::call(Func::Ge, vec![Expr::neg(bound), d.clone()]));
+            parts.push(Expr::mul(vec![Expr::int(-2), pi.clone(), above]));
+            parts.push(Expr::mul(vec![Expr::int(2), pi.clone(), below]));
+        }
+        (self.leaf_or_push(Expr::add(parts)), cos, sin)
+    }
+
     /// `e = -inner` (a negated binding, or a negated leaf): `inner`.
     fn negated(&self, e: &Expr) -> Option<Expr> {
         match e {
@@ -230,6 +265,17 @@ pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &
                 let v = match e {
                     Expr::Call(Func::Atan2, args) if joints.contains(n) => {
                         let (q, c, s) = dag.angle(&args[0], &args[1], &env, &trig);
+                        let (q, c, s) = match &step.eval.sum {
+                            Some((k, u)) if step.unknown.first() == Some(n) => {
+                                let (q, c, s) = dag.minus_angle((q, c, s), k, &env, &trig);
+                                if *u < 0 {
+                                    (dag.leaf_or_push(Expr::neg(q)), c, dag.leaf_or_push(Expr::neg(s)))
+                                } else {
+                                    (q, c, s)
+                                }
+                            }
+                            _ => (q, c, s),
+                        };
                         trig.insert(*n, (c, s));
                         q
                     }

@@ -96,6 +96,10 @@ enum Kind {
     Linear { num: TrigPoly, den: Option<TrigPoly> },
     /// `a u^2 + b u + c = 0`.
     Quadratic { a: TrigPoly, b: TrigPoly, c: TrigPoly },
+    /// `cos(q + K) = x`, `sin(q + K) = y` for a sum `K` of solved joints (`angle`, the same as `terms`): the sum
+    /// at once, `q = atan2(y, x) - K`, as a textbook reads `q4` off `c234` and `s234`.
+    /// With `unknown = -1` the angle is `K - q` (`q1 + q2 - q4`), `q = K - atan2(y, x)`.
+    Sum { terms: Vec<(Name, i64)>, angle: TrigPoly, unknown: i64, y: TrigPoly, x: TrigPoly },
 }
 
 impl Kind {
@@ -107,6 +111,7 @@ impl Kind {
             }
             Kind::Linear { num, den } => [Some(num), den.as_ref()].into_iter().flatten().collect(),
             Kind::Quadratic { a, b, c } => vec![a, b, c],
+            Kind::Sum { angle, y, x, .. } => vec![y, x, angle],
         }
     }
 }
@@ -144,6 +149,47 @@ fn rotation_like(e1: &[TrigPoly; 3], e2: &[TrigPoly; 3]) -> Option<bool> {
     } else {
         None
     }
+}
+
+/// How an angle sum was found: `sign cos(u q + K) + C1 = 0`, `sign sin(u q + K) + C2 = 0` for the unknown `q`
+/// (`u` = 1 or -1, so that `q1 + q2 - q4` is read as written) and `K` a sum of solved joints.
+struct AngleSum {
+    terms: Vec<(Name, i64)>,
+    angle: TrigPoly,
+    sign: i64,
+    unknown: i64,
+}
+
+/// The [`AngleSum`] of two equations `A c + B s + C = 0` (`ec` the cosine's, `es` the sine's): their coefficients
+/// are `sign (cos K, -u sin K)` and `sign (sin K, u cos K)`.
+fn angle_sum(ec: &[TrigPoly; 3], es: &[TrigPoly; 3], solved: &BTreeSet<Name>) -> Vec<AngleSum> {
+    let mut names = ec[0].names();
+    names.extend(ec[1].names());
+    let mut out = Vec::new();
+    if names.is_empty() || names.len() > 4 || !names.iter().all(|n| solved.contains(n)) {
+        return out;
+    }
+    let names: Vec<Name> = names.into_iter().collect();
+    for mask in 0..1u32 << names.len() {
+        let terms: Vec<(Name, i64)> =
+            names.iter().enumerate().map(|(k, n)| (*n, if mask >> k & 1 == 1 { -1 } else { 1 })).collect();
+        let angle = terms.iter().fold(TrigPoly::zero(), |acc, (n, k)| &acc + &TrigPoly::sym(*n).scale(&Q::from(*k)));
+        let Ok((c, s)) = TrigPoly::cos_sin_of(&angle) else {
+            continue;
+        };
+        for (sign, unknown) in [(1i64, 1i64), (1, -1), (-1, 1), (-1, -1)] {
+            let (f, g) = (Q::from(sign), Q::from(sign * unknown));
+            if ec[0] == c.scale(&f) && ec[1] == s.scale(&-g.clone()) && es[0] == s.scale(&f) && es[1] == c.scale(&g) {
+                out.push(AngleSum { terms: terms.clone(), angle: angle.clone(), sign, unknown });
+            }
+        }
+    }
+    out
+}
+
+/// True when most coefficients of `p` are negative (`-r12` rather than `r12`).
+fn mostly_negative(p: &TrigPoly) -> bool {
+    2 * p.poly().terms().filter(|(_, c)| c.is_negative()).count() > p.poly().len()
 }
 
 /// Divides a numeric determinant out, or one of known sign (`negative`); `None` for a zero determinant.
@@ -269,6 +315,20 @@ fn candidates(
                 }
                 for (k, (i, e1)) in split.iter().enumerate() {
                     for (j, e2) in &split[k + 1..] {
+                        for (ec, es, ic, is) in [(e1, e2, *i, *j), (e2, e1, *j, *i)] {
+                            for sum in angle_sum(ec, es, solved) {
+                                let back = Q::from(-sum.sign);
+                                let (y, x) = (es[2].scale(&back), ec[2].scale(&back));
+                                // the entries as the FK gives them: `atan2(r21, r11)`, not `-atan2(r12, r11)` or
+                                // `atan2(-r12, r11)`
+                                let penalty = 2 * (usize::from(mostly_negative(&y)) + usize::from(mostly_negative(&x)))
+                                    + usize::from(sum.unknown < 0);
+                                let kind = Kind::Sum { terms: sum.terms, angle: sum.angle, unknown: sum.unknown, y, x };
+                                let mut key = key(0, &[ic, is], &kind, u);
+                                key.5 += penalty;
+                                out.push(Candidate { key, unknown: *u, set: si, eqs: vec![ic, is], kind });
+                            }
+                        }
                         let (y, x, det) = cramer(e1, e2);
                         if let Some((rank, y, x, det)) = fold_det(y, x, det, rotation_like(e1, e2), ctx) {
                             let kind = Kind::Pair { y, x, det };
@@ -486,6 +546,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
     let mut conditions = Vec::new();
     let mut sign = None;
     let mut pattern = None;
+    let mut sum = None;
     let (formula, note) = match &c.kind {
         Kind::CosSin { a, b, d } => {
             let (mut a, mut b, mut d) = (a.clone(), b.clone(), d.clone());
@@ -585,6 +646,31 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 .words(" (the later joints take the whole rotation)");
             (formula, Some(note))
         }
+        Kind::Sum { terms, angle, unknown, y, x } => {
+            let ye = abbreviate(ctx.fresh("Y", j), present(y), &mut given);
+            let xe = abbreviate(ctx.fresh("X", j), present(x), &mut given);
+            lets.extend(given.iter().cloned());
+            // the binding is the angle `unknown q + K`; the program subtracts K and takes the unknown's sign
+            // (`Eval::sum`)
+            lets.push((u.name, atan2(ye.clone(), xe.clone())));
+            sum = Some((Angle::from_terms(terms.clone()), *unknown));
+            let a = if *unknown < 0 { Expr::neg(atan2(ye, xe)) } else { atan2(ye, xe) };
+            let k_terms = terms.iter().map(|(n, k)| mul(vec![Expr::int(-k * unknown), Expr::Sym(*n)]));
+            let formula = if *unknown < 0 {
+                // K - atan2: the joints first, as a textbook writes `q4 = q1 + q2 - atan2(..)`
+                Expr::add(k_terms.chain(std::iter::once(a)).collect())
+            } else {
+                Expr::add(std::iter::once(a).chain(k_terms).collect())
+            };
+            let whole = present(&(&TrigPoly::sym(u.name).scale(&Q::from(*unknown)) + angle));
+            let note = Note::default()
+                .words("the two entries are the cosine and sine of ")
+                .math(whole)
+                .words(", so the sum comes at once; the program brings ")
+                .math(Expr::Sym(u.name))
+                .words(" back into the range of atan2 by whole turns");
+            (formula, Some(note))
+        }
         Kind::Linear { num, den } => {
             let formula = match den {
                 None => present(num),
@@ -646,6 +732,6 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
         formula: vec![(u.name, formula)],
         branch_note: note,
         sign,
-        eval: Eval { lets, conditions },
+        eval: Eval { lets, conditions, sum },
     }
 }
