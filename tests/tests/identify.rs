@@ -2,6 +2,7 @@
 //! data. Every claim is checked against an independent derivation: the COM-based Newton–Euler of
 //! `kingen::dynamics` (exactly, in the algebra) or the numeric RNEA of `kingen::numeric`.
 
+use kingen::dynamics::drive_parameters::{drive_parameters, rate_step_of, DRIVE_KINDS};
 use kingen::dynamics::standard_parameters::{standard_parameters, PER_BODY};
 use kingen::dynamics::{newton_euler, Quantity};
 use kingen::identify::{identify, least_squares, stack, Identification, Sample, RANK_TOLERANCE};
@@ -204,9 +205,14 @@ fn standard_parameters_convert_back_to_the_robot_files_data() {
 /// Synthetic measurements of the PUMA 560 by the numeric RNEA (independent of the regressor), optionally with
 /// seeded Gaussian-like noise of relative size `noise` on every torque.
 fn puma_measurements(count: usize, noise: f64, seed: u64) -> Vec<Sample> {
-    let robot = builtin("puma560-dyn").unwrap().rigid().numeric(&|_| None).unwrap();
+    measurements(&builtin("puma560-dyn").unwrap().rigid(), count, noise, seed)
+}
+
+/// Synthetic measurements of `robot` (its drives included) by the numeric RNEA.
+fn measurements(robot: &Robot, count: usize, noise: f64, seed: u64) -> Vec<Sample> {
+    let robot = robot.numeric(&|_| None).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(seed + 1);
-    random_samples(6, count, seed)
+    random_samples(robot.dof(), count, seed)
         .into_iter()
         .map(|mut s| {
             let tau = rnea(&robot, &s.q, &s.qd, &s.qdd);
@@ -426,4 +432,57 @@ fn the_excitation_search_lowers_the_condition_number_it_reports() {
     let (code, _, err) = run_kingen(&["identify", "puma560-dyn", "--rigid", "--excite", "--data", "samples.csv"]);
     assert_eq!(code, Some(2));
     assert!(err.contains("--excite"), "{err}");
+}
+
+/// The drives' columns (#17 item 1): with the PUMA's motors and friction (Corke's `mdl_puma560`: `Jm`, `G`, `B`,
+/// `Tc+-`), `Y pi == tau` exactly for everything polynomial (rigid body, reflected rotor inertia `G^2 Jm qdd`,
+/// viscous `G^2 B qd`) against the COM-based Newton–Euler with its drives, the Coulomb columns are the rate's
+/// steps, and the whole `Y pi` (steps as branch-free `gt`) equals the numeric RNEA with its friction.
+#[test]
+fn the_regressor_with_drives_gives_the_torques_with_motors_and_friction() {
+    let robot = builtin("puma560-dyn").unwrap();
+    assert!(robot.has_drives());
+    let id = identify(&robot).unwrap();
+    let mut pi: Vec<TrigPoly> = standard_parameters(&robot).unwrap().into_iter().flatten().collect();
+    let drives = drive_parameters(&robot).unwrap();
+    assert_eq!(drives.len(), DRIVE_KINDS.len() * 6);
+    pi.extend(drives);
+    assert_eq!(pi.len(), id.columns.len());
+    // the polynomial part, exactly: the Coulomb columns (the rate steps) left out on both sides
+    let steps = |c: &Vec<TrigPoly>| c.iter().any(|p| p.names().iter().any(|n| rate_step_of(*n).is_some()));
+    let (polynomial, values): (Vec<&Vec<TrigPoly>>, Vec<TrigPoly>) =
+        id.columns.iter().zip(&pi).filter(|(c, _)| !steps(c)).map(|(c, v)| (c, v.clone())).unzip();
+    assert_eq!(id.columns.len() - polynomial.len(), 12, "two Coulomb columns per joint");
+    assert_eq!(times(&polynomial, &values), torques(&robot), "Y pi == tau without the Coulomb friction");
+    // and with it, numerically against the RNEA (independent of the regressor)
+    let program = id.regressor.program(None);
+    let samples = measurements(&robot, 50, 0.0, 21);
+    let pi: Vec<f64> = pi.iter().map(|p| p.as_constant().unwrap().to_f64()).collect();
+    let (w, tau) = stack(&program, pi.len(), &samples, &|_| None).unwrap();
+    let predicted = &w * nalgebra::DVector::from_vec(pi);
+    let scale = tau.amax();
+    assert!((predicted - &tau).amax() <= 1e-9 * scale, "Y pi == RNEA with friction");
+}
+
+/// Identification with the drives: synthetic torques of the PUMA with its motors and friction, noise-free, give
+/// its base parameters (the armature folded into `YY1R` and `ZZ2R` as the grouping rules say) within 1e-9.
+#[test]
+fn least_squares_recovers_the_drive_parameters_too() {
+    let robot = builtin("puma560-dyn").unwrap();
+    let id = identify(&robot).unwrap();
+    let names: Vec<&str> = id.base.base.iter().map(|b| b.name.as_str()).collect();
+    assert!(names.contains(&"Fv1") && names.contains(&"Fcp6") && names.contains(&"Ia3"), "{names:?}");
+    let folded = |leader: &str, k: &str| {
+        let b = id.base.base.iter().find(|b| b.name == leader).unwrap();
+        b.folded.iter().any(|(j, _)| id.base.parameters[*j].as_str() == k)
+    };
+    assert!(folded("YY1R", "Ia1") && folded("ZZ2R", "Ia2"));
+    let mut pi: Vec<TrigPoly> = standard_parameters(&robot).unwrap().into_iter().flatten().collect();
+    pi.extend(drive_parameters(&robot).unwrap());
+    let truth: Vec<f64> = id.base.values(&pi).iter().map(|f| f.as_constant().unwrap().to_f64()).collect();
+    let scale = truth.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let e = estimate(&id, &measurements(&robot, 400, 0.0, 31));
+    for (b, (got, want)) in id.base.base.iter().zip(e.values.iter().zip(&truth)) {
+        assert!((got - want).abs() <= 1e-9 * scale.max(1.0), "{}: {got} vs {want}", b.name);
+    }
 }

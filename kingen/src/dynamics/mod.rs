@@ -15,6 +15,7 @@
 mod composite;
 mod derivatives;
 mod display;
+pub mod drive_parameters;
 mod forward;
 mod forward_closed_form;
 mod friction;

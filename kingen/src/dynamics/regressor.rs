@@ -10,6 +10,7 @@
 //! Extra per-joint columns (motor inertia, friction) append after the `10n` inertial ones: the column list is
 //! data ([`Regressor::parameters`]), not a fixed stride.
 
+use super::drive_parameters::{drive_columns, drive_parameter_names, with_rate_steps};
 use super::model::{model, Model};
 use super::recorder::Recorder;
 use super::standard_parameters::{parameter_names, StandardParameters, PER_BODY};
@@ -61,7 +62,7 @@ impl Regressor {
                 outputs.push((regressor_entry_name(i, k), self.columns[*j][i].clone()));
             }
         }
-        self.recorder.program(self.inputs.clone(), &outputs)
+        with_rate_steps(self.recorder.program(self.inputs.clone(), &outputs))
     }
 
     /// The exact closed form of every column (`result[j][i]`), the temporaries substituted back and expanded,
@@ -75,20 +76,13 @@ impl Regressor {
     }
 }
 
-/// Derives the regressor of the arm over its `10 n` standard parameters (the robot's own inertial data is not
-/// used, only its kinematics and gravity).
+/// Derives the regressor of the arm over its `10 n` standard parameters and, for the joints with a drive, the
+/// drive parameters ([`super::drive_parameters`]); the robot's own inertial and drive data are not used, only its
+/// kinematics, gravity and which joints have drives.
 ///
 /// # Errors
 /// When a kinematic parameter is not a polynomial.
 pub fn regressor(robot: &Robot) -> Result<Regressor, DeriveError> {
-    if robot.has_drives() {
-        // their columns (G^2 Jm, viscous, Coulomb per joint) are not there yet: a rigid-body Y would not give tau
-        return Err(DeriveError(
-            "the regressor has columns for the rigid-body parameters only, and this arm has motors and friction: \
-             give --rigid (macro: `friction: false`) to identify the rigid-body model"
-                .into(),
-        ));
-    }
     let model = model(robot)?;
     let n = robot.dof();
     let mut rec = Recorder::default();
@@ -102,10 +96,14 @@ pub fn regressor(robot: &Robot) -> Result<Regressor, DeriveError> {
             columns.push(torques(&model, &mut rec, &params, &rates, &accelerations));
         }
     }
+    // the drives' columns are single entries (`qdd_i`, `qd_i`, the rate's steps): no pass needed
+    let mut parameters = parameter_names(n);
+    columns.extend(drive_columns(robot));
+    parameters.extend(drive_parameter_names(robot));
     let mut inputs = robot.joint_names();
     inputs.extend((1..=n).map(qd));
     inputs.extend((1..=n).map(qdd));
-    Ok(Regressor { recorder: rec, columns, parameters: parameter_names(n), inputs, rows: n })
+    Ok(Regressor { recorder: rec, columns, parameters, inputs, rows: n })
 }
 
 /// The joint torques of an arm whose bodies have the given standard parameters (any polynomials: symbols give

@@ -10,7 +10,7 @@
 use crate::dynamics::{has_inertia, newton_euler, present_by_rates, Quantity};
 use crate::kinematics::{forward_kinematics, jacobian, DeriveError, Fk, JacobianFrame, Transform};
 use crate::robot::{Drive, Elementary, Inertial, Joint, Robot};
-use crate::sym::{present, Angle, Expr, Func, Name, Program, TrigPoly, Q};
+use crate::sym::{present, Expr, Name, Program, TrigPoly, Q};
 use std::cell::OnceCell;
 use std::fmt::Write;
 
@@ -1002,7 +1002,7 @@ pub fn latex(robot: &Robot, kernels: &[Kernel]) -> String {
 #[must_use]
 pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
     let f = |n: Name| values.iter().find(|(m, _)| *m == n).map(|(_, v)| v.clone());
-    let s = |e: &Expr| substitute(e, &f);
+    let s = |e: &Expr| e.substitute(&f);
     let inertial = |i: &Inertial| Inertial {
         mass: s(&i.mass),
         com: std::array::from_fn(|k| s(&i.com[k])),
@@ -1046,32 +1046,6 @@ pub fn bind(robot: &Robot, values: &[(Name, Expr)]) -> Robot {
             .collect(),
         joint_labels: robot.joint_labels.clone(),
         notes: robot.notes.clone(),
-    }
-}
-
-/// Replaces symbols; an angle atom that mentions a replaced symbol becomes a `cos`/`sin` call of the sum.
-fn substitute(e: &Expr, f: &dyn Fn(Name) -> Option<Expr>) -> Expr {
-    let map = |x: &Expr| substitute(x, f);
-    let angle = |func: Func, a: &Angle, orig: &Expr| {
-        if a.terms().iter().all(|(n, _)| f(*n).is_none()) {
-            return orig.clone();
-        }
-        let sum = Expr::add(
-            a.terms().iter().map(|(n, k)| Expr::mul(vec![Expr::int(*k), f(*n).unwrap_or(Expr::Sym(*n))])).collect(),
-        );
-        Expr::call(func, vec![sum])
-    };
-    match e {
-        Expr::Sym(n) => f(*n).unwrap_or_else(|| e.clone()),
-        Expr::Cos(a) => angle(Func::Cos, a, e),
-        Expr::Sin(a) => angle(Func::Sin, a, e),
-        Expr::Add(xs) => Expr::add(xs.iter().map(map).collect()),
-        Expr::Mul(xs) => Expr::mul(xs.iter().map(map).collect()),
-        Expr::Call(g, xs) => Expr::call(*g, xs.iter().map(map).collect()),
-        Expr::Neg(x) => Expr::neg(map(x)),
-        Expr::Pow(x, k) => Expr::pow(map(x), *k),
-        Expr::Div(a, b) => Expr::div(map(a), map(b)),
-        leaf => leaf.clone(),
     }
 }
 

@@ -15,7 +15,7 @@ use crate::kinematics::rotation::{axis_angle_matrix, quaternion_matrix, quaterni
 use crate::kinematics::{
     entry_name, AngleConvention, AngleExtraction, NamedRotation, QuaternionExtraction, RotationVectorExtraction,
 };
-use crate::sym::{Angle, Expr, Func, Name, Program};
+use crate::sym::{Expr, Func, Name, Program};
 use std::collections::HashMap;
 
 fn name(s: &str) -> Name {
@@ -40,27 +40,7 @@ fn matrix_outputs(m: &Rot3) -> Vec<(String, String, crate::sym::TrigPoly)> {
 /// `e` with the names of `bound` replaced by their values, in symbols and inside `cos`/`sin` atoms (which become
 /// calls of the value), so that a list of formulas using earlier results becomes one expression per output.
 fn substitute(e: &Expr, bound: &HashMap<Name, Expr>) -> Expr {
-    let trig = |f: Func, a: &Angle| -> Expr {
-        if a.terms().iter().all(|(n, _)| !bound.contains_key(n)) {
-            return if f == Func::Cos { Expr::Cos(a.clone()) } else { Expr::Sin(a.clone()) };
-        }
-        let value = |n: &Name| bound.get(n).cloned().unwrap_or(Expr::Sym(*n));
-        let terms: Vec<Expr> = a.terms().iter().map(|(n, k)| Expr::mul(vec![Expr::int(*k), value(n)])).collect();
-        Expr::call(f, vec![Expr::add(terms)])
-    };
-    let map = |x: &Expr| substitute(x, bound);
-    match e {
-        Expr::Sym(n) => bound.get(n).cloned().unwrap_or_else(|| e.clone()),
-        Expr::Cos(a) => trig(Func::Cos, a),
-        Expr::Sin(a) => trig(Func::Sin, a),
-        Expr::Add(xs) => Expr::add(xs.iter().map(map).collect()),
-        Expr::Mul(xs) => Expr::mul(xs.iter().map(map).collect()),
-        Expr::Neg(x) => Expr::neg(map(x)),
-        Expr::Pow(x, k) => Expr::pow(map(x), *k),
-        Expr::Div(a, b) => Expr::div(map(a), map(b)),
-        Expr::Call(f, xs) => Expr::call(*f, xs.iter().map(map).collect()),
-        Expr::Num(_) | Expr::Var(_) => e.clone(),
-    }
+    e.substitute(&|n| bound.get(&n).cloned())
 }
 
 /// Evaluates formulas in order into one expression each (earlier names substituted).

@@ -18,6 +18,7 @@
 //! is found only when that value is a number in the robot.
 
 use super::fraction::Fraction;
+use crate::dynamics::drive_parameters::rate_step_of;
 use crate::sym::{Atom, Mono, Name, Poly, TrigPoly, Q};
 use std::collections::BTreeMap;
 
@@ -85,12 +86,13 @@ pub fn elimination_order(columns: usize, per_body: usize, bodies: usize) -> Vec<
     order
 }
 
-/// True for an atom of the motion: a joint angle's `cos`/`sin`, a joint variable, a rate, an acceleration.
+/// True for an atom of the motion: a joint angle's `cos`/`sin`, a joint variable, a rate, an acceleration, a
+/// rate's step (the Coulomb columns').
 fn is_motion(a: &Atom) -> bool {
     let name = match a {
         Atom::Sym(n) | Atom::Cos(n) | Atom::Sin(n) => n,
     };
-    if name.joint_index().is_some() || name.angle_run().is_some() {
+    if name.joint_index().is_some() || name.angle_run().is_some() || rate_step_of(*name).is_some() {
         return true;
     }
     let s = name.as_str();

@@ -377,6 +377,34 @@ impl Expr {
         f(self);
     }
 
+    /// The expression with the symbols `f` gives a value for replaced (through the smart constructors); an angle
+    /// atom that mentions a replaced symbol becomes a `cos`/`sin` call of the sum.
+    #[must_use]
+    pub fn substitute(&self, f: &dyn Fn(Name) -> Option<Expr>) -> Expr {
+        let map = |x: &Expr| x.substitute(f);
+        let angle = |func: Func, a: &Angle| {
+            if a.terms().iter().all(|(n, _)| f(*n).is_none()) {
+                return self.clone();
+            }
+            let sum = Expr::add(
+                a.terms().iter().map(|(n, k)| Expr::mul(vec![Expr::int(*k), f(*n).unwrap_or(Expr::Sym(*n))])).collect(),
+            );
+            Expr::call(func, vec![sum])
+        };
+        match self {
+            Expr::Sym(n) => f(*n).unwrap_or_else(|| self.clone()),
+            Expr::Cos(a) => angle(Func::Cos, a),
+            Expr::Sin(a) => angle(Func::Sin, a),
+            Expr::Add(xs) => Expr::add(xs.iter().map(map).collect()),
+            Expr::Mul(xs) => Expr::mul(xs.iter().map(map).collect()),
+            Expr::Call(g, xs) => Expr::call(*g, xs.iter().map(map).collect()),
+            Expr::Neg(x) => Expr::neg(map(x)),
+            Expr::Pow(x, k) => Expr::pow(map(x), *k),
+            Expr::Div(a, b) => Expr::div(map(a), map(b)),
+            leaf => leaf.clone(),
+        }
+    }
+
     /// The expression with every program variable `Var(i)` replaced by `f(i)` (through the smart constructors,
     /// so the result is simplified as if built directly).
     #[must_use]
