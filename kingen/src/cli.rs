@@ -938,21 +938,33 @@ pub fn dynamics_with(
     let r = dynamics_robot(name)?;
     if format == Format::Rust {
         // the generated functions: the same Newton–Euler programs, as Rust
-        let all = if r.has_drives() { "mass,coriolis,gravity,friction,torque" } else { "mass,coriolis,gravity,torque" };
-        let functions: Vec<&str> = quantities(Some(what.unwrap_or(all)), Method::Lagrange, r.has_drives())?
-            .into_iter()
-            .map(|q| match q {
-                crate::dynamics::Quantity::Mass => "mass_matrix",
-                crate::dynamics::Quantity::Coriolis => "coriolis",
-                crate::dynamics::Quantity::Gravity => "gravity",
-                crate::dynamics::Quantity::Friction => "friction",
-                crate::dynamics::Quantity::Torque => "inverse_dynamics",
-            })
-            .collect();
-        let list = functions.join(",");
+        let list = dynamics_functions(&r, what)?;
         return rust(name, &RustArgs { what: Some(&list), ..RustArgs::default() });
     }
     dynamics_of(r, method, format, what, stats, options.full)
+}
+
+/// The generated functions of `kingen dynamics ROBOT --what ..` in a language (`--format rust`, `c`, `matlab`),
+/// comma-separated: `mass` is `mass_matrix`, `torque` is `inverse_dynamics`; by default every one.
+///
+/// # Errors
+/// A robot without inertial data, an unknown quantity.
+pub fn dynamics_functions(r: &Robot, what: Option<&str>) -> Result<String, String> {
+    if !crate::dynamics::has_inertia(r) {
+        return Err(format!("{} has no inertial data (mass, com, inertia), so it has no dynamics", r.name));
+    }
+    let all = if r.has_drives() { "mass,coriolis,gravity,friction,torque" } else { "mass,coriolis,gravity,torque" };
+    let functions: Vec<&str> = quantities(Some(what.unwrap_or(all)), Method::Lagrange, r.has_drives())?
+        .into_iter()
+        .map(|q| match q {
+            crate::dynamics::Quantity::Mass => "mass_matrix",
+            crate::dynamics::Quantity::Coriolis => "coriolis",
+            crate::dynamics::Quantity::Gravity => "gravity",
+            crate::dynamics::Quantity::Friction => "friction",
+            crate::dynamics::Quantity::Torque => "inverse_dynamics",
+        })
+        .collect();
+    Ok(functions.join(","))
 }
 
 /// `kingen dynamics ROBOT --symbolic-inertia ..`: as [`dynamics`] with every inertial parameter a symbol

@@ -1,21 +1,22 @@
-//! `kingen c` and `kingen python`: the generated module in another language, from the same kernels (and so the
-//! same straight-line programs) as `kingen rust`.
+//! `kingen c`, `kingen python` and `kingen matlab`: the generated module in another language, from the same
+//! kernels (and so the same straight-line programs) as `kingen rust`; and `--format c` / `--format matlab` on the
+//! derivation commands (`kingen fk`, `jacobian`, `ik`, `dynamics`), which print the functions of what they derive.
 
 use crate::cli::CliResult;
 use crate::emit::module::{available_for, bind, Kernel, Scalar, Trig};
 use crate::robot::Robot;
 use crate::sym::Name;
 
-/// The options of `kingen c` and `kingen python`.
+/// The options of `kingen c`, `kingen python` and `kingen matlab`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct EmitArgs<'a> {
     /// Functions to generate, comma-separated; `None` for every available one.
     pub what: Option<&'a str>,
     /// Parameter values, `a2=0.4318,d4=0.4318`; parameters left out become run-time parameters.
     pub set: Option<&'a str>,
-    /// Write the file to this path instead of printing it.
+    /// Write the file to this path instead of printing it (MATLAB: the directory of the function files).
     pub output: Option<&'a str>,
-    /// C: the prefix of every name (default: the robot's name as a C identifier).
+    /// C and MATLAB: the prefix of every name (default: the robot's name as an identifier).
     pub prefix: Option<&'a str>,
     /// C: compute in `float` instead of `double`.
     pub float: bool,
@@ -108,6 +109,117 @@ pub fn python(name: &str, args: &EmitArgs<'_>) -> CliResult {
     let r = bound_robot(name, args.set)?;
     let ks = chosen_kernels(&r, args.what, args.free)?;
     deliver(args.output, crate::emit::python::module(&r, &ks)?)
+}
+
+/// `kingen matlab ROBOT [--what ..] [--set ..] [--free q7] [--prefix arm] [-o DIR]`: one MATLAB/Octave function
+/// file per kernel (`arm_fk.m`, ...), written into `DIR` (created if missing) or printed one after the other.
+///
+/// # Errors
+/// An unknown robot or function, a bad `--set` value or prefix, an unwritable directory.
+pub fn matlab(name: &str, args: &EmitArgs<'_>) -> CliResult {
+    let r = bound_robot(name, args.set)?;
+    let ks = chosen_kernels(&r, args.what, args.free)?;
+    let opts = crate::emit::matlab::MatlabOptions { prefix: args.prefix.map(String::from) };
+    let files = crate::emit::matlab::files(&r, &ks, &opts)?;
+    let Some(dir) = args.output else {
+        return Ok(crate::emit::matlab::listing(&files));
+    };
+    std::fs::create_dir_all(dir).map_err(|e| format!("-o {dir}: {e}"))?;
+    let mut report = String::new();
+    for (file, text) in &files {
+        let path = std::path::Path::new(dir).join(file);
+        std::fs::write(&path, text).map_err(|e| format!("-o {}: {e}", path.display()))?;
+        report.push_str(&format!("wrote {} ({} lines)\n", path.display(), text.lines().count()));
+    }
+    Ok(report)
+}
+
+/// A language of generated functions for `--format` on the derivation commands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Language {
+    /// A header-only C99 file, as `kingen c`.
+    C,
+    /// MATLAB/Octave function files, printed one after the other, as `kingen matlab`.
+    Matlab,
+}
+
+/// `--format c` or `--format matlab` on a derivation command: the generated functions `what` (comma-separated
+/// kernel names) of the robot, every parameter left symbolic.
+///
+/// # Errors
+/// As [`c`] and [`matlab`].
+pub fn functions_in(name: &str, what: &str, language: Language) -> CliResult {
+    let args = EmitArgs { what: Some(what), ..EmitArgs::default() };
+    match language {
+        Language::C => c(name, &args),
+        Language::Matlab => matlab(name, &args),
+    }
+}
+
+/// `kingen fk ROBOT --format c|matlab`: the generated `fk` (the tool pose; `--frame` is refused: `fk_all` gives
+/// every frame).
+///
+/// # Errors
+/// `--frame`, an unknown robot, a failed derivation.
+pub fn fk_in(name: &str, frame: Option<usize>, language: Language) -> CliResult {
+    if frame.is_some() {
+        return Err(format!(
+            "--frame with --format {}: the generated `fk` is the tool pose; `--what fk_all` of `kingen {}` gives \
+             every frame",
+            language.word(),
+            language.word()
+        ));
+    }
+    functions_in(name, "fk", language)
+}
+
+/// `kingen jacobian ROBOT --format c|matlab`: the generated base-frame `jacobian`.
+///
+/// # Errors
+/// `--frame tool` or `--inverse`, an unknown robot, a failed derivation.
+pub fn jacobian_in(name: &str, frame: crate::numeric::JacobianFrame, inverse: bool, language: Language) -> CliResult {
+    if frame != crate::numeric::JacobianFrame::Base || inverse {
+        return Err(format!(
+            "--format {}: the generated `jacobian` is the base-frame Jacobian (no --frame tool, no --inverse)",
+            language.word()
+        ));
+    }
+    functions_in(name, "jacobian", language)
+}
+
+/// `kingen ik ROBOT --format c|matlab`: the generated `ik` (every branch, with its validity flags).
+///
+/// # Errors
+/// `--pose`, an arm without a closed-form IK, an unknown robot.
+pub fn ik_in(name: &str, pose: Option<&str>, free: Option<&str>, language: Language) -> CliResult {
+    if pose.is_some() {
+        return Err(format!("--pose with --format {}: --pose prints the solutions as JSON", language.word()));
+    }
+    let args = EmitArgs { what: Some("ik"), free, ..EmitArgs::default() };
+    match language {
+        Language::C => c(name, &args),
+        Language::Matlab => matlab(name, &args),
+    }
+}
+
+/// `kingen dynamics ROBOT --format c|matlab [--what mass,coriolis,gravity,friction,torque]`: the generated
+/// `mass_matrix`, `coriolis`, `gravity`, `friction`, `inverse_dynamics` (by default every one).
+///
+/// # Errors
+/// A robot without inertial data, an unknown quantity, a failed derivation.
+pub fn dynamics_in(name: &str, what: Option<&str>, language: Language) -> CliResult {
+    let r = crate::cli::robot(name)?;
+    let list = crate::cli::dynamics_functions(&r, what)?;
+    functions_in(name, &list, language)
+}
+
+impl Language {
+    fn word(self) -> &'static str {
+        match self {
+            Language::C => "c",
+            Language::Matlab => "matlab",
+        }
+    }
 }
 
 /// `kingen fk ROBOT --format sympy`: the closed form of `0Tn` (or of frame `frame`, 1-based) as a SymPy script,

@@ -32,6 +32,10 @@ enum Format {
     Json,
     /// A SymPy script of the closed forms (fk, jacobian, dynamics).
     Sympy,
+    /// The generated C functions (fk, jacobian, ik, dynamics), as `kingen c`.
+    C,
+    /// The generated MATLAB/Octave functions (fk, jacobian, ik, dynamics), as `kingen matlab`.
+    Matlab,
 }
 
 #[derive(Subcommand)]
@@ -276,6 +280,26 @@ enum Command {
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
     },
+    /// MATLAB/Octave source: one function file per generated function, element-wise so that it takes batches.
+    Matlab {
+        /// A built-in robot name or a path to a robot file.
+        robot: String,
+        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
+        #[arg(long)]
+        what: Option<String>,
+        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others are passed as a struct `p`.
+        #[arg(long)]
+        set: Option<String>,
+        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
+        #[arg(long)]
+        free: Option<String>,
+        /// The prefix of every function name (default: the robot's name): PREFIX_fk.m, ...
+        #[arg(long)]
+        prefix: Option<String>,
+        /// Write the function files into DIR (created if missing) instead of printing them.
+        #[arg(short, long, value_name = "DIR")]
+        output: Option<String>,
+    },
     /// The DH table found from the joint axes (of a chain, or of a table in the other convention), with the
     /// base and tool transforms that complete it; checked to give the same forward kinematics.
     Dh {
@@ -376,6 +400,22 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Dynamics { robot, format: Format::Sympy, what, .. } => {
             kingen::cli_emit::dynamics_sympy(&robot, what.as_deref())
         }
+        Command::Fk { robot, format: format @ (Format::C | Format::Matlab), frame } => {
+            kingen::cli_emit::fk_in(&robot, frame, language(format))
+        }
+        Command::Jacobian { robot, format: format @ (Format::C | Format::Matlab), frame, inverse } => {
+            kingen::cli_emit::jacobian_in(&robot, jacobian_frame(frame), inverse, language(format))
+        }
+        Command::Ik { robot, format: format @ (Format::C | Format::Matlab), pose, set: None, free } => {
+            kingen::cli_emit::ik_in(&robot, pose.as_deref(), free.as_deref(), language(format))
+        }
+        Command::Dynamics {
+            robot,
+            format: format @ (Format::C | Format::Matlab),
+            what,
+            symbolic_inertia: false,
+            ..
+        } => kingen::cli_emit::dynamics_in(&robot, what.as_deref(), language(format)),
         Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format)?, frame),
         Command::Eval { robot, q, set, numeric, qd, tau: Some(tau), .. } => {
             cli::eval_forward(&robot, &q, set.as_deref(), qd.as_deref(), &tau, numeric)
@@ -443,6 +483,17 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 free: free.as_deref(),
             },
         ),
+        Command::Matlab { robot, what, set, free, prefix, output } => kingen::cli_emit::matlab(
+            &robot,
+            &kingen::cli_emit::EmitArgs {
+                what: what.as_deref(),
+                set: set.as_deref(),
+                output: output.as_deref(),
+                prefix: prefix.as_deref(),
+                free: free.as_deref(),
+                ..kingen::cli_emit::EmitArgs::default()
+            },
+        ),
         Command::Python { robot, what, set, free, output } => kingen::cli_emit::python(
             &robot,
             &kingen::cli_emit::EmitArgs {
@@ -482,7 +533,20 @@ fn cli_format(f: Format) -> Result<cli::Format, String> {
         Format::Sympy => {
             return Err("--format sympy: available on `kingen fk`, `kingen jacobian` and `kingen dynamics`".into())
         }
+        Format::C | Format::Matlab => {
+            return Err("--format c and --format matlab: available on `kingen fk`, `kingen jacobian`, `kingen ik` \
+                        and `kingen dynamics` (without --set or --symbolic-inertia); `kingen c` and `kingen matlab` \
+                        take every option"
+                .into())
+        }
     })
+}
+
+fn language(f: Format) -> kingen::cli_emit::Language {
+    match f {
+        Format::Matlab => kingen::cli_emit::Language::Matlab,
+        _ => kingen::cli_emit::Language::C,
+    }
 }
 
 fn jacobian_frame(f: JacobianFrame) -> kingen::numeric::JacobianFrame {

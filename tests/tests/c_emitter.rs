@@ -198,3 +198,54 @@ fn the_command_writes_a_header_and_refuses_bad_options() {
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("expected fast or std"), "{stderr}");
 }
+
+/// `--format c` on the derivation commands prints what `kingen c --what ..` prints: the functions of what the
+/// command derives (the dynamics' header is also compiled, and its functions are those checked above).
+#[test]
+fn format_c_on_the_derivation_commands_prints_their_functions() {
+    use kingen::cli_emit::{c, EmitArgs};
+    let run = |args: &[&str]| {
+        let (code, out, stderr) = kingen_tests::run_kingen(args);
+        assert_eq!(code, Some(0), "kingen {args:?}: {stderr}");
+        out
+    };
+    let same = |what: &str, robot: &str, args: &[&str]| {
+        let want = c(robot, &EmitArgs { what: Some(what), ..EmitArgs::default() }).unwrap();
+        assert_eq!(run(args), want, "kingen {args:?}");
+    };
+    same("fk", "puma560", &["fk", "puma560", "--format", "c"]);
+    same("jacobian", "puma560", &["jacobian", "puma560", "--format", "c"]);
+    same("ik", "puma560", &["ik", "puma560", "--format", "c"]);
+    same(
+        "mass_matrix,gravity",
+        "planar2r-dyn",
+        &["dynamics", "planar2r-dyn", "--format", "c", "--what", "mass,gravity"],
+    );
+    let dynamics = run(&["dynamics", "puma560-dyn", "--format", "c"]);
+    for f in ["mass_matrix(", "coriolis(", "gravity(", "friction(", "inverse_dynamics("] {
+        assert!(dynamics.contains(&format!("static inline void puma560_dyn_{f}")), "{f} in\n{dynamics}");
+    }
+    if have_cc() {
+        let dir = std::env::temp_dir().join(format!("kingen-c-format-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("dyn.h"), &dynamics).unwrap();
+        std::fs::write(dir.join("main.c"), "#include \"dyn.h\"\nint main(void) { return 0; }\n").unwrap();
+        let out = Command::new("cc")
+            .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-fsyntax-only", "main.c"])
+            .current_dir(&dir)
+            .output()
+            .expect("cc runs");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    for (args, why) in [
+        (&["fk", "puma560", "--format", "c", "--frame", "2"][..], "fk_all"),
+        (&["jacobian", "puma560", "--format", "c", "--frame", "tool"][..], "base-frame"),
+        (&["statics", "puma560", "--format", "c"][..], "available on"),
+        (&["dynamics", "puma560", "--format", "c"][..], "no inertial data"),
+    ] {
+        let (code, _, stderr) = kingen_tests::run_kingen(args);
+        assert_eq!(code, Some(2), "kingen {args:?}");
+        assert!(stderr.contains(why), "kingen {args:?}: {stderr}");
+    }
+}

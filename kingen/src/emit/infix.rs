@@ -45,6 +45,14 @@ pub trait Syntax {
     fn folds_constants(&self) -> bool {
         true
     }
+    /// The product operator: `*`, or MATLAB's element-wise `.*` (so that functions take batches).
+    fn times(&self) -> &'static str {
+        "*"
+    }
+    /// The quotient operator: `/`, or MATLAB's element-wise `./`.
+    fn over(&self) -> &'static str {
+        "/"
+    }
 }
 
 /// How the printer writes `Expr::Var(i)`: the binding's name, its value when constant, or (for a cheap
@@ -180,17 +188,19 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
             Expr::Pow(b, k) => {
                 let base = self.at(b, Prec::Atom)?;
                 let n = k.unsigned_abs() as usize;
-                let repeated = vec![base.clone(); n.max(1)].join(" * ");
+                let (times, over) = (self.syntax.times(), self.syntax.over());
+                let repeated = vec![base.clone(); n.max(1)].join(&format!(" {times} "));
                 match (*k, n) {
                     (0, _) => return self.number(1.0),
                     (k, 1) if k > 0 => return self.emit(b),
                     (k, _) if k > 0 => (repeated, Prec::Product),
-                    (_, 1) => (format!("{} / {base}", self.syntax.number(1.0)), Prec::Product),
-                    _ => (format!("{} / ({repeated})", self.syntax.number(1.0)), Prec::Product),
+                    (_, 1) => (format!("{} {over} {base}", self.syntax.number(1.0)), Prec::Product),
+                    _ => (format!("{} {over} ({repeated})", self.syntax.number(1.0)), Prec::Product),
                 }
             }
             Expr::Div(a, b) => {
-                (format!("{} / {}", self.at(a, Prec::Product)?, self.at(b, Prec::Unary)?), Prec::Product)
+                let (a, b) = (self.at(a, Prec::Product)?, self.at(b, Prec::Unary)?);
+                (format!("{a} {} {b}", self.syntax.over()), Prec::Product)
             }
             Expr::Call(f, args) => {
                 let args: Vec<String> = args.iter().map(|a| self.at(a, Prec::Sum)).collect::<Result<_, _>>()?;
@@ -206,7 +216,7 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
         for f in &fs[1..] {
             // `a * -b` is valid C and Python; a fraction in the middle of a product needs its parentheses
             let f = self.at(f, Prec::Unary)?;
-            acc = format!("{acc} * {f}");
+            acc = format!("{acc} {} {f}", self.syntax.times());
         }
         Ok(acc)
     }
@@ -219,7 +229,11 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
             // -(a*b) is written -a * b: negation is exact, so the value is the same
             let (first, p) = self.negated(&fs[0])?;
             let first = if p < Prec::Unary { format!("({first})") } else { first };
-            let rest = if fs.len() > 1 { format!(" * {}", self.product_tail(&fs[1..])?) } else { String::new() };
+            let rest = if fs.len() > 1 {
+                format!(" {} {}", self.syntax.times(), self.product_tail(&fs[1..])?)
+            } else {
+                String::new()
+            };
             return Ok((format!("{first}{rest}"), Prec::Product));
         }
         Ok((format!("-{}", self.at(e, Prec::Atom)?), Prec::Unary))
@@ -227,7 +241,7 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
 
     fn product_tail(&self, fs: &[Expr]) -> Result<String, String> {
         let parts: Vec<String> = fs.iter().map(|f| self.at(f, Prec::Unary)).collect::<Result<_, _>>()?;
-        Ok(parts.join(" * "))
+        Ok(parts.join(&format!(" {} ", self.syntax.times())))
     }
 }
 

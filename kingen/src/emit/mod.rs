@@ -1,7 +1,8 @@
-//! Emitters: text and LaTeX printing of expressions and programs, Rust source.
+//! Emitters: text and LaTeX printing of expressions and programs; Rust, C, NumPy, MATLAB and SymPy source.
 
 pub mod c;
 pub mod infix;
+pub mod matlab;
 pub mod module;
 pub mod precedence;
 mod print;
