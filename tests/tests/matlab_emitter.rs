@@ -347,3 +347,35 @@ fn the_command_writes_the_files_and_refuses_bad_input() {
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("expected NAME=VALUE"), "{stderr}");
 }
+
+/// The README's MATLAB block, run as written after `kingen matlab puma560-dyn -o puma --prefix puma`, with checks
+/// of what its comments say appended.
+#[test]
+fn the_readmes_matlab_block_runs() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+    let section = &readme[readme.find("## Use it from C, Python, MATLAB").expect("the README's section")..];
+    let command = "kingen matlab puma560-dyn -o puma --prefix puma";
+    assert!(section.contains(command), "the README generates the files it uses");
+    let body = &section[section.find("```matlab\n").expect("a MATLAB block") + 10..];
+    let block = &body[..body.find("```").unwrap()];
+    if !have_octave() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("kingen-m-readme-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("puma");
+    let args = kingen::cli_emit::EmitArgs { prefix: Some("puma"), output: out.to_str(), ..Default::default() };
+    kingen::cli_emit::matlab("puma560-dyn", &args).unwrap();
+    let checks = "assert(isequal(size(T), [4, 4]) && isequal(size(tau), [6, 1]));\n\
+                  assert(isequal(size(Q), [6, 8]) && islogical(valid) && any(valid));\n\
+                  k = find(valid, 1); assert(max(max(abs(puma_fk(Q(:, k)) - T))) < 1e-9);\n\
+                  assert(isequal(size(Tb), [4, 4, 1000]));\n";
+    std::fs::write(dir.join("readme.m"), format!("{block}{checks}")).unwrap();
+    let run = Command::new("octave-cli")
+        .current_dir(&dir)
+        .args(["--no-gui", "--norc", "--quiet", "readme.m"])
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}\n{}", String::from_utf8_lossy(&run.stdout), String::from_utf8_lossy(&run.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}
