@@ -24,7 +24,7 @@ pub struct Lagrange {
     /// The drives' viscous friction `G^2 B qd` (zero for a rigid arm; the motors' inertia is in `mass`).
     pub viscous: Vec<TrigPoly>,
     /// The drives' Coulomb friction, which steps with the sign of each rate (`None` where a joint has none); an
-    /// expression in `qd_i` ([`super::friction`]), written beside the polynomial closed forms.
+    /// expression in `qd_i` (see [`super::friction_torques`]), written beside the polynomial closed forms.
     pub coulomb: Vec<Option<Expr>>,
 }
 
