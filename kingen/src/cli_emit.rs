@@ -187,15 +187,16 @@ pub fn jacobian_in(name: &str, frame: crate::numeric::JacobianFrame, inverse: bo
     functions_in(name, "jacobian", language)
 }
 
-/// `kingen ik ROBOT --format c|matlab`: the generated `ik` (every branch, with its validity flags).
+/// `kingen ik ROBOT --format c|matlab [--set ..] [--free q7]`: the generated `ik` (every branch, with its
+/// validity flags).
 ///
 /// # Errors
-/// `--pose`, an arm without a closed-form IK, an unknown robot.
-pub fn ik_in(name: &str, pose: Option<&str>, free: Option<&str>, language: Language) -> CliResult {
+/// `--pose`, an arm without a closed-form IK, an unknown robot, a bad `--set` or `--free`.
+pub fn ik_in(name: &str, pose: Option<&str>, set: Option<&str>, free: Option<&str>, language: Language) -> CliResult {
     if pose.is_some() {
         return Err(format!("--pose with --format {}: --pose prints the solutions as JSON", language.word()));
     }
-    let args = EmitArgs { what: Some("ik"), free, ..EmitArgs::default() };
+    let args = EmitArgs { what: Some("ik"), set, free, ..EmitArgs::default() };
     match language {
         Language::C => c(name, &args),
         Language::Matlab => matlab(name, &args),

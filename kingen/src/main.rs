@@ -406,8 +406,8 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Jacobian { robot, format: format @ (Format::C | Format::Matlab), frame, inverse } => {
             kingen::cli_emit::jacobian_in(&robot, jacobian_frame(frame), inverse, language(format))
         }
-        Command::Ik { robot, format: format @ (Format::C | Format::Matlab), pose, set: None, free } => {
-            kingen::cli_emit::ik_in(&robot, pose.as_deref(), free.as_deref(), language(format))
+        Command::Ik { robot, format: format @ (Format::C | Format::Matlab), pose, set, free } => {
+            kingen::cli_emit::ik_in(&robot, pose.as_deref(), set.as_deref(), free.as_deref(), language(format))
         }
         Command::Dynamics {
             robot,
@@ -535,7 +535,7 @@ fn cli_format(f: Format) -> Result<cli::Format, String> {
         }
         Format::C | Format::Matlab => {
             return Err("--format c and --format matlab: available on `kingen fk`, `kingen jacobian`, `kingen ik` \
-                        and `kingen dynamics` (without --set or --symbolic-inertia); `kingen c` and `kingen matlab` \
+                        and `kingen dynamics` (without --symbolic-inertia); `kingen c` and `kingen matlab` \
                         take every option"
                 .into())
         }
