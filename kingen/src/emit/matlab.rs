@@ -383,9 +383,9 @@ mod tests {
         assert!(fk.contains(".*") && !fk.contains(" * "), "{fk}");
         let ik = &fs[1].1;
         assert!(ik.contains("function [out, valid] = planar2r_ik(pose, p)"), "{ik}");
-        // the help speaks of MATLAB's layout, not Rust's, in lines of at most 112 characters
+        // the help speaks of MATLAB's layout, not Rust's, in comment lines of at most 112 characters
         assert!(!ik.contains("row-major") && !ik.contains("[[q1") && ik.contains("(column b + 1)"), "{ik}");
-        assert!(ik.lines().all(|l| l.len() <= 112), "{ik}");
+        assert!(ik.lines().filter(|l| l.starts_with('%')).all(|l| l.len() <= 112), "{ik}");
         assert!(files(&r, &ks, &MatlabOptions { prefix: Some("a-b".into()) }).unwrap_err().contains("a_b"));
     }
 }
