@@ -1,6 +1,6 @@
 //! `kingen::build::Generator` in a real build: after `touch src/lib.rs` cargo does not run the build script of
-//! `tests/build-user` again (its `output` file keeps its time), after `touch robots/arm3.toml` it does. Ignored by
-//! default: it runs cargo three times (`cargo test -p kingen-tests --test build_rerun -- --ignored`).
+//! `tests/build-user` again (its `output` file keeps its time), after `touch robots/arm3.toml` it does. It runs
+//! cargo three times (about 20 s once the workspace is built).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -43,7 +43,6 @@ fn touch(path: &str) {
 }
 
 #[test]
-#[ignore = "runs cargo build three times"]
 fn touching_a_source_file_does_not_rerun_the_derivation() {
     build();
     let (output, before) = script_output();
