@@ -330,7 +330,16 @@ enum Command {
         /// Propose a Fourier-series trajectory that lowers the condition number of the stacked base regressor.
         #[arg(long)]
         excite: bool,
+        /// Print the regressor's closed forms instead: `base` (Y_b, the default) or `full` (Y over every parameter).
+        #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "base", value_name = "WHICH")]
+        regressor: Option<RegressorWhich>,
     },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum RegressorWhich {
+    Base,
+    Full,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -517,8 +526,19 @@ fn run(command: Command) -> Result<(String, u8), String> {
             };
             cli::dh(&robot, convention, output.as_deref(), cli_format(format)?)
         }
-        Command::Identify { robot, format, data, output, excite } => {
-            kingen::identify::identify_command(&robot, cli_format(format)?, data.as_deref(), output.as_deref(), excite)
+        Command::Identify { robot, format, data, output, excite, regressor } => {
+            let regressor = regressor.map(|r| match r {
+                RegressorWhich::Base => kingen::identify::RegressorColumns::Base,
+                RegressorWhich::Full => kingen::identify::RegressorColumns::Full,
+            });
+            kingen::identify::identify_command(
+                &robot,
+                cli_format(format)?,
+                data.as_deref(),
+                output.as_deref(),
+                excite,
+                regressor,
+            )
         }
     };
     result.map(|out| (out, 0)).map_err(|e| e.to_string())

@@ -486,3 +486,34 @@ fn least_squares_recovers_the_drive_parameters_too() {
         assert!((got - want).abs() <= 1e-9 * scale.max(1.0), "{}: {got} vs {want}", b.name);
     }
 }
+
+/// `kingen identify ROBOT --regressor`: every printed entry of `Y_b` (JSON) parses back to exactly the column
+/// entry the derivation holds, and the entries not printed are zero.
+#[test]
+fn kingen_identify_regressor_prints_the_closed_forms_of_the_base_regressor() {
+    let (code, out, err) = run_kingen(&["identify", "planar2r-dyn", "--regressor", "--format", "json"]);
+    assert_eq!(code, Some(0), "{err}");
+    let json: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let id = identify(&builtin("planar2r-dyn").unwrap()).unwrap();
+    let names: Vec<&str> = id.base.base.iter().map(|b| b.name.as_str()).collect();
+    assert_eq!(json["parameters"].as_array().unwrap().len(), names.len());
+    let mut printed = vec![vec![TrigPoly::zero(); names.len()]; 2];
+    for e in json["entries"].as_array().unwrap() {
+        let row = e["row"].as_u64().unwrap() as usize - 1;
+        let k = names.iter().position(|n| *n == e["parameter"].as_str().unwrap()).unwrap();
+        printed[row][k] = t(e["value"].as_str().unwrap());
+    }
+    for (k, b) in id.base.base.iter().enumerate() {
+        for (row, p) in printed.iter().enumerate() {
+            assert_eq!(p[k], id.columns[b.leader][row], "Y_b[{}, {}]", row + 1, b.name);
+        }
+    }
+    // the text names the shape; LaTeX is one align* block
+    let (_, text, _) = run_kingen(&["identify", "planar2r-dyn", "--regressor"]);
+    assert!(text.starts_with("planar2r-dyn: Y_b, 2 x 6"), "{text}");
+    let (_, latex, _) = run_kingen(&["identify", "planar2r-dyn", "--regressor", "--format", "latex"]);
+    assert!(
+        latex.starts_with("\\begin{align*}") && latex.contains("Y_{b,1,\\mathrm{ZZ}_{1R}} &= \\ddot{q}_{1}"),
+        "{latex}"
+    );
+}

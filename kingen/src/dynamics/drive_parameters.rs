@@ -91,24 +91,32 @@ pub fn drive_parameters(robot: &Robot) -> Result<Vec<TrigPoly>, String> {
     Ok(out)
 }
 
-/// The program with every rate step symbol replaced by its branch-free step: `[qd_i > 0]` is `gt(qd_i, 0)`.
+/// The branch-free step a rate step symbol stands for: `[qd_i > 0]` is `gt(qd_i, 0)`.
+fn step_call(n: Name) -> Option<Expr> {
+    rate_step_of(n).map(|(i, positive)| {
+        let rate = Expr::Sym(qd(i));
+        let args = if positive { vec![rate, Expr::int(0)] } else { vec![Expr::int(0), rate] };
+        Expr::call(Func::Gt, args)
+    })
+}
+
+/// `e` with every rate step symbol replaced by its step ([`step_call`]), for printing and programs.
+#[must_use]
+pub fn rate_steps_as_calls(e: &Expr) -> Expr {
+    e.substitute(&step_call)
+}
+
+/// The program with every rate step symbol replaced by its branch-free step.
 #[must_use]
 pub fn with_rate_steps(program: Program) -> Program {
-    let step = |n: Name| {
-        rate_step_of(n).map(|(i, positive)| {
-            let rate = Expr::Sym(qd(i));
-            let args = if positive { vec![rate, Expr::int(0)] } else { vec![Expr::int(0), rate] };
-            Expr::call(Func::Gt, args)
-        })
-    };
     Program {
         inputs: program.inputs,
-        lets: program.lets.iter().map(|e| e.substitute(&step)).collect(),
+        lets: program.lets.iter().map(rate_steps_as_calls).collect(),
         outputs: program
             .outputs
             .into_iter()
             .map(|mut o| {
-                o.expr = o.expr.substitute(&step);
+                o.expr = rate_steps_as_calls(&o.expr);
                 o
             })
             .collect(),

@@ -1,6 +1,7 @@
 //! `kingen identify ROBOT`: the base parameters and how the standard ones fold into them, as text, LaTeX or
 //! JSON.
 
+use super::closed_forms::{print_regressor, RegressorColumns};
 use super::{
     excite, identified_robot, identify, least_squares, parse_samples, stack, BaseParameters, Estimate,
     ExcitationOptions, Identification, Sample,
@@ -19,7 +20,7 @@ fn combination(base: &BaseParameters, index: usize, symbol: &dyn Fn(usize) -> Ex
 }
 
 /// A parameter's name in LaTeX: `ZZ2R -> \mathrm{ZZ}_{2R}`.
-fn latex_parameter(name: &str) -> String {
+pub(super) fn latex_parameter(name: &str) -> String {
     let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
     let (head, tail) = name.split_at(split);
     if tail.is_empty() {
@@ -114,7 +115,8 @@ pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -
     Ok(out)
 }
 
-/// `kingen identify ROBOT [--format ..] [--data samples.csv [-o identified.toml]] [--excite]`: with `-o`, also
+/// `kingen identify ROBOT [--format ..] [--data samples.csv [-o identified.toml]] [--excite] [--regressor]`: with
+/// `--regressor`, the regressor's closed forms ([`print_regressor`]); with `-o`, also
 /// writes the robot file whose dynamics is the identified model ([`identified_robot`]); `--excite` proposes a
 /// trajectory instead ([`super::excite`]).
 ///
@@ -126,9 +128,16 @@ pub fn identify_command(
     data: Option<&str>,
     output: Option<&str>,
     excite: bool,
+    regressor: Option<RegressorColumns>,
 ) -> CliResult {
     let robot = crate::cli::robot(name)?;
     let id = identify(&robot)?;
+    if let Some(which) = regressor {
+        if excite || data.is_some() || output.is_some() {
+            return Err("--regressor prints the regressor's closed forms; it takes no --excite, --data or -o".into());
+        }
+        return print_regressor(&robot.name, &id, which, format);
+    }
     if excite {
         if data.is_some() || output.is_some() {
             return Err("--excite proposes a trajectory to measure; it takes no --data or -o".into());

@@ -7,6 +7,7 @@
 //! - [`excite`]: a Fourier trajectory that lowers the condition number of the stacked base regressor.
 
 mod base;
+mod closed_forms;
 mod command;
 mod excitation;
 mod fraction;
@@ -14,6 +15,7 @@ mod identified_robot;
 mod least_squares;
 
 pub use base::{base_parameters, elimination_order, BaseParameter, BaseParameters};
+pub use closed_forms::{print_regressor, RegressorColumns};
 pub use command::{identify_command, print_base_parameters, print_estimate, print_excitation};
 pub use excitation::{condition_number, excite, ExcitationOptions, Trajectory};
 pub use fraction::Fraction;
