@@ -277,21 +277,51 @@ fn kingen_identify_prints_the_base_parameters_as_text_latex_and_json() {
     assert!(err.contains("no-such-robot"), "{err}");
 }
 
-#[test]
-fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
-    let samples = puma_measurements(200, 0.0, 21);
+/// The samples as the CSV `kingen identify --data` reads.
+fn csv_of(samples: &[Sample]) -> String {
     let mut csv = String::new();
-    let names = |p: &str| (1..=6).map(|i| format!("{p}{i}")).collect::<Vec<_>>();
+    let n = samples[0].q.len();
+    let names = |p: &str| (1..=n).map(|i| format!("{p}{i}")).collect::<Vec<_>>();
     csv.push_str(&[names("q"), names("qd"), names("qdd"), names("tau")].concat().join(","));
     csv.push('\n');
-    for s in &samples {
+    for s in samples {
         let row: Vec<String> =
             [&s.q, &s.qd, &s.qdd, &s.tau].iter().flat_map(|v| v.iter().map(|x| format!("{x:e}"))).collect();
         csv.push_str(&row.join(","));
         csv.push('\n');
     }
+    csv
+}
+
+/// `kingen eval FILE` of the identified robot predicts what the numeric RNEA of `original` gives, on 3 samples.
+fn eval_predicts(file: &std::path::Path, original: &Robot) {
+    let original = original.numeric(&|_| None).unwrap();
+    let join = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+    for s in random_samples(6, 3, 99) {
+        let (code, out, err) = run_kingen(&[
+            "eval",
+            file.to_str().unwrap(),
+            "--q",
+            &join(&s.q),
+            "--qd",
+            &join(&s.qd),
+            "--qdd",
+            &join(&s.qdd),
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let want = rnea(&original, &s.q, &s.qd, &s.qdd);
+        for (i, got) in v["torque"].as_array().unwrap().iter().enumerate() {
+            let got = got.as_f64().unwrap();
+            assert!((got - want[i]).abs() <= 1e-8 * want[i].abs().max(1.0), "tau{}: {got} vs {}", i + 1, want[i]);
+        }
+    }
+}
+
+#[test]
+fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
     let path = std::env::temp_dir().join(format!("kingen-identify-{}.csv", std::process::id()));
-    std::fs::write(&path, csv).unwrap();
+    std::fs::write(&path, csv_of(&puma_measurements(200, 0.0, 21))).unwrap();
     let (code, out, err) =
         run_kingen(&["identify", "puma560-dyn", "--rigid", "--data", path.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, Some(0), "{err}");
@@ -316,27 +346,7 @@ fn kingen_identify_data_estimates_the_base_parameters_from_a_csv() {
         toml.to_str().unwrap(),
     ]);
     assert_eq!(code, Some(0), "{err}");
-    let original = builtin("puma560-dyn").unwrap().rigid().numeric(&|_| None).unwrap();
-    let join = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
-    for s in random_samples(6, 3, 99) {
-        let (code, out, err) = run_kingen(&[
-            "eval",
-            toml.to_str().unwrap(),
-            "--q",
-            &join(&s.q),
-            "--qd",
-            &join(&s.qd),
-            "--qdd",
-            &join(&s.qdd),
-        ]);
-        assert_eq!(code, Some(0), "{err}");
-        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-        let want = rnea(&original, &s.q, &s.qd, &s.qdd);
-        for (i, got) in v["torque"].as_array().unwrap().iter().enumerate() {
-            let got = got.as_f64().unwrap();
-            assert!((got - want[i]).abs() <= 1e-8 * want[i].abs().max(1.0), "tau{}: {got} vs {}", i + 1, want[i]);
-        }
-    }
+    eval_predicts(&toml, &builtin("puma560-dyn").unwrap().rigid());
     std::fs::remove_file(&toml).ok();
     // a file with a bad header is refused with the line named
     std::fs::write(&path, "q1,q2\n1,2\n").unwrap();
@@ -516,4 +526,22 @@ fn kingen_identify_regressor_prints_the_closed_forms_of_the_base_regressor() {
         latex.starts_with("\\begin{align*}") && latex.contains("Y_{b,1,\\mathrm{ZZ}_{1R}} &= \\ddot{q}_{1}"),
         "{latex}"
     );
+}
+
+/// With the drives: `kingen identify puma560-dyn --data .. -o ..` writes a robot file whose motors and friction
+/// (motor side, through the prior's gear ratios) and inertias reproduce the measured torques, Coulomb included.
+#[test]
+fn kingen_identify_data_writes_the_identified_drives_back() {
+    let robot = builtin("puma560-dyn").unwrap();
+    let path = std::env::temp_dir().join(format!("kingen-identify-drives-{}.csv", std::process::id()));
+    std::fs::write(&path, csv_of(&measurements(&robot, 300, 0.0, 41))).unwrap();
+    let toml = path.with_extension("toml");
+    let (code, _, err) =
+        run_kingen(&["identify", "puma560-dyn", "--data", path.to_str().unwrap(), "-o", toml.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    eval_predicts(&toml, &robot);
+    let text = std::fs::read_to_string(&toml).unwrap();
+    assert!(text.contains("coulomb_friction") && text.contains("motor_inertia"), "{text}");
+    std::fs::remove_file(&toml).ok();
+    std::fs::remove_file(&path).ok();
 }

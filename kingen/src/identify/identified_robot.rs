@@ -7,9 +7,10 @@
 //! prior, and the masses stay those of the prior (a massless prior with an identified first moment is refused).
 
 use super::BaseParameters;
+use crate::dynamics::drive_parameters::{drive_parameters, driven_joints, DRIVE_KINDS};
 use crate::dynamics::standard_parameters::{standard_parameters, to_inertial, StandardParameters, PER_BODY};
 use crate::robot::Robot;
-use crate::sym::{TrigPoly, Q};
+use crate::sym::{Expr, TrigPoly, Q};
 
 /// The robot with the inertial data that reproduces the estimated base parameters `estimate` (in the order of
 /// `base.base`).
@@ -28,7 +29,8 @@ pub fn identified_robot(robot: &Robot, base: &BaseParameters, estimate: &[f64]) 
             robot.name
         ));
     }
-    let prior: Vec<TrigPoly> = standard_parameters(robot)?.into_iter().flatten().collect();
+    let mut prior: Vec<TrigPoly> = standard_parameters(robot)?.into_iter().flatten().collect();
+    prior.extend(drive_parameters(robot)?);
     let number = |p: &TrigPoly, what: &str| {
         p.as_constant().ok_or_else(|| {
             format!(
@@ -49,7 +51,9 @@ pub fn identified_robot(robot: &Robot, base: &BaseParameters, estimate: &[f64]) 
         pi[b.leader] = value;
     }
     let mut out = robot.clone();
-    for (i, body) in pi.chunks(PER_BODY).enumerate() {
+    let inertial_count = PER_BODY * robot.dof();
+    write_drives(&mut out, &pi[inertial_count..])?;
+    for (i, body) in pi[..inertial_count].chunks(PER_BODY).enumerate() {
         let params: StandardParameters = std::array::from_fn(|k| TrigPoly::constant(body[k].clone()));
         let inertial =
             to_inertial(&params).map_err(|e| format!("body {}: {e} (the prior has no mass there)", i + 1))?;
@@ -58,4 +62,25 @@ pub fn identified_robot(robot: &Robot, base: &BaseParameters, estimate: &[f64]) 
     out.name = format!("{}-identified", robot.name);
     out.description = format!("{} with identified inertial parameters (kingen identify --data)", robot.name);
     Ok(out)
+}
+
+/// Puts the joint-side drive parameters (`Ia = G^2 Jm`, `Fv = G^2 B`, `Fcp`, `Fcn` = `|G| Tc+-`, in the order of
+/// [`crate::dynamics::drive_parameters`]) back into the drives, motor side, through the prior's gear ratio.
+fn write_drives(robot: &mut Robot, values: &[Q]) -> Result<(), String> {
+    let joints = driven_joints(robot);
+    if values.len() != joints.len() * DRIVE_KINDS.len() {
+        return Err(format!("{} drive parameters for {} driven joints", values.len(), joints.len()));
+    }
+    for (i, v) in joints.into_iter().zip(values.chunks(DRIVE_KINDS.len())) {
+        let drive = robot.drives[i].as_mut().expect("a driven joint");
+        let g = match &drive.gear_ratio {
+            Expr::Num(g) if !g.is_zero() => g.clone(),
+            _ => return Err(format!("joint {}: the gear ratio is not a non-zero number", i + 1)),
+        };
+        let (g2, abs) = (g.clone() * g.clone(), g.abs());
+        drive.motor_inertia = Expr::Num(v[0].clone() / g2.clone());
+        drive.viscous = Expr::Num(v[1].clone() / g2);
+        drive.coulomb = [Expr::Num(v[2].clone() / abs.clone()), Expr::Num(v[3].clone() / abs)];
+    }
+    Ok(())
 }

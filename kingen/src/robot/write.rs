@@ -29,7 +29,7 @@ fn matrix(m: &[[Expr; 4]; 4]) -> String {
 }
 
 /// The robot file of `robot`: name, description, convention, gravity, base and tool, then its `chain` or one
-/// `[[joint]]` table per DH row (with its inertial data).
+/// `[[joint]]` table per DH row (with its inertial data and its drive).
 ///
 /// # Example
 /// ```
@@ -64,7 +64,7 @@ pub fn robot_file(robot: &Robot) -> String {
         let _ = writeln!(out, "chain = {:?}", motions.join(" "));
         return out;
     }
-    for j in &robot.joints {
+    for (k, j) in robot.joints.iter().enumerate() {
         out.push_str("\n[[joint]]\n");
         let kind = match j.kind {
             JointKind::Revolute => "revolute",
@@ -78,6 +78,12 @@ pub fn robot_file(robot: &Robot) -> String {
             let _ = writeln!(out, "mass = {}", value(&i.mass));
             let _ = writeln!(out, "com = {}", list(&i.com));
             let _ = writeln!(out, "inertia = {}", list(&i.inertia));
+        }
+        if let Some(d) = robot.drive(k) {
+            let _ = writeln!(out, "motor_inertia = {}", value(&d.motor_inertia));
+            let _ = writeln!(out, "gear_ratio = {}", value(&d.gear_ratio));
+            let _ = writeln!(out, "viscous_friction = {}", value(&d.viscous));
+            let _ = writeln!(out, "coulomb_friction = {}", list(&d.coulomb));
         }
     }
     out
