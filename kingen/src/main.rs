@@ -333,6 +333,9 @@ enum Command {
         /// Print the regressor's closed forms instead: `base` (Y_b, the default) or `full` (Y over every parameter).
         #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "base", value_name = "WHICH")]
         regressor: Option<RegressorWhich>,
+        /// With --data: weighted least squares, each joint's rows divided by its residual deviation (Gautier).
+        #[arg(long)]
+        weighted: bool,
     },
 }
 
@@ -526,19 +529,20 @@ fn run(command: Command) -> Result<(String, u8), String> {
             };
             cli::dh(&robot, convention, output.as_deref(), cli_format(format)?)
         }
-        Command::Identify { robot, format, data, output, excite, regressor } => {
+        Command::Identify { robot, format, data, output, excite, regressor, weighted } => {
             let regressor = regressor.map(|r| match r {
                 RegressorWhich::Base => kingen::identify::RegressorColumns::Base,
                 RegressorWhich::Full => kingen::identify::RegressorColumns::Full,
             });
-            kingen::identify::identify_command(
-                &robot,
-                cli_format(format)?,
-                data.as_deref(),
-                output.as_deref(),
+            let opts = kingen::identify::IdentifyOptions {
+                format: cli_format(format)?,
+                data: data.as_deref(),
+                output: output.as_deref(),
                 excite,
                 regressor,
-            )
+                weighted,
+            };
+            kingen::identify::identify_command(&robot, &opts)
         }
     };
     result.map(|out| (out, 0)).map_err(|e| e.to_string())

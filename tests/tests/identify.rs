@@ -545,3 +545,27 @@ fn kingen_identify_data_writes_the_identified_drives_back() {
     std::fs::remove_file(&toml).ok();
     std::fs::remove_file(&path).ok();
 }
+
+/// Weighted least squares (Gautier): with one joint ten times noisier than the others, weighting each joint's
+/// rows by its residual deviation estimates the base parameters at least as well as the ordinary fit (seeded),
+/// and the deviations found separate the noisy joint.
+#[test]
+fn weighted_least_squares_counts_a_noisy_joint_less() {
+    let robot = builtin("puma560-dyn").unwrap().rigid();
+    let id = identify(&robot).unwrap();
+    let truth = puma_truth(&id);
+    let mut samples = measurements(&robot, 600, 0.002, 51);
+    let mut rng = ChaCha8Rng::seed_from_u64(52);
+    for s in &mut samples {
+        s.tau[0] += 2.0 * (0..4).map(|_| rng.gen_range(-0.5..0.5)).sum::<f64>();
+    }
+    let program = id.regressor.program(Some(&id.base.columns()));
+    let (w, tau) = stack(&program, id.base.base.len(), &samples, &|_| None).unwrap();
+    let ols = least_squares(&w, &tau).unwrap();
+    let wls = kingen::identify::weighted_least_squares(&w, &tau, 6).unwrap();
+    let error = |v: &[f64]| v.iter().zip(&truth).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt();
+    assert!(error(&wls.values) <= error(&ols.values), "WLS {} vs OLS {}", error(&wls.values), error(&ols.values));
+    let d = &wls.joint_deviations;
+    assert!(d[0] > 5.0 * d[1..].iter().fold(0.0f64, |m, x| m.max(*x)), "{d:?}");
+    assert!(ols.joint_deviations.is_empty());
+}

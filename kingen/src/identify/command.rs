@@ -3,8 +3,8 @@
 
 use super::closed_forms::{print_regressor, RegressorColumns};
 use super::{
-    excite, identified_robot, identify, least_squares, parse_samples, stack, BaseParameters, Estimate,
-    ExcitationOptions, Identification, Sample,
+    excite, identified_robot, identify, least_squares, parse_samples, stack, weighted_least_squares, BaseParameters,
+    Estimate, ExcitationOptions, Identification, Sample,
 };
 use crate::cli::{CliResult, Format};
 use crate::emit::{latex, text};
@@ -115,6 +115,23 @@ pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -
     Ok(out)
 }
 
+/// What `kingen identify` was asked for.
+#[derive(Clone, Copy, Debug)]
+pub struct IdentifyOptions<'a> {
+    /// The output format.
+    pub format: Format,
+    /// `--data`: a CSV of measured samples to estimate from.
+    pub data: Option<&'a str>,
+    /// `-o`: where to write the identified robot.
+    pub output: Option<&'a str>,
+    /// `--excite`: propose a trajectory instead.
+    pub excite: bool,
+    /// `--regressor`: print the regressor's closed forms instead.
+    pub regressor: Option<RegressorColumns>,
+    /// `--weighted`: weighted least squares ([`weighted_least_squares`]).
+    pub weighted: bool,
+}
+
 /// `kingen identify ROBOT [--format ..] [--data samples.csv [-o identified.toml]] [--excite] [--regressor]`: with
 /// `--regressor`, the regressor's closed forms ([`print_regressor`]); with `-o`, also
 /// writes the robot file whose dynamics is the identified model ([`identified_robot`]); `--excite` proposes a
@@ -122,27 +139,24 @@ pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -
 ///
 /// # Errors
 /// An unknown robot, a kinematic parameter that is not a polynomial, the Rust format, a bad data file.
-pub fn identify_command(
-    name: &str,
-    format: Format,
-    data: Option<&str>,
-    output: Option<&str>,
-    excite: bool,
-    regressor: Option<RegressorColumns>,
-) -> CliResult {
+pub fn identify_command(name: &str, opts: &IdentifyOptions<'_>) -> CliResult {
     let robot = crate::cli::robot(name)?;
     let id = identify(&robot)?;
-    if let Some(which) = regressor {
-        if excite || data.is_some() || output.is_some() {
+    let (format, data, output) = (opts.format, opts.data, opts.output);
+    if let Some(which) = opts.regressor {
+        if opts.excite || data.is_some() || output.is_some() {
             return Err("--regressor prints the regressor's closed forms; it takes no --excite, --data or -o".into());
         }
         return print_regressor(&robot.name, &id, which, format);
     }
-    if excite {
+    if opts.excite {
         if data.is_some() || output.is_some() {
             return Err("--excite proposes a trajectory to measure; it takes no --data or -o".into());
         }
         return print_excitation(&robot.name, &id, robot.dof(), &ExcitationOptions::default(), format);
+    }
+    if opts.weighted && data.is_none() {
+        return Err("--weighted weighs the measurements: give them with --data FILE".into());
     }
     match (data, output) {
         (None, None) => print_base_parameters(&robot.name, &id, format),
@@ -150,7 +164,7 @@ pub fn identify_command(
         (Some(path), output) => {
             let csv = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
             let samples = parse_samples(&csv, robot.dof()).map_err(|e| format!("{path}: {e}"))?;
-            let (printed, estimate) = print_estimate(&robot.name, &id, &samples, format)?;
+            let (printed, estimate) = print_estimate(&robot.name, &id, &samples, format, opts.weighted)?;
             if let Some(file) = output {
                 let identified = identified_robot(&robot, &id.base, &estimate.values)?;
                 std::fs::write(file, crate::robot::robot_file(&identified)).map_err(|e| format!("{file}: {e}"))?;
@@ -169,11 +183,13 @@ pub fn print_estimate(
     id: &Identification,
     samples: &[Sample],
     format: Format,
+    weighted: bool,
 ) -> Result<(String, Estimate), String> {
     let base = &id.base;
     let program = id.regressor.program(Some(&base.columns()));
     let (w, tau) = stack(&program, base.base.len(), samples, &|_| None)?;
-    let e = least_squares(&w, &tau)?;
+    let joints = samples.first().map_or(1, |s| s.q.len());
+    let e = if weighted { weighted_least_squares(&w, &tau, joints)? } else { least_squares(&w, &tau)? };
     let text_symbol = |k: usize| Expr::Sym(base.parameters[k]);
     let mut out = String::new();
     match format {
@@ -187,6 +203,10 @@ pub fn print_estimate(
             );
             let _ = writeln!(out, "condition number: {:.6e}", e.condition_number);
             let _ = writeln!(out, "residual: {:.6e} (relative {:.6e})", e.residual, e.relative_residual);
+            if !e.joint_deviations.is_empty() {
+                let d: Vec<String> = e.joint_deviations.iter().map(|x| format!("{x:.3e}")).collect();
+                let _ = writeln!(out, "weighted: each joint's rows divided by its residual deviation {}", d.join(" "));
+            }
             for (b, v) in base.base.iter().zip(&e.values) {
                 let _ = writeln!(out, "{} = {v:.9e}", b.name);
             }
@@ -218,6 +238,7 @@ pub fn print_estimate(
                 "condition_number": e.condition_number,
                 "residual": e.residual,
                 "relative_residual": e.relative_residual,
+                "joint_deviations": e.joint_deviations,
                 "base_parameters": list,
             });
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));

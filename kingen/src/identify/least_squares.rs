@@ -75,6 +75,9 @@ pub struct Estimate {
     pub residual: f64,
     /// `|W pi - tau| / |tau|`.
     pub relative_residual: f64,
+    /// For a weighted estimate ([`weighted_least_squares`]), each joint's residual standard deviation from the
+    /// first, unweighted pass (its rows were divided by it); empty otherwise.
+    pub joint_deviations: Vec<f64>,
 }
 
 /// The rows of the stacked regressor of `program` (outputs row by row over `columns` columns, inputs `q qd qdd`
@@ -147,6 +150,45 @@ pub fn least_squares(w: &DMatrix<f64>, tau: &DVector<f64>) -> Result<Estimate, S
         condition_number: max / min,
         residual,
         relative_residual: if scale > 0.0 { residual / scale } else { residual },
+        joint_deviations: Vec::new(),
+    })
+}
+
+/// Weighted least squares as Gautier's identification does it: an ordinary pass, then each joint's rows (row
+/// `s n + i` is joint `i` of sample `s`) divided by that joint's residual standard deviation and solved again,
+/// so that a noisy joint counts less. The condition number is the weighted problem's; the residual is that of
+/// the unweighted equations at the weighted estimate. A deviation is floored at `1e-12` of the largest, so
+/// noise-free data stays solvable.
+///
+/// # Errors
+/// As [`least_squares`].
+pub fn weighted_least_squares(w: &DMatrix<f64>, tau: &DVector<f64>, joints: usize) -> Result<Estimate, String> {
+    let first = least_squares(w, tau)?;
+    let r = w * DVector::from_column_slice(&first.values) - tau;
+    let samples = (r.len() / joints.max(1)).max(1);
+    let mut sigma: Vec<f64> = (0..joints)
+        .map(|i| ((0..samples).map(|s| r[s * joints + i].powi(2)).sum::<f64>() / samples as f64).sqrt())
+        .collect();
+    let floor = sigma.iter().fold(0.0f64, |m, x| m.max(*x)) * 1e-12;
+    for x in &mut sigma {
+        *x = x.max(floor).max(f64::MIN_POSITIVE);
+    }
+    let mut ww = w.clone();
+    let mut tw = tau.clone();
+    for row in 0..w.nrows() {
+        let k = 1.0 / sigma[row % joints];
+        ww.row_mut(row).scale_mut(k);
+        tw[row] *= k;
+    }
+    let weighted = least_squares(&ww, &tw)?;
+    let residual = (w * DVector::from_column_slice(&weighted.values) - tau).norm();
+    let scale = tau.norm();
+    Ok(Estimate {
+        values: weighted.values,
+        condition_number: weighted.condition_number,
+        residual,
+        relative_residual: if scale > 0.0 { residual / scale } else { residual },
+        joint_deviations: sigma,
     })
 }
 

@@ -16,11 +16,13 @@ mod least_squares;
 
 pub use base::{base_parameters, elimination_order, BaseParameter, BaseParameters};
 pub use closed_forms::{print_regressor, RegressorColumns};
-pub use command::{identify_command, print_base_parameters, print_estimate, print_excitation};
+pub use command::{identify_command, print_base_parameters, print_estimate, print_excitation, IdentifyOptions};
 pub use excitation::{condition_number, excite, ExcitationOptions, Trajectory};
 pub use fraction::Fraction;
 pub use identified_robot::identified_robot;
-pub use least_squares::{least_squares, parse_samples, stack, Estimate, Sample, RANK_TOLERANCE};
+pub use least_squares::{
+    least_squares, parse_samples, stack, weighted_least_squares, Estimate, Sample, RANK_TOLERANCE,
+};
 
 use crate::dynamics::standard_parameters::PER_BODY;
 use crate::dynamics::{regressor, Regressor};
