@@ -1,5 +1,6 @@
 use criterion::{criterion_group, criterion_main};
 
+mod batch;
 mod dynamics_ik;
 mod groups;
 mod identification;
@@ -15,4 +16,5 @@ criterion_group!(
     dynamics_ik::ik
 );
 criterion_group!(identify, identification::base_regressor);
-criterion_main!(benches, dynamics, identify);
+criterion_group!(batches, batch::fk, batch::jacobian, batch::inverse_dynamics, batch::ik);
+criterion_main!(benches, dynamics, identify, batches);

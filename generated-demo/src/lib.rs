@@ -15,6 +15,7 @@ kingen_macros::robot! {
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
         description: "PUMA 560 (standard DH), a2 = 0.4318, a3 = 0.0203, d2 = 0.15005, d4 = 0.4318, d6 = 0.05625",
         source: true,
+        batch: true,
     }
 }
 
@@ -27,6 +28,7 @@ kingen_macros::robot! {
             fk, fk_all, jacobian, jacobian_dot_qd, mass_matrix, mass_matrix_inverse, gravity, coriolis, friction,
             inverse_dynamics, forward_dynamics, inverse_dynamics_derivatives, forward_dynamics_derivatives, ik,
         ],
+        batch: true,
     }
 }
 
@@ -48,6 +50,7 @@ kingen_macros::robot! {
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
         scalar: f32,
         source: true,
+        batch: true,
     }
 }
 
@@ -58,6 +61,7 @@ kingen_macros::robot! {
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
         functions: [fk, jacobian, ik],
         trig: std,
+        batch: true,
     }
 }
 
@@ -67,6 +71,7 @@ kingen_macros::robot! {
     pub mod ur5 {
         file: "../kingen/robots/ur5.toml",
         functions: [fk, fk_all, jacobian, ik],
+        batch: true,
     }
 }
 
@@ -76,6 +81,7 @@ kingen_macros::robot! {
     pub mod panda {
         file: "../kingen/robots/panda.toml",
         functions: [fk, ik(free: q7)],
+        batch: true,
     }
 }
 
@@ -86,6 +92,7 @@ kingen_macros::robot! {
         params: { d2: 0.154, d6: 0.263 },
         description: "Stanford arm, RRPRRR (standard DH after Spong), d2 = 0.154, d6 = 0.263",
         source: true,
+        batch: true,
     }
 }
 
@@ -101,6 +108,7 @@ kingen_macros::robot! {
         ],
         params: { L1: 0.5, L2: 0.4, L3: 0.25 },
         source: true,
+        batch: true,
     }
 }
 
@@ -116,6 +124,7 @@ kingen_macros::robot! {
             revolute(  0,     0,     0.1,  0),
         ],
         source: true,
+        batch: true,
     }
 }
 
@@ -124,6 +133,7 @@ kingen_macros::robot! {
     pub mod rrp {
         file: "../kingen/robots/rrp.toml",
         source: true,
+        batch: true,
     }
 }
 
@@ -133,5 +143,6 @@ kingen_macros::robot! {
     pub mod sensor_head {
         file: "../tests/data/sensor_head.toml",
         params: { x: 1.5, y: -0.25, yaw: 0.5, h: 1.2 },
+        batch: true,
     }
 }

@@ -79,6 +79,7 @@ const OPTIONS: &[&str] = &[
     "source",
     "budget",
     "friction",
+    "batch",
 ];
 
 const FIELDS: &[&str] = &["a", "alpha", "d", "theta", "offset", "mass", "com", "inertia"];
@@ -247,6 +248,8 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             }
             "no_std" => options.no_std = errs.ok(boolean(opt)).unwrap_or(false),
             "source" => options.source_consts = errs.ok(boolean(opt)).unwrap_or(false),
+            // `batch: true`: also `fk_batch::<L>` over L configurations at once, and `fk_many` over slices
+            "batch" => options.batch = errs.ok(boolean(opt)).unwrap_or(false),
             // `friction: false`: the rigid-body model, the file's motors and friction left out
             "friction" => friction = errs.ok(boolean(opt)).unwrap_or(true),
             "budget" => {

@@ -1199,6 +1199,8 @@ pub struct RustArgs<'a> {
     pub trig: Option<&'a str>,
     /// Generate code for `no_std` (math through `libm`).
     pub no_std: bool,
+    /// Also generate the batch variants (`fk_batch::<L>`, `fk_many`, ...).
+    pub batch: bool,
     /// Parameter values, `a2=0.4318,d4=0.4318`; parameters left out become run-time `Params`.
     pub set: Option<&'a str>,
     /// Write the module to this file instead of printing it.
@@ -1220,7 +1222,7 @@ impl RustArgs<'_> {
             "libm" => Trig::Libm,
             other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
         };
-        Ok(RustOptions { scalar, trig, no_std: self.no_std, source_consts: false })
+        Ok(RustOptions { scalar, trig, no_std: self.no_std, source_consts: false, batch: self.batch })
     }
 
     /// The generated file, printed, or written to `-o FILE` (then a line saying so).

@@ -256,8 +256,10 @@ pub fn atan2_f64(y: f64, x: f64) -> f64 {
     let n = f64::from_bits((ax.to_bits() & mask) | (ay.to_bits() & !mask));
     let scale = ATAN2_SCALE[(m < ATAN2_TINY) as usize];
     let (m, n) = (m * scale, n * scale);
-    let shift = n > m * ATAN2_SHIFT_ABOVE;
-    let c = shift as u8 as f64;
+    // `shift = n > m * tan(1/2)` as the sign bit of the difference (which is 0 only when the two are equal):
+    // an integer, so that the compiler does not turn the one comparison into a branch for two of its uses.
+    let shift = (m * ATAN2_SHIFT_ABOVE - n).to_bits() >> 63;
+    let c = shift as f64;
     // `m == 0` means x = y = 0: divide 0 by 1 instead of 0 by 0.
     let u = (n - c * m) / (m + c * n + (m == 0.0) as u8 as f64);
 

@@ -226,6 +226,9 @@ enum Command {
         /// Generate code for no_std (math through libm).
         #[arg(long)]
         no_std: bool,
+        /// Also generate batch variants over L configurations at once (fk_batch::<L>, fk_many, ...).
+        #[arg(long)]
+        batch: bool,
         /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become run-time `Params`.
         #[arg(long)]
         set: Option<String>,
@@ -420,13 +423,14 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Ik { robot, format, pose, set, free } => {
             cli::ik_free(&robot, cli_format(format)?, pose.as_deref(), set.as_deref(), free.as_deref())
         }
-        Command::Rust { robot, what, scalar, trig, no_std, set, output } => cli::rust(
+        Command::Rust { robot, what, scalar, trig, no_std, batch, set, output } => cli::rust(
             &robot,
             &cli::RustArgs {
                 what: what.as_deref(),
                 scalar: scalar.as_deref(),
                 trig: trig.as_deref(),
                 no_std,
+                batch,
                 set: set.as_deref(),
                 output: output.as_deref(),
             },

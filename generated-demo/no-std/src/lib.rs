@@ -8,6 +8,7 @@ kingen_macros::robot! {
         file: "../../kingen/robots/puma560.toml",
         params: { a2: 0.4318, a3: 0.0203, d2: 0.15005, d4: 0.4318, d6: 0.05625 },
         no_std: true,
+        batch: true,
     }
 }
 
@@ -19,5 +20,6 @@ kingen_macros::robot! {
         no_std: true,
         trig: libm,
         scalar: f32,
+        batch: true,
     }
 }

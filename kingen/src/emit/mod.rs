@@ -1,5 +1,6 @@
 //! Emitters: text and LaTeX printing of expressions and programs, Rust source.
 
+mod batch;
 pub mod c;
 pub mod infix;
 pub mod module;

@@ -60,6 +60,10 @@ pub struct RustOptions {
     pub no_std: bool,
     /// Also emit `SOURCE` (the module's formatted source) and `LATEX` (its closed forms) as string constants.
     pub source_consts: bool,
+    /// Also emit, for every function `f`, `f_batch::<L>` over structure-of-arrays inputs (`q: &[[T; L]; N]`, the
+    /// outer index the joint, the inner the lane) and, where every argument is an array, the slice API `f_many`:
+    /// the same program on `L` configurations at once, in a lane type whose operations the compiler vectorises.
+    pub batch: bool,
 }
 
 impl RustOptions {

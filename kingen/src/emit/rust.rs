@@ -62,6 +62,14 @@ pub fn module_doc(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Stri
         "\n\nFunctions: {}. Each body is straight-line code: no branches, loops, allocation or panics.",
         list.join(", ")
     ));
+    if opts.batch {
+        doc.push_str(
+            "\n\nBatch variants: each function `f` also has `f_batch::<L>`, the same statements on [`Lanes`] of `L` \
+             configurations at once (structure of arrays: `q[j][l]` is joint `j + 1` of configuration `l`), equal \
+             to `f` lane by lane to the bit, and, when every argument is an array, `f_many` over slices of \
+             configurations.",
+        );
+    }
     let params = robot.parameters();
     if !params.is_empty() {
         let names: Vec<String> = params.iter().map(|p| format!("`{p}`")).collect();
@@ -100,10 +108,18 @@ pub fn module_body(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Res
     items.extend(table_items(robot, opts, &params)?);
     let mut helpers = Helpers::default();
     for k in kernels {
-        let (f, used) = kernel_fn(k, opts, &params)?;
+        let (f, used) = kernel_fn(k, opts, &params, false)?;
         helpers.sincos |= used.sincos;
         helpers.atan2 |= used.atan2;
+        helpers.any_atan2 |= used.any_atan2;
         items.extend(f);
+    }
+    if opts.batch {
+        for k in kernels {
+            items.extend(kernel_fn(k, opts, &params, true)?.0);
+            items.extend(super::batch::many_fn(k, opts, &params)?);
+        }
+        items.extend(super::batch::lanes_items(opts, helpers.sincos, helpers.any_atan2)?);
     }
     items.extend(helper_items(opts, helpers)?);
     if opts.source_consts {
@@ -147,7 +163,7 @@ pub fn standalone_file(doc: &str, kernels: &[Kernel], opts: &RustOptions) -> Res
     };
     let mut helpers = Helpers::default();
     for k in kernels {
-        let (f, used) = kernel_fn(k, opts, &[])?;
+        let (f, used) = kernel_fn(k, opts, &[], false)?;
         helpers.sincos |= used.sincos;
         helpers.atan2 |= used.atan2;
         items.extend(f);
@@ -167,14 +183,14 @@ pub fn format_tokens(tokens: &TokenStream) -> Result<String, String> {
     Ok(prettyplease::unparse(&file))
 }
 
-fn scalar(s: Scalar) -> TokenStream {
+pub(super) fn scalar(s: Scalar) -> TokenStream {
     match s {
         Scalar::F64 => quote!(f64),
         Scalar::F32 => quote!(f32),
     }
 }
 
-fn ident(name: &str) -> Result<Ident, String> {
+pub(super) fn ident(name: &str) -> Result<Ident, String> {
     syn::parse_str::<Ident>(name)
         .or_else(|_| syn::parse_str::<Ident>(&format!("r#{name}")))
         .map_err(|_| format!("`{name}` cannot be a Rust name in generated code"))
@@ -326,6 +342,8 @@ struct Helpers {
     sincos: bool,
     /// Only with [`Trig::Fast`]: the other backends' `atan2` is a method or a `libm` function.
     atan2: bool,
+    /// Some function takes an arctangent, whatever the backend.
+    any_atan2: bool,
 }
 
 /// The `sincos` helper of the chosen backend, the fast `atan2` helper, and the fast functions themselves.
@@ -430,7 +448,7 @@ fn collect_idents(tokens: TokenStream, out: &mut BTreeSet<String>) {
     }
 }
 
-fn nest(shape: &[usize], flat: &[TokenStream]) -> TokenStream {
+pub(super) fn nest(shape: &[usize], flat: &[TokenStream]) -> TokenStream {
     if shape.len() <= 1 {
         return quote!([#(#flat),*]);
     }
@@ -439,17 +457,21 @@ fn nest(shape: &[usize], flat: &[TokenStream]) -> TokenStream {
     quote!([#(#parts),*])
 }
 
-fn array_type(shape: &[usize], t: &TokenStream) -> TokenStream {
+pub(super) fn array_type(shape: &[usize], t: &TokenStream) -> TokenStream {
     shape.iter().rev().fold(t.clone(), |inner, n| {
         let n = Literal::usize_unsuffixed(*n);
         quote!([#inner; #n])
     })
 }
 
-/// One generated function, and the helpers it calls.
-fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenStream, Helpers), String> {
+/// One generated function, and the helpers it calls: the kernel on one configuration, or with `batch` its
+/// `_batch::<L>` variant, the same statements on `Lanes<L>` (each operation, lane by lane, the scalar one, so
+/// every lane's value is the scalar function's to the bit).
+fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Result<(TokenStream, Helpers), String> {
     let prog = &k.program;
     let t = scalar(opts.scalar);
+    // the type of one value: a scalar, or `L` of them
+    let lane_t = if batch { quote!([#t; L]) } else { t.clone() };
     let mut used = BTreeSet::new();
     for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
         symbols(e, &mut used);
@@ -467,6 +489,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
     let idents: Vec<Option<Ident>> =
         names.iter().map(|n| n.as_ref().map(|n| ident(n)).transpose()).collect::<Result<_, _>>()?;
     let mut emitter = Emitter::new(opts, &consts, idents.clone());
+    emitter.batch = batch;
     emitter.inline = prog
         .lets
         .iter()
@@ -482,10 +505,14 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
         let name = ident(&arg.name)?;
         if arg.shape.is_empty() {
             // a scalar, by value (the free joint of `ik(free: q7)`), named as its one element
-            signature.push(quote!(#name: #t));
+            signature.push(quote!(#name: #lane_t));
+            if batch {
+                let e = ident(arg.elements.first().map_or(arg.name.as_str(), |n| n.as_str()))?;
+                body.extend(quote!(let #e = Lanes(#name);));
+            }
             continue;
         }
-        let ty = array_type(&arg.shape, &t);
+        let ty = array_type(&arg.shape, &lane_t);
         signature.push(quote!(#name: &#ty));
         let pats: Vec<TokenStream> = arg
             .elements
@@ -493,13 +520,22 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
             .map(|n| if used.contains(n) { ident(n.as_str()).map(|i| quote!(#i)) } else { Ok(quote!(_)) })
             .collect::<Result<_, _>>()?;
         let pattern = nest(&arg.shape, &pats);
-        body.extend(quote!(let #pattern = *#name;));
+        if batch {
+            // `(*q).map(Lanes)`, `(*pose).map(|x| x.map(Lanes))`: each element's lanes as one value
+            let lanes = arg.shape[1..].iter().fold(quote!(Lanes), |inner, _| quote!(|x| x.map(#inner)));
+            body.extend(quote!(let #pattern = (*#name).map(#lanes);));
+        } else {
+            body.extend(quote!(let #pattern = *#name;));
+        }
     }
     let used_params: Vec<Ident> =
         params.iter().filter(|p| used.contains(*p)).map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
     if !params.is_empty() {
         signature.push(quote!(p: &Params));
         body.extend(quote!(let Params { #(#used_params,)* .. } = *p;));
+        if batch {
+            body.extend(quote!(#(let #used_params = Lanes::<L>::splat(#used_params);)*));
+        }
     }
 
     // sin/cos bindings of one argument share one sincos call.
@@ -530,52 +566,92 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name]) -> Result<(TokenSt
             let x = emitter.at(&args[0], Prec::Sum)?;
             count += OpCount::of(&emitter.folded(&args[0]));
             sincos_calls += 1;
-            body.extend(quote!(let (#ps, #pc) = sincos(#x);));
+            if batch {
+                body.extend(quote!(let (#ps, #pc) = Lanes::sincos(#x);));
+            } else {
+                body.extend(quote!(let (#ps, #pc) = sincos(#x);));
+            }
             continue;
         }
         let value = emitter.at(l, Prec::Sum)?;
         count += OpCount::of(&emitter.folded(l));
         body.extend(quote!(let #name = #value;));
     }
-    let outputs: Vec<TokenStream> =
-        prog.outputs.iter().map(|o| emitter.at(&o.expr, Prec::Sum)).collect::<Result<_, _>>()?;
+    let outputs: Vec<TokenStream> = prog
+        .outputs
+        .iter()
+        .map(|o| match (batch, emitter.value(&o.expr)) {
+            (false, _) => emitter.at(&o.expr, Prec::Sum),
+            (true, Some(_)) => emitter.at(&o.expr, Prec::Sum).map(|v| quote!([#v; L])),
+            (true, None) => emitter.at(&o.expr, Prec::Atom).map(|v| quote!(#v.0)),
+        })
+        .collect::<Result<_, _>>()?;
     for o in &prog.outputs {
         count += OpCount::of(&emitter.folded(&o.expr));
     }
     let calls = count.trig;
     let (outputs, flags) = outputs.split_at(outputs.len() - k.flags.min(outputs.len()));
     let (ret, value) = if k.flags == 0 {
-        (array_type(&k.shape, &t), nest(&k.shape, outputs))
+        (array_type(&k.shape, &lane_t), nest(&k.shape, outputs))
     } else {
         // flags are 1 or 0 in the program: compared with 0.5, no branch
-        let flags: Vec<TokenStream> = flags.iter().map(|f| quote!((#f) >= 0.5)).collect();
-        let (values, bools) = (array_type(&k.shape, &t), array_type(&[k.flags], &quote!(bool)));
+        let flags: Vec<TokenStream> =
+            flags.iter().map(|f| if batch { quote!(#f.map(|v| v >= 0.5)) } else { quote!((#f) >= 0.5) }).collect();
+        let bool_t = if batch { quote!([bool; L]) } else { quote!(bool) };
+        let (values, bools) = (array_type(&k.shape, &lane_t), array_type(&[k.flags], &bool_t));
         let (a, b) = (nest(&k.shape, outputs), nest(&[k.flags], &flags));
         (quote!((#values, #bools)), quote!((#a, #b)))
     };
-    let name = ident(&k.name)?;
-    let docs = doc_lines(&function_doc(k, sincos_calls, &count));
-    let f = quote! {
-        #(#[doc = #docs])*
-        #[inline]
-        #[must_use]
-        pub fn #name(#(#signature),*) -> #ret {
-            #body
-            #value
+    let f = if batch {
+        let name = ident(&format!("{}_batch", k.name))?;
+        let doc = format!(
+            "[`{}`] on `L` configurations at once, structure of arrays: each argument's and the result's innermost \
+             index is the configuration (`q[j][l]` is joint `j + 1` of configuration `l`). Every lane is computed \
+             by the same operations as [`{}`], so it equals that function's value to the bit.",
+            k.name, k.name
+        );
+        let docs = doc_lines(&doc);
+        quote! {
+            #(#[doc = #docs])*
+            #[inline]
+            #[must_use]
+            pub fn #name<const L: usize>(#(#signature),*) -> #ret {
+                #body
+                #value
+            }
+        }
+    } else {
+        let name = ident(&k.name)?;
+        let docs = doc_lines(&function_doc(k, sincos_calls, &count));
+        quote! {
+            #(#[doc = #docs])*
+            #[inline]
+            #[must_use]
+            pub fn #name(#(#signature),*) -> #ret {
+                #body
+                #value
+            }
         }
     };
     let mut atan2 = false;
     for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
         e.visit(&mut |x| atan2 |= matches!(x, Expr::Call(Func::Atan2, _)));
     }
-    Ok((f, Helpers { sincos: sincos_calls + calls > 0, atan2: atan2 && opts.trig == Trig::Fast }))
+    Ok((f, Helpers { sincos: sincos_calls + calls > 0, atan2: atan2 && opts.trig == Trig::Fast, any_atan2: atan2 }))
+}
+
+/// The tokens of `f` on the scalars named `args`, as a scalar function writes it (`a.sqrt()`, `f64::max(a, b)`,
+/// `atan2(a, b)`): what a `Lanes` function does in each lane.
+pub(super) fn scalar_call(opts: &RustOptions, f: Func, args: &[&str]) -> Result<TokenStream, String> {
+    let e = Expr::Call(f, args.iter().map(|a| Expr::Sym(Name::raw(a))).collect());
+    Emitter::new(opts, &[], Vec::new()).at(&e, Prec::Sum)
 }
 
 /// The width of a generated file's documentation lines, `/// ` included: the workspace's rustfmt width.
 const DOC_WIDTH: usize = 120;
 
 /// Doc attribute texts, one per line, each starting with a space as `///` comments do, wrapped to [`DOC_WIDTH`].
-fn doc_lines(doc: &str) -> Vec<String> {
+pub(super) fn doc_lines(doc: &str) -> Vec<String> {
     wrap_doc(doc, DOC_WIDTH - 4).into_iter().map(|l| if l.is_empty() { l } else { format!(" {l}") }).collect()
 }
 
@@ -833,11 +909,14 @@ struct Emitter<'a> {
     names: Vec<Option<Ident>>,
     /// Bindings written at their uses instead (a negated name: `-s1` costs nothing to repeat).
     inline: Vec<Option<Expr>>,
+    /// Writing a batch function: the values are `Lanes<L>`, numbers carry their type's suffix (an operator between
+    /// a number and lanes is then unambiguous) and functions are `Lanes`' own, lane by lane.
+    batch: bool,
 }
 
 impl<'a> Emitter<'a> {
     fn new(opts: &'a RustOptions, consts: &'a [Option<f64>], names: Vec<Option<Ident>>) -> Self {
-        Emitter { opts, consts, names, inline: Vec::new() }
+        Emitter { opts, consts, names, inline: Vec::new(), batch: false }
     }
 
     fn value(&self, e: &Expr) -> Option<f64> {
@@ -861,12 +940,26 @@ impl<'a> Emitter<'a> {
         }
     }
 
-    fn number(v: f64) -> Result<(TokenStream, Prec), String> {
+    fn number(&self, v: f64) -> Result<(TokenStream, Prec), String> {
         if !v.is_finite() {
             return Err(format!("a constant of the generated code is not finite ({v})"));
         }
-        let lit = Literal::f64_unsuffixed(v.abs());
+        let mut lit = Literal::f64_unsuffixed(v.abs());
+        if self.batch {
+            // the same digits as the scalar function's literal, so that an `f32` constant rounds the same way
+            let suffixed = format!("{lit}{}", self.opts.scalar.name());
+            lit = suffixed.parse().map_err(|_| format!("`{suffixed}` is not a Rust literal"))?;
+        }
         Ok(if v < 0.0 { (quote!(-#lit), Prec::Unary) } else { (quote!(#lit), Prec::Atom) })
+    }
+
+    /// An argument of a `Lanes` function: a number is spread over the lanes.
+    fn lane_arg(&self, e: &Expr) -> Result<TokenStream, String> {
+        if self.value(e).is_some() || matches!(e, Expr::Num(_)) {
+            let (n, _) = self.emit(e)?;
+            return Ok(quote!(Lanes::<L>::splat(#n)));
+        }
+        self.at(e, Prec::Sum)
     }
 
     /// `e`, in parentheses when it binds more loosely than `min`.
@@ -894,7 +987,7 @@ impl<'a> Emitter<'a> {
 
     fn negated(&self, e: &Expr) -> Result<(TokenStream, Prec), String> {
         if let Some(v) = self.value(e) {
-            return Self::number(-v);
+            return self.number(-v);
         }
         if let Expr::Mul(fs) = e {
             // -(a*b) is written -a * b: negation is exact, so the value is the same
@@ -917,10 +1010,10 @@ impl<'a> Emitter<'a> {
 
     fn emit(&self, e: &Expr) -> Result<(TokenStream, Prec), String> {
         if let Some(v) = self.value(e) {
-            return Self::number(v);
+            return self.number(v);
         }
         Ok(match e {
-            Expr::Num(q) => return Self::number(q.to_f64()),
+            Expr::Num(q) => return self.number(q.to_f64()),
             Expr::Sym(n) => {
                 let i = ident(n.as_str())?;
                 (quote!(#i), Prec::Atom)
@@ -947,7 +1040,13 @@ impl<'a> Emitter<'a> {
                         }
                     });
                 }
-                (acc.unwrap_or_else(|| quote!(0.0)), Prec::Sum)
+                (
+                    match acc {
+                        Some(a) => a,
+                        None => self.number(0.0)?.0,
+                    },
+                    Prec::Sum,
+                )
             }
             Expr::Mul(fs) => {
                 let mut acc = self.at(&fs[0], Prec::Product)?;
@@ -966,16 +1065,36 @@ impl<'a> Emitter<'a> {
                     acc = quote!(#acc * #base);
                 }
                 match (*k, n) {
-                    (0, _) => return Self::number(1.0),
+                    (0, _) => return self.number(1.0),
                     (k, 1) if k > 0 => return self.emit(b),
                     (k, _) if k > 0 => (acc, Prec::Product),
-                    (_, 1) => (quote!(1.0 / #base), Prec::Product),
-                    _ => (quote!(1.0 / (#acc)), Prec::Product),
+                    (_, 1) => {
+                        let one = self.number(1.0)?.0;
+                        (quote!(#one / #base), Prec::Product)
+                    }
+                    _ => {
+                        let one = self.number(1.0)?.0;
+                        (quote!(#one / (#acc)), Prec::Product)
+                    }
                 }
             }
             Expr::Div(a, b) => {
                 let (a, b) = (self.at(a, Prec::Product)?, self.at(b, Prec::Unary)?);
                 (quote!(#a / #b), Prec::Product)
+            }
+            Expr::Call(f, args) if self.batch => {
+                let args: Vec<TokenStream> = args.iter().map(|a| self.lane_arg(a)).collect::<Result<_, _>>()?;
+                match f {
+                    Func::Sin | Func::Cos => {
+                        let field = Literal::usize_unsuffixed(usize::from(*f == Func::Cos));
+                        let x = &args[0];
+                        (quote!(Lanes::sincos(#x).#field), Prec::Atom)
+                    }
+                    _ => {
+                        let m = format_ident!("{}", f.name());
+                        (quote!(Lanes::#m(#(#args),*)), Prec::Atom)
+                    }
+                }
             }
             Expr::Call(f, args) => {
                 let std = !self.opts.no_std;
