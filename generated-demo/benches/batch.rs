@@ -1,7 +1,7 @@
 //! Throughput of the batch functions against the scalar ones on the PUMA 560: every benchmark computes the same
 //! `COUNT` seeded configurations per iteration (scalar: one call each; `batch-L`: `COUNT / L` calls of
 //! `f_batch::<L>` on inputs already in structure-of-arrays form; `many`: `f_many` on the slices, transposition
-//! included), so criterion's time per iteration divided by `COUNT` is the time per configuration, and its
+//! included; for `ik` also the scalar function on one pose repeated), so criterion's time per iteration divided by `COUNT` is the time per configuration, and its
 //! throughput is configurations per second.
 
 use crate::inputs::{configurations, numeric, COUNT};
@@ -32,12 +32,12 @@ fn group<'a>(c: &'a mut Criterion, name: &str) -> criterion::BenchmarkGroup<'a, 
 
 /// One function of `q` alone: scalar, batch at 4, 8, 16 lanes, and `many`.
 macro_rules! of_q {
-    ($g:expr, $qs:expr, $scalar:path, $batch:path, $many:path, $zero:expr) => {{
+    ($g:expr, $qs:expr, $m:ident, $scalar:ident, $batch:ident, $many:ident, $zero:expr) => {{
         let qs: &Vec<[f64; 6]> = $qs;
         $g.bench_function(BenchmarkId::new("scalar", "puma560"), |b| {
             b.iter(|| {
                 for q in qs {
-                    black_box($scalar(black_box(q)));
+                    black_box($m::$scalar(black_box(q)));
                 }
             })
         });
@@ -47,7 +47,7 @@ macro_rules! of_q {
                 $g.bench_function(BenchmarkId::new(concat!("batch-", $l), "puma560"), |b| {
                     b.iter(|| {
                         for q in &bs {
-                            black_box($batch::<$l>(black_box(q)));
+                            black_box($m::$batch::<$l>(black_box(q)));
                         }
                     })
                 });
@@ -59,7 +59,7 @@ macro_rules! of_q {
         let mut out = vec![$zero; qs.len()];
         $g.bench_function(BenchmarkId::new("many", "puma560"), |b| {
             b.iter(|| {
-                $many(black_box(qs), &mut out);
+                $m::$many(black_box(qs), &mut out);
                 black_box(&out);
             })
         });
@@ -70,7 +70,7 @@ macro_rules! of_q {
 pub fn fk(c: &mut Criterion) {
     let qs = configurations::<6>(&numeric("puma560"), 41);
     let mut g = group(c, "batch-fk");
-    of_q!(g, &qs, puma560::fk, puma560::fk_batch, puma560::fk_many, [[0.0; 4]; 4]);
+    of_q!(g, &qs, puma560, fk, fk_batch, fk_many, [[0.0; 4]; 4]);
     g.finish();
 }
 
@@ -78,7 +78,7 @@ pub fn fk(c: &mut Criterion) {
 pub fn jacobian(c: &mut Criterion) {
     let qs = configurations::<6>(&numeric("puma560"), 42);
     let mut g = group(c, "batch-jacobian");
-    of_q!(g, &qs, puma560::jacobian, puma560::jacobian_batch, puma560::jacobian_many, [[0.0; 6]; 6]);
+    of_q!(g, &qs, puma560, jacobian, jacobian_batch, jacobian_many, [[0.0; 6]; 6]);
     g.finish();
 }
 
@@ -132,6 +132,15 @@ pub fn ik(c: &mut Criterion) {
     g.bench_function(BenchmarkId::new("scalar", "puma560"), |b| {
         b.iter(|| {
             for t in &poses {
+                black_box(puma560::ik(black_box(t)));
+            }
+        })
+    });
+    // one pose again and again: a time that depended on the input (a mispredicted branch) would show here
+    let same = vec![poses[0]; COUNT];
+    g.bench_function(BenchmarkId::new("scalar-repeated-pose", "puma560"), |b| {
+        b.iter(|| {
+            for t in &same {
                 black_box(puma560::ik(black_box(t)));
             }
         })

@@ -390,11 +390,11 @@ fn slices_equal_scalar() {
     let p = rrp::Params { L1: 0.5, L2: 0.4, L3: 0.25 };
     let short: Vec<[f64; 3]> = qs[..5].iter().map(|q| [q[0], q[1], q[2] / 6.0]).collect();
     let mut out = vec![[[0.0; 4]; 4]; 5];
-    rrp::fk_many(&short, &mut out, &p);
+    rrp::fk_many(&short, &p, &mut out);
     for (q, t) in short.iter().zip(&out) {
         assert_eq!(flat(t), flat(&rrp::fk(q, &p)), "rrp::fk_many at {q:?}");
     }
-    rrp::fk_many(&[], &mut [], &p);
+    rrp::fk_many(&[], &p, &mut []);
 }
 
 #[test]

@@ -47,10 +47,11 @@ fn bodies_are_straight_line() {
 /// `kingen rust` prints the module the macro generates: the same library code behind both.
 #[test]
 fn kingen_rust_prints_what_the_macro_generates() {
-    let printed = kingen::cli::rust("rrp", &kingen::cli::RustArgs::default()).unwrap();
+    let printed = kingen::cli::rust("rrp", &kingen::cli::RustArgs { batch: true, ..Default::default() }).unwrap();
     assert_eq!(printed, rrp::SOURCE);
     let args = kingen::cli::RustArgs {
         scalar: Some("f32"),
+        batch: true,
         set: Some("a2=0.4318,a3=0.0203,d2=0.15005,d4=0.4318,d6=0.05625"),
         ..Default::default()
     };

@@ -1229,6 +1229,29 @@ mod tests {
     }
 
     #[test]
+    fn batch_functions_are_the_scalar_statements_on_lanes_and_off_by_default() {
+        let r = builtin("planar2r").unwrap();
+        let ks = kernels(&r, &["fk", "ik"]).unwrap();
+        let plain = module_file(&r, &ks, &RustOptions::default()).unwrap();
+        assert!(!plain.contains("_batch") && !plain.contains("Lanes"), "{plain}");
+        let src = module_file(&r, &ks, &RustOptions { batch: true, ..RustOptions::default() }).unwrap();
+        for part in [
+            "pub fn fk_batch<const L: usize>(q: &[[f64; L]; 2], p: &Params) -> [[[f64; L]; 4]; 4]",
+            "let [q1, q2] = (*q).map(Lanes);",
+            "let (s1, c1) = Lanes::sincos(q1);",
+            "let c12 = c1 * c2 - s1 * s2;",
+            "pub fn ik_batch<const L: usize>(pose: &[[[f64; L]; 4]; 4], p: &Params)",
+            "pub fn fk_many(q: &[[f64; 2]], p: &Params, out: &mut [[[f64; 4]; 4]])",
+            "pub struct Lanes<const L: usize>(pub [f64; L]);",
+        ] {
+            assert!(src.contains(part), "`{part}` not in {src}");
+        }
+        // the scalar functions are the same with and without batch
+        let scalar_fk = |s: &str| s[s.find("pub fn fk(").unwrap()..s.find("pub fn ik(").unwrap()].to_string();
+        assert_eq!(scalar_fk(&src), scalar_fk(&plain));
+    }
+
+    #[test]
     fn symbolic_parameters_become_params() {
         let r = builtin("planar2r").unwrap();
         let ks = kernels(&r, &["fk"]).unwrap();

@@ -218,8 +218,8 @@ mod fastmath {
         let n = f64::from_bits((ax.to_bits() & mask) | (ay.to_bits() & !mask));
         let scale = ATAN2_SCALE[(m < ATAN2_TINY) as usize];
         let (m, n) = (m * scale, n * scale);
-        let shift = n > m * ATAN2_SHIFT_ABOVE;
-        let c = shift as u8 as f64;
+        let shift = (m * ATAN2_SHIFT_ABOVE - n).to_bits() >> 63;
+        let c = shift as f64;
         let u = (n - c * m) / (m + c * n + (m == 0.0) as u8 as f64);
         let z = u * u;
         let w = z * z;
