@@ -1240,7 +1240,8 @@ mod tests {
             "let [q1, q2] = (*q).map(Lanes);",
             "let (s1, c1) = Lanes::sincos(q1);",
             "let c12 = c1 * c2 - s1 * s2;",
-            "pub fn ik_batch<const L: usize>(pose: &[[[f64; L]; 4]; 4], p: &Params)",
+            "pub fn ik_batch<const L: usize>(",
+            "pose: &[[[f64; L]; 4]; 4],",
             "pub fn fk_many(q: &[[f64; 2]], p: &Params, out: &mut [[[f64; 4]; 4]])",
             "pub struct Lanes<const L: usize>(pub [f64; L]);",
         ] {
