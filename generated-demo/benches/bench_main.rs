@@ -1,5 +1,6 @@
 use criterion::{criterion_group, criterion_main};
 
+mod batch;
 mod dynamics_ik;
 mod groups;
 mod identification;
@@ -17,9 +18,10 @@ criterion_group!(
     dynamics_ik::ik
 );
 criterion_group!(identify, identification::base_regressor);
+criterion_group!(batches, batch::fk, batch::jacobian, batch::inverse_dynamics, batch::ik);
 #[cfg(feature = "peer-ik-geo")]
 criterion_group!(peers, peer_ik_geo::ik_peer);
 #[cfg(not(feature = "peer-ik-geo"))]
-criterion_main!(benches, dynamics, identify);
+criterion_main!(benches, dynamics, identify, batches);
 #[cfg(feature = "peer-ik-geo")]
-criterion_main!(benches, dynamics, identify, peers);
+criterion_main!(benches, dynamics, identify, batches, peers);
