@@ -227,8 +227,24 @@ fn puma560_batch_equals_scalar_at_4_8_16_lanes() {
     ik!(puma560, 16, 7, None);
 }
 
+/// Runs `f` on a thread with a main thread's 8 MiB of stack. This test profile does not optimise (the
+/// workspace's `Cargo.toml` says why), and unoptimised, every temporary of a big kernel has its own stack slot:
+/// the PUMA's dynamics batch kernels need more than a test thread's 2 MiB.
+fn with_main_thread_stack(f: impl FnOnce() + Send) {
+    std::thread::scope(|s| {
+        let worker = std::thread::Builder::new().stack_size(8 << 20).spawn_scoped(s, f);
+        if let Err(panic) = worker.expect("a thread").join() {
+            std::panic::resume_unwind(panic);
+        }
+    });
+}
+
 #[test]
 fn puma560_dynamics_batch_equals_scalar() {
+    with_main_thread_stack(puma560_dynamics);
+}
+
+fn puma560_dynamics() {
     one!(puma560_dyn, 4, 11, None, fk, fk_batch);
     one!(puma560_dyn, 4, 111, None, fk_all, fk_all_batch);
     one!(puma560_dyn, 4, 112, None, jacobian, jacobian_batch);
