@@ -61,9 +61,8 @@ fn panda() -> Robot {
     parse_robot(&std::fs::read_to_string(&path).unwrap(), &path).unwrap()
 }
 
-/// The Panda's exact check expands its full torques, minutes in a debug build: `cargo test --release -- --ignored`.
+/// The Panda's exact check: its full torques expanded, about 2 s at the test profile.
 #[test]
-#[ignore]
 fn the_panda_regressor_gives_the_torques_exactly() {
     check_exact(&panda());
 }
@@ -104,7 +103,7 @@ fn the_number_of_base_parameters_is_the_numeric_rank_of_the_stacked_regressor() 
     assert_eq!(numeric_rank(&planar, 2, &planar_constant), planar.base.base.len());
 }
 
-/// The Panda, numerically (its exact check is the ignored test above): the count against the numeric rank, and
+/// The Panda, numerically (its exact check is the test above): the count against the numeric rank, and
 /// `Y_b pi_b` against the numeric RNEA on random inputs.
 #[test]
 fn the_panda_base_parameters_are_the_numeric_rank_and_give_the_torques() {

@@ -4,7 +4,7 @@
 //!
 //! - the Franka Panda (modified DH, the Robotics Toolbox's `Panda()`, flange as the tool) with q7 given: joints 1,
 //!   2, 3 meet at the shoulder; the KUKA iiwa 14 (standard DH) with q3 given: axes 5, 6, 7 are a spherical wrist.
-//!   Random configurations (2,000 in the default run, the 10,000 in an ignored test): every valid branch
+//!   10,000 random configurations each: every valid branch
 //!   reproduces the pose within 1e-9, the configuration the pose came from is among the valid branches, nothing
 //!   is NaN; unreachable poses give no valid branch and no NaN.
 //! - a PUMA 560 written the other way round (its DH read from the tool to the base) and a random arm whose
@@ -144,14 +144,8 @@ fn round_trips(configurations: usize) {
     }
 }
 
+/// The 10,000 random configurations per arm (under 2 s at the test profile).
 #[test]
-fn two_thousand_configurations_round_trip() {
-    round_trips(2_000);
-}
-
-/// The 10,000 random configurations per arm.
-#[test]
-#[ignore = "the issue's full count; the default run checks 2,000"]
 fn ten_thousand_configurations_round_trip() {
     round_trips(10_000);
 }

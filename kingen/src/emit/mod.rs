@@ -1,5 +1,6 @@
 //! Emitters: text and LaTeX printing of expressions and programs; Rust, C, NumPy, MATLAB and SymPy source.
 
+pub mod base_parameters;
 mod batch;
 pub mod c;
 pub mod infix;

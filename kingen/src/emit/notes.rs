@@ -35,6 +35,7 @@ pub const SECTIONS: &[Section] = &[
     Section { title: "Singular configurations", body: singularities_section },
     Section { title: "Inverse kinematics", body: inverse_kinematics_section },
     Section { title: "Equations of motion", body: dynamics_section },
+    Section { title: "Base inertial parameters", body: base_parameters_section },
 ];
 
 /// How the picture of the arm is included.
@@ -966,6 +967,56 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
     Some(out)
 }
 
+/// The base parameters: the combinations of the standard inertial (and drive) parameters that the torques
+/// determine, each with the parameters folded into it, and the parameters that have no effect.
+fn base_parameters_section(robot: &Robot) -> Option<String> {
+    use super::base_parameters::{latex_combination, latex_parameter};
+    if !crate::dynamics::has_inertia(robot) {
+        return None;
+    }
+    let id = crate::identify::identify(robot).ok()?;
+    let base = &id.base;
+    let inline = |k: &usize| format!("\\({}\\)", latex_parameter(base.parameters[*k].as_str()));
+    let mut out = String::new();
+    out.push_str(concat!(
+        "The torques are linear in the inertial parameters, \\(\\tau = Y(q, \\dot q, \\ddot q)\\,\\pi\\): ",
+        "for each link its mass \\(\\mathrm{M}_j\\), its first moments \\(\\mathrm{MX}_j, \\mathrm{MY}_j, ",
+        "\\mathrm{MZ}_j\\) and its inertia \\(\\mathrm{XX}_j, \\mathrm{XY}_j, \\dots, \\mathrm{ZZ}_j\\) about ",
+        "the origin of its frame (the convention of Khalil and Dombre)"
+    ));
+    if robot.has_drives() {
+        out.push_str(concat!(
+            ", and for each driven joint the rotor inertia \\(\\mathrm{Ia}_j = G^2 J_m\\), the viscous ",
+            "friction \\(\\mathrm{Fv}_j\\) and the Coulomb friction \\(\\mathrm{Fcp}_j, \\mathrm{Fcn}_j\\) ",
+            "of either direction"
+        ));
+    }
+    let _ = writeln!(
+        out,
+        ". Of these {} standard parameters the torques determine {} combinations, the base parameters; \
+         the others fold into them (the grouping of parallel and intersecting axes) or have no effect.",
+        base.parameters.len(),
+        base.base.len()
+    );
+    let grouped: Vec<Equation> = (0..base.base.len())
+        .filter(|i| !base.base[*i].folded.is_empty())
+        .map(|i| Equation::new(latex_parameter(&base.base[i].name), latex_combination(base, i)))
+        .collect();
+    if !grouped.is_empty() {
+        out.push_str("\nThe grouped parameters:\n");
+        out.push_str(&align(&PAGE(), &grouped));
+    }
+    let unchanged: Vec<String> = base.base.iter().filter(|b| b.folded.is_empty()).map(|b| inline(&b.leader)).collect();
+    if !unchanged.is_empty() {
+        let _ = writeln!(out, "\nIdentifiable as they are: {}.", unchanged.join(", "));
+    }
+    if !base.unidentifiable.is_empty() {
+        let none: Vec<String> = base.unidentifiable.iter().map(inline).collect();
+        let _ = writeln!(out, "\nNo effect on the torques: {}.", none.join(", "));
+    }
+    Some(out)
+}
+
 /// `M12` is kept, `M21` (equal to it) is not.
 fn mass_upper(name: &str) -> bool {
     let digits: Vec<u32> = name.chars().filter_map(|c| c.to_digit(10)).collect();
@@ -1045,5 +1096,22 @@ mod tests {
         let headings: Vec<&str> =
             doc.lines().filter_map(|l| l.strip_prefix("\\section{")).map(|l| l.trim_end_matches('}')).collect();
         assert_eq!(headings, vec![SECTIONS[0].title, SECTIONS[2].title]);
+    }
+
+    #[test]
+    fn the_base_parameter_section_accounts_for_every_standard_parameter() {
+        use super::super::base_parameters::latex_parameter;
+        let robot = builtin("puma560-dyn").unwrap();
+        let body = base_parameters_section(&robot).unwrap();
+        let base = crate::identify::identify(&robot).unwrap().base;
+        // each base parameter is either a grouped equation's left side or in the list of those left as they are
+        let grouped = base.base.iter().filter(|b| body.contains(&format!("{} &=", latex_parameter(&b.name))));
+        let unchanged = base.base.iter().filter(|b| body.contains(&format!("\\({}\\)", latex_parameter(&b.name))));
+        assert_eq!(grouped.count() + unchanged.count(), base.base.len());
+        // and nothing the user gave is dropped: every standard parameter appears somewhere
+        for name in &base.parameters {
+            assert!(body.contains(&latex_parameter(name.as_str())), "{name} is missing");
+        }
+        assert!(base_parameters_section(&builtin("puma560").unwrap()).is_none(), "no inertia, no section");
     }
 }

@@ -2,10 +2,10 @@
 //! named by its row and the parameter its column multiplies, so that `tau_i = sum_k Y_i[k] pi_k` reads off the
 //! page; in text, LaTeX or JSON.
 
-use super::command::latex_parameter;
 use super::Identification;
 use crate::cli::{CliResult, Format};
 use crate::dynamics::drive_parameters::rate_steps_as_calls;
+use crate::emit::base_parameters::latex_parameter;
 use crate::emit::{latex, text};
 use crate::sym::present;
 use std::fmt::Write;

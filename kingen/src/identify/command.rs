@@ -7,42 +7,8 @@ use super::{
     Estimate, ExcitationOptions, Identification, Sample,
 };
 use crate::cli::{CliResult, Format};
-use crate::emit::{latex, text};
-use crate::sym::{Expr, Name};
+use crate::emit::base_parameters::{latex_combination, latex_parameter, text_combination};
 use std::fmt::Write;
-
-/// A base parameter's combination `pi_j + sum c_k pi_k`, with each parameter printed by `symbol`.
-fn combination(base: &BaseParameters, index: usize, symbol: &dyn Fn(usize) -> Expr) -> Expr {
-    let b = &base.base[index];
-    let mut terms = vec![symbol(b.leader)];
-    terms.extend(b.folded.iter().map(|(k, c)| Expr::mul(vec![c.to_expr(), symbol(*k)])));
-    Expr::add(terms)
-}
-
-/// A parameter's name in LaTeX: `ZZ2R -> \mathrm{ZZ}_{2R}`.
-pub(super) fn latex_parameter(name: &str) -> String {
-    let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
-    let (head, tail) = name.split_at(split);
-    if tail.is_empty() {
-        format!("\\mathrm{{{head}}}")
-    } else {
-        format!("\\mathrm{{{head}}}_{{{tail}}}")
-    }
-}
-
-/// A stand-in symbol for parameter `k` in LaTeX, replaced by its name after printing (the printer would read
-/// `ZZ2` as `Z` with index `Z2`); no robot constant is spelled like it.
-fn placeholder(k: usize) -> Name {
-    Name::raw(&format!("Wkgparam{k}"))
-}
-
-fn latex_combination(base: &BaseParameters, index: usize) -> String {
-    let mut s = latex(&combination(base, index, &|k| Expr::Sym(placeholder(k))));
-    for k in (0..base.parameters.len()).rev() {
-        s = s.replace(&format!("W_{{kgparam{k}}}"), &latex_parameter(base.parameters[k].as_str()));
-    }
-    s
-}
 
 /// A measured value in LaTeX: `1.234568 \times 10^{-3}`.
 fn latex_number(v: f64) -> String {
@@ -64,7 +30,6 @@ fn names(base: &BaseParameters, columns: &[usize]) -> Vec<String> {
 /// For the Rust format, which this command does not print.
 pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -> CliResult {
     let base = &id.base;
-    let text_symbol = |k: usize| Expr::Sym(base.parameters[k]);
     let mut out = String::new();
     match format {
         Format::Text => {
@@ -75,7 +40,7 @@ pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -
                 base.base.len()
             );
             for (i, b) in base.base.iter().enumerate() {
-                let _ = writeln!(out, "{} = {}", b.name, text(&combination(base, i, &text_symbol)));
+                let _ = writeln!(out, "{} = {}", b.name, text_combination(base, i));
             }
             if !base.unidentifiable.is_empty() {
                 let _ = writeln!(out, "no effect on the torques: {}", names(base, &base.unidentifiable).join(" "));
@@ -94,7 +59,7 @@ pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -
                 .map(|i| {
                     serde_json::json!({
                         "name": base.base[i].name,
-                        "combination": text(&combination(base, i, &text_symbol)),
+                        "combination": text_combination(base, i),
                     })
                 })
                 .collect();
@@ -190,7 +155,6 @@ pub fn print_estimate(
     let (w, tau) = stack(&program, base.base.len(), samples, &|_| None)?;
     let joints = samples.first().map_or(1, |s| s.q.len());
     let e = if weighted { weighted_least_squares(&w, &tau, joints)? } else { least_squares(&w, &tau)? };
-    let text_symbol = |k: usize| Expr::Sym(base.parameters[k]);
     let mut out = String::new();
     match format {
         Format::Text => {
@@ -227,7 +191,7 @@ pub fn print_estimate(
                 .map(|i| {
                     serde_json::json!({
                         "name": base.base[i].name,
-                        "combination": text(&combination(base, i, &text_symbol)),
+                        "combination": text_combination(base, i),
                         "value": e.values[i],
                     })
                 })
