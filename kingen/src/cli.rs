@@ -741,9 +741,6 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
             r.dof()
         ));
     }
-    if free.is_some() && format == Format::Rust {
-        return Err("--free with --format rust: use the macro's `ik(free: q7)`, or `kingen rust` on the arm".into());
-    }
     let derived = derive_free(&r, free.map(|f| f.0));
     let Some(pose) = pose else {
         let ik = derived.map_err(|e| match e {
@@ -755,7 +752,10 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
         return match format {
             Format::Text => Ok(ik.to_text()),
             Format::Latex => Ok(ik.to_latex()),
-            Format::Rust => rust(name, &RustArgs { what: Some("ik"), set, ..RustArgs::default() }),
+            Format::Rust => {
+                let free = free.map(|f| format!("q{}", f.0 + 1));
+                rust(name, &RustArgs { what: Some("ik"), set, free: free.as_deref(), ..RustArgs::default() })
+            }
             Format::Json => {
                 Err("--format json: the derivation prints as text or latex; JSON is what --pose prints".into())
             }
@@ -1215,6 +1215,9 @@ pub struct RustArgs<'a> {
     pub batch: bool,
     /// Parameter values, `a2=0.4318,d4=0.4318`; parameters left out become run-time `Params`.
     pub set: Option<&'a str>,
+    /// A seven-joint arm's joint that `ik` holds at a value given at run time (`q7`), as the macro's
+    /// `ik(free: q7)`.
+    pub free: Option<&'a str>,
     /// Write the module to this file instead of printing it.
     pub output: Option<&'a str>,
 }
@@ -1254,14 +1257,8 @@ impl RustArgs<'_> {
 /// # Errors
 /// An unknown robot or function, a function not derivable yet, a bad option or `--set` value, an unwritable file.
 pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
-    use crate::emit::module::kernels;
     let r = crate::cli_emit::bound_robot(name, args.set)?;
-    let all = crate::emit::module::available_for(&r);
-    let names: Vec<&str> = match args.what {
-        None => all,
-        Some(list) => list.split(',').map(str::trim).filter(|s| !s.is_empty()).collect(),
-    };
-    let ks = kernels(&r, &names).map_err(|e| format!("--what: {e}"))?;
+    let ks = crate::cli_emit::chosen_kernels(&r, args.what, args.free)?;
     let file = crate::emit::rust::module_file(&r, &ks, &args.options()?)?;
     args.deliver(file)
 }

@@ -236,6 +236,9 @@ enum Command {
         /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become run-time `Params`.
         #[arg(long)]
         set: Option<String>,
+        /// A seven-joint arm's joint that `ik` holds at a value given at run time (`ik(pose, q7)`): q7.
+        #[arg(long)]
+        free: Option<String>,
         /// Write the module to FILE instead of printing it.
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
@@ -475,7 +478,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Ik { robot, format, pose, set, free } => {
             cli::ik_free(&robot, cli_format(format)?, pose.as_deref(), set.as_deref(), free.as_deref())
         }
-        Command::Rust { robot, what, scalar, trig, no_std, batch, set, output } => cli::rust(
+        Command::Rust { robot, what, scalar, trig, no_std, batch, set, free, output } => cli::rust(
             &robot,
             &cli::RustArgs {
                 what: what.as_deref(),
@@ -484,6 +487,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 no_std,
                 batch,
                 set: set.as_deref(),
+                free: free.as_deref(),
                 output: output.as_deref(),
             },
         ),

@@ -176,18 +176,23 @@ fn wrist_singularity_still_gives_valid_branches() {
             let sols = solve(&a, &p);
             let valid: Vec<&Solution> = sols.iter().filter(|s| s.valid).collect();
             assert!(!valid.is_empty(), "{name}: no valid branch at the wrist singularity");
-            let mut singular = 0;
+            let (mut zero, mut pi) = (0, 0);
             for s in valid {
                 assert!(s.q.iter().all(|x| x.is_finite()));
                 assert!(pose_error(&a, &s.q, &p) < 1e-9, "{name}: {s:?}");
-                // the convention where s5 = 0: q4 = 0, q6 takes the whole rotation
+                // the convention where s5 = 0: q4 = 0 for one wrist sign and pi for the other (the other wrist is
+                // q4 + pi, there as everywhere), q6 takes the whole rotation
                 if s.q[4].sin().abs() < 1e-9 {
-                    singular += 1;
-                    assert!(s.q[3].abs() < 1e-9, "{name}: q4 = {} at s5 = 0", s.q[3]);
+                    if s.q[3].abs() < 1e-9 {
+                        zero += 1;
+                    } else {
+                        assert!((s.q[3].abs() - PI).abs() < 1e-9, "{name}: q4 = {} at s5 = 0", s.q[3]);
+                        pi += 1;
+                    }
                 }
             }
-            // the branches of the configuration itself (both wrist signs) are singular
-            assert!(singular >= 2, "{name}: {sols:?}");
+            // the branches of the configuration itself are singular, both wrists among them
+            assert!(zero >= 1 && pi >= 1, "{name}: {sols:?}");
         }
     }
 }

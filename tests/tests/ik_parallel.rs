@@ -181,12 +181,13 @@ fn confirm_by_search(a: &Arm, q: &[f64]) {
     }
 }
 
-/// `s5 = 0`: axes 4 and 6 line up, q6 is undetermined; the convention sets q6 = 0 and q2, q3, q4 take the whole
+/// `s5 = 0`: axes 4 and 6 line up, q6 is undetermined; the convention sets q6 = 0 (pi for the other sign of the
+/// wrist's factor) and q2, q3, q4 take the whole
 /// rotation about the parallel axes. Every valid branch still reproduces the pose. With q6 fixed, the planar arm's
 /// target is fixed too, so a branch whose planar arm then falls out of reach is flagged invalid (another q6 could
 /// have reached it): counted and printed, not a wrong answer.
 #[test]
-fn wrist_singularity_sets_q6_to_zero() {
+fn wrist_singularity_sets_q6_to_zero_or_pi() {
     let mut rng = ChaCha8Rng::seed_from_u64(11);
     for name in ["ur5", "ur10e"] {
         let a = arm(name);
@@ -198,7 +199,8 @@ fn wrist_singularity_sets_q6_to_zero() {
             let valid = checked(&a, &pose, &format!("s5 = 0, q = {q:?}"));
             let singular: Vec<&Solution> = valid.iter().filter(|s| s.q[4].sin().abs() < 1e-9).collect();
             for s in &singular {
-                assert!(s.q[5].abs() < 1e-9, "{name}: q6 = {} at s5 = 0", s.q[5]);
+                // 0 for one sign of the shoulder's wrist factor, pi for the other (q6 + pi, as everywhere)
+                assert!(s.q[5].abs() < 1e-9 || (s.q[5].abs() - PI).abs() < 1e-9, "{name}: q6 = {} at s5 = 0", s.q[5]);
             }
             with_singular += usize::from(singular.len() >= 2);
         }

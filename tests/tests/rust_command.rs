@@ -95,3 +95,16 @@ fn the_panda_module_summarises_what_is_too_long_to_read() {
     // short entries are still shown: M76 couples only the last two joints
     assert!(docs.contains("M76 = "), "{docs}");
 }
+
+/// `--free q7` gives the module the macro's `ik(free: q7)` would (the free value a second argument), from
+/// `kingen rust` and from `kingen ik --format rust`; a joint the arm does not have is refused.
+#[test]
+fn a_free_joint_gives_ik_its_second_argument() {
+    let signature = "pub fn ik(pose: &[[f64; 4]; 4], q7: f64) -> ([[f64; 7]; 8], [bool; 8])";
+    let module = cli::rust("panda", &RustArgs { free: Some("q7"), ..RustArgs::default() }).unwrap();
+    assert!(module.contains(signature) && module.contains("pub fn fk("), "{module}");
+    let ik = cli::ik_free("panda", Format::Rust, None, None, Some("q7")).unwrap();
+    assert!(ik.contains(signature) && !ik.contains("pub fn fk("), "{ik}");
+    let err = cli::rust("panda", &RustArgs { free: Some("q9"), ..RustArgs::default() }).unwrap_err();
+    assert!(err.contains("expected a joint q1 .. q7"), "{err}");
+}

@@ -53,7 +53,60 @@ impl Dag {
             // folding may leave a leaf (`1*x`, `0 + x`)
             Expr::Num(_) | Expr::Sym(_) | Expr::Var(_) => node,
             Expr::Neg(ref x) if matches!(**x, Expr::Num(_)) => node,
-            node => self.push(node),
+            node => match self.sign_out(&node) {
+                Some((true, positive)) => {
+                    let inner = self.leaf_or_push(positive);
+                    self.negate(inner)
+                }
+                Some((false, positive)) => self.leaf_or_push(positive),
+                None => self.push(node),
+            },
+        }
+    }
+
+    /// `e = -inner` for a bound negation, a negated leaf or a negative number: `inner`.
+    fn unsigned(&self, e: &Expr) -> Option<Expr> {
+        match e {
+            Expr::Num(q) if q.is_negative() => Some(Expr::Num(-q.clone())),
+            _ => self.negated(e),
+        }
+    }
+
+    /// The node with its signs moved out: `Some((negative, p))` for `node = -p` or `node = p`, `p` free of the
+    /// negations found (factors of a product, the terms of a sum when all are negated, the base of a power, the
+    /// parts of a quotient, a double negation); `None` when nothing moves. This is exact in floating point (a
+    /// negation flips the sign bit only, and rounding is symmetric), and it makes the two sign choices of a
+    /// branching step give the same bindings up to a sign, which [`Dag::angle_of`] then reuses.
+    fn sign_out(&self, node: &Expr) -> Option<(bool, Expr)> {
+        let strip = |e: &Expr| self.unsigned(e).map_or((false, e.clone()), |inner| (true, inner));
+        let odd = |parts: &[(bool, Expr)]| parts.iter().filter(|(n, _)| *n).count() % 2 == 1;
+        match node {
+            Expr::Neg(x) => self.negated(x).map(|inner| (false, inner)),
+            Expr::Mul(fs) => {
+                let parts: Vec<(bool, Expr)> = fs.iter().map(strip).collect();
+                parts
+                    .iter()
+                    .any(|(n, _)| *n)
+                    .then(|| (odd(&parts), Expr::mul(parts.into_iter().map(|p| p.1).collect())))
+            }
+            Expr::Add(ts) => {
+                let parts: Vec<(bool, Expr)> = ts.iter().map(strip).collect();
+                parts.iter().all(|(n, _)| *n).then(|| (true, Expr::add(parts.into_iter().map(|p| p.1).collect())))
+            }
+            Expr::Pow(b, k) => self.unsigned(b).map(|inner| (k % 2 != 0, Expr::pow(inner, *k))),
+            Expr::Div(a, b) => {
+                let parts = [strip(a), strip(b)];
+                (parts[0].0 || parts[1].0).then(|| (odd(&parts), Expr::div(parts[0].1.clone(), parts[1].1.clone())))
+            }
+            _ => None,
+        }
+    }
+
+    /// `-e`, a double negation cancelled.
+    fn negate(&mut self, e: Expr) -> Expr {
+        match self.negated(&e) {
+            Some(inner) => inner,
+            None => self.leaf_or_push(Expr::neg(e)),
         }
     }
 
@@ -167,7 +220,10 @@ impl Dag {
             return match (neg_y.is_some(), neg_x.is_some()) {
                 (true, false) => (neg(self, &a), c, neg(self, &s)),
                 (true, true) => {
-                    let p = signed_pi(self, &a);
+                    // a - pi for a > 0, a + pi for a <= 0: in (-pi, pi] (a = 0 gives pi, as atan2(-0, -x) = -pi would not)
+                    let step = self.leaf_or_push(Expr::call(Func::Gt, vec![a.clone(), Expr::int(0)]));
+                    let sign = self.leaf_or_push(Expr::sub(Expr::mul(vec![Expr::int(2), step]), Expr::int(1)));
+                    let p = self.leaf_or_push(Expr::mul(vec![Expr::Sym(crate::sym::pi_name()), sign]));
                     let q = self.leaf_or_push(Expr::sub(a, p));
                     (q, neg(self, &c), neg(self, &s))
                 }

@@ -629,7 +629,9 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             let s = Expr::Sym(sigma);
             let formula = atan2(mul(vec![s.clone(), ye.clone()]), mul(vec![s.clone(), xe.clone()]));
             let guard = ge(singular_tolerance(), Expr::add(vec![sq(&ye), sq(&xe)]));
-            lets.push((u.name, atan2(mul(vec![s.clone(), ye]), Expr::add(vec![mul(vec![s, xe]), guard]))));
+            // the guard inside the sign, so that the two signs' arguments are exact negatives: the program takes
+            // the second angle from the first (plus or minus pi) instead of another atan2
+            lets.push((u.name, atan2(mul(vec![s.clone(), ye]), mul(vec![s, Expr::add(vec![xe, guard])]))));
             sign = Some(sigma);
             let f = present(factor);
             let note = Note::default()
@@ -643,7 +645,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 .equals(f, Expr::int(0))
                 .words(" the angle is undetermined and the program sets ")
                 .equals(Expr::Sym(u.name), Expr::int(0))
-                .words(" (the later joints take the whole rotation)");
+                .words(" for the sign +1 and pi for -1 (the later joints take the whole rotation)");
             (formula, Some(note))
         }
         Kind::Sum { terms, angle, unknown, y, x } => {
