@@ -59,9 +59,26 @@ impl Dag {
                     self.negate(inner)
                 }
                 Some((false, positive)) => self.leaf_or_push(positive),
-                None => self.push(node),
+                None => match self.bound_negative(&node) {
+                    Some(twin) => self.negate(twin),
+                    None => self.push(node),
+                },
             },
         }
+    }
+
+    /// A sum whose negative is already bound (`-a + b` where `a - b` is): that binding. The other sign choice of a
+    /// branching step often gives such a twin, and reusing it lets [`Dag::angle_of`] reuse the angle too.
+    fn bound_negative(&self, node: &Expr) -> Option<Expr> {
+        let Expr::Add(ts) = node else { return None };
+        let flipped: Option<Vec<Expr>> = ts
+            .iter()
+            .map(|t| {
+                self.unsigned(t).or_else(|| self.table.get(&Expr::Neg(Box::new(t.clone()))).map(|i| Expr::Var(*i)))
+            })
+            .collect();
+        let twin = Expr::add(flipped?);
+        self.table.get(&twin).map(|i| Expr::Var(*i))
     }
 
     /// `e = -inner` for a bound negation, a negated leaf or a negative number: `inner`.
