@@ -24,6 +24,37 @@ struct Args {
     rigid: bool,
 }
 
+/// What every code generator is asked: the robot, the functions, the values bound, the joint `ik` holds.
+#[derive(clap::Args)]
+struct Generate {
+    /// A built-in robot name or a path to a robot file.
+    robot: String,
+    /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
+    #[arg(long)]
+    what: Option<String>,
+    /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become run-time parameters of the
+    /// generated functions.
+    #[arg(long)]
+    set: Option<String>,
+    /// A seven-joint arm's joint that `ik` holds at a value given at run time (`ik(pose, q7)`): q7.
+    #[arg(long)]
+    free: Option<String>,
+}
+
+impl Generate {
+    /// The arguments shared by the C, Python and MATLAB emitters.
+    fn emit_args<'a>(&'a self, output: Option<&'a str>, prefix: Option<&'a str>) -> kingen::cli_emit::EmitArgs<'a> {
+        kingen::cli_emit::EmitArgs {
+            what: self.what.as_deref(),
+            set: self.set.as_deref(),
+            free: self.free.as_deref(),
+            output,
+            prefix,
+            ..kingen::cli_emit::EmitArgs::default()
+        }
+    }
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum Format {
     Text,
@@ -216,11 +247,8 @@ enum Command {
     },
     /// Rust source: the module `kingen_macros::robot!` would generate, formatted, as a file.
     Rust {
-        /// A built-in robot name or a path to a robot file.
-        robot: String,
-        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
-        #[arg(long)]
-        what: Option<String>,
+        #[command(flatten)]
+        generate: Generate,
         /// Scalar type: f64 or f32.
         #[arg(long)]
         scalar: Option<String>,
@@ -233,29 +261,14 @@ enum Command {
         /// Also generate batch variants over L configurations at once (fk_batch::<L>, fk_many, ...).
         #[arg(long)]
         batch: bool,
-        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become run-time `Params`.
-        #[arg(long)]
-        set: Option<String>,
-        /// A seven-joint arm's joint that `ik` holds at a value given at run time (`ik(pose, q7)`): q7.
-        #[arg(long)]
-        free: Option<String>,
         /// Write the module to FILE instead of printing it.
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
     },
     /// C source: the generated functions as a header-only C99 file of `static inline` functions.
     C {
-        /// A built-in robot name or a path to a robot file.
-        robot: String,
-        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
-        #[arg(long)]
-        what: Option<String>,
-        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others become a run-time `PREFIX_params`.
-        #[arg(long)]
-        set: Option<String>,
-        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
-        #[arg(long)]
-        free: Option<String>,
+        #[command(flatten)]
+        generate: Generate,
         /// The prefix of every name (default: the robot's name).
         #[arg(long)]
         prefix: Option<String>,
@@ -271,34 +284,16 @@ enum Command {
     },
     /// Python source: the generated functions over NumPy arrays, batched over leading axes.
     Python {
-        /// A built-in robot name or a path to a robot file.
-        robot: String,
-        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
-        #[arg(long)]
-        what: Option<String>,
-        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others are passed as a mapping `p`.
-        #[arg(long)]
-        set: Option<String>,
-        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
-        #[arg(long)]
-        free: Option<String>,
+        #[command(flatten)]
+        generate: Generate,
         /// Write the module to FILE instead of printing it.
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
     },
     /// MATLAB/Octave source: one function file per generated function, element-wise so that it takes batches.
     Matlab {
-        /// A built-in robot name or a path to a robot file.
-        robot: String,
-        /// Functions to generate, comma-separated (default: every available one): fk,fk_all,jacobian
-        #[arg(long)]
-        what: Option<String>,
-        /// Values of symbolic parameters (a2=0.4318,d4=0.4318); the others are passed as a struct `p`.
-        #[arg(long)]
-        set: Option<String>,
-        /// A seven-joint arm's joint that `ik` holds at a value given at run time: q7.
-        #[arg(long)]
-        free: Option<String>,
+        #[command(flatten)]
+        generate: Generate,
         /// The prefix of every function name (default: the robot's name): PREFIX_fk.m, ...
         #[arg(long)]
         prefix: Option<String>,
@@ -478,52 +473,33 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Ik { robot, format, pose, set, free } => {
             cli::ik_free(&robot, cli_format(format)?, pose.as_deref(), set.as_deref(), free.as_deref())
         }
-        Command::Rust { robot, what, scalar, trig, no_std, batch, set, free, output } => cli::rust(
-            &robot,
+        Command::Rust { generate, scalar, trig, no_std, batch, output } => cli::rust(
+            &generate.robot,
             &cli::RustArgs {
-                what: what.as_deref(),
+                what: generate.what.as_deref(),
                 scalar: scalar.as_deref(),
                 trig: trig.as_deref(),
                 no_std,
                 batch,
-                set: set.as_deref(),
-                free: free.as_deref(),
+                set: generate.set.as_deref(),
+                free: generate.free.as_deref(),
                 output: output.as_deref(),
             },
         ),
-        Command::C { robot, what, set, free, prefix, float, trig, output } => kingen::cli_emit::c(
-            &robot,
+        Command::C { generate, prefix, float, trig, output } => kingen::cli_emit::c(
+            &generate.robot,
             &kingen::cli_emit::EmitArgs {
-                what: what.as_deref(),
-                set: set.as_deref(),
-                output: output.as_deref(),
-                prefix: prefix.as_deref(),
                 float,
                 trig: trig.as_deref(),
-                free: free.as_deref(),
+                ..generate.emit_args(output.as_deref(), prefix.as_deref())
             },
         ),
-        Command::Matlab { robot, what, set, free, prefix, output } => kingen::cli_emit::matlab(
-            &robot,
-            &kingen::cli_emit::EmitArgs {
-                what: what.as_deref(),
-                set: set.as_deref(),
-                output: output.as_deref(),
-                prefix: prefix.as_deref(),
-                free: free.as_deref(),
-                ..kingen::cli_emit::EmitArgs::default()
-            },
-        ),
-        Command::Python { robot, what, set, free, output } => kingen::cli_emit::python(
-            &robot,
-            &kingen::cli_emit::EmitArgs {
-                what: what.as_deref(),
-                set: set.as_deref(),
-                output: output.as_deref(),
-                free: free.as_deref(),
-                ..kingen::cli_emit::EmitArgs::default()
-            },
-        ),
+        Command::Matlab { generate, prefix, output } => {
+            kingen::cli_emit::matlab(&generate.robot, &generate.emit_args(output.as_deref(), prefix.as_deref()))
+        }
+        Command::Python { generate, output } => {
+            kingen::cli_emit::python(&generate.robot, &generate.emit_args(output.as_deref(), None))
+        }
         Command::Notes { robot, output, set, q, tikz, no_figure } => {
             cli::notes(&robot, output.as_deref(), set.as_deref(), q.as_deref(), tikz, no_figure)
         }

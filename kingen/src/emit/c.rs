@@ -7,11 +7,11 @@
 //! Sines and cosines come from kingen's branch-free sincos and atan2 ported to C (`fastmath.h`, pasted in once
 //! under its own include guard) or from `<math.h>`.
 
-use super::infix::{bindings, fresh_name, Infix, Prec, Syntax};
+use super::infix::{bindings, fresh_name, taken_names, Infix, Prec, Syntax};
 use super::module::{Kernel, KernelArg, Scalar, Trig};
 use crate::robot::Robot;
 use crate::sym::{Expr, Func, Name};
-use std::collections::{BTreeSet, HashMap};
+use std::collections::HashMap;
 use std::fmt::Write;
 
 /// kingen's branch-free sincos and atan2 in C99, pasted into headers built with [`Trig::Fast`].
@@ -251,17 +251,8 @@ fn input_decl(arg: &KernelArg, t: &str) -> String {
 fn function(k: &Kernel, prefix: &str, syntax: &CSyntax, params: &[Name]) -> Result<String, String> {
     let prog = &k.program;
     let t = c_type(syntax.scalar);
-    let mut used = BTreeSet::new();
-    for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
-        e.visit(&mut |x| {
-            if let Expr::Sym(n) = x {
-                used.insert(*n);
-            }
-        });
-    }
-    let mut taken: BTreeSet<String> = prog.inputs.iter().chain(params).map(|n| n.as_str().to_string()).collect();
-    taken.extend(k.args.iter().map(|a| a.name.clone()));
-    taken.extend(["out", "valid", "p"].map(String::from));
+    let used = prog.symbols();
+    let mut taken = taken_names(k, params, &str::to_string, &["out", "valid", "p"]);
     let b = bindings(&prog.lets, &mut taken);
     let printer = Infix { syntax, bindings: &b };
 

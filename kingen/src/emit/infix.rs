@@ -282,6 +282,23 @@ pub fn binding_names(
         .collect()
 }
 
+/// The names a kernel's bindings must not take: its inputs, the parameters, its arguments (each as `spell`
+/// writes it) and the language's `reserved` words.
+#[must_use]
+pub fn taken_names(
+    kernel: &crate::emit::module::Kernel,
+    params: &[crate::sym::Name],
+    spell: &dyn Fn(&str) -> String,
+    reserved: &[&str],
+) -> std::collections::BTreeSet<String> {
+    let program = &kernel.program;
+    let mut taken: std::collections::BTreeSet<String> =
+        program.inputs.iter().chain(params).map(|n| spell(n.as_str())).collect();
+    taken.extend(kernel.args.iter().map(|a| spell(&a.name)));
+    taken.extend(reserved.iter().map(|s| (*s).to_string()));
+    taken
+}
+
 /// The bindings of a program for printing: constants folded (when the syntax folds), names given, negated
 /// names (`-s1`) inlined.
 #[must_use]

@@ -7,11 +7,10 @@
 //! (`fk_all` gives `4 x 4 x n`), and `ik`'s branches are the columns of its result (`n x B`, flags `B x 1`), so
 //! that `arm_fk(Q(:, k))` takes one of them. Parameters left symbolic come as a struct `p` (`p.a2`).
 
-use super::infix::{bindings, Infix, Prec, Syntax};
+use super::infix::{bindings, taken_names, Infix, Prec, Syntax};
 use super::module::{Kernel, KernelArg};
 use crate::robot::Robot;
-use crate::sym::{Expr, Func, Name};
-use std::collections::BTreeSet;
+use crate::sym::{Func, Name};
 use std::fmt::Write;
 
 /// Options of the MATLAB emitter.
@@ -249,22 +248,8 @@ fn describe_arg(arg: &KernelArg) -> String {
 fn function(robot: &Robot, k: &Kernel, name: &str, params: &[Name]) -> Result<String, String> {
     let prog = &k.program;
     let branches = k.flags > 0;
-    let mut used = BTreeSet::new();
-    for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
-        e.visit(&mut |x| {
-            if let Expr::Sym(n) = x {
-                used.insert(*n);
-            }
-        });
-    }
-    let mut taken: BTreeSet<String> = prog
-        .inputs
-        .iter()
-        .chain(params)
-        .map(|n| matlab_name(n.as_str()))
-        .chain(RESERVED.iter().map(|s| (*s).to_string()))
-        .collect();
-    taken.extend(k.args.iter().map(|a| matlab_name(&a.name)));
+    let used = prog.symbols();
+    let mut taken = taken_names(k, params, &matlab_name, RESERVED);
     taken.insert(name.to_string());
     let b = bindings(&prog.lets, &mut taken);
     let printer = Infix { syntax: &Matlab, bindings: &b };

@@ -6,11 +6,10 @@
 //! `np.arctan2`; no `np.where`): the leading axes broadcast through the arithmetic. Parameters left symbolic
 //! come as a mapping `p` (`p["a2"]`), scalars or arrays that broadcast with the batch.
 
-use super::infix::{bindings, Infix, Prec, Syntax};
+use super::infix::{bindings, taken_names, Infix, Prec, Syntax};
 use super::module::{Kernel, KernelArg};
 use crate::robot::Robot;
-use crate::sym::{Expr, Func, Name};
-use std::collections::BTreeSet;
+use crate::sym::{Func, Name};
 use std::fmt::Write;
 
 /// Python's keywords and the module's own names: a symbol that is one gets a trailing `_`.
@@ -127,22 +126,8 @@ fn batch_of(arg: &KernelArg) -> String {
 
 fn function(k: &Kernel, params: &[Name]) -> Result<String, String> {
     let prog = &k.program;
-    let mut used = BTreeSet::new();
-    for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
-        e.visit(&mut |x| {
-            if let Expr::Sym(n) = x {
-                used.insert(*n);
-            }
-        });
-    }
-    let mut taken: BTreeSet<String> = prog
-        .inputs
-        .iter()
-        .chain(params)
-        .map(|n| py_name(n.as_str()))
-        .chain(RESERVED.iter().map(|s| (*s).to_string()))
-        .collect();
-    taken.extend(k.args.iter().map(|a| py_name(&a.name)));
+    let used = prog.symbols();
+    let mut taken = taken_names(k, params, &py_name, RESERVED);
     let b = bindings(&prog.lets, &mut taken);
     let printer = Infix { syntax: &NumPy, bindings: &b };
     let mut signature: Vec<String> = k.args.iter().map(|a| py_name(&a.name)).collect();

@@ -258,6 +258,20 @@ impl Program {
         c
     }
 
+    /// The symbols the program reads (inputs and parameters, as used in its bindings and outputs).
+    #[must_use]
+    pub fn symbols(&self) -> std::collections::BTreeSet<Name> {
+        let mut used = std::collections::BTreeSet::new();
+        for e in self.lets.iter().chain(self.outputs.iter().map(|o| &o.expr)) {
+            e.visit(&mut |x| {
+                if let Expr::Sym(n) = x {
+                    used.insert(*n);
+                }
+            });
+        }
+        used
+    }
+
     /// The output named `name`.
     #[must_use]
     pub fn output(&self, name: &str) -> Option<&Expr> {
