@@ -107,6 +107,10 @@ pub(crate) struct Eval {
     /// (`u` = 1 or -1), and the program subtracts `K` (a sum of solved joints), multiplies by `u` and brings `q`
     /// back into `(-pi, pi]`.
     pub sum: Option<(Angle, i64)>,
+    /// `Some(h)` when the step's angle `atan2(y, x)` has `|(x, y)| = h` by construction (`a c + b s = d` solved
+    /// with its root: `h = a^2 + b^2` wherever the root is real), so the program takes its cosine and sine as
+    /// `x/h`, `y/h` without a square root (where the root is not real the branch is invalid anyway).
+    pub norm: Option<Expr>,
 }
 
 impl Step {
@@ -122,7 +126,7 @@ impl Step {
             formula: entries.clone(),
             branch_note: None,
             sign: None,
-            eval: Eval { lets: entries, conditions: Vec::new(), sum: None },
+            eval: Eval { lets: entries, conditions: Vec::new(), sum: None, norm: None },
         }
     }
 }

@@ -161,14 +161,15 @@ impl Dag {
     /// three always agree.
     fn angle(
         &mut self,
-        y: &Expr,
-        x: &Expr,
+        (y, x): (&Expr, &Expr),
+        norm: Option<&Expr>,
         env: &HashMap<Name, Expr>,
         trig: &HashMap<Name, (Expr, Expr)>,
     ) -> (Expr, Expr, Expr) {
         let y = self.number(y, env, trig);
         let x = self.number(x, env, trig);
-        self.angle_of(y, x)
+        let norm = norm.map(|h| self.number(h, env, trig));
+        self.angle_of(y, x, norm.as_ref())
     }
 
     /// The angle `a - K` for an angle `a` with cosine `c` and sine `s` (from [`Dag::angle`]) and a sum `K` of
@@ -222,11 +223,14 @@ impl Dag {
     /// the unnegated pair: `atan2(-y, x) = -a`, `atan2(-y, -x) = a -+ pi`, `atan2(y, -x) = +-pi - a` (`pi` taken
     /// with the sign of `a`, branch-free), its cosine and sine negated to match; one root, division and `atan2`
     /// fewer per such branch.
-    fn angle_of(&mut self, y: Expr, x: Expr) -> (Expr, Expr, Expr) {
+    ///
+    /// With `norm` (`|(x, y)|` known by construction, [`super::derivation::Eval::norm`]) the cosine and sine are
+    /// `x/norm`, `y/norm`: no square root, and no division where the norm is 1.
+    fn angle_of(&mut self, y: Expr, x: Expr, norm: Option<&Expr>) -> (Expr, Expr, Expr) {
         let (neg_y, neg_x) = (self.negated(&y), self.negated(&x));
         if neg_y.is_some() || neg_x.is_some() {
             let (y0, x0) = (neg_y.clone().unwrap_or(y), neg_x.clone().unwrap_or(x));
-            let (a, c, s) = self.angle_of(y0, x0);
+            let (a, c, s) = self.angle_of(y0, x0, norm);
             let neg = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::neg(e.clone()));
             // pi with the sign of a (a >= 0: +pi), as 2 [a >= 0] - 1 times pi
             let signed_pi = |d: &mut Dag, a: &Expr| {
@@ -250,6 +254,16 @@ impl Dag {
                     (q, neg(self, &c), s)
                 }
             };
+        }
+        if let Some(h) = norm {
+            let q = self.leaf_or_push(Expr::call(Func::Atan2, vec![y.clone(), x.clone()]));
+            if matches!(h, Expr::Num(k) if k.is_one()) {
+                return (q, x, y);
+            }
+            let inv = self.leaf_or_push(Expr::div(Expr::int(1), h.clone()));
+            let c = self.leaf_or_push(Expr::mul(vec![x, inv.clone()]));
+            let s = self.leaf_or_push(Expr::mul(vec![y, inv]));
+            return (q, c, s);
         }
         let sq = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::pow(e.clone(), 2));
         let (yy, xx) = (sq(self, &y), sq(self, &x));
@@ -337,7 +351,8 @@ pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &
             for (n, e) in &step.eval.lets {
                 let v = match e {
                     Expr::Call(Func::Atan2, args) if joints.contains(n) => {
-                        let (q, c, s) = dag.angle(&args[0], &args[1], &env, &trig);
+                        let norm = step.eval.norm.as_ref().filter(|_| step.unknown.first() == Some(n));
+                        let (q, c, s) = dag.angle((&args[0], &args[1]), norm, &env, &trig);
                         let (q, c, s) = match &step.eval.sum {
                             Some((k, u)) if step.unknown.first() == Some(n) => {
                                 let (q, c, s) = dag.minus_angle((q, c, s), k, &env, &trig);

@@ -547,6 +547,7 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
     let mut sign = None;
     let mut pattern = None;
     let mut sum = None;
+    let mut norm = None;
     let (formula, note) = match &c.kind {
         Kind::CosSin { a, b, d } => {
             let (mut a, mut b, mut d) = (a.clone(), b.clone(), d.clone());
@@ -593,6 +594,8 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             let y = Expr::add(vec![mul(vec![be.clone(), de.clone()]), mul(vec![s.clone(), ae.clone(), re.clone()])]);
             let x = Expr::sub(mul(vec![ae.clone(), de.clone()]), mul(vec![s.clone(), be.clone(), re.clone()]));
             let formula = atan2(y, x);
+            // |(x, y)|^2 = (a^2 + b^2) (d^2 + R^2) = (a^2 + b^2)^2 where R is real
+            norm = Some(Expr::add(vec![sq(&ae), sq(&be)]));
             lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
             lets.push((r, clamped_sqrt(radicand.clone())));
             conditions.push(ge(
@@ -734,6 +737,6 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
         formula: vec![(u.name, formula)],
         branch_note: note,
         sign,
-        eval: Eval { lets, conditions, sum },
+        eval: Eval { lets, conditions, sum, norm },
     }
 }
