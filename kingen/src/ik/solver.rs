@@ -648,7 +648,9 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 .equals(f, Expr::int(0))
                 .words(" the angle is undetermined and the program sets ")
                 .equals(Expr::Sym(u.name), Expr::int(0))
-                .words(" for the sign +1 and pi for -1 (the later joints take the whole rotation)");
+                .words(" for the sign +1 and ")
+                .math(Expr::Sym(crate::sym::pi_name()))
+                .words(" for -1 (the later joints take the whole rotation)");
             (formula, Some(note))
         }
         Kind::Sum { terms, angle, unknown, y, x } => {
