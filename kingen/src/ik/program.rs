@@ -231,27 +231,24 @@ impl Dag {
         if neg_y.is_some() || neg_x.is_some() {
             let (y0, x0) = (neg_y.clone().unwrap_or(y), neg_x.clone().unwrap_or(x));
             let (a, c, s) = self.angle_of(y0, x0, norm);
-            let neg = |d: &mut Dag, e: &Expr| d.leaf_or_push(Expr::neg(e.clone()));
-            // pi with the sign of a (a >= 0: +pi), as 2 [a >= 0] - 1 times pi
-            let signed_pi = |d: &mut Dag, a: &Expr| {
-                let step = d.leaf_or_push(Expr::call(Func::Ge, vec![a.clone(), Expr::int(0)]));
+            // pi with the sign of a, as (2 [a cmp 0] - 1) pi: `Ge` gives +pi at a = 0, `Gt` gives -pi there
+            let signed_pi = |d: &mut Dag, a: &Expr, cmp: Func| {
+                let step = d.leaf_or_push(Expr::call(cmp, vec![a.clone(), Expr::int(0)]));
                 let sign = d.leaf_or_push(Expr::sub(Expr::mul(vec![Expr::int(2), step]), Expr::int(1)));
                 d.leaf_or_push(Expr::mul(vec![Expr::Sym(crate::sym::pi_name()), sign]))
             };
             return match (neg_y.is_some(), neg_x.is_some()) {
-                (true, false) => (neg(self, &a), c, neg(self, &s)),
+                (true, false) => (self.negate(a), c, self.negate(s)),
                 (true, true) => {
                     // a - pi for a > 0, a + pi for a <= 0: in (-pi, pi] (a = 0 gives pi, as atan2(-0, -x) = -pi would not)
-                    let step = self.leaf_or_push(Expr::call(Func::Gt, vec![a.clone(), Expr::int(0)]));
-                    let sign = self.leaf_or_push(Expr::sub(Expr::mul(vec![Expr::int(2), step]), Expr::int(1)));
-                    let p = self.leaf_or_push(Expr::mul(vec![Expr::Sym(crate::sym::pi_name()), sign]));
+                    let p = signed_pi(self, &a, Func::Gt);
                     let q = self.leaf_or_push(Expr::sub(a, p));
-                    (q, neg(self, &c), neg(self, &s))
+                    (q, self.negate(c), self.negate(s))
                 }
                 _ => {
-                    let p = signed_pi(self, &a);
+                    let p = signed_pi(self, &a, Func::Ge);
                     let q = self.leaf_or_push(Expr::sub(p, a));
-                    (q, neg(self, &c), s)
+                    (q, self.negate(c), s)
                 }
             };
         }
@@ -351,10 +348,11 @@ pub(crate) fn build(steps: &[Step], joints: &[Name], inputs: Vec<Name>, check: &
             for (n, e) in &step.eval.lets {
                 let v = match e {
                     Expr::Call(Func::Atan2, args) if joints.contains(n) => {
-                        let norm = step.eval.norm.as_ref().filter(|_| step.unknown.first() == Some(n));
+                        let unknown = step.unknown.first() == Some(n);
+                        let norm = step.eval.norm.as_ref().filter(|_| unknown);
                         let (q, c, s) = dag.angle((&args[0], &args[1]), norm, &env, &trig);
                         let (q, c, s) = match &step.eval.sum {
-                            Some((k, u)) if step.unknown.first() == Some(n) => {
+                            Some((k, u)) if unknown => {
                                 let (q, c, s) = dag.minus_angle((q, c, s), k, &env, &trig);
                                 if *u < 0 {
                                     (dag.leaf_or_push(Expr::neg(q)), c, dag.leaf_or_push(Expr::neg(s)))

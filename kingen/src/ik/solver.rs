@@ -583,7 +583,8 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
                 Expr::add(vec![mul(vec![ae.clone(), cos.clone()]), mul(vec![be.clone(), sin.clone()])]),
                 de.clone(),
             ));
-            let radicand = match Expr::add(vec![sq(&ae), sq(&be)]) {
+            let a2b2 = Expr::add(vec![sq(&ae), sq(&be)]);
+            let radicand = match a2b2.clone() {
                 // `1 - D^2` as a textbook writes it (the sum constructor would put the number last)
                 Expr::Num(k) => Expr::Add(vec![Expr::Num(k), Expr::neg(sq(&de))]),
                 sum => Expr::add(vec![sum, Expr::neg(sq(&de))]),
@@ -595,13 +596,10 @@ fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
             let x = Expr::sub(mul(vec![ae.clone(), de.clone()]), mul(vec![s.clone(), be.clone(), re.clone()]));
             let formula = atan2(y, x);
             // |(x, y)|^2 = (a^2 + b^2) (d^2 + R^2) = (a^2 + b^2)^2 where R is real
-            norm = Some(Expr::add(vec![sq(&ae), sq(&be)]));
+            norm = Some(a2b2.clone());
             lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
             lets.push((r, clamped_sqrt(radicand.clone())));
-            conditions.push(ge(
-                radicand.clone(),
-                Expr::neg(mul(vec![radicand_tolerance(), Expr::add(vec![sq(&ae), sq(&be)])])),
-            ));
+            conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), a2b2]))));
             sign = Some(sigma);
             let note = Note::default()
                 .math(Expr::Sym(sigma))
