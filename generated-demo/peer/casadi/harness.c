@@ -83,17 +83,28 @@ static double now(void) {
     return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
 }
 
+/* One timing loop per kernel, each calling its CasADi function directly (not through the table's pointer). */
+#define TIME_LOOP(F, K)                                                               \
+    do {                                                                              \
+        const double start = now();                                                   \
+        for (size_t i = 0; i < n; i++) {                                              \
+            const casadi_real* arg[3] = {q + 6 * i, qd + 6 * i, qdd + 6 * i};         \
+            casadi_real* res[1] = {out};                                              \
+            F(arg, res, kernels[K].iw, kernels[K].w, 0);                              \
+        }                                                                             \
+        const double ns = (now() - start) / (double)n;                                \
+        sink += out[0];                                                               \
+        printf("%s %.3f\n", kernels[K].name, ns);                                    \
+    } while (0)
+
 static void time_kernels(int repetitions) {
     static double out[36];
     double sink = 0;
     for (int r = 0; r < repetitions; r++) {
-        for (int k = 0; k < 4; k++) {
-            const double start = now();
-            for (size_t i = 0; i < n; i++) call(&kernels[k], i, out);
-            const double ns = (now() - start) / (double)n;
-            sink += out[0];
-            printf("%s %.3f\n", kernels[k].name, ns);
-        }
+        TIME_LOOP(fk, 0);
+        TIME_LOOP(jacobian, 1);
+        TIME_LOOP(mass_matrix, 2);
+        TIME_LOOP(inverse_dynamics, 3);
     }
     fprintf(stderr, "checksum %g\n", sink);
 }

@@ -3,7 +3,8 @@
 timed beside kingen's generated Rust kernels in one run. Not part of CI; see generated-demo/README.md.
 
     pip install casadi numpy
-    python3 generated-demo/peer/casadi/run.py            # from the workspace root; about 3 minutes
+    python3 generated-demo/peer/casadi/run.py            # from the workspace root: about 2 minutes (the first run
+                                                         # also builds the Rust example twice, a few minutes more)
 
 What it does:
   1. builds the four functions in CasADi SX from kingen/robots/puma560-dyn.toml (model.py) and exports C;
@@ -222,7 +223,7 @@ def march(cc):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--rounds", type=int, default=5)
+    p.add_argument("--rounds", type=int, default=9)
     p.add_argument("--reps", type=int, default=3, help="repetitions of each kernel in one run of a variant")
     p.add_argument("--log2n", type=int, default=20, help="log2 of the number of inputs")
     p.add_argument("--check", type=int, default=10_000, help="how many inputs the check compares")
@@ -275,6 +276,7 @@ def main():
     samples = {(v, k): [] for v in variants for k in KERNELS}
     names = list(variants)
     started = time.time()
+    load_start = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     for r in range(args.rounds):
         order = names[r % len(names) :] + names[: r % len(names)]
         for name in order:
@@ -301,7 +303,7 @@ def main():
 
     print()
     print(f"CPU: {cpu_name()} (-march=native = {march(cc)}), {os.cpu_count()} logical cores, "
-          f"{' '.join(pin) or 'not pinned'}, load average {load:.2f} at the end")
+          f"{' '.join(pin) or 'not pinned'}, load average {load_start:.2f} at the start of the timing, {load:.2f} at the end")
     print(f"C: {gcc}, {' '.join(CFLAGS)}; CasADi {ca.__version__}; Rust: {rustc}, --release")
     print(f"{n} inputs, {args.rounds} rounds x {args.reps} repetitions = {args.rounds * args.reps} samples per cell, "
           f"median ns per call [min-max]")
