@@ -77,13 +77,15 @@ def with_kingen_sincos(code):
     """CasADi's C with every sin(x)/cos(x) of one value taken from one kingen_sincos_f64(x)."""
     lines = code.split("\n")
     version = {}  # variable -> index of the line that last assigned it, within the current function
-    groups = {}  # (argument, its version) -> [(line index, sin|cos, target)]
+    groups = {}  # (function, argument, its version) -> [(line index, sin|cos, target)]
+    function = 0
     for i, line in enumerate(lines):
         if line.startswith("static int casadi_f") or line.startswith("}"):
             version = {}
+            function += 1
         trig = TRIG.match(line)
         if trig:
-            groups.setdefault((trig.group(4), version.get(trig.group(4), -1)), []).append(
+            groups.setdefault((function, trig.group(4), version.get(trig.group(4), -1)), []).append(
                 (i, trig.group(3), trig.group(2))
             )
         stmt = STATEMENT.match(line)
@@ -91,7 +93,7 @@ def with_kingen_sincos(code):
             version[stmt.group(1)] = i
     pairs = singles = 0
     replaced = {}
-    for k, ((arg, _), uses) in enumerate(sorted(groups.items(), key=lambda g: g[1][0][0])):
+    for k, ((_, arg, _), uses) in enumerate(sorted(groups.items(), key=lambda g: g[1][0][0])):
         first = uses[0][0]
         indent = TRIG.match(lines[first]).group(1)
         name = f"ksc{k}"
