@@ -23,8 +23,9 @@ fn temp_index(n: Name) -> Option<usize> {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Recorder {
     bindings: Vec<TrigPoly>,
-    /// Each binding, normalised (first coefficient one), to its index: equal quantities share one temporary.
-    table: HashMap<TrigPoly, usize>,
+    /// Each binding, normalised (first coefficient one), to its index and its first coefficient: proportional
+    /// quantities share one temporary.
+    table: HashMap<TrigPoly, (usize, Q)>,
 }
 
 /// True when a polynomial costs nothing to use again: zero, a constant, or a multiple of one atom.
@@ -37,22 +38,24 @@ fn trivial(p: &TrigPoly) -> bool {
 }
 
 impl Recorder {
-    /// `p` itself when it is trivial, else `k * t` for a temporary `t` bound to `p / k`.
+    /// `p` itself when it is trivial, else a temporary `t` bound to `p`; a quantity proportional to one bound
+    /// before is `k * t` of that one's temporary (bindings keep the scale first met, so that a use costs no
+    /// multiplication by a constant unless it really is a multiple).
     pub(crate) fn bind(&mut self, p: TrigPoly) -> TrigPoly {
         if trivial(&p) {
             return p;
         }
         let lead = p.poly().terms().next().map(|(_, c)| c.clone()).expect("non-trivial is non-zero");
         let normal = p.scale(&(Q::one() / lead.clone()));
-        let k = match self.table.get(&normal) {
-            Some(k) => *k,
+        let (k, bound_lead) = match self.table.get(&normal) {
+            Some(found) => found.clone(),
             None => {
-                self.bindings.push(normal.clone());
-                self.table.insert(normal, self.bindings.len() - 1);
-                self.bindings.len() - 1
+                self.bindings.push(p);
+                self.table.insert(normal, (self.bindings.len() - 1, lead.clone()));
+                (self.bindings.len() - 1, lead.clone())
             }
         };
-        TrigPoly::sym(temp_name(k)).scale(&lead)
+        TrigPoly::sym(temp_name(k)).scale(&(lead / bound_lead))
     }
 
     /// Binds each component.
@@ -168,7 +171,7 @@ impl Recorder {
         }
         let outs: Vec<(String, Expr)> =
             outputs.iter().map(|(name, p)| (name.clone(), horner(p.poly(), &|a| leaf(a, &slot_of_temp)))).collect();
-        inline_and_number(inputs, slots, first_temp, outs)
+        inline_and_number(inputs, slots, first_temp, outs).shared()
     }
 }
 

@@ -483,6 +483,18 @@ pub fn kernel_over(
     shape: Vec<usize>,
     outputs: Vec<(String, String, TrigPoly)>,
 ) -> Kernel {
+    kernel_with_program(args, name, summary, shape, outputs, Program::build)
+}
+
+/// [`kernel_over`] with the program built from the presented outputs by `build` (given the inputs).
+fn kernel_with_program(
+    args: Vec<KernelArg>,
+    name: &str,
+    summary: String,
+    shape: Vec<usize>,
+    outputs: Vec<(String, String, TrigPoly)>,
+    build: impl Fn(Vec<Name>, Vec<(String, Expr)>) -> Program,
+) -> Kernel {
     let presented: Vec<(String, String, Expr)> =
         outputs.into_iter().map(|(n, l, p)| (n, l, distribute_fractions(&present(&p)))).collect();
     let entries = presented
@@ -491,8 +503,39 @@ pub fn kernel_over(
         .map(|(n, l, e)| Entry::new(n.clone(), l.clone(), e.clone()))
         .collect();
     let inputs = args.iter().flat_map(|a| a.elements.iter().copied()).collect();
-    let program = Program::build(inputs, presented.into_iter().map(|(n, _, e)| (n, e)).collect());
+    let program = build(inputs, presented.into_iter().map(|(n, _, e)| (n, e)).collect());
     Kernel { name: name.into(), summary, args, shape, entries, printed_by: String::new(), program, flags: 0 }
+}
+
+/// The program of consecutive 4x4 transforms (16 row-major outputs each) in which each rotation may take one
+/// column as the cross product of the other two (`n = s x a`, `s = a x n`, `a = n x s`: the columns of a rotation
+/// are a right-handed orthonormal frame), whichever costs the fewest operations: a column computed by its own
+/// closed form can cost far more than the six products of a cross product (the PUMA's `s` column).
+fn transforms_program(inputs: Vec<Name>, outputs: Vec<(String, Expr)>) -> Program {
+    let cost = |p: &Program| {
+        let c = p.op_count();
+        c.arithmetic() + c.negs
+    };
+    let mut chosen = outputs.clone();
+    let mut best = Program::build(inputs.clone(), chosen.clone());
+    for frame in 0..outputs.len() / 16 {
+        let entry = |i: usize, j: usize| outputs[16 * frame + 4 * i + j].1.clone();
+        for column in 0..3 {
+            let (u, v) = ((column + 1) % 3, (column + 2) % 3);
+            let mut trial = chosen.clone();
+            for i in 0..3 {
+                let (y, z) = ((i + 1) % 3, (i + 2) % 3);
+                let cross =
+                    Expr::sub(Expr::mul(vec![entry(y, u), entry(z, v)]), Expr::mul(vec![entry(z, u), entry(y, v)]));
+                trial[16 * frame + 4 * i + column].1 = cross;
+            }
+            let program = Program::build(inputs.clone(), trial.clone());
+            if cost(&program) < cost(&best) {
+                (chosen, best) = (trial, program);
+            }
+        }
+    }
+    best
 }
 
 /// The 16 entries of a 4x4 transform, row-major, named `n_x .. p_z` (and `r4c1 .. r4c4` for the last row).
@@ -519,7 +562,8 @@ fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         "Forward kinematics: the tool pose `0T{n}` as a row-major 4x4 matrix `[[n s a p]; [0 0 0 1]]` (base and tool \
          transforms included)."
     );
-    let k = kernel(d.robot, "fk", summary, vec![4, 4], matrix_outputs(&fk.tool, "", ""));
+    let args = vec![KernelArg::joints("q", "q", n)];
+    let k = kernel_with_program(args, "fk", summary, vec![4, 4], matrix_outputs(&fk.tool, "", ""), transforms_program);
     Ok(Kernel { printed_by: format!("kingen fk {}", robot_argument(d.robot)), ..k })
 }
 
@@ -534,7 +578,8 @@ fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
         "Every link frame: element `k` is `0T(k+1)`, the pose of frame `k + 1` (`0T1 .. 0T{n}`, base transform \
          included, tool not), each a row-major 4x4 matrix."
     );
-    let k = kernel(d.robot, "fk_all", summary, vec![n, 4, 4], outputs);
+    let args = vec![KernelArg::joints("q", "q", n)];
+    let k = kernel_with_program(args, "fk_all", summary, vec![n, 4, 4], outputs, transforms_program);
     Ok(Kernel { printed_by: format!("kingen fk {} --frame K", robot_argument(d.robot)), ..k })
 }
 

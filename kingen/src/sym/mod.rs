@@ -19,6 +19,8 @@ mod poly;
 mod present;
 pub(crate) mod program;
 mod rational;
+mod regroup;
+mod share;
 pub(crate) mod trig;
 
 pub use crate::emit::text;

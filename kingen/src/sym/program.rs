@@ -7,7 +7,8 @@
 //! subtree so that a subtree met twice is computed once (common-subexpression elimination), then (3) inlines the
 //! bindings used only once and drops the unused ones.
 
-use super::{Angle, Expr, Func, Name, OpCount};
+use super::regroup::regroup;
+use super::{share, Angle, Expr, Func, Name, OpCount};
 use std::collections::HashMap;
 
 /// A named output of a program.
@@ -34,6 +35,15 @@ struct Builder {
     lets: Vec<Expr>,
     table: HashMap<Expr, usize>,
     trig: HashMap<Angle, (usize, usize)>,
+    /// Every sum bound so far, by its terms with their signs apart: a sum whose negative is bound is that
+    /// binding negated (`s23 - c2` is `-(c2 - s23)`), exact in floating point since rounding is symmetric.
+    sums: HashMap<Vec<(bool, Expr)>, usize>,
+}
+
+impl Default for Builder {
+    fn default() -> Self {
+        Builder { lets: Vec::new(), table: HashMap::new(), trig: HashMap::new(), sums: HashMap::new() }
+    }
 }
 
 impl Builder {
@@ -93,14 +103,74 @@ impl Builder {
             Expr::Num(_) | Expr::Sym(_) | Expr::Var(_) => return e.clone(),
             Expr::Cos(a) => return Expr::Var(self.trig(a).0),
             Expr::Sin(a) => return Expr::Var(self.trig(a).1),
-            Expr::Add(xs) => Expr::Add(xs.iter().map(|x| self.number(x)).collect()),
-            Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| self.number(x)).collect()),
+            Expr::Add(xs) => {
+                let terms: Vec<Expr> = xs.iter().map(|x| self.number(x)).collect();
+                return self.sum(terms);
+            }
+            Expr::Mul(xs) => {
+                // signs come out of products, so that `a (-b)` and `a b` share one binding
+                let mut negative = false;
+                let factors: Vec<Expr> = xs
+                    .iter()
+                    .map(|x| {
+                        let n = self.number(x);
+                        let (neg, f) = self.signed(n);
+                        negative ^= neg;
+                        f
+                    })
+                    .collect();
+                let v = Expr::Var(self.push(Expr::Mul(factors)));
+                return if negative { self.negate(v) } else { v };
+            }
+            Expr::Neg(x) => {
+                let v = self.number(x);
+                return self.negate(v);
+            }
             Expr::Call(f, xs) => Expr::Call(*f, xs.iter().map(|x| self.number(x)).collect()),
-            Expr::Neg(x) => Expr::Neg(Box::new(self.number(x))),
             Expr::Pow(x, k) => Expr::Pow(Box::new(self.number(x)), *k),
             Expr::Div(a, b) => Expr::Div(Box::new(self.number(a)), Box::new(self.number(b))),
         };
         Expr::Var(self.push(node))
+    }
+
+    /// A numbered value as its sign and magnitude: `(true, b)` for a bound `-b` or a negative number.
+    fn signed(&self, e: Expr) -> (bool, Expr) {
+        match e {
+            Expr::Var(i) => match &self.lets[i] {
+                Expr::Neg(inner) => (true, (**inner).clone()),
+                _ => (false, e),
+            },
+            Expr::Num(q) if q.is_negative() => (true, Expr::Num(-q)),
+            e => (false, e),
+        }
+    }
+
+    /// The negation of a numbered value (a double negation cancels).
+    fn negate(&mut self, e: Expr) -> Expr {
+        match self.signed(e) {
+            (true, m) => m,
+            (false, Expr::Num(q)) => Expr::Num(-q),
+            (false, m) => Expr::Var(self.push(Expr::Neg(Box::new(m)))),
+        }
+    }
+
+    /// A numbered sum: its terms positive first (a leading negative term would cost a negation), bound once, and
+    /// when its negative is bound, that binding negated.
+    fn sum(&mut self, terms: Vec<Expr>) -> Expr {
+        let mut key: Vec<(bool, Expr)> = terms.iter().map(|t| self.signed(t.clone())).collect();
+        key.sort_by_cached_key(|(neg, t)| (format!("{t:?}"), *neg));
+        if let Some(&i) = self.sums.get(&key) {
+            return Expr::Var(i);
+        }
+        let flipped: Vec<(bool, Expr)> = key.iter().map(|(neg, t)| (!neg, t.clone())).collect();
+        if let Some(&i) = self.sums.get(&flipped) {
+            return self.negate(Expr::Var(i));
+        }
+        let mut ordered = terms;
+        ordered.sort_by_key(|t| self.signed(t.clone()).0);
+        let i = self.push(Expr::Add(ordered));
+        self.sums.insert(key, i);
+        Expr::Var(i)
     }
 }
 
@@ -128,11 +198,39 @@ impl Program {
     /// Builds a program computing `outputs` from `inputs`, sharing common subexpressions.
     #[must_use]
     pub fn build(inputs: Vec<Name>, outputs: Vec<(String, Expr)>) -> Program {
-        let mut b = Builder { lets: Vec::new(), table: HashMap::new(), trig: HashMap::new() };
-        let numbered: Vec<(String, Expr)> = outputs.iter().map(|(n, e)| (n.clone(), b.number(e))).collect();
+        let mut b = Builder::default();
+        let numbered: Vec<(String, Expr)> = outputs.iter().map(|(n, e)| (n.clone(), b.number(&regroup(e)))).collect();
+        Program::from_numbered(inputs, b.lets, numbered)
+    }
+
+    /// The same computation with its common subexpressions shared again (equal subtrees and common pairs of
+    /// factors), for programs written binding by binding (Newton–Euler) rather than built from closed forms.
+    #[must_use]
+    pub fn shared(&self) -> Program {
+        let mut b = Builder::default();
+        let mut vars: Vec<Expr> = Vec::with_capacity(self.lets.len());
+        for l in &self.lets {
+            let e = b.number(&share::with_vars(&regroup(l), &|i| vars[i].clone()));
+            vars.push(e);
+        }
+        let numbered = self
+            .outputs
+            .iter()
+            .map(|o| (o.name.clone(), b.number(&share::with_vars(&regroup(&o.expr), &|i| vars[i].clone()))))
+            .collect();
+        Program::from_numbered(self.inputs.clone(), b.lets, numbered)
+    }
+
+    /// The program of a numbered form (every inner node a binding of leaves): common pairs of factors shared, then
+    /// the bindings used once inlined and the unused ones dropped.
+    fn from_numbered(inputs: Vec<Name>, mut numbered_lets: Vec<Expr>, numbered: Vec<(String, Expr)>) -> Program {
+        share::share_products(&mut numbered_lets);
+        let (names, mut exprs): (Vec<String>, Vec<Expr>) = numbered.into_iter().unzip();
+        let numbered_lets = share::topological(&numbered_lets, &mut exprs);
+        let numbered: Vec<(String, Expr)> = names.into_iter().zip(exprs).collect();
         // Count uses; a binding used once is inlined into its user, except sin/cos calls (kept so that an
         // emitter can pair them into one sin_cos).
-        let mut uses = vec![0usize; b.lets.len()];
+        let mut uses = vec![0usize; numbered_lets.len()];
         let count = |e: &Expr, uses: &mut Vec<usize>| {
             let mut direct = Vec::new();
             collect_direct_vars(e, &mut direct);
@@ -140,22 +238,21 @@ impl Program {
                 uses[i] += 1;
             }
         };
-        for l in &b.lets {
+        for l in &numbered_lets {
             count(l, &mut uses);
         }
         for (_, e) in &numbered {
             count(e, &mut uses);
         }
-        let keep: Vec<bool> = b
-            .lets
+        let keep: Vec<bool> = numbered_lets
             .iter()
             .zip(&uses)
             .map(|(l, u)| *u >= 2 || (*u >= 1 && matches!(l, Expr::Call(Func::Sin | Func::Cos, _))))
             .collect();
         // Rebuild in order: kept bindings get new numbers, inlined ones are substituted where used.
-        let mut resolved: Vec<Expr> = Vec::with_capacity(b.lets.len());
+        let mut resolved: Vec<Expr> = Vec::with_capacity(numbered_lets.len());
         let mut lets = Vec::new();
-        for (i, l) in b.lets.iter().enumerate() {
+        for (i, l) in numbered_lets.iter().enumerate() {
             let body = l.map_vars(&|j| resolved[j].clone());
             if keep[i] {
                 lets.push(body);
@@ -312,5 +409,39 @@ mod tests {
         let out = p.eval(&vals).unwrap();
         assert!((out[0] - a.eval(&vals, &[]).unwrap()).abs() < 1e-15);
         assert!((out[1] - b.eval(&vals, &[]).unwrap()).abs() < 1e-15);
+    }
+
+    fn evaluates_like(p: &Program, exprs: &[Expr]) {
+        let vals = |n: Name| Some(0.1 + 0.37 * f64::from(n.as_str().bytes().map(u32::from).sum::<u32>() % 17));
+        let out = p.eval(&vals).unwrap();
+        for (o, e) in out.iter().zip(exprs) {
+            assert!((o - e.eval(&vals, &[]).unwrap()).abs() < 1e-12, "{o} against {e:?}");
+        }
+    }
+
+    #[test]
+    fn products_share_their_common_pairs_of_factors() {
+        let exprs: Vec<Expr> =
+            ["c4*c5*c6 - s4*s6", "s4*c5*c6 + c4*s6", "x*c5*c6"].iter().map(|s| parse(s).unwrap()).collect();
+        let p = Program::build(
+            vec![Name::joint(4), Name::joint(5), Name::joint(6)],
+            exprs.iter().enumerate().map(|(i, e)| (format!("o{i}"), e.clone())).collect(),
+        );
+        // c5*c6 once, then one product per output and the two of s4*s6, c4*s6: 1 + 3 + 2
+        assert_eq!(p.op_count().muls, 6, "{p:?}");
+        evaluates_like(&p, &exprs);
+    }
+
+    #[test]
+    fn a_sum_whose_negative_is_bound_is_that_binding_negated() {
+        let exprs: Vec<Expr> =
+            ["x*(c2 - s23 + 1)", "y*(s23 - c2 - 1)", "z*(s23 - c2 - 1)"].iter().map(|s| parse(s).unwrap()).collect();
+        let p = Program::build(
+            vec![Name::joint(2), Name::joint(3)],
+            exprs.iter().enumerate().map(|(i, e)| (format!("o{i}"), e.clone())).collect(),
+        );
+        // the sum is computed once (two additions), its sign taken out of the products
+        assert_eq!(p.op_count().adds, 2 + 1, "the sum's two, once, and s23's one: {p:?}");
+        evaluates_like(&p, &exprs);
     }
 }

@@ -23,7 +23,7 @@
 /// r33 = cos(beta)
 /// ```
 ///
-/// Cost: 3 sincos, 16 mul, 4 add, 2 neg; straight-line code.
+/// Cost: 3 sincos, 12 mul, 4 add, 2 neg; straight-line code.
 #[inline]
 #[must_use]
 pub fn matrix(angles: &[f64; 3]) -> [[f64; 3]; 3] {
@@ -31,9 +31,13 @@ pub fn matrix(angles: &[f64; 3]) -> [[f64; 3]; 3] {
     let (t1, t0) = sincos(alpha);
     let (t3, t2) = sincos(beta);
     let (t5, t4) = sincos(gamma);
+    let t6 = t0 * t4;
+    let t7 = t1 * t5;
+    let t8 = t0 * t5;
+    let t9 = t1 * t4;
     [
-        [t0 * t2 * t4 - t1 * t5, -t0 * t2 * t5 - t1 * t4, t0 * t3],
-        [t0 * t5 + t1 * t2 * t4, t0 * t4 - t1 * t2 * t5, t1 * t3],
+        [t6 * t2 - t7, -(t8 * t2 + t9), t0 * t3],
+        [t8 + t9 * t2, t6 - t7 * t2, t1 * t3],
         [-t3 * t4, t3 * t5, t2],
     ]
 }

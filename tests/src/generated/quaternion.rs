@@ -27,19 +27,19 @@
 #[must_use]
 pub fn matrix(q: &[f64; 4]) -> [[f64; 3]; 3] {
     let [qw, qx, qy, qz] = *q;
-    let t0 = -2.0 * (qy * qy);
-    let t1 = -2.0 * (qz * qz);
+    let t0 = qy * qy;
+    let t1 = qz * qz;
     let t2 = qx * qy;
     let t3 = qw * qz;
     let t4 = qw * qy;
     let t5 = qx * qz;
-    let t6 = -2.0 * (qx * qx);
+    let t6 = qx * qx;
     let t7 = qy * qz;
     let t8 = qw * qx;
     [
-        [t0 + t1 + 1.0, 2.0 * (t2 - t3), 2.0 * (t4 + t5)],
-        [2.0 * (t3 + t2), t6 + t1 + 1.0, 2.0 * (t7 - t8)],
-        [2.0 * (t5 - t4), 2.0 * (t8 + t7), t6 + t0 + 1.0],
+        [-2.0 * (t0 + t1) + 1.0, 2.0 * (t2 - t3), 2.0 * (t4 + t5)],
+        [2.0 * (t3 + t2), -2.0 * (t6 + t1) + 1.0, 2.0 * (t7 - t8)],
+        [2.0 * (t5 - t4), 2.0 * (t8 + t7), -2.0 * (t6 + t0) + 1.0],
     ]
 }
 /// The unit quaternion `[qw, qx, qy, qz]` of the rotation matrix `r` (row-major), as `QuaternionExtraction::quaternion`
@@ -87,9 +87,9 @@ pub fn quaternion(r: &[[f64; 3]; 3]) -> [f64; 4] {
     let t2 = r11 - r22 - r33 + 1.0;
     let t3 = r11 + r22 + r33 + 1.0;
     let t4 = (((t2) >= (t3)) as u8 as f64);
-    let t6 = -r11 + r22 - r33 + 1.0;
+    let t6 = r22 - r11 - r33 + 1.0;
     let t7 = (((t6) >= (t3)) as u8 as f64);
-    let t8 = -r11 - r22 + r33 + 1.0;
+    let t8 = r33 - r11 - r22 + 1.0;
     let t9 = (((t8) >= (t3)) as u8 as f64);
     let t10 = f64::min(f64::min(-t4 + 1.0, -t7 + 1.0), -t9 + 1.0);
     let t11 = (((t6) >= (t2)) as u8 as f64);

@@ -24,7 +24,7 @@
 /// r33 = kz^2*(1 - cos(theta)) + cos(theta)
 /// ```
 ///
-/// Cost: 1 sincos, 18 mul, 13 add, 3 div, 1 neg, 1 sqrt, 1 abs/min/max/compare; straight-line code.
+/// Cost: 1 sincos, 17 mul, 13 add, 3 div, 1 neg, 1 sqrt, 1 abs/min/max/compare; straight-line code.
 #[inline]
 #[must_use]
 pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
@@ -39,14 +39,15 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
     let t7 = t3 * t6 * t5;
     let t8 = rz / t2;
     let t10 = t8 * t9;
-    let t11 = t3 * t8 * t5;
-    let t12 = t6 * t9;
-    let t13 = t6 * t8 * t5;
-    let t14 = t3 * t9;
+    let t11 = t5 * t8;
+    let t12 = t3 * t11;
+    let t13 = t6 * t9;
+    let t14 = t6 * t11;
+    let t15 = t3 * t9;
     [
-        [t3 * t3 * t5 + t4, t7 - t10, t11 + t12],
-        [t7 + t10, t6 * t6 * t5 + t4, t13 - t14],
-        [t11 - t12, t13 + t14, t8 * t8 * t5 + t4],
+        [t3 * t3 * t5 + t4, t7 - t10, t12 + t13],
+        [t7 + t10, t6 * t6 * t5 + t4, t14 - t15],
+        [t12 - t13, t14 + t15, t8 * t8 * t5 + t4],
     ]
 }
 /// The rotation vector `[rx, ry, rz] = theta k` (`theta` in `[0, pi]`) of the rotation matrix `r` (row-major), as
@@ -98,45 +99,43 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
 /// rz = theta*kz
 /// ```
 ///
-/// Cost: 1 sincos, 36 mul, 46 add, 5 div, 5 neg, 2 sqrt, 2 atan2, 9 abs/min/max/compare; straight-line code.
+/// Cost: 1 sincos, 32 mul, 45 add, 5 div, 4 neg, 2 sqrt, 2 atan2, 9 abs/min/max/compare; straight-line code.
 #[inline]
 #[must_use]
 pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let [[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]] = *r;
-    let t0 = r11 + r22 + r33;
-    let t1 = (((t0) >= (1.0)) as u8 as f64);
-    let t2 = r32 - r23;
-    let t3 = r13 - r31;
-    let t4 = r21 - r12;
-    let t5 = t2 * t2 + t3 * t3 + t4 * t4;
-    let t6 = r11 + r22 + r33 - 1.0;
-    let t7 = atan2(t5.sqrt(), t6);
-    let (t8, _) = sincos(t7);
-    let t9 = 2.0 * t8 + t1 * (((0.0) >= (t5)) as u8 as f64);
-    let t10 = -t1 + 1.0;
-    let t11 = (((r22) >= (r11)) as u8 as f64);
-    let t12 = (((r33) >= (r11)) as u8 as f64);
-    let t13 = f64::min(-t11 + 1.0, -t12 + 1.0);
-    let t16 = (((r33) >= (r22)) as u8 as f64);
-    let t17 = f64::min(t11, -t16 + 1.0);
-    let t19 = f64::min(t12, t16);
-    let t20 = -t0 + t1 + 3.0;
-    let t21 = f64::max(
+    let t0 = (((r11 + r22 + r33) >= (1.0)) as u8 as f64);
+    let t1 = r32 - r23;
+    let t2 = r13 - r31;
+    let t3 = r21 - r12;
+    let t4 = t1 * t1 + t2 * t2 + t3 * t3;
+    let t5 = r11 + r22 + r33 - 1.0;
+    let t6 = atan2(t4.sqrt(), t5);
+    let (t7, _) = sincos(t6);
+    let t8 = 2.0 * t7 + t0 * (((0.0) >= (t4)) as u8 as f64);
+    let t9 = t0 * t6;
+    let t10 = (((r22) >= (r11)) as u8 as f64);
+    let t11 = (((r33) >= (r11)) as u8 as f64);
+    let t12 = f64::min(-t10 + 1.0, -t11 + 1.0);
+    let t15 = (((r33) >= (r22)) as u8 as f64);
+    let t16 = f64::min(t10, -t15 + 1.0);
+    let t18 = f64::min(t11, t15);
+    let t19 = t0 - r11 - r22 - r33 + 3.0;
+    let t20 = f64::max(
             0.0,
-            (t13 * (r11 - r22 - r33 + 1.0) + t17 * (r22 - r33 - r11 + 1.0)
-                + t19 * (r33 - r11 - r22 + 1.0)) / t20,
+            (t12 * (r11 - r22 - r33 + 1.0) + t16 * (r22 - r33 - r11 + 1.0)
+                + t18 * (r33 - r11 - r22 + 1.0)) / t19,
         )
         .sqrt();
-    let t22 = 1.0 / (t20 * t21 + t1);
-    let t23 = t13 * t21 + (t17 * (r21 + r12) + t19 * (r31 + r13)) * t22;
-    let t24 = t17 * t21 + (t13 * (r12 + r21) + t19 * (r32 + r23)) * t22;
-    let t25 = t19 * t21 + (t13 * (r13 + r31) + t17 * (r23 + r32)) * t22;
-    let t26 = atan2(t23 * t2 + t24 * t3 + t25 * t4, t6);
-    [
-        t1 * t7 * (t2 / t9) + t10 * t26 * t23,
-        t1 * t7 * (t3 / t9) + t10 * t26 * t24,
-        t1 * t7 * (t4 / t9) + t10 * t26 * t25,
-    ]
+    let t21 = r21 + r12;
+    let t22 = r31 + r13;
+    let t23 = 1.0 / (t19 * t20 + t0);
+    let t24 = t12 * t20 + (t16 * t21 + t18 * t22) * t23;
+    let t25 = r32 + r23;
+    let t26 = t16 * t20 + (t12 * t21 + t18 * t25) * t23;
+    let t27 = t18 * t20 + (t12 * t22 + t16 * t25) * t23;
+    let t28 = (-t0 + 1.0) * atan2(t24 * t1 + t26 * t2 + t27 * t3, t5);
+    [t9 * (t1 / t8) + t28 * t24, t9 * (t2 / t8) + t28 * t26, t9 * (t3 / t8) + t28 * t27]
 }
 ///`(sin x, cos x)` through kingen's branch-free sincos.
 #[inline(always)]

@@ -1,0 +1,75 @@
+//! The operation counts of the PUMA 560's generated programs (issue 23's targets: `fk` <= 70, `jacobian` <= 60
+//! mul + add + neg, trig apart), and the programs' values against the numeric path on random configurations:
+//! the cheaper programs (shared pairs of factors, regrouped constants, signs taken out, a rotation column as a
+//! cross product) compute the same thing.
+
+use kingen::emit::module::kernels;
+use kingen::numeric::{fk, fk_all, jacobian, JacobianFrame};
+use kingen::robot::builtin;
+use kingen::sym::Name;
+use rand::{Rng, SeedableRng};
+
+/// The cost of each named program as `kingen rust puma560-dyn --what ...` states it in the doc comments:
+/// mul + add + neg.
+fn costs(names: &[&str]) -> Vec<usize> {
+    let (code, out, err) = kingen_tests::run_kingen(&["rust", "puma560-dyn", "--what", &names.join(",")]);
+    assert_eq!(code, Some(0), "{err}");
+    out.lines()
+        .filter_map(|l| l.trim().strip_prefix("/// Cost: "))
+        .map(|l| {
+            let count = |what: &str| {
+                l.split(", ").find_map(|part| part.strip_suffix(what)?.trim().parse::<usize>().ok()).unwrap_or(0)
+            };
+            count(" mul")
+                + count(" add")
+                + count(" neg")
+                + count(" neg; straight-line code.")
+                + count(" add; straight-line code.")
+        })
+        .collect()
+}
+
+#[test]
+fn the_puma_programs_meet_their_operation_targets() {
+    let [fk, jacobian, id] = costs(&["fk", "jacobian", "inverse_dynamics"])[..] else { panic!("three kernels") };
+    assert!(fk <= 70, "fk costs {fk} operations");
+    assert!(jacobian <= 60, "jacobian costs {jacobian} operations");
+    // with the drives' viscous and Coulomb friction: 474 before the sharing passes, 447 after; issue 23's 330
+    // is not reached yet, so this only holds what was gained
+    assert!(id <= 450, "inverse_dynamics costs {id} operations");
+}
+
+#[test]
+fn the_cheaper_programs_agree_with_the_numeric_path() {
+    let robot = builtin("puma560-dyn").unwrap();
+    let num = robot.numeric(&|_| None).unwrap();
+    let ks = kernels(&robot, &["fk", "fk_all", "jacobian"]).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
+    for _ in 0..2_000 {
+        let q: Vec<f64> = (0..6).map(|_| rng.gen_range(-3.1..3.1)).collect();
+        let value = |n: Name| n.as_str().strip_prefix('q').and_then(|i| i.parse::<usize>().ok()).map(|i| q[i - 1]);
+        let t = fk(&num, &q);
+        let fk = ks[0].program.eval(&value).unwrap();
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((fk[4 * i + j] - t[(i, j)]).abs() < 1e-12, "fk[{i}][{j}] at {q:?}");
+            }
+        }
+        let frames = fk_all(&num, &q);
+        let all = ks[1].program.eval(&value).unwrap();
+        for (k, f) in frames.iter().enumerate() {
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert!((all[16 * k + 4 * i + j] - f[(i, j)]).abs() < 1e-12, "frame {k} [{i}][{j}] at {q:?}");
+                }
+            }
+        }
+        let jn = jacobian(&num, &q, JacobianFrame::Base);
+        let j = ks[2].program.eval(&value).unwrap();
+        for r in 0..6 {
+            for c in 0..6 {
+                assert!((j[6 * r + c] - jn[(r, c)]).abs() < 1e-12, "J[{r}][{c}] at {q:?}");
+            }
+        }
+    }
+}
