@@ -110,6 +110,7 @@ pub fn module_body(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Res
     for k in kernels {
         let (f, used) = kernel_fn(k, opts, &params, false)?;
         helpers.sincos |= used.sincos;
+        helpers.sincos_all |= used.sincos_all;
         helpers.atan2 |= used.atan2;
         helpers.any_atan2 |= used.any_atan2;
         items.extend(f);
@@ -165,6 +166,7 @@ pub fn standalone_file(doc: &str, kernels: &[Kernel], opts: &RustOptions) -> Res
     for k in kernels {
         let (f, used) = kernel_fn(k, opts, &[], false)?;
         helpers.sincos |= used.sincos;
+        helpers.sincos_all |= used.sincos_all;
         helpers.atan2 |= used.atan2;
         items.extend(f);
     }
@@ -340,6 +342,8 @@ fn symbols(e: &Expr, out: &mut BTreeSet<Name>) {
 #[derive(Clone, Copy, Debug, Default)]
 struct Helpers {
     sincos: bool,
+    /// Some function takes the sines and cosines of its entry angles together (`sincos_all`).
+    sincos_all: bool,
     /// Only with [`Trig::Fast`]: the other backends' `atan2` is a method or a `libm` function.
     atan2: bool,
     /// Some function takes an arctangent, whatever the backend.
@@ -354,6 +358,22 @@ fn helper_items(opts: &RustOptions, helpers: Helpers) -> Result<TokenStream, Str
     let mut fast = Vec::new();
     if helpers.sincos {
         out.extend(sincos_item(opts)?);
+    }
+    if helpers.sincos_all {
+        out.extend(quote! {
+            /// `(sin x, cos x)` of every angle of one call, computed side by side: the compiler unrolls this
+            /// fixed-length walk and evaluates the branch-free `sincos` of several angles in SIMD lanes.
+            #[inline(always)]
+            fn sincos_all<const N: usize>(x: [#t; N]) -> [(#t, #t); N] {
+                let mut out = [(0.0, 0.0); N];
+                for i in 0..N {
+                    out[i] = sincos(x[i]);
+                }
+                out
+            }
+        });
+    }
+    if helpers.sincos {
         if opts.trig == Trig::Fast {
             fast.push(format!("sincos_{suffix}"));
         }
@@ -482,6 +502,52 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
         let c = constant_value(l, &consts);
         consts.push(c);
     }
+    // The angles that are known on entry (no binding in their argument: the joint angles) are taken together,
+    // `[q1, q2, ..].map(sincos)`: one call's angles side by side, which the compiler evaluates in SIMD lanes
+    // (the branch-free sincos has no lane-dependent step). A batch kernel's lanes already are the SIMD lanes.
+    let entry_angles: Vec<&Expr> = if batch {
+        Vec::new()
+    } else {
+        let mut seen: Vec<&Expr> = Vec::new();
+        for (i, l) in prog.lets.iter().enumerate() {
+            if let (Expr::Call(Func::Sin | Func::Cos, args), None) = (l, consts[i]) {
+                let mut known = true;
+                args[0].visit(&mut |e| known &= !matches!(e, Expr::Var(_)));
+                if known && !seen.contains(&&args[0]) {
+                    seen.push(&args[0]);
+                }
+            }
+        }
+        if seen.len() >= 2 {
+            // in joint order where they are joint angles (`q1, q2, ..`), else as met
+            if seen.iter().all(|e| matches!(e, Expr::Sym(_))) {
+                seen.sort_by(|a, b| match (a, b) {
+                    (Expr::Sym(x), Expr::Sym(y)) => x.natural_cmp(y),
+                    _ => std::cmp::Ordering::Equal,
+                });
+            }
+            seen
+        } else {
+            Vec::new()
+        }
+    };
+    // With the whole argument array passed (`sincos_all(*q)`), an element used only as an entry angle is not
+    // destructured.
+    let whole = k.args.iter().find(|a| {
+        !entry_angles.is_empty()
+            && a.shape.len() == 1
+            && entry_angles.iter().all(|e| a.elements.iter().any(|n| **e == Expr::Sym(*n)))
+    });
+    if whole.is_some() {
+        used.clear();
+        for (i, e) in prog.lets.iter().enumerate().chain(prog.outputs.iter().map(|o| (usize::MAX, &o.expr))) {
+            let entry = i != usize::MAX
+                && matches!(e, Expr::Call(Func::Sin | Func::Cos, args) if consts[i].is_none() && entry_angles.contains(&&args[0]));
+            if !entry {
+                symbols(e, &mut used);
+            }
+        }
+    }
     let mut taken: BTreeSet<String> = prog.inputs.iter().chain(params).map(|n| n.as_str().to_string()).collect();
     taken.extend(k.args.iter().map(|a| a.name.clone()));
     taken.extend(["p", "sincos", "atan2", "fastmath"].map(String::from));
@@ -524,7 +590,8 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
             // `(*q).map(Lanes)`, `(*pose).map(|x| x.map(Lanes))`: each element's lanes as one value
             let lanes = arg.shape[1..].iter().fold(quote!(Lanes), |inner, _| quote!(|x| x.map(#inner)));
             body.extend(quote!(let #pattern = (*#name).map(#lanes);));
-        } else {
+        } else if !(whole.is_some_and(|w| w.name == arg.name) && arg.elements.iter().all(|n| !used.contains(n))) {
+            // (an array whose elements are read only by `sincos_all(*q)` is not destructured)
             body.extend(quote!(let #pattern = *#name;));
         }
     }
@@ -547,21 +614,58 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
     }
     let mut sincos_calls = 0usize;
     let mut count = OpCount::default();
+    let pat = |j: Option<usize>| match j.and_then(|j| idents[j].clone()) {
+        Some(id) => quote!(#id),
+        None => quote!(_),
+    };
+    let mut entry_done = false;
     for (i, l) in prog.lets.iter().enumerate() {
         if consts[i].is_some() || emitter.inline[i].is_some() {
             continue;
         }
         let name = idents[i].clone().expect("non-constant bindings are named");
         if let Expr::Call(Func::Sin | Func::Cos, args) = l {
+            if entry_angles.contains(&&args[0]) {
+                if !entry_done {
+                    entry_done = true;
+                    // The whole argument array when the angles are its elements (`sincos_all(*q)`; an unused
+                    // element's lane costs nothing beside the others), else the angles as an array.
+                    let mut pats = Vec::new();
+                    for a in &entry_angles {
+                        count += OpCount::of(&emitter.folded(a));
+                        sincos_calls += 1;
+                    }
+                    let pair_pat = |a: &Expr| {
+                        let [s, c] = pairs[a];
+                        let (ps, pc) = (pat(s), pat(c));
+                        quote!((#ps, #pc))
+                    };
+                    match whole {
+                        Some(arg) => {
+                            for n in &arg.elements {
+                                let e = Expr::Sym(*n);
+                                pats.push(if entry_angles.contains(&&e) { pair_pat(&e) } else { quote!(_) });
+                            }
+                            let arg = ident(&arg.name)?;
+                            body.extend(quote!(let [#(#pats),*] = sincos_all(*#arg);));
+                        }
+                        None => {
+                            let mut xs = Vec::with_capacity(entry_angles.len());
+                            for a in &entry_angles {
+                                pats.push(pair_pat(a));
+                                xs.push(emitter.at(a, Prec::Sum)?);
+                            }
+                            body.extend(quote!(let [#(#pats),*] = sincos_all([#(#xs),*]);));
+                        }
+                    }
+                }
+                continue;
+            }
             let [s, c] = pairs[&args[0]];
             // emitted at the first of the two (a program may use the cosine before it asks for the sine)
             if [s, c].into_iter().flatten().min() != Some(i) {
                 continue; // emitted with its partner
             }
-            let pat = |j: Option<usize>| match j.and_then(|j| idents[j].clone()) {
-                Some(id) => quote!(#id),
-                None => quote!(_),
-            };
             let (ps, pc) = (pat(s), pat(c));
             let x = emitter.at(&args[0], Prec::Sum)?;
             count += OpCount::of(&emitter.folded(&args[0]));
@@ -637,7 +741,15 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
     for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
         e.visit(&mut |x| atan2 |= matches!(x, Expr::Call(Func::Atan2, _)));
     }
-    Ok((f, Helpers { sincos: sincos_calls + calls > 0, atan2: atan2 && opts.trig == Trig::Fast, any_atan2: atan2 }))
+    Ok((
+        f,
+        Helpers {
+            sincos: sincos_calls + calls > 0,
+            sincos_all: entry_done,
+            atan2: atan2 && opts.trig == Trig::Fast,
+            any_atan2: atan2,
+        },
+    ))
 }
 
 /// The tokens of `f` on the scalars named `args`, as a scalar function writes it (`a.sqrt()`, `f64::max(a, b)`,
@@ -1186,11 +1298,18 @@ mod tests {
         let ks = kernels(&r, &["fk"]).unwrap();
         let src = module_file(&r, &ks, &RustOptions::default()).unwrap();
         assert!(src.starts_with(GENERATED_HEADER));
-        assert_eq!(src.matches("= sincos(").count(), 3, "{src}");
-        assert!(src.contains("let (s1, c1) = sincos(q1);"), "{src}");
+        // the joint angles' sines and cosines in one call, side by side (SIMD lanes), each angle once
+        let fk = &src[src.find("pub fn fk").unwrap()..];
+        let fk = &fk[..fk.find("\n}\n").unwrap()];
+        assert_eq!(fk.matches("sincos(").count(), 0, "{fk}");
+        assert!(src.contains("let [(s1, c1), (s2, c2), (s3, c3)] = sincos_all(*q);"), "{src}");
         assert!(src.contains("let c12 = c1 * c2 - s1 * s2;"), "{src}");
+        // `sincos_all`'s fixed-length lane walk is the one loop; it is unrolled (generated-demo's branch_free test
+        // checks the machine code), so it is left out here
+        let helper = src.find("fn sincos_all").unwrap();
+        let helper_end = helper + src[helper..].find("\n}\n").unwrap();
+        let body = format!("{}{}", &src[src.find("pub fn fk").unwrap()..helper], &src[helper_end..]);
         for banned in ["if ", "match ", "for ", "while ", "loop ", "Vec", "panic", "unwrap"] {
-            let body = &src[src.find("pub fn fk").unwrap()..];
             assert!(!body.contains(banned), "`{banned}` in {body}");
         }
     }

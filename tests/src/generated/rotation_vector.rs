@@ -33,21 +33,21 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
     let t1 = t0.sqrt();
     let t2 = t1 + (((0.0) >= (t0)) as u8 as f64);
     let t3 = rx / t2;
-    let (t9, t4) = sincos(t1);
+    let (t10, t4) = sincos(t1);
     let t5 = -t4 + 1.0;
     let t6 = ry / t2;
-    let t7 = t3 * t6 * t5;
-    let t8 = rz / t2;
-    let t10 = t8 * t9;
-    let t11 = t5 * t8;
-    let t12 = t3 * t11;
-    let t13 = t6 * t9;
-    let t14 = t6 * t11;
-    let t15 = t3 * t9;
+    let t7 = t5 * t6;
+    let t8 = t3 * t7;
+    let t9 = rz / t2;
+    let t11 = t9 * t10;
+    let t12 = t3 * t9 * t5;
+    let t13 = t6 * t10;
+    let t14 = t7 * t9;
+    let t15 = t3 * t10;
     [
-        [t3 * t3 * t5 + t4, t7 - t10, t12 + t13],
-        [t7 + t10, t6 * t6 * t5 + t4, t14 - t15],
-        [t12 - t13, t14 + t15, t8 * t8 * t5 + t4],
+        [t3 * t3 * t5 + t4, t8 - t11, t12 + t13],
+        [t8 + t11, t6 * t6 * t5 + t4, t14 - t15],
+        [t12 - t13, t14 + t15, t9 * t9 * t5 + t4],
     ]
 }
 /// The rotation vector `[rx, ry, rz] = theta k` (`theta` in `[0, pi]`) of the rotation matrix `r` (row-major), as

@@ -23,21 +23,16 @@
 /// r33 = cos(beta)*cos(gamma)
 /// ```
 ///
-/// Cost: 3 sincos, 12 mul, 4 add, 1 neg; straight-line code.
+/// Cost: 3 sincos, 14 mul, 4 add, 1 neg; straight-line code.
 #[inline]
 #[must_use]
 pub fn matrix(angles: &[f64; 3]) -> [[f64; 3]; 3] {
-    let [alpha, beta, gamma] = *angles;
-    let (t1, t0) = sincos(alpha);
-    let (t3, t2) = sincos(beta);
-    let (t5, t4) = sincos(gamma);
-    let t6 = t0 * t5;
-    let t7 = t1 * t4;
-    let t8 = t0 * t4;
-    let t9 = t1 * t5;
+    let [(t1, t0), (t3, t2), (t5, t4)] = sincos_all(*angles);
+    let t6 = t0 * t3;
+    let t7 = t1 * t3;
     [
-        [t0 * t2, t6 * t3 - t7, t8 * t3 + t9],
-        [t1 * t2, t8 + t9 * t3, t7 * t3 - t6],
+        [t0 * t2, t6 * t5 - t1 * t4, t6 * t4 + t1 * t5],
+        [t1 * t2, t0 * t4 + t7 * t5, t7 * t4 - t0 * t5],
         [-t3, t2 * t5, t2 * t4],
     ]
 }
@@ -70,6 +65,16 @@ pub fn angles(r: &[[f64; 3]; 3]) -> [f64; 3] {
 #[inline(always)]
 fn sincos(x: f64) -> (f64, f64) {
     fastmath::sincos_f64(x)
+}
+/// `(sin x, cos x)` of every angle of one call, computed side by side: the compiler unrolls this
+/// fixed-length walk and evaluates the branch-free `sincos` of several angles in SIMD lanes.
+#[inline(always)]
+fn sincos_all<const N: usize>(x: [f64; N]) -> [(f64, f64); N] {
+    let mut out = [(0.0, 0.0); N];
+    for i in 0..N {
+        out[i] = sincos(x[i]);
+    }
+    out
 }
 /// `atan2(y, x)` through kingen's branch-free atan2.
 #[inline(always)]
