@@ -533,9 +533,12 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
     };
     // With the whole argument array passed (`sincos_all(*q)`), an element used only as an entry angle is not
     // destructured.
+    // (At most one element unused: more would cost lanes of their own, e.g. the mass matrix, which needs no
+    // `q1` and no `q6`, measured 5% slower with them.)
     let whole = k.args.iter().find(|a| {
         !entry_angles.is_empty()
             && a.shape.len() == 1
+            && a.elements.len() <= entry_angles.len() + 1
             && entry_angles.iter().all(|e| a.elements.iter().any(|n| **e == Expr::Sym(*n)))
     });
     if whole.is_some() {
