@@ -358,6 +358,9 @@ fn helper_items(opts: &RustOptions, helpers: Helpers) -> Result<TokenStream, Str
     let mut fast = Vec::new();
     if helpers.sincos {
         out.extend(sincos_item(opts)?);
+        if opts.trig == Trig::Fast {
+            fast.push(format!("sincos_{suffix}"));
+        }
     }
     if helpers.sincos_all {
         out.extend(quote! {
@@ -372,11 +375,6 @@ fn helper_items(opts: &RustOptions, helpers: Helpers) -> Result<TokenStream, Str
                 out
             }
         });
-    }
-    if helpers.sincos {
-        if opts.trig == Trig::Fast {
-            fast.push(format!("sincos_{suffix}"));
-        }
     }
     if helpers.atan2 {
         let f = format_ident!("atan2_{suffix}");
@@ -492,10 +490,6 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
     let t = scalar(opts.scalar);
     // the type of one value: a scalar, or `L` of them
     let lane_t = if batch { quote!([#t; L]) } else { t.clone() };
-    let mut used = BTreeSet::new();
-    for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
-        symbols(e, &mut used);
-    }
     // Constant bindings are folded; the others get names.
     let mut consts: Vec<Option<f64>> = Vec::with_capacity(prog.lets.len());
     for l in &prog.lets {
@@ -503,7 +497,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
         consts.push(c);
     }
     // The angles that are known on entry (no binding in their argument: the joint angles) are taken together,
-    // `[q1, q2, ..].map(sincos)`: one call's angles side by side, which the compiler evaluates in SIMD lanes
+    // `sincos_all([q1, q2, ..])`: one call's angles side by side, which the compiler evaluates in SIMD lanes
     // (the branch-free sincos has no lane-dependent step). A batch kernel's lanes already are the SIMD lanes.
     let entry_angles: Vec<&Expr> = if batch {
         Vec::new()
@@ -531,24 +525,23 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
             Vec::new()
         }
     };
-    // With the whole argument array passed (`sincos_all(*q)`), an element used only as an entry angle is not
-    // destructured.
-    // (At most one element unused: more would cost lanes of their own, e.g. the mass matrix, which needs no
-    // `q1` and no `q6`, measured 5% slower with them.)
+    // The whole argument array is passed (`sincos_all(*q)`) when the entry angles are its elements with at most
+    // one unused: more would cost lanes of their own (the mass matrix, which needs no `q1` and no `q6`, measured
+    // 5% slower with them).
     let whole = k.args.iter().find(|a| {
         !entry_angles.is_empty()
             && a.shape.len() == 1
             && a.elements.len() <= entry_angles.len() + 1
             && entry_angles.iter().all(|e| a.elements.iter().any(|n| **e == Expr::Sym(*n)))
     });
-    if whole.is_some() {
-        used.clear();
-        for (i, e) in prog.lets.iter().enumerate().chain(prog.outputs.iter().map(|o| (usize::MAX, &o.expr))) {
-            let entry = i != usize::MAX
-                && matches!(e, Expr::Call(Func::Sin | Func::Cos, args) if consts[i].is_none() && entry_angles.contains(&&args[0]));
-            if !entry {
-                symbols(e, &mut used);
-            }
+    // The symbols read; with the whole array passed, an element read only as an entry angle is not destructured.
+    let mut used = BTreeSet::new();
+    for (i, e) in prog.lets.iter().enumerate().chain(prog.outputs.iter().map(|o| (usize::MAX, &o.expr))) {
+        let passed_whole = whole.is_some()
+            && i != usize::MAX
+            && matches!(e, Expr::Call(Func::Sin | Func::Cos, args) if consts[i].is_none() && entry_angles.contains(&&args[0]));
+        if !passed_whole {
+            symbols(e, &mut used);
         }
     }
     let mut taken: BTreeSet<String> = prog.inputs.iter().chain(params).map(|n| n.as_str().to_string()).collect();
@@ -631,8 +624,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
             if entry_angles.contains(&&args[0]) {
                 if !entry_done {
                     entry_done = true;
-                    // The whole argument array when the angles are its elements (`sincos_all(*q)`; an unused
-                    // element's lane costs nothing beside the others), else the angles as an array.
+                    // the whole argument array (see `whole`), else the angles as an array
                     let mut pats = Vec::new();
                     for a in &entry_angles {
                         count += OpCount::of(&emitter.folded(a));

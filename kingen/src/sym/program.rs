@@ -2,10 +2,12 @@
 //!
 //! A program has inputs (names), bindings `t_i = expr` in order, and named outputs. Invariant, checked where a
 //! binding is added: a binding refers only to earlier bindings (children before parents), so evaluation and code
-//! generation are a single pass. Building one from output expressions (1) turns every `c23`-style atom into
-//! bindings, one `sin`/`cos` pair per joint angle and angle sums by the addition theorems, then (2) numbers every
-//! subtree so that a subtree met twice is computed once (common-subexpression elimination), then (3) inlines the
-//! bindings used only once and drops the unused ones.
+//! generation are a single pass. Building one from output expressions (1) regroups each linear combination by
+//! coefficient (`regroup.rs`), (2) turns every `c23`-style atom into bindings, one `sin`/`cos` pair per joint
+//! angle and angle sums by the addition theorems, (3) numbers every subtree so that a subtree met twice is computed
+//! once (common-subexpression elimination; signs taken out of products, and a sum whose negative is bound reused
+//! negated), (4) shares the common pairs of factors of longer products (`share.rs`), then (5) inlines the bindings
+//! used only once and drops the unused ones.
 
 use super::regroup::regroup;
 use super::{share, Angle, Expr, Func, Name, OpCount};
@@ -31,6 +33,7 @@ pub struct Program {
     pub outputs: Vec<Output>,
 }
 
+#[derive(Default)]
 struct Builder {
     lets: Vec<Expr>,
     table: HashMap<Expr, usize>,
@@ -38,12 +41,6 @@ struct Builder {
     /// Every sum bound so far, by its terms with their signs apart: a sum whose negative is bound is that
     /// binding negated (`s23 - c2` is `-(c2 - s23)`), exact in floating point since rounding is symmetric.
     sums: HashMap<Vec<(bool, Expr)>, usize>,
-}
-
-impl Default for Builder {
-    fn default() -> Self {
-        Builder { lets: Vec::new(), table: HashMap::new(), trig: HashMap::new(), sums: HashMap::new() }
-    }
 }
 
 impl Builder {
