@@ -1,5 +1,6 @@
 //! The operation counts of the PUMA 560's generated programs (issue 23's targets: `fk` <= 70, `jacobian` <= 60
-//! mul + add + neg, trig apart), and the programs' values against the numeric path on random configurations:
+//! mul + add + neg, trig apart; `inverse_dynamics` held at what it reached), and the programs' values against the
+//! numeric path on random configurations:
 //! the cheaper programs (shared pairs of factors, regrouped constants, signs taken out, a rotation column as a
 //! cross product) compute the same thing.
 
@@ -34,9 +35,39 @@ fn the_puma_programs_meet_their_operation_targets() {
     let [fk, jacobian, id] = costs(&["fk", "jacobian", "inverse_dynamics"])[..] else { panic!("three kernels") };
     assert!(fk <= 70, "fk costs {fk} operations");
     assert!(jacobian <= 60, "jacobian costs {jacobian} operations");
-    // with the drives' viscous and Coulomb friction: 474 before the sharing passes, 447 after; issue 23's 330
-    // is not reached yet, so this only holds what was gained
-    assert!(id <= 450, "inverse_dynamics costs {id} operations");
+    // with the drives' inertia and their viscous and Coulomb friction: 474 before the sharing passes, 447 after,
+    // 379 with the grouped parameters in Khalil and Kleinfinger's form (335 for the rigid arm); issue 23's 330 is
+    // not reached, so this holds what was gained
+    assert!(id <= 380, "inverse_dynamics costs {id} operations");
+}
+
+#[test]
+fn the_inverse_dynamics_program_agrees_with_the_numeric_newton_euler() {
+    let robot = builtin("puma560-dyn").unwrap();
+    let num = robot.numeric(&|_| None).unwrap();
+    let ks = kernels(&robot, &["inverse_dynamics"]).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(330);
+    for _ in 0..2_000 {
+        let mut draw = || -> Vec<f64> { (0..6).map(|_| rng.gen_range(-3.1..3.1)).collect() };
+        let (q, qd, qdd) = (draw(), draw(), draw());
+        let value = |n: Name| {
+            let s = n.as_str();
+            let (v, i) = if let Some(i) = s.strip_prefix("qdd") {
+                (&qdd, i)
+            } else if let Some(i) = s.strip_prefix("qd") {
+                (&qd, i)
+            } else {
+                (&q, s.strip_prefix('q')?)
+            };
+            i.parse::<usize>().ok().map(|i| v[i - 1])
+        };
+        let want = kingen::numeric::rnea(&num, &q, &qd, &qdd);
+        let got = ks[0].program.eval(&value).unwrap();
+        for i in 0..6 {
+            let scale = 1.0 + want[i].abs();
+            assert!((got[i] - want[i]).abs() < 1e-11 * scale, "tau{} at q {q:?} qd {qd:?} qdd {qdd:?}", i + 1);
+        }
+    }
 }
 
 #[test]

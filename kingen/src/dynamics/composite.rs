@@ -8,71 +8,28 @@
 //! components along the earlier axes are `M_ij`. Only the upper triangle is computed; Newton–Euler's `n`
 //! passes with a unit acceleration each compute every entry twice over.
 
-use super::model::{Body, Model};
+use super::grouping::{rotated, shifted_inertia, spans, LinkInertia};
+use super::model::Model;
 use super::recorder::Recorder;
 use super::vec3::{self, M3, V3};
 use crate::robot::JointKind;
 use crate::sym::TrigPoly;
 
 /// A composite body in the frame of its first joint, about that joint's reference point.
-struct Composite {
-    mass: TrigPoly,
-    /// First moment of mass about the reference point.
-    moment: V3,
-    /// Rotational inertia about the reference point.
-    inertia: M3,
-}
+type Composite = LinkInertia;
 
-/// `J + m (|d|^2 1 - d d^T) + 2 (d.h) 1 - d h^T - h d^T`: the inertia about a point shifted by `-d` (the old point
-/// at `d` from the new one), `h` the first moment about the old point.
-fn shifted_inertia(j: &M3, m: &TrigPoly, d: &V3, h: &V3) -> M3 {
-    let dd = vec3::dot(d, d);
-    let dh = vec3::dot(d, h);
-    std::array::from_fn(|r| {
-        std::array::from_fn(|c| {
-            let mut e = &j[r][c] - &(m * &(&d[r] * &d[c]));
-            e = &e - &(&d[r] * &h[c]);
-            e = &e - &(&h[r] * &d[c]);
-            if r == c {
-                e = &(&e + &(m * &dd)) + &dh.scale(&crate::sym::Q::from(2));
-            }
-            e
-        })
-    })
-}
-
-/// `R J R^T`.
-fn rotated(r: &M3, j: &M3) -> M3 {
-    let rj: M3 = std::array::from_fn(|i| {
-        std::array::from_fn(|k| vec3::dot(&r[i], &[j[0][k].clone(), j[1][k].clone(), j[2][k].clone()]))
-    });
-    std::array::from_fn(|i| std::array::from_fn(|k| vec3::dot(&rj[i], &r[k])))
-}
-
-/// Body `i` alone, about its reference point.
-fn single(body: &Body) -> Composite {
-    let c = vec3::sub(&body.com, &body.point);
-    let moment = vec3::times(&body.mass, &c);
-    let inertia = shifted_inertia(&body.inertia, &body.mass, &c, &vec3::zero());
-    Composite { mass: body.mass.clone(), moment, inertia }
-}
-
-/// The lower triangle of `M` (`out[i][j]`, `j <= i`), every entry a temporary of `rec` or an exact polynomial.
-pub(crate) fn mass_matrix(model: &Model, rec: &mut Recorder) -> Vec<Vec<TrigPoly>> {
+/// The lower triangle of `M` (`out[i][j]`, `j <= i`), every entry a temporary of `rec` or an exact polynomial;
+/// `links` are the bodies' parameters about their reference points (grouped or not).
+pub(crate) fn mass_matrix(model: &Model, links: &[LinkInertia], rec: &mut Recorder) -> Vec<Vec<TrigPoly>> {
     let bodies = &model.bodies;
     let n = bodies.len();
     // span[i]: from B_(i-1) to B_i, in frame i-1
-    let span: Vec<V3> = (0..n)
-        .map(|i| {
-            let before = if i == 0 { vec3::zero() } else { bodies[i - 1].point.clone() };
-            vec3::sub(&vec3::add(&vec3::mul(&bodies[i].rot, &bodies[i].point), &bodies[i].pos), &before)
-        })
-        .collect();
+    let span = spans(bodies);
     let mut m = vec![vec![TrigPoly::zero(); n]; n];
     let mut outer: Option<Composite> = None;
     for i in (0..n).rev() {
         // the composite of i..n in frame i: body i plus the composite of i+1..n carried in
-        let mut here = single(&bodies[i]);
+        let mut here = links[i].clone();
         if let Some(child) = outer.take() {
             let r = &bodies[i + 1].rot;
             let d = &span[i + 1];

@@ -19,6 +19,7 @@ pub mod drive_parameters;
 mod forward;
 mod forward_closed_form;
 mod friction;
+mod grouping;
 mod lagrange;
 mod model;
 mod newton_euler;

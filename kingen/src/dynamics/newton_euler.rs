@@ -5,12 +5,19 @@
 //! Each body's quantities are kept in its own frame about a reference point `B_i` on its joint's axis (the frame
 //! origin in the modified convention, the previous origin in the standard one). Only the relative pose of each
 //! frame and the joint axes of the forward kinematics are used, so the convention is never consulted.
+//!
+//! The recursion is Khalil and Kleinfinger's customised form: each body's equations about `B_i` with its first
+//! moment and its inertia there (no acceleration of the centre of mass), `w' x p + w x (w x p)` as `U p` with `U`
+//! formed once per body, Euler's equation linear in the inertias, and the inertial parameters grouped
+//! (`grouping.rs`), so that the products of the parameters the grouping removes are never formed. For the
+//! PUMA 560 this is 335 operations for the rigid arm's `tau`, where the form about the centres of mass took 423.
 
 use super::composite;
 use super::friction::coulomb_torque;
+use super::grouping::{grouped, spans, LinkInertia};
 use super::model::{model, Model};
 use super::recorder::Recorder;
-use super::vec3::{self, V3};
+use super::vec3::{self, M3, V3};
 use super::{entry_name, qd, qdd, Quantity};
 use crate::kinematics::DeriveError;
 use crate::robot::{JointKind, Robot};
@@ -83,6 +90,7 @@ impl NewtonEuler {
 /// When a kinematic or inertial parameter is not a polynomial.
 pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, DeriveError> {
     let model = model(robot)?;
+    let links = grouped(&model);
     let n = robot.dof();
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
@@ -94,7 +102,7 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     for quantity in what {
         match quantity {
             Quantity::Mass => {
-                let lower = composite::mass_matrix(&model, &mut rec);
+                let lower = composite::mass_matrix(&model, &links, &mut rec);
                 for i in 0..n {
                     for j in 0..n {
                         // the lower triangle, mirrored: M is symmetric
@@ -104,11 +112,11 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
             }
             Quantity::Coriolis => {
                 uses_qd = true;
-                let v = torques(&model, &mut rec, &symbols(qd), &zeros, &no_gravity);
+                let v = torques(&model, &links, &mut rec, &symbols(qd), &zeros, &no_gravity);
                 outputs.extend(v.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
             Quantity::Gravity => {
-                let g = torques(&model, &mut rec, &zeros, &zeros, &model.gravity);
+                let g = torques(&model, &links, &mut rec, &zeros, &zeros, &model.gravity);
                 outputs.extend(g.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
             Quantity::Friction => {
@@ -120,7 +128,7 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
             Quantity::Torque => {
                 uses_qd = true;
                 uses_qdd = true;
-                let t = torques(&model, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity);
+                let t = torques(&model, &links, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity);
                 let t = with_drives(&model, t, true, outputs.len(), &mut coulomb);
                 outputs.extend(t.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
@@ -144,17 +152,18 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
 /// As [`newton_euler`].
 pub(crate) fn mass_and_bias(robot: &Robot) -> Result<NewtonEuler, DeriveError> {
     let model = model(robot)?;
+    let links = grouped(&model);
     let n = robot.dof();
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
     let zeros = vec![TrigPoly::zero(); n];
-    let lower = composite::mass_matrix(&model, &mut rec);
+    let lower = composite::mass_matrix(&model, &links, &mut rec);
     for (i, row) in lower.iter().enumerate() {
         outputs
             .extend(row[..=i].iter().enumerate().map(|(j, m)| (entry_name(Quantity::Mass, i, Some(j), n), m.clone())));
     }
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();
-    let bias = torques(&model, &mut rec, &rates, &zeros, &model.gravity);
+    let bias = torques(&model, &links, &mut rec, &rates, &zeros, &model.gravity);
     let mut coulomb = Vec::new();
     let bias = with_drives(&model, bias, false, outputs.len(), &mut coulomb);
     outputs.extend(bias.into_iter().enumerate().map(|(i, p)| (format!("b{}", i + 1), p)));
@@ -189,34 +198,82 @@ fn with_drives(
         .collect()
 }
 
-/// What the outward pass leaves for the inward one, per body.
-struct Outward {
-    /// Net force on the body.
-    force: V3,
-    /// Net moment about the centre of mass.
-    moment: V3,
-    /// From `B_i` to the centre of mass.
-    com: V3,
-    /// From `B_{i-1}` to `B_i`, in frame `i-1`.
-    span: V3,
+fn zero_matrix() -> M3 {
+    std::array::from_fn(|_| vec3::zero())
 }
 
-/// One Newton–Euler pass: the joint torques for the given rates, accelerations and gravity.
-fn torques(model: &Model, rec: &mut Recorder, qd: &[TrigPoly], qdd: &[TrigPoly], gravity: &V3) -> Vec<TrigPoly> {
+/// `U = [w'] + [w]^2`, so that `w' x p + w x (w x p) = U p` (Khalil and Kleinfinger): formed once per body, it
+/// serves the next body's acceleration and this body's force, where two cross products each would repeat it.
+fn turning_matrix(w: &V3, w_dot: &V3) -> M3 {
+    let sq = |i: usize, j: usize| &w[i] * &w[j];
+    let [[xx, xy, xz], [_, yy, yz], [_, _, zz]]: [[TrigPoly; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|j| sq(i, j)));
+    [
+        [-&(&yy + &zz), &xy - &w_dot[2], &xz + &w_dot[1]],
+        [&xy + &w_dot[2], -&(&xx + &zz), &yz - &w_dot[0]],
+        [&xz - &w_dot[1], &yz + &w_dot[0], -&(&xx + &yy)],
+    ]
+}
+
+/// Euler's `J w' + w x (J w)`, written linear in the six inertias with the entries of `U` (already bound) and the
+/// products of the rates as coefficients (the identification model's form): five products a row for a full `J`,
+/// against eight for `J w'`, `J w` and the cross product, and the inertias' differences are constants.
+fn euler_moment(j: &M3, w: &V3, w_dot: &V3, u: &M3) -> V3 {
+    let [[xx, xy, xz], [_, yy, yz], [_, _, zz]] = j;
+    let terms = |pairs: &[(TrigPoly, TrigPoly)]| -> TrigPoly {
+        vec3::sum_of_products(&pairs.iter().map(|(a, b)| (a, b)).collect::<Vec<_>>())
+    };
+    let (wxy, wxz, wyz) = (&w[0] * &w[1], &w[0] * &w[2], &w[1] * &w[2]);
+    [
+        terms(&[
+            (xx.clone(), w_dot[0].clone()),
+            (-xy, u[2][0].clone()),
+            (xz.clone(), u[1][0].clone()),
+            (yz.clone(), &u[1][1] - &u[2][2]),
+            (zz - yy, wyz),
+        ]),
+        terms(&[
+            (xy.clone(), u[2][1].clone()),
+            (yy.clone(), w_dot[1].clone()),
+            (-yz, u[0][1].clone()),
+            (xx - zz, wxz),
+            (xz.clone(), &u[2][2] - &u[0][0]),
+        ]),
+        terms(&[
+            (-xz, u[1][2].clone()),
+            (yz.clone(), u[0][2].clone()),
+            (zz.clone(), w_dot[2].clone()),
+            (xy.clone(), &u[0][0] - &u[1][1]),
+            (yy - xx, wxy),
+        ]),
+    ]
+}
+
+/// One Newton–Euler pass: the joint torques for the given rates, accelerations and gravity. Each body's
+/// Newton–Euler equations are taken about its reference point `B_i` with its parameters `links[i]` (mass `m`,
+/// first moment `h`, inertia `J` about `B_i`; Khalil and Kleinfinger's form, which needs no acceleration of the
+/// centre of mass): `F = m a + w' x h + w x (w x h)`, `N = J w' + w x (J w) + h x a`.
+fn torques(
+    model: &Model,
+    links: &[LinkInertia],
+    rec: &mut Recorder,
+    qd: &[TrigPoly],
+    qdd: &[TrigPoly],
+    gravity: &V3,
+) -> Vec<TrigPoly> {
     let bodies = &model.bodies;
+    let span = spans(bodies);
     // The world as body 0: at rest, its reference point at the origin, accelerating upward at -g so that
     // gravity acts on every link at once.
     let mut omega = vec3::zero();
     let mut omega_dot = vec3::zero();
     let mut accel = vec3::neg(gravity);
-    let mut prev_point = vec3::zero();
-    let mut out: Vec<Outward> = Vec::with_capacity(bodies.len());
-    for (i, body) in bodies.iter().enumerate() {
-        let span = rec.bind3(vec3::sub(&vec3::add(&vec3::mul(&body.rot, &body.point), &body.pos), &prev_point));
+    let mut turning = zero_matrix();
+    // per body: the net force and the net moment about B_i
+    let mut wrench: Vec<(V3, V3)> = Vec::with_capacity(bodies.len());
+    for (i, (body, link)) in bodies.iter().zip(links).enumerate() {
         // acceleration of B_i as a point of body i-1, in frame i-1
-        let omega_span = rec.bind3(vec3::cross(&omega, &span));
-        let at_b = rec
-            .bind3(vec3::add(&vec3::add(&accel, &vec3::cross(&omega_dot, &span)), &vec3::cross(&omega, &omega_span)));
+        let at_b = rec.bind3(vec3::add(&accel, &vec3::mul(&turning, &span[i])));
         let a = &body.axis;
         let carried = rec.bind3(vec3::mul_t(&body.rot, &omega));
         let carried_dot = vec3::mul_t(&body.rot, &omega_dot);
@@ -235,31 +292,29 @@ fn torques(model: &Model, rec: &mut Recorder, qd: &[TrigPoly], qdd: &[TrigPoly],
                 accel = rec.bind3(vec3::add(&vec3::add(&at_b, &coriolis), &vec3::times(&qdd[i], a)));
             }
         }
-        let com = vec3::sub(&body.com, &body.point);
-        let omega_com = rec.bind3(vec3::cross(&omega, &com));
-        let com_accel = vec3::add(&vec3::add(&accel, &vec3::cross(&omega_dot, &com)), &vec3::cross(&omega, &omega_com));
-        let com_accel = rec.bind3(com_accel);
-        let force = rec.bind3(vec3::times(&body.mass, &com_accel));
-        let spin = rec.bind3(vec3::mul(&body.inertia, &omega));
-        let moment = rec.bind3(vec3::add(&vec3::mul(&body.inertia, &omega_dot), &vec3::cross(&omega, &spin)));
-        out.push(Outward { force, moment, com, span });
-        prev_point = body.point.clone();
+        turning = rec.bind_matrix(turning_matrix(&omega, &omega_dot));
+        let h = &link.moment;
+        let force = vec3::add(&vec3::times(&link.mass, &accel), &vec3::mul(&turning, h));
+        let moment = vec3::add(&euler_moment(&link.inertia, &omega, &omega_dot, &turning), &vec3::cross(h, &accel));
+        wrench.push((rec.bind3(force), rec.bind3(moment)));
     }
     // Inward: f_i, n_i (about B_i) that body i-1 exerts on body i.
     let mut tau = vec![TrigPoly::zero(); bodies.len()];
     let mut f = vec3::zero();
     let mut nm = vec3::zero();
     for i in (0..bodies.len()).rev() {
-        let (rf, rn, span) = match bodies.get(i + 1) {
+        let (rf, rn, lever) = match bodies.get(i + 1) {
             Some(next) => {
-                (rec.bind3(vec3::mul(&next.rot, &f)), rec.bind3(vec3::mul(&next.rot, &nm)), out[i + 1].span.clone())
+                let rf = rec.bind3(vec3::mul(&next.rot, &f));
+                let rn = rec.bind3(vec3::mul(&next.rot, &nm));
+                let lever = vec3::cross(&span[i + 1], &rf);
+                (rf, rn, lever)
             }
             None => (vec3::zero(), vec3::zero(), vec3::zero()),
         };
-        let o = &out[i];
-        f = rec.bind3(vec3::add(&o.force, &rf));
-        let lever = vec3::add(&vec3::cross(&o.com, &o.force), &vec3::cross(&span, &rf));
-        nm = rec.bind3(vec3::add(&vec3::add(&o.moment, &rn), &lever));
+        let (force, moment) = &wrench[i];
+        f = rec.bind3(vec3::add(force, &rf));
+        nm = rec.bind3(vec3::add(&vec3::add(moment, &rn), &lever));
         tau[i] = match bodies[i].kind {
             JointKind::Revolute => vec3::dot(&bodies[i].axis, &nm),
             JointKind::Prismatic => vec3::dot(&bodies[i].axis, &f),

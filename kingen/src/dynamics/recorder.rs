@@ -6,7 +6,7 @@
 //!
 //! Invariant, kept by [`Recorder::bind`]: binding `k` uses only temporaries `j < k`.
 
-use super::vec3::V3;
+use super::vec3::{M3, V3};
 use crate::sym::{Atom, Expr, Func, Mono, Name, OpCount, Poly, Program, TrigPoly, Q};
 use std::collections::{BTreeSet, HashMap};
 
@@ -62,6 +62,11 @@ impl Recorder {
     pub(crate) fn bind3(&mut self, v: V3) -> V3 {
         let [x, y, z] = v;
         [self.bind(x), self.bind(y), self.bind(z)]
+    }
+
+    /// Binds each entry.
+    pub(crate) fn bind_matrix(&mut self, m: M3) -> M3 {
+        m.map(|row| self.bind3(row))
     }
 
     /// The number of bindings.
@@ -319,7 +324,7 @@ fn distribute(e: &Expr) -> Expr {
         }
         Expr::Neg(x) => Expr::neg(distribute(x)),
         Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(distribute).collect()),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(distribute(x)), *k),
+        Expr::Pow(x, k) => Expr::pow(distribute(x), *k),
         Expr::Div(a, b) => Expr::Div(Box::new(distribute(a)), Box::new(distribute(b))),
         leaf => leaf.clone(),
     }

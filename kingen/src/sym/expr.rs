@@ -283,10 +283,13 @@ impl Expr {
     /// `base ^ e`.
     #[must_use]
     pub fn pow(base: Expr, e: i32) -> Expr {
-        match e {
-            0 => Expr::int(1),
-            1 => base,
-            _ => Expr::Pow(Box::new(base), e),
+        match (e, base) {
+            (0, _) => Expr::int(1),
+            (1, base) => base,
+            // (-x)^k: the sign comes out (and goes for even k), so that no negation is evaluated twice
+            (_, Expr::Neg(x)) if e % 2 == 0 => Expr::Pow(x, e),
+            (_, Expr::Neg(x)) => Expr::neg(Expr::Pow(x, e)),
+            (_, base) => Expr::Pow(Box::new(base), e),
         }
     }
     /// A function call.
@@ -405,6 +408,22 @@ impl Expr {
         }
     }
 
+    /// The same node with `f` applied to each direct child, rebuilt as it is (no simplification): the one
+    /// structural traversal that rewrites build on.
+    #[must_use]
+    pub fn map_children(&self, f: &dyn Fn(&Expr) -> Expr) -> Expr {
+        let map = |xs: &[Expr]| xs.iter().map(f).collect::<Vec<_>>();
+        match self {
+            Expr::Add(xs) => Expr::Add(map(xs)),
+            Expr::Mul(xs) => Expr::Mul(map(xs)),
+            Expr::Call(g, xs) => Expr::Call(*g, map(xs)),
+            Expr::Neg(x) => Expr::Neg(Box::new(f(x))),
+            Expr::Pow(x, k) => Expr::Pow(Box::new(f(x)), *k),
+            Expr::Div(a, b) => Expr::Div(Box::new(f(a)), Box::new(f(b))),
+            leaf => leaf.clone(),
+        }
+    }
+
     /// The expression with every program variable `Var(i)` replaced by `f(i)` (through the smart constructors,
     /// so the result is simplified as if built directly).
     #[must_use]
@@ -416,7 +435,7 @@ impl Expr {
             Expr::Mul(xs) => Expr::mul(map(xs)),
             Expr::Call(g, xs) => Expr::Call(*g, map(xs)),
             Expr::Neg(x) => Expr::neg(x.map_vars(f)),
-            Expr::Pow(x, k) => Expr::Pow(Box::new(x.map_vars(f)), *k),
+            Expr::Pow(x, k) => Expr::pow(x.map_vars(f), *k),
             Expr::Div(a, b) => Expr::Div(Box::new(a.map_vars(f)), Box::new(b.map_vars(f))),
             leaf => leaf.clone(),
         }

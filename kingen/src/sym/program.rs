@@ -124,7 +124,7 @@ impl Builder {
                 return self.negate(v);
             }
             Expr::Call(f, xs) => Expr::Call(*f, xs.iter().map(|x| self.number(x)).collect()),
-            Expr::Pow(x, k) => Expr::Pow(Box::new(self.number(x)), *k),
+            Expr::Pow(x, k) => Expr::pow(self.number(x), *k),
             Expr::Div(a, b) => Expr::Div(Box::new(self.number(a)), Box::new(self.number(b))),
         };
         Expr::Var(self.push(node))
@@ -261,8 +261,57 @@ impl Program {
         let outputs =
             numbered.into_iter().map(|(name, e)| Output { name, expr: e.map_vars(&|j| resolved[j].clone()) }).collect();
         let mut p = Program { inputs, lets, outputs };
+        p.cancel_paired_negations();
         p.drop_unused();
         p
+    }
+
+    /// `(-a) * (-b) -> a * b` and `(-a)^2 -> a^2` where `-a`, `-b` are bindings of negated names: the signs
+    /// cancel, and the negations need not be evaluated there (exact: a negation only flips the sign bit).
+    fn cancel_paired_negations(&mut self) {
+        let negated: Vec<Option<Expr>> = self
+            .lets
+            .iter()
+            .map(|l| match l {
+                Expr::Neg(x) if matches!(**x, Expr::Var(_) | Expr::Sym(_)) => Some((**x).clone()),
+                _ => None,
+            })
+            .collect();
+        let operand = |e: &Expr| match e {
+            Expr::Var(i) => negated[*i].clone(),
+            _ => None,
+        };
+        fn rewrite(e: &Expr, operand: &dyn Fn(&Expr) -> Option<Expr>) -> Expr {
+            let e = e.map_children(&|x| rewrite(x, operand));
+            match e {
+                Expr::Pow(b, k) if k % 2 == 0 => match operand(&b) {
+                    Some(x) => Expr::Pow(Box::new(x), k),
+                    None => Expr::Pow(b, k),
+                },
+                Expr::Mul(fs) => {
+                    let paired = fs.iter().filter(|f| operand(f).is_some()).count() / 2 * 2;
+                    let mut left = paired;
+                    Expr::Mul(
+                        fs.into_iter()
+                            .map(|f| match operand(&f) {
+                                Some(x) if left > 0 => {
+                                    left -= 1;
+                                    x
+                                }
+                                _ => f,
+                            })
+                            .collect(),
+                    )
+                }
+                e => e,
+            }
+        }
+        for l in &mut self.lets {
+            *l = rewrite(l, &operand);
+        }
+        for o in &mut self.outputs {
+            o.expr = rewrite(&o.expr, &operand);
+        }
     }
 
     /// Removes bindings nothing uses (after inlining, a binding may be left unused) and renumbers.

@@ -20,7 +20,7 @@ pub(crate) fn regroup(e: &Expr) -> Expr {
         Expr::Mul(fs) => Expr::Mul(fs.iter().map(regroup).collect()),
         Expr::Neg(x) => Expr::neg(regroup(x)),
         Expr::Call(f, xs) => Expr::Call(*f, xs.iter().map(regroup).collect()),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(regroup(x)), *k),
+        Expr::Pow(x, k) => Expr::pow(regroup(x), *k),
         Expr::Div(a, b) => Expr::Div(Box::new(regroup(a)), Box::new(regroup(b))),
         leaf => leaf.clone(),
     }

@@ -151,7 +151,7 @@ pub(crate) fn with_vars(e: &Expr, f: &dyn Fn(usize) -> Expr) -> Expr {
         Expr::Mul(xs) => Expr::Mul(map(xs)),
         Expr::Call(g, xs) => Expr::Call(*g, map(xs)),
         Expr::Neg(x) => Expr::Neg(Box::new(with_vars(x, f))),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(with_vars(x, f)), *k),
+        Expr::Pow(x, k) => Expr::pow(with_vars(x, f), *k),
         Expr::Div(a, b) => Expr::Div(Box::new(with_vars(a, f)), Box::new(with_vars(b, f))),
         leaf => leaf.clone(),
     }
