@@ -1,6 +1,6 @@
 //! `kingen notes`: the document of every built-in robot compiles with `pdflatex -halt-on-error`, and no line is
 //! more than 1pt wider than the page (no `Overfull \hbox` over 1pt in the log). Runs when `pdflatex` is on the
-//! PATH (CI installs it), and says so when it is skipped.
+//! PATH (CI installs it), and says so when it is skipped; with `CI` set, a missing `pdflatex` fails.
 
 use kingen::emit::notes::{notes, Figure, NotesOptions};
 use kingen::robot::{builtin, builtin_names, parse_robot, Robot};
@@ -79,6 +79,8 @@ alpha = "pi/2"
 #[test]
 fn every_builtin_robot_s_notes_compile_within_the_page() {
     if !pdflatex_available() {
+        // CI installs texlive: there a missing pdflatex is a broken set-up, not a reason to skip
+        assert!(std::env::var_os("CI").is_none(), "CI is set but pdflatex is not on the PATH");
         println!("note: pdflatex is not on the PATH; the notes are not compiled (CI installs texlive)");
         return;
     }

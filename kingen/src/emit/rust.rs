@@ -754,6 +754,16 @@ pub(super) fn scalar_call(opts: &RustOptions, f: Func, args: &[&str]) -> Result<
     Emitter::new(opts, &[], Vec::new()).at(&e, Prec::Sum)
 }
 
+/// `(x, strict)` when `e` is `2 [x >= 0] - 1` (`2 [x > 0] - 1` when strict): the branch-free sign a program
+/// writes with a step.
+fn sign_step(e: &Expr) -> Option<(&Expr, bool)> {
+    let Expr::Add(ts) = e else { return None };
+    let [Expr::Mul(fs), Expr::Num(minus_one)] = ts.as_slice() else { return None };
+    let [Expr::Num(two), Expr::Call(f @ (Func::Ge | Func::Gt), args)] = fs.as_slice() else { return None };
+    let ok = *minus_one == -Q::one() && *two == Q::from(2) && args[1].is_zero();
+    ok.then_some((&args[0], *f == Func::Gt))
+}
+
 /// The width of a generated file's documentation lines, `/// ` included: the workspace's rustfmt width.
 const DOC_WIDTH: usize = 120;
 
@@ -1110,6 +1120,22 @@ impl<'a> Emitter<'a> {
         Ok((quote!(-#inner), Prec::Unary))
     }
 
+    /// `2 [x >= 0] - 1` (or with `x > 0` when `strict`) as a sign copied onto one, `copysign(1, x + 0)` (`x + 0`
+    /// turns `-0` into `+0`; strict: `copysign(1, -(0 - x))`, which is `-0` at either zero): bit operations
+    /// only, the same value for every `x` but NaN. The comparison's form leaves the compiler a select, which on
+    /// the default x86-64 target it may turn into a conditional jump once it has paired two comparisons in one
+    /// SIMD register (measured in `puma560_dyn::ik`).
+    fn sign(&self, x: &Expr, strict: bool) -> Result<(TokenStream, Prec), String> {
+        let one = self.number(1.0)?.0;
+        let x = self.at(x, Prec::Sum)?;
+        let zero = self.number(0.0)?.0;
+        let arg = if strict { quote!(-(#zero - #x)) } else { quote!(#x + #zero) };
+        let t = scalar(self.opts.scalar);
+        let copied =
+            if self.opts.no_std { self.call("copysign", &[one, arg]) } else { quote!(#t::copysign(#one, #arg)) };
+        Ok((copied, Prec::Atom))
+    }
+
     fn call(&self, libm: &str, args: &[TokenStream]) -> TokenStream {
         let name = format_ident!("{}{}", libm, if self.opts.scalar == Scalar::F32 { "f" } else { "" });
         quote!(::libm::#name(#(#args),*))
@@ -1118,6 +1144,9 @@ impl<'a> Emitter<'a> {
     fn emit(&self, e: &Expr) -> Result<(TokenStream, Prec), String> {
         if let Some(v) = self.value(e) {
             return self.number(v);
+        }
+        if let (false, Some((x, strict))) = (self.batch, sign_step(e)) {
+            return self.sign(x, strict);
         }
         Ok(match e {
             Expr::Num(q) => return self.number(q.to_f64()),
@@ -1285,6 +1314,34 @@ mod tests {
         assert_eq!(show("x^3"), "x * x * x");
         assert_eq!(show("-(a + b)"), "- (a + b)");
         assert_eq!(show("2*pi"), "6.283185307179586");
+    }
+
+    #[test]
+    fn a_stepped_sign_is_a_copied_sign_with_the_same_value() {
+        assert_eq!(show("2*ge(x, 0) - 1"), "f64 :: copysign (1.0 , x + 0.0)");
+        assert_eq!(show("2*gt(x, 0) - 1"), "f64 :: copysign (1.0 , - (0.0 - x))");
+        // the identities the emitted form relies on, at the zeros, the extremes and in between
+        let xs = [
+            0.0,
+            -0.0,
+            1e-320,
+            -1e-320,
+            f64::MIN_POSITIVE,
+            -2.5,
+            3.0,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for x in xs {
+            let (ge, gt) = (f64::from(u8::from(x >= 0.0)), f64::from(u8::from(x > 0.0)));
+            assert_eq!((2.0 * ge - 1.0).to_bits(), f64::copysign(1.0, x + 0.0).to_bits(), "{x}");
+            assert_eq!((2.0 * gt - 1.0).to_bits(), f64::copysign(1.0, -(0.0 - x)).to_bits(), "{x}");
+            let (ge32, gt32) = (x as f32 >= 0.0, x as f32 > 0.0);
+            assert_eq!(f32::from(u8::from(ge32)) * 2.0 - 1.0, f32::copysign(1.0, x as f32 + 0.0), "{x}");
+            assert_eq!(f32::from(u8::from(gt32)) * 2.0 - 1.0, f32::copysign(1.0, -(0.0 - x as f32)), "{x}");
+        }
     }
 
     #[test]
