@@ -10,7 +10,7 @@
 //! moment and its inertia there (no acceleration of the centre of mass), `w' x p + w x (w x p)` as `U p` with `U`
 //! formed once per body, Euler's equation linear in the inertias, and the inertial parameters grouped
 //! (`grouping.rs`), so that the products of the parameters the grouping removes are never formed. For the
-//! PUMA 560 this is 335 operations for the rigid arm's `tau`, where the form about the centres of mass took 423.
+//! PUMA 560 this is 335 operations for the rigid arm's `tau`, where the form about the centres of mass took 403.
 
 use super::composite;
 use super::friction::coulomb_torque;
@@ -205,9 +205,8 @@ fn zero_matrix() -> M3 {
 /// `U = [w'] + [w]^2`, so that `w' x p + w x (w x p) = U p` (Khalil and Kleinfinger): formed once per body, it
 /// serves the next body's acceleration and this body's force, where two cross products each would repeat it.
 fn turning_matrix(w: &V3, w_dot: &V3) -> M3 {
-    let sq = |i: usize, j: usize| &w[i] * &w[j];
-    let [[xx, xy, xz], [_, yy, yz], [_, _, zz]]: [[TrigPoly; 3]; 3] =
-        std::array::from_fn(|i| std::array::from_fn(|j| sq(i, j)));
+    let (xx, yy, zz) = (&w[0] * &w[0], &w[1] * &w[1], &w[2] * &w[2]);
+    let (xy, xz, yz) = (&w[0] * &w[1], &w[0] * &w[2], &w[1] * &w[2]);
     [
         [-&(&yy + &zz), &xy - &w_dot[2], &xz + &w_dot[1]],
         [&xy + &w_dot[2], -&(&xx + &zz), &yz - &w_dot[0]],
