@@ -116,7 +116,7 @@ fn is_constant(link: &LinkInertia) -> bool {
 ///
 /// A link is left as it is where the grouping does not apply exactly (a prismatic joint, an axis with no zero
 /// coordinate or not of unit length) and where the carried part is not a number: with symbolic parameters the
-/// grouped ones would be sums computed in every call (the PUMA with every inertial parameter a symbol costs 13%
+/// grouped ones would be sums computed in every call (the PUMA with every inertial parameter a symbol costs 15%
 /// more operations grouped), with numbers they cost nothing.
 pub(crate) fn grouped(model: &Model) -> Vec<LinkInertia> {
     let bodies = &model.bodies;
