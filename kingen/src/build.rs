@@ -3,15 +3,13 @@
 //! changes (so the derivation is not repeated on every edit of the crate's sources).
 //!
 //! ```no_run
-//! // build.rs
-//! fn main() {
-//!     kingen::build::Generator::new()
-//!         .robot("puma560-dyn")
-//!         .robot_file("robots/arm.toml")
-//!         .functions(&["fk", "jacobian", "inverse_dynamics"])
-//!         .generate()
-//!         .unwrap_or_else(|e| panic!("kingen: {e}"));
-//! }
+//! // build.rs, in its `fn main()`:
+//! kingen::build::Generator::new()
+//!     .robot("puma560-dyn")
+//!     .robot_file("robots/arm.toml")
+//!     .functions(&["fk", "jacobian", "inverse_dynamics"])
+//!     .generate()
+//!     .unwrap_or_else(|e| panic!("kingen: {e}"));
 //! ```
 //!
 //! ```ignore

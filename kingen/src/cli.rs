@@ -384,6 +384,10 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
     let r = robot(name)?;
     let fk = forward_kinematics(&r).map_err(|e| format!("{}: {e}", r.name))?;
     let s = derive_singularities(&fk);
+    if let Some(rank) = &s.rank {
+        // the rest of det(J J^T) is a sum of squares far too long to present: it is named instead
+        return redundant_singularities(&s, rank, "det(J J^T)", "\\det(J J^T)", format);
+    }
     let det = s.present();
     let conditions: Vec<Expr> = s.conditions().map(|f| f.present()).collect();
     let note = match &s.measure {
@@ -442,6 +446,65 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
         }
         Format::Rust => {
             return Err("--format rust: not available for singularities (a condition is not a kernel)".into())
+        }
+    }
+    Ok(out)
+}
+
+/// `kingen singularities` of an arm with more than six joints: `det(J J^T)` with its common factors and the rest
+/// named `R`, then the maximal minors and the conditions ([`crate::emit::rank`]).
+fn redundant_singularities(
+    s: &crate::kinematics::Singularities,
+    rank: &crate::kinematics::RankConditions,
+    label: &str,
+    latex_label: &str,
+    format: Format,
+) -> CliResult {
+    let rest = Name::new("R").expect("R is a name");
+    let mut fs = vec![Expr::Num(s.constant.clone())];
+    let mut rest_terms = 0;
+    for f in &s.factors {
+        let e = if rank.common.iter().any(|c| c.poly == f.poly) || f.poly.poly().len() == 1 {
+            f.present()
+        } else {
+            rest_terms += f.poly.poly().len();
+            Expr::Sym(rest)
+        };
+        fs.push(Expr::pow(e, f.exponent as i32));
+    }
+    let det = Expr::mul(fs);
+    let about = format!(
+        "{}; R: the sum of the squares of the minors below with the common factors divided out, {rest_terms} terms",
+        s.measure.describe()
+    );
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            let _ = writeln!(out, "{label} = {}\n  ({about})", text(&det));
+            out.push_str(&crate::emit::rank::to_text(rank));
+        }
+        Format::Latex => {
+            let _ = writeln!(out, "% {about}\n{latex_label} = {}", latex(&det));
+            out.push_str(&crate::emit::rank::to_latex(rank));
+        }
+        Format::Rust => {
+            return Err("--format rust: not available for singularities (a condition is not a kernel)".into())
+        }
+        Format::Json => {
+            let r = crate::emit::rank::render(rank);
+            let json = serde_json::json!({
+                "measure": s.measure.describe(),
+                "det": text(&det),
+                "minors": r.minors.iter().map(|(k, m)| serde_json::json!({"without": k, "minor": text(m)}))
+                    .collect::<Vec<_>>(),
+                "named": r.named.iter().map(|(n, f)| serde_json::json!({"name": n.to_string(), "factor": text(f)}))
+                    .collect::<Vec<_>>(),
+                "conditions": r.common.iter().map(|c| vec![format!("{} = 0", text(c))])
+                    .chain(r.sets.iter().map(|set| set.iter().map(|e| format!("{} = 0", text(e))).collect()))
+                    .collect::<Vec<Vec<String>>>(),
+                "conditions_complete": r.enumerated,
+            });
+            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
         }
     }
     Ok(out)

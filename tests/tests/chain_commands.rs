@@ -93,7 +93,7 @@ fn every_command_on_chains_of_2_to_9_joints() {
 }
 
 #[test]
-#[ignore = "singularities and notes of 5- and 7- to 9-joint arms take minutes in a debug build (the Gram determinant stays under the derivation budget but is slow)"]
+#[ignore = "singularities and notes of 5- and 7- to 9-joint arms take minutes in a debug build (the 9-joint chain has 84 maximal minors to factor: 2 minutes in a release build)"]
 fn singularities_and_notes_on_non_square_chains() {
     for (file, _) in chains().into_iter().filter(|(_, j)| *j == 5 || *j > 6) {
         runs_cleanly(&["singularities", &file]);

@@ -2,6 +2,8 @@
 //! equals the determinant computed independently (in the base frame at the tool point, by plain Laplace
 //! expansion), exactly in the algebra; and at a configuration solving each printed condition the numeric
 //! determinant vanishes (below 1e-12) while it does not at the random configurations the roots are found from.
+//! A seven-joint arm's printed minors are its numeric 6 x 6 minors, and the Jacobian loses rank where each
+//! printed condition holds.
 
 use kingen::kinematics::{determinant, forward_kinematics, measure, Measure};
 use kingen::numeric::{self, JacobianFrame, NumRobot};
@@ -198,13 +200,20 @@ fn no_printed_factor_splits_further() {
     robots.push(format!("{}/../tests/data/ur10e.toml", env!("CARGO_MANIFEST_DIR")));
     for name in &robots {
         let robot = kingen::robot::load(name).unwrap();
-        if robot.dof() > 6 {
-            // a redundant arm's measure is a Gram determinant: minutes to derive (issue: singularities of
-            // redundant arms)
-            continue;
-        }
         let s = kingen::kinematics::singularities(&forward_kinematics(&robot).unwrap());
-        let factors: Vec<TrigPoly> = s.factors.iter().map(|f| f.poly.clone()).collect();
+        // a redundant arm prints its minors' factors (its Gram determinant's rest is a sum of squares)
+        let factors: Vec<TrigPoly> = match &s.rank {
+            Some(rank) => {
+                let mut fs: Vec<TrigPoly> = Vec::new();
+                for f in rank.minors.iter().flat_map(|m| &m.factors) {
+                    if !fs.contains(&f.poly) {
+                        fs.push(f.poly.clone());
+                    }
+                }
+                fs
+            }
+            None => s.factors.iter().map(|f| f.poly.clone()).collect(),
+        };
         // s_i, c_i, s_ij, c_ij of the joints, and the other factors
         let joints: Vec<usize> = (1..=robot.dof()).collect();
         let mut divisors: Vec<TrigPoly> = Vec::new();
@@ -226,6 +235,128 @@ fn no_printed_factor_splits_further() {
                 let q = f.exact_div(g);
                 assert!(q.is_none_or(|q| q.as_constant().is_some()), "{name}: the factor {f} is divisible by {g}");
             }
+        }
+    }
+}
+
+/// `kingen singularities` of a seven-joint arm read back: each printed minor (the named factors `F1, F2, ...`
+/// substituted) by the joint left out, and each printed condition as its equations.
+struct Redundant {
+    minors: Vec<(usize, TrigPoly)>,
+    conditions: Vec<Vec<TrigPoly>>,
+}
+
+fn printed_redundant(name: &str) -> Redundant {
+    let out = kingen::cli::singularities(name, kingen::cli::Format::Text).unwrap();
+    let section = |header: &str| -> Vec<String> {
+        out.lines()
+            .skip_while(|l| !l.starts_with(header))
+            .skip(1)
+            .take_while(|l| l.starts_with("  "))
+            .map(|l| l.trim().to_string())
+            .collect()
+    };
+    let named: Vec<(Name, TrigPoly)> = section("with")
+        .iter()
+        .map(|l| {
+            let (n, f) = l.split_once(" = ").unwrap();
+            (Name::new(n).unwrap(), trig(f))
+        })
+        .collect();
+    let read = |s: &str| named.iter().fold(trig(s), |acc, (n, f)| acc.subs(*n, f));
+    let minors = section("6 x 6 minors")
+        .iter()
+        .map(|l| {
+            let (k, m) = l.strip_prefix("without joint ").unwrap().split_once(": ").unwrap();
+            (k.parse().unwrap(), read(m))
+        })
+        .collect();
+    let conditions = section("singular (rank J < 6) when:")
+        .iter()
+        .map(|l| l.split(" and ").map(|eq| read(eq.strip_suffix(" = 0").unwrap())).collect())
+        .collect();
+    Redundant { minors, conditions }
+}
+
+fn smallest_singular_value(num: &NumRobot, q: &[f64]) -> f64 {
+    let j = numeric::jacobian(num, q, JacobianFrame::Base);
+    j.singular_values().iter().copied().fold(f64::INFINITY, f64::min)
+}
+
+/// A configuration where every equation of `set` holds: single angle functions set exactly (`s2 = 0`: q2 = 0
+/// or pi), the rest by damped minimum-norm Newton steps (Levenberg–Marquardt) from `q` on the joints left free.
+fn solve_set(set: &[TrigPoly], q: &[f64], rng: &mut ChaCha8Rng) -> Option<Vec<f64>> {
+    let mut q = q.to_vec();
+    let mut fixed = Vec::new();
+    let mut equations = Vec::new();
+    for f in set {
+        let text = f.to_string();
+        let joint = |p: &str| text.strip_prefix(p).and_then(|d| d.parse::<usize>().ok());
+        if let Some(k) = joint("s") {
+            q[k - 1] = if rng.gen_bool(0.5) { 0.0 } else { PI };
+            fixed.push(k - 1);
+        } else if let Some(k) = joint("c") {
+            q[k - 1] = if rng.gen_bool(0.5) { PI / 2.0 } else { -PI / 2.0 };
+            fixed.push(k - 1);
+        } else {
+            equations.push(f.clone());
+        }
+    }
+    let free: Vec<usize> = (0..q.len()).filter(|k| !fixed.contains(k)).collect();
+    let eval = |f: &TrigPoly, q: &[f64]| f.eval(&|n| n.joint_index().map(|i| q[i - 1])).unwrap();
+    let scale: Vec<f64> = equations.iter().map(|f| f.poly().terms().map(|(_, c)| c.abs().to_f64()).sum()).collect();
+    let gradients: Vec<Vec<TrigPoly>> =
+        equations.iter().map(|f| free.iter().map(|k| f.diff(Name::joint(k + 1))).collect()).collect();
+    let identity = DMatrix::<f64>::identity(equations.len(), equations.len());
+    for _ in 0..500 {
+        let r = DMatrix::from_fn(equations.len(), 1, |i, _| eval(&equations[i], &q) / scale[i]);
+        if r.amax() < 1e-14 {
+            return Some(q);
+        }
+        let jac = DMatrix::from_fn(equations.len(), free.len(), |i, j| eval(&gradients[i][j], &q) / scale[i]);
+        let damping = 1e-3 * r.norm();
+        let step = jac.transpose() * (&jac * jac.transpose() + &identity * damping).try_inverse()? * r;
+        for (j, k) in free.iter().enumerate() {
+            q[*k] -= step[j];
+        }
+    }
+    None
+}
+
+#[test]
+fn a_redundant_arms_minors_are_the_numeric_ones_and_its_conditions_drop_the_rank() {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for name in ["iiwa14", "panda"] {
+        let robot = builtin(name).unwrap();
+        let num = robot.numeric(&|_| None).unwrap();
+        let printed = printed_redundant(name);
+        assert_eq!(printed.minors.len(), 7, "{name}");
+        for _ in 0..20 {
+            let q: Vec<f64> = (0..7).map(|_| rng.gen_range(-PI..PI)).collect();
+            let j = numeric::jacobian(&num, &q, JacobianFrame::Base);
+            for (k, minor) in &printed.minors {
+                let cols: Vec<usize> = (0..7).filter(|c| c + 1 != *k).collect();
+                let numeric = DMatrix::from_fn(6, 6, |r, c| j[(r, cols[c])]).determinant();
+                let printed = minor.eval(&|n| n.joint_index().map(|i| q[i - 1])).unwrap();
+                assert!((numeric - printed).abs() < 1e-12, "{name} without {k}: {printed} vs {numeric}");
+            }
+            assert!(smallest_singular_value(&num, &q) > 1e-6, "{name}: singular at a random q = {q:?}");
+        }
+        assert!(!printed.conditions.is_empty(), "{name}");
+        for set in &printed.conditions {
+            let mut solved = 0;
+            for _ in 0..20 {
+                let q: Vec<f64> = (0..7).map(|_| rng.gen_range(-PI..PI)).collect();
+                let Some(root) = solve_set(set, &q, &mut rng) else { continue };
+                let sigma = smallest_singular_value(&num, &root);
+                assert!(sigma < 1e-9, "{name}: rank not lost (sigma {sigma:e}) at {root:?} where {set:?} vanish");
+                solved += 1;
+            }
+            // every printed set has real solutions on these arms (the Panda's sets of five and six equations are
+            // found from fewer of the starts)
+            let polynomials = set.iter().filter(|f| f.poly().len() > 1).count();
+            let enough = if polynomials > 1 { 1 } else { 5 };
+            assert!(solved >= enough, "{name}: only {solved} configurations where {set:?} vanish");
         }
     }
 }

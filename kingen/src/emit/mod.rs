@@ -9,6 +9,7 @@ pub mod module;
 pub mod precedence;
 mod print;
 pub mod python;
+pub mod rank;
 pub mod rust;
 pub mod sympy;
 

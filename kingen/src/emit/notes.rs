@@ -844,6 +844,9 @@ fn singularities_section(robot: &Robot) -> Option<String> {
         return None;
     }
     let page = PAGE();
+    if let Some(rank) = &s.rank {
+        return Some(rank_section(&page, rank));
+    }
     let which = match &s.measure {
         Measure::Det => "the determinant of the Jacobian".to_string(),
         m => format!("the determinant of {}", m.describe()),
@@ -885,6 +888,31 @@ fn singularities_section(robot: &Robot) -> Option<String> {
     let names: Vec<String> = (1..=k).map(|i| format!("$F_{{{i}}} = 0$")).collect();
     let _ = writeln!(out, "\nso the singular configurations are those where {}.", names.join(" or "));
     Some(out)
+}
+
+/// A redundant arm's singularities: its maximal minors factored and where they vanish together.
+fn rank_section(page: &Page, rank: &crate::kinematics::RankConditions) -> String {
+    let (rows, conditions) = crate::emit::rank::latex_rows(rank);
+    let equations = |rows: Vec<(String, String)>| -> Vec<Equation> {
+        rows.into_iter().map(|(lhs, rhs)| Equation::new(lhs, rhs)).collect()
+    };
+    let (n, count) = (rank.joints(), rank.minors.len());
+    let which = if rank.left_out() == 1 { "the column of joint $k$" } else { "the columns of the joints $k$" };
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "The arm has {n} joints, so its Jacobian $J$ is $6 \\times {n}$ and has no determinant. By the \
+         Cauchy--Binet formula $\\det(J J^T)$ is the sum of the squares of the {count} minors $\\det J_{{(k)}}$, \
+         $J$ without {which}, so $J$ loses rank exactly where every minor vanishes. Factored, they are"
+    );
+    out.push_str(&align(page, &equations(rows)));
+    if conditions.is_empty() {
+        out.push_str("\nNo factor vanishes in every minor together: the arm has no singular configuration.\n");
+        return out;
+    }
+    out.push_str("\nso the singular configurations are those where one of these holds:\n");
+    out.push_str(&align(page, &equations(conditions)));
+    out
 }
 
 /// The closed-form IK derivation, step by step, where the arm is in a solvable class.

@@ -136,7 +136,8 @@ pub fn least_squares(w: &DMatrix<f64>, tau: &DVector<f64>) -> Result<Estimate, S
     let svd = w.clone().svd(true, true);
     let max = svd.singular_values.max();
     let min = svd.singular_values.min();
-    if !(min > max * RANK_TOLERANCE) {
+    // a NaN singular value counts as rank-deficient too
+    if min.partial_cmp(&(max * RANK_TOLERANCE)) != Some(std::cmp::Ordering::Greater) {
         return Err(format!(
             "the samples do not determine every base parameter (condition number {:.3e}): use a richer motion",
             max / min

@@ -5,6 +5,7 @@ mod dh_fit;
 mod extract;
 mod fk;
 mod jacobian;
+mod rank;
 pub mod rotation;
 mod singularities;
 mod statics;
@@ -20,6 +21,7 @@ pub use fk::{forward_kinematics, forward_kinematics_in, link_transform, Angles, 
 pub use jacobian::{
     jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES,
 };
+pub use rank::{rank_conditions, Minor, RankConditions};
 pub use rotation::{elementary_transform, AngleConvention, AngleKind, NamedRotation, Rot3};
 pub use singularities::{
     determinant, inverse_jacobian, measure, singularities, Factor, InverseJacobian, Matrix, Measure, Singularities,

@@ -20,6 +20,7 @@
 //! non-zero rows (`det(J J^T)` for more than six joints).
 
 use super::jacobian::{jacobian, jacobian_at, rotate_into, Vec3, ROW_NAMES};
+use super::rank::{rank_conditions, RankConditions};
 use super::{DeriveError, Fk, JacobianFrame, Transform};
 use crate::sym::{present, Atom, Expr, Mono, Name, TrigPoly, Q};
 use std::collections::BTreeSet;
@@ -96,6 +97,9 @@ pub struct Singularities {
     pub constant: Q,
     /// The factors: those without joint variables first, then by number of terms, else in the order found.
     pub factors: Vec<Factor>,
+    /// For an arm of more than six joints (a Gram measure of all six rows): where its maximal minors vanish
+    /// together, the readable form of the singular set.
+    pub rank: Option<RankConditions>,
 }
 
 impl Singularities {
@@ -254,7 +258,7 @@ fn matrix(j: &super::Jacobian) -> Matrix {
 /// Splits the 6 x 6 Jacobian of the joints `cols` (0-based) as finely as changing the reference point and the
 /// frames allows, into blocks whose determinants multiply to its determinant. `None` when that is identically
 /// zero.
-fn split_square(fk: &Fk, cols: &[usize]) -> Option<(bool, Vec<Matrix>)> {
+pub(super) fn split_square(fk: &Fk, cols: &[usize]) -> Option<(bool, Vec<Matrix>)> {
     let mut points: Vec<Vec3> = Vec::new();
     for p in fk.joints.iter().map(|j| &j.origin).chain(fk.frames.iter().map(|f| &f.p)).chain([&fk.tool.p]) {
         if !points.contains(p) {
@@ -344,7 +348,8 @@ pub fn measure(fk: &Fk) -> (Measure, Option<Matrix>) {
 }
 
 /// The minors whose squares sum to the Gram determinant (Cauchy–Binet): those of the `n` x `n` row subsets of
-/// `J_r` when it has at least `n` rows, else those of its column subsets; each as the blocks of its split.
+/// `J_r` when it has at least `n` rows, else those of its column subsets; each as the blocks of its split. (With
+/// all six rows and more joints, [`rank_conditions`] takes the minors as square Jacobians instead.)
 fn gram_minors(fk: &Fk, rows: &[usize]) -> Vec<(bool, Vec<Matrix>)> {
     let j = jacobian(fk, JacobianFrame::Base);
     let n = j.dof();
@@ -355,9 +360,6 @@ fn gram_minors(fk: &Fk, rows: &[usize]) -> Vec<(bool, Vec<Matrix>)> {
             .filter_map(|rs| Split::of(&rs.iter().map(|r| (0..n).map(|c| entry(*r, c)).collect()).collect::<Matrix>()))
             .map(|s| (s.negative, s.blocks))
             .collect()
-    } else if rows.len() == 6 {
-        // each minor is the square Jacobian of a sub-arm: split it at its best point and frames
-        subsets(&all(n), 6).iter().filter_map(|cs| split_square(fk, cs)).collect()
     } else {
         subsets(&all(n), rows.len())
             .iter()
@@ -370,15 +372,15 @@ fn gram_minors(fk: &Fk, rows: &[usize]) -> Vec<(bool, Vec<Matrix>)> {
 }
 
 /// A determinant as `constant * prod factors`, and multiplied out.
-struct Factored {
-    det: TrigPoly,
-    constant: Q,
-    factors: Vec<Factor>,
+pub(super) struct Factored {
+    pub(super) det: TrigPoly,
+    pub(super) constant: Q,
+    pub(super) factors: Vec<Factor>,
 }
 
 /// Factors the determinant of a split matrix: each block's determinant by its content and by trial division by
 /// the blocks' entries and 2 x 2 minors.
-fn factor_blocks(negative: bool, blocks: &[Matrix]) -> Factored {
+pub(super) fn factor_blocks(negative: bool, blocks: &[Matrix]) -> Factored {
     let mut candidates: Vec<TrigPoly> = Vec::new();
     for b in blocks {
         candidates.extend(b.iter().flatten().cloned());
@@ -413,9 +415,8 @@ fn factor_blocks(negative: bool, blocks: &[Matrix]) -> Factored {
 
 /// The Gram determinant as the sum of the squared minors, with the factors common to every non-zero minor
 /// pulled out (squared); the rest, a sum of squares, vanishes exactly where every reduced minor does.
-fn factor_gram(minors: &[(bool, Vec<Matrix>)]) -> Factored {
-    let minors: Vec<Factored> =
-        minors.iter().map(|(neg, b)| factor_blocks(*neg, b)).filter(|f| !f.det.is_zero()).collect();
+fn factor_gram(minors: Vec<Factored>) -> Factored {
+    let minors: Vec<Factored> = minors.into_iter().filter(|f| !f.det.is_zero()).collect();
     let Some(first) = minors.first() else {
         return Factored { det: TrigPoly::zero(), constant: Q::zero(), factors: Vec::new() };
     };
@@ -466,26 +467,36 @@ pub fn singularities(fk: &Fk) -> Singularities {
         (Measure::Det, _) => split_square(fk, &all(6)),
         (Measure::Rows(_), Some(m)) => Split::of(&m).map(|s| (s.negative, s.blocks)),
         (Measure::Gram(rows), _) => {
-            let Factored { det, constant, mut factors } = factor_gram(&gram_minors(fk, rows));
+            let redundant = rows.len() == 6 && fk.joints.len() > 6;
+            let rank = redundant.then(|| rank_conditions(fk));
+            let minors = match &rank {
+                Some(r) => r
+                    .minors
+                    .iter()
+                    .map(|m| Factored { det: m.det.clone(), constant: m.constant.clone(), factors: m.factors.clone() })
+                    .collect(),
+                None => gram_minors(fk, rows).iter().map(|(neg, b)| factor_blocks(*neg, b)).collect(),
+            };
+            let Factored { det, constant, mut factors } = factor_gram(minors);
             factors.sort_by(reading_order);
-            return Singularities { measure, det, constant, factors };
+            return Singularities { measure, det, constant, factors, rank };
         }
         (Measure::Rows(_), None) => unreachable!("a row measure has its square matrix"),
     };
     let Some((negative, blocks)) = parts else {
-        return Singularities { measure, det: TrigPoly::zero(), constant: Q::zero(), factors: Vec::new() };
+        return Singularities { measure, det: TrigPoly::zero(), constant: Q::zero(), factors: Vec::new(), rank: None };
     };
     let Factored { det, constant, mut factors } = factor_blocks(negative, &blocks);
     if det.is_zero() {
-        return Singularities { measure, det, constant: Q::zero(), factors: Vec::new() };
+        return Singularities { measure, det, constant: Q::zero(), factors: Vec::new(), rank: None };
     }
     factors.sort_by(reading_order);
-    Singularities { measure, det, constant, factors }
+    Singularities { measure, det, constant, factors, rank: None }
 }
 
 /// Parameters first (they read as a coefficient), then the conditions, shorter ones first; single atoms as a
 /// textbook writes them: symbols before angle functions, those by joint (`q3^2 s2 s5`, `s3 s5`).
-fn reading_order(a: &Factor, b: &Factor) -> std::cmp::Ordering {
+pub(super) fn reading_order(a: &Factor, b: &Factor) -> std::cmp::Ordering {
     let atom = |f: &Factor| -> Option<(bool, Vec<Name>)> {
         let (m, _) = f.poly.poly().terms().next().filter(|_| f.poly.poly().len() == 1)?;
         let trig = m.pairs().iter().any(|(x, _)| !matches!(x, Atom::Sym(_)));
