@@ -1,6 +1,8 @@
 //! How the derivation grows with the number of joints: FK and the Jacobian of planar NR chains (one run of
 //! parallel axes: cumulative angles keep it polynomial) and of N-joint snakes (`Rz(qi) Tx(0.1) Rx(pi/2)`: no two
-//! axes parallel, so the expanded canonical form grows exponentially until the budget stops it).
+//! axes parallel, so the expanded closed forms, about 1.6^N terms an entry, grow exponentially until the budget
+//! stops them); and the generated `fk` and `jacobian` kernels of both (`kingen rust --what fk,jacobian`: past
+//! the closed forms' budget the kernels come from the recorded product of the link transforms, linear in N).
 //!
 //! `cargo bench -p kingen --bench growth` runs criterion on each size, then prints the growth fitted to the
 //! medians: the exponent `k` of `time ~ N^k` between the smallest and the largest size that finished.
@@ -25,19 +27,26 @@ fn fk_and_jacobian(r: &Robot) -> usize {
     fk_entries.chain(j_entries).count()
 }
 
-fn median_seconds(r: &Robot) -> Option<f64> {
+/// What `kingen rust ROBOT --what fk,jacobian` derives: the two kernels, programs included.
+fn fk_and_jacobian_kernels(r: &Robot) -> usize {
+    let kernels = kingen::emit::module::kernels(r, &["fk", "jacobian"]).expect("derives");
+    kernels.iter().map(|k| k.program.op_count().arithmetic()).sum()
+}
+
+fn median_seconds(r: &Robot, measure: fn(&Robot) -> usize) -> Option<f64> {
     let mut times = Vec::new();
     for _ in 0..5 {
         let start = Instant::now();
-        budget::within(budget::Budget::DEFAULT, || fk_and_jacobian(r)).ok()?;
+        budget::within(budget::Budget::DEFAULT, || measure(r)).ok()?;
         times.push(start.elapsed().as_secs_f64());
     }
     times.sort_by(f64::total_cmp);
     Some(times[2])
 }
 
-fn growth(name: &str, link: &str, sizes: &[usize]) {
-    let done: Vec<(usize, f64)> = sizes.iter().filter_map(|&n| Some((n, median_seconds(&chain(n, link))?))).collect();
+fn growth(name: &str, link: &str, sizes: &[usize], measure: fn(&Robot) -> usize) {
+    let done: Vec<(usize, f64)> =
+        sizes.iter().filter_map(|&n| Some((n, median_seconds(&chain(n, link), measure)?))).collect();
     for (n, t) in &done {
         println!("growth {name} N={n}: median {:.3} ms", t * 1e3);
     }
@@ -74,9 +83,17 @@ fn benches(c: &mut Criterion) {
         let r = chain(n, "Tx(0.1) Rx(pi/2)");
         g.bench_function(format!("snake {n} fk + jacobian"), |b| b.iter(|| fk_and_jacobian(black_box(&r))));
     }
+    for n in [6, 12, 24, 48] {
+        let r = chain(n, "Tx(0.1) Rx(pi/2)");
+        g.bench_function(format!("snake {n} fk + jacobian kernels"), |b| {
+            b.iter(|| fk_and_jacobian_kernels(black_box(&r)));
+        });
+    }
     g.finish();
-    growth("planar", "Tx(0.1)", &[4, 8, 16, 32]);
-    growth("snake", "Tx(0.1) Rx(pi/2)", &[6, 12, 24]);
+    growth("planar", "Tx(0.1)", &[4, 8, 16, 32], fk_and_jacobian);
+    growth("snake", "Tx(0.1) Rx(pi/2)", &[6, 12, 24], fk_and_jacobian);
+    growth("planar kernels", "Tx(0.1)", &[4, 8, 16, 32], fk_and_jacobian_kernels);
+    growth("snake kernels", "Tx(0.1) Rx(pi/2)", &[6, 12, 24, 48], fk_and_jacobian_kernels);
 }
 
 criterion::criterion_group!(growth_benches, benches);

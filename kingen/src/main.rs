@@ -376,8 +376,9 @@ fn main() -> ExitCode {
         Ok(r) => r,
         Err(e) => Err(format!(
             "{e}. The closed forms of this robot are too large to derive this way; try fewer symbolic parameters \
-             (--set), `kingen dynamics --method newton-euler`, the numeric path (`kingen eval --numeric`, \
-             `kingen ik --pose`), or a larger budget (--budget 4: four times the default)"
+             (--set), `kingen dynamics --method newton-euler`, the generated kernels (`kingen rust ROBOT --what \
+             fk,fk_all,jacobian` needs no closed form), the numeric path (`kingen eval --numeric`, `kingen ik \
+             --pose`), or a larger budget (--budget 4: four times the default)"
         )),
     };
     for note in cli::take_notes() {

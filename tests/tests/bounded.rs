@@ -70,3 +70,58 @@ fn a_constant_parameter_may_not_move_with_a_joint() {
     assert_eq!(code, Some(2));
     assert!(err.contains("qq.toml:3:5") && err.contains("`q1` is a joint variable"), "{err}");
 }
+
+#[test]
+fn a_long_snake_gets_its_kinematic_kernels_from_the_recorded_product() {
+    use kingen::numeric::{self, JacobianFrame};
+    use kingen::sym::Name;
+    use rand::{Rng, SeedableRng};
+    // 40 joints: the closed forms would have about 1.6^40 terms an entry; the kernels grow linearly
+    let n = 40;
+    let chain: Vec<String> = (1..=n).map(|i| format!("Rz(q{i}) Tx(0.1) Rx(pi/2)")).collect();
+    let robot = kingen::robot::parse_robot(&format!("chain = \"{}\"", chain.join(" ")), "snake40").unwrap();
+    let kernels = kingen::emit::module::kernels(&robot, &["fk", "fk_all", "jacobian", "jacobian_dot_qd"]).unwrap();
+    for k in &kernels {
+        let ops = k.program.op_count().arithmetic();
+        // linear: about 20 (fk), 22 (fk_all), 43 (jacobian) and 95 (jacobian_dot_qd) operations a joint
+        assert!(ops < 120 * n, "{}: {ops} operations for {n} joints", k.name);
+        assert!(k.entries.is_empty(), "{}: no closed forms in the documentation", k.name);
+    }
+    let num = robot.numeric(&|_| None).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    for _ in 0..20 {
+        let q: Vec<f64> = (0..n).map(|_| rng.gen_range(-3.2..3.2)).collect();
+        let qd: Vec<f64> = (0..n).map(|_| rng.gen_range(-1.0..1.0)).collect();
+        let value = |name: Name| {
+            let rate = name.as_str().strip_prefix("qd").and_then(|i| i.parse::<usize>().ok());
+            rate.map(|i| qd[i - 1]).or_else(|| name.joint_index().map(|i| q[i - 1]))
+        };
+        let [fk, fk_all, jac, jdot] = [0, 1, 2, 3].map(|i| kernels[i].program.eval(&value).unwrap());
+        // Jdot qd by central differences of the numeric Jacobian along qd
+        let h = 1e-6;
+        let shifted = |s: f64| -> Vec<f64> { q.iter().zip(&qd).map(|(a, b)| a + s * h * b).collect() };
+        let dj = (numeric::jacobian(&num, &shifted(1.0), JacobianFrame::Base)
+            - numeric::jacobian(&num, &shifted(-1.0), JacobianFrame::Base))
+            / (2.0 * h);
+        let expected = dj * nalgebra::DVector::from_vec(qd.clone());
+        for r in 0..6 {
+            assert!((jdot[r] - expected[r]).abs() < 1e-6, "Jdot qd [{r}]: {} vs {}", jdot[r], expected[r]);
+        }
+        let t = numeric::fk(&num, &q);
+        let frames = numeric::fk_all(&num, &q);
+        let j = numeric::jacobian(&num, &q, JacobianFrame::Base);
+        for r in 0..4 {
+            for c in 0..4 {
+                assert!((fk[4 * r + c] - t[(r, c)]).abs() < 1e-12, "fk[{r}][{c}]");
+                for (f, frame) in frames.iter().enumerate() {
+                    assert!((fk_all[16 * f + 4 * r + c] - frame[(r, c)]).abs() < 1e-12, "fk_all[{f}][{r}][{c}]");
+                }
+            }
+        }
+        for r in 0..6 {
+            for c in 0..n {
+                assert!((jac[n * r + c] - j[(r, c)]).abs() < 1e-12, "J[{r}][{c}]");
+            }
+        }
+    }
+}

@@ -24,6 +24,7 @@ mod lagrange;
 mod model;
 mod newton_euler;
 mod recorder;
+pub(crate) use recorder::Recorder;
 mod regressor;
 pub mod standard_parameters;
 mod vec3;

@@ -69,6 +69,31 @@ impl Recorder {
         m.map(|row| self.bind3(row))
     }
 
+    /// The time derivatives of `outputs` along the rates `(variable, its rate)`: `dp/dt = sum_k dp/dq_k qd_k`
+    /// through every temporary, each temporary's derivative bound in turn (in binding order, so a derivative uses
+    /// only derivatives bound before it), which keeps the cost linear in the bindings.
+    pub(crate) fn time_derivatives(&mut self, outputs: &[TrigPoly], rates: &[(Name, TrigPoly)]) -> Vec<TrigPoly> {
+        let needed = self.needed(outputs);
+        let derivative = |p: &TrigPoly, dots: &[TrigPoly]| -> TrigPoly {
+            let mut acc = TrigPoly::zero();
+            for (q, qd) in rates {
+                acc = &acc + &(&p.diff(*q) * qd);
+            }
+            for k in temps_of(p) {
+                acc = &acc + &(&p.diff(temp_name(k)) * &dots[k]);
+            }
+            acc
+        };
+        let mut dots: Vec<TrigPoly> = vec![TrigPoly::zero(); self.bindings.len()];
+        for j in 0..dots.len() {
+            if needed[j] {
+                let dot = derivative(&self.bindings[j], &dots);
+                dots[j] = self.bind(dot);
+            }
+        }
+        outputs.iter().map(|p| derivative(p, &dots)).collect()
+    }
+
     /// The number of bindings.
     pub(crate) fn len(&self) -> usize {
         self.bindings.len()

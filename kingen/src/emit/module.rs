@@ -360,7 +360,11 @@ pub fn ik_applies(robot: &Robot, free: Option<usize>) -> Result<(), String> {
         // which joint to hold fixed: the derivations say (each a few milliseconds)
         return crate::ik::derive(robot).map(|_| ()).map_err(|e| e.to_string());
     }
-    let fk = forward_kinematics(robot).map_err(|e| format!("{}: {e}", robot.name))?;
+    let fk = crate::sym::budget::within(CLOSED_FORM, || forward_kinematics(robot))
+        .map_err(|e| {
+            format!("{}: no closed-form inverse kinematics: the arm's FK is too large to classify ({e})", robot.name)
+        })?
+        .map_err(|e| format!("{}: {e}", robot.name))?;
     crate::ik::classify_free(robot, &fk, free).map(|_| ()).map_err(|e| e.to_string())
 }
 
@@ -394,13 +398,16 @@ pub struct Derived<'a> {
     /// The joint `ik` holds fixed (0-based), a seven-joint arm's free joint.
     pub ik_free: Option<usize>,
     fk: OnceCell<Result<Fk, DeriveError>>,
+    /// Set when the closed-form FK outgrew [`CLOSED_FORM`]: the kinematic kernels go straight to the recorded
+    /// product.
+    fk_too_large: std::cell::Cell<bool>,
 }
 
 impl<'a> Derived<'a> {
     /// Nothing derived yet.
     #[must_use]
     pub fn new(robot: &'a Robot) -> Self {
-        Derived { robot, ik_free: None, fk: OnceCell::new() }
+        Derived { robot, ik_free: None, fk: OnceCell::new(), fk_too_large: std::cell::Cell::new(false) }
     }
     /// Forward kinematics.
     ///
@@ -459,17 +466,6 @@ impl KernelArg {
         let elements = (1..=dof).map(|i| Name::raw(&format!("{prefix}{i}"))).collect();
         KernelArg { name: name.into(), shape: vec![dof], elements }
     }
-}
-
-/// A kernel of the joint values `q`.
-fn kernel(
-    robot: &Robot,
-    name: &str,
-    summary: String,
-    shape: Vec<usize>,
-    outputs: Vec<(String, String, TrigPoly)>,
-) -> Kernel {
-    kernel_over(vec![KernelArg::joints("q", "q", robot.dof())], name, summary, shape, outputs)
 }
 
 /// A kernel over any argument arrays: presents each output (compaction, factoring, numbers pushed into sums),
@@ -555,37 +551,51 @@ fn matrix_outputs(t: &Transform, prefix: &str, latex_prefix: &str) -> Vec<(Strin
     out
 }
 
-fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
-    let fk = d.fk()?;
-    let n = d.robot.dof();
-    let summary = format!(
-        "Forward kinematics: the tool pose `0T{n}` as a row-major 4x4 matrix `[[n s a p]; [0 0 0 1]]` (base and tool \
-         transforms included)."
-    );
-    let args = vec![KernelArg::joints("q", "q", n)];
-    let k = kernel_with_program(args, "fk", summary, vec![4, 4], matrix_outputs(&fk.tool, "", ""), transforms_program);
-    Ok(Kernel { printed_by: format!("kingen fk {}", robot_argument(d.robot)), ..k })
+/// What a kinematic kernel returns, from an FK: its summary, shape, outputs `(name, LaTeX name, value)`, the
+/// command that prints them, and whether they are 4x4 transforms (whose rotations may take a column as a cross
+/// product, [`transforms_program`]).
+struct KinematicOutputs {
+    summary: String,
+    shape: Vec<usize>,
+    outputs: Vec<(String, String, TrigPoly)>,
+    printed_by: String,
+    transforms: bool,
 }
 
-fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
-    let fk = d.fk()?;
-    let n = d.robot.dof();
+fn fk_outputs(robot: &Robot, fk: &Fk) -> KinematicOutputs {
+    let n = robot.dof();
+    KinematicOutputs {
+        summary: format!(
+            "Forward kinematics: the tool pose `0T{n}` as a row-major 4x4 matrix `[[n s a p]; [0 0 0 1]]` (base and \
+             tool transforms included)."
+        ),
+        shape: vec![4, 4],
+        outputs: matrix_outputs(&fk.tool, "", ""),
+        printed_by: format!("kingen fk {}", robot_argument(robot)),
+        transforms: true,
+    }
+}
+
+fn fk_all_outputs(robot: &Robot, fk: &Fk) -> KinematicOutputs {
+    let n = robot.dof();
     let mut outputs = Vec::with_capacity(16 * n);
     for (k, t) in fk.frames.iter().enumerate() {
         outputs.extend(matrix_outputs(t, &format!("T{}.", k + 1), &format!("{{}}^{{0}}T_{{{}}}: ", k + 1)));
     }
-    let summary = format!(
-        "Every link frame: element `k` is `0T(k+1)`, the pose of frame `k + 1` (`0T1 .. 0T{n}`, base transform \
-         included, tool not), each a row-major 4x4 matrix."
-    );
-    let args = vec![KernelArg::joints("q", "q", n)];
-    let k = kernel_with_program(args, "fk_all", summary, vec![n, 4, 4], outputs, transforms_program);
-    Ok(Kernel { printed_by: format!("kingen fk {} --frame K", robot_argument(d.robot)), ..k })
+    KinematicOutputs {
+        summary: format!(
+            "Every link frame: element `k` is `0T(k+1)`, the pose of frame `k + 1` (`0T1 .. 0T{n}`, base transform \
+             included, tool not), each a row-major 4x4 matrix."
+        ),
+        shape: vec![n, 4, 4],
+        outputs,
+        printed_by: format!("kingen fk {} --frame K", robot_argument(robot)),
+        transforms: true,
+    }
 }
 
-fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
-    let fk = d.fk()?;
-    let n = d.robot.dof();
+fn jacobian_outputs(robot: &Robot, fk: &Fk) -> KinematicOutputs {
+    let n = robot.dof();
     let columns = jacobian(fk, JacobianFrame::Base).columns;
     let sep = if n > 9 { "," } else { "" };
     let mut outputs = Vec::with_capacity(6 * n);
@@ -595,13 +605,87 @@ fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
             outputs.push((format!("J{r}{sep}{k}"), format!("J_{{{r}{sep}{k}}}"), c[row].clone()));
         }
     }
-    let summary = format!(
-        "The geometric Jacobian, 6 x {n}: rows `[v; omega]`, the linear velocity of the tool origin and the angular \
-         velocity, in the base frame; column `i` is `[z x (p - o); z]` for a revolute joint, `[z; 0]` for a \
-         prismatic one."
-    );
-    let k = kernel(d.robot, "jacobian", summary, vec![6, n], outputs);
-    Ok(Kernel { printed_by: format!("kingen jacobian {}", robot_argument(d.robot)), ..k })
+    KinematicOutputs {
+        summary: format!(
+            "The geometric Jacobian, 6 x {n}: rows `[v; omega]`, the linear velocity of the tool origin and the \
+             angular velocity, in the base frame; column `i` is `[z x (p - o); z]` for a revolute joint, `[z; 0]` \
+             for a prismatic one."
+        ),
+        shape: vec![6, n],
+        outputs,
+        printed_by: format!("kingen jacobian {}", robot_argument(robot)),
+        transforms: false,
+    }
+}
+
+fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    kinematic_kernel(d, "fk", fk_outputs)
+}
+
+fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    kinematic_kernel(d, "fk_all", fk_all_outputs)
+}
+
+fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+    kinematic_kernel(d, "jacobian", jacobian_outputs)
+}
+
+/// The closed forms a kinematic kernel is presented and compiled from are derived under this budget (the largest
+/// built-in FK has 25 terms in one polynomial, a random 9-joint chain's Jacobian 1,018 and 89,825 term products;
+/// a 24-joint snake's FK about 75,000 terms). Reaching the limit costs about 20 ms.
+const CLOSED_FORM: crate::sym::budget::Budget = crate::sym::budget::Budget { max_terms: 5_000, max_work: 2_000_000 };
+
+/// What a recorded kernel's documentation adds to its summary.
+const RECORDED: &str = " Generated from the product of the link transforms, each frame's entries computed in turn: \
+                        the closed forms are too large to expand.";
+
+/// The FK with every frame's entries bound to temporaries as it is composed, and the recorder holding them.
+fn recorded_fk(robot: &Robot) -> Result<(crate::dynamics::Recorder, Fk), DeriveError> {
+    let mut recorder = crate::dynamics::Recorder::default();
+    let fk = crate::kinematics::forward_kinematics_bound(robot, &mut |t| Transform {
+        r: t.r.map(|row| recorder.bind3(row)),
+        p: recorder.bind3(t.p),
+    })?;
+    Ok((recorder, fk))
+}
+
+/// A kinematic kernel from the closed forms when they stay within [`CLOSED_FORM`]; else from the recorded
+/// product of the link transforms ([`crate::kinematics::forward_kinematics_bound`]: each frame's entries bound to
+/// temporaries as it is composed), whose cost grows linearly with the joints. Both compute the same exact
+/// values; the recorded kernel's documentation has no closed forms.
+fn kinematic_kernel(
+    d: &Derived<'_>,
+    name: &str,
+    of: fn(&Robot, &Fk) -> KinematicOutputs,
+) -> Result<Kernel, DeriveError> {
+    let args = || vec![KernelArg::joints("q", "q", d.robot.dof())];
+    if !d.fk_too_large.get() {
+        let closed = crate::sym::budget::within(CLOSED_FORM, || -> Result<Kernel, DeriveError> {
+            let o = of(d.robot, d.fk()?);
+            let build = if o.transforms { transforms_program } else { Program::build };
+            let k = kernel_with_program(args(), name, o.summary, o.shape, o.outputs, build);
+            Ok(Kernel { printed_by: o.printed_by, ..k })
+        });
+        match closed {
+            Ok(kernel) => return kernel,
+            Err(_) => d.fk_too_large.set(d.fk.get().is_none()),
+        }
+    }
+    let (recorder, fk) = recorded_fk(d.robot)?;
+    let o = of(d.robot, &fk);
+    let outputs: Vec<(String, TrigPoly)> = o.outputs.into_iter().map(|(n, _, p)| (n, p)).collect();
+    let inputs = args().iter().flat_map(|a| a.elements.clone()).collect();
+    let summary = format!("{}{RECORDED}", o.summary);
+    Ok(Kernel {
+        name: name.into(),
+        summary,
+        args: args(),
+        shape: o.shape,
+        entries: Vec::new(),
+        printed_by: String::new(),
+        program: recorder.program(inputs, &outputs),
+        flags: 0,
+    })
 }
 
 /// The argument arrays `q`, `qd`, `qdd` (the first `count`).
@@ -728,24 +812,56 @@ fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
 
 /// `Jdot qd = d/dt (J qd)` at constant `qd`: `sum_k d(J qd)/dq_k qd_k`, exactly, from the Jacobian's closed form.
 fn jacobian_dot_qd_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
-    let fk = d.fk()?;
     let n = d.robot.dof();
-    let columns = jacobian(fk, JacobianFrame::Base).columns;
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(crate::dynamics::qd(i))).collect();
     let names = ["vx", "vy", "vz", "wx", "wy", "wz"];
-    let outputs = (0..6)
-        .map(|row| {
-            let velocity = columns.iter().zip(&rates).fold(TrigPoly::zero(), |acc, (c, r)| &acc + &(&c[row] * r));
-            let dot = (1..=n).fold(TrigPoly::zero(), |acc, k| &acc + &(&velocity.diff(Name::joint(k)) * &rates[k - 1]));
-            (format!("Jdot_qd_{}", names[row]), format!("(\\dot J \\dot q)_{{{}}}", names[row]), dot)
-        })
-        .collect();
+    // the twist J qd, row by row
+    let velocity = |fk: &Fk| -> Vec<TrigPoly> {
+        let columns = jacobian(fk, JacobianFrame::Base).columns;
+        (0..6)
+            .map(|row| columns.iter().zip(&rates).fold(TrigPoly::zero(), |acc, (c, r)| &acc + &(&c[row] * r)))
+            .collect()
+    };
     let summary = "The velocity product `Jdot(q, qd) qd` of the geometric Jacobian (base frame, tool origin): the \
                    acceleration of the tool `[a; alpha] = J qdd + Jdot qd` at `qdd = 0`, what operational-space and \
                    task-space controllers subtract."
         .to_string();
-    let k = kernel_over(rate_args(n, 2), "jacobian_dot_qd", summary, vec![6], outputs);
-    Ok(Kernel { printed_by: String::new(), ..k })
+    if !d.fk_too_large.get() {
+        let closed = crate::sym::budget::within(CLOSED_FORM, || -> Result<Kernel, DeriveError> {
+            let outputs = velocity(d.fk()?)
+                .iter()
+                .zip(names)
+                .map(|(v, name)| {
+                    let dot =
+                        (1..=n).fold(TrigPoly::zero(), |acc, k| &acc + &(&v.diff(Name::joint(k)) * &rates[k - 1]));
+                    (format!("Jdot_qd_{name}"), format!("(\\dot J \\dot q)_{{{name}}}"), dot)
+                })
+                .collect();
+            Ok(kernel_over(rate_args(n, 2), "jacobian_dot_qd", summary.clone(), vec![6], outputs))
+        });
+        match closed {
+            Ok(kernel) => return kernel,
+            Err(_) => d.fk_too_large.set(d.fk.get().is_none()),
+        }
+    }
+    let (recorder, fk) = recorded_fk(d.robot)?;
+    let mut recorder = recorder;
+    let along: Vec<(Name, TrigPoly)> = (1..=n).map(|k| (Name::joint(k), rates[k - 1].clone())).collect();
+    let dots = recorder.time_derivatives(&velocity(&fk), &along);
+    let outputs: Vec<(String, TrigPoly)> =
+        names.iter().zip(dots).map(|(name, p)| (format!("Jdot_qd_{name}"), p)).collect();
+    let args = rate_args(n, 2);
+    let inputs = args.iter().flat_map(|a| a.elements.clone()).collect();
+    Ok(Kernel {
+        name: "jacobian_dot_qd".into(),
+        summary: format!("{summary}{RECORDED}"),
+        args,
+        shape: vec![6],
+        entries: Vec::new(),
+        printed_by: String::new(),
+        program: recorder.program(inputs, &outputs),
+        flags: 0,
+    })
 }
 
 /// The arguments `q`, `qd` and the torques `tau` of the forward dynamics.

@@ -26,6 +26,7 @@ pub(super) fn chain_fk(
     robot: &Robot,
     chain: &[Elementary],
     variable: &mut dyn FnMut(usize, JointKind, &[TrigPoly; 3]) -> TrigPoly,
+    bind: &mut dyn FnMut(Transform) -> Transform,
 ) -> Result<Fk, DeriveError> {
     let mut t: Transform = fixed(&robot.base, "base")?;
     let mut frames = Vec::new();
@@ -47,6 +48,7 @@ pub(super) fn chain_fk(
         };
         t = t.then(&motion);
         if e.joint().is_some() {
+            t = bind(t);
             joints.push(JointAxis { kind: e.kind(), origin: before.p.clone(), axis });
             frames.push(t.clone());
         }

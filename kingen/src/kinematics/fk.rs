@@ -169,9 +169,26 @@ pub fn forward_kinematics(robot: &Robot) -> Result<Fk, DeriveError> {
 /// assert_eq!(short.tool.p[0].expand_runs(), long.tool.p[0]);
 /// ```
 pub fn forward_kinematics_in(robot: &Robot, angles: Angles) -> Result<Fk, DeriveError> {
+    fk_with(robot, angles, &mut |t| t)
+}
+
+/// [`forward_kinematics`] with every frame passed through `bind` as soon as it is composed, before the next
+/// joint's motion is multiplied onto it: a binder that names each entry (a temporary of a straight-line program)
+/// keeps every product small, so a long chain costs linear time whatever the size of its expanded closed forms.
+///
+/// # Errors
+/// As [`forward_kinematics`].
+pub fn forward_kinematics_bound(
+    robot: &Robot,
+    bind: &mut dyn FnMut(Transform) -> Transform,
+) -> Result<Fk, DeriveError> {
+    fk_with(robot, Angles::Joint, bind)
+}
+
+fn fk_with(robot: &Robot, angles: Angles, bind: &mut dyn FnMut(Transform) -> Transform) -> Result<Fk, DeriveError> {
     let mut runs = Runs::new(angles);
     if let Some(chain) = &robot.chain {
-        return super::chain_fk(robot, chain, &mut |n, kind, axis| runs.variable(n, kind, Some(axis)));
+        return super::chain_fk(robot, chain, &mut |n, kind, axis| runs.variable(n, kind, Some(axis)), bind);
     }
     let mut frames = Vec::with_capacity(robot.dof());
     let mut joints = Vec::with_capacity(robot.dof());
@@ -192,7 +209,7 @@ pub fn forward_kinematics_in(robot: &Robot, angles: Angles) -> Result<Fk, Derive
             Convention::Modified => Some(z_axis(&t.then(&link_transform(robot, i)?)).axis),
         };
         let q = runs.variable(i + 1, j.kind, axis.as_ref());
-        t = t.then(&link_transform_of(robot, i, &q)?);
+        t = bind(t.then(&link_transform_of(robot, i, &q)?));
         let at = match robot.convention {
             Convention::Standard => before,
             Convention::Modified => z_axis(&t),

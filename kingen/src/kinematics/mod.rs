@@ -17,7 +17,10 @@ pub use extract::{
     entry_name, entry_symbols, evaluate, AngleExtraction, Block, Derivation, Formula, QuaternionBranch,
     QuaternionExtraction, RotationVectorExtraction, SingularCase,
 };
-pub use fk::{forward_kinematics, forward_kinematics_in, link_transform, Angles, DeriveError, Fk, JointAxis};
+pub use fk::{
+    forward_kinematics, forward_kinematics_bound, forward_kinematics_in, link_transform, Angles, DeriveError, Fk,
+    JointAxis,
+};
 pub use jacobian::{
     jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES,
 };
