@@ -73,17 +73,45 @@ fn a_constant_parameter_may_not_move_with_a_joint() {
 
 #[test]
 fn a_long_snake_gets_its_kinematic_kernels_from_the_recorded_product() {
-    use kingen::numeric::{self, JacobianFrame};
-    use kingen::sym::Name;
-    use rand::{Rng, SeedableRng};
     // 40 joints: the closed forms would have about 1.6^40 terms an entry; the kernels grow linearly
     let n = 40;
     let chain: Vec<String> = (1..=n).map(|i| format!("Rz(q{i}) Tx(0.1) Rx(pi/2)")).collect();
     let robot = kingen::robot::parse_robot(&format!("chain = \"{}\"", chain.join(" ")), "snake40").unwrap();
-    let kernels = kingen::emit::module::kernels(&robot, &["fk", "fk_all", "jacobian", "jacobian_dot_qd"]).unwrap();
+    recorded_kernels_are_the_numeric_path(&robot);
+}
+
+#[test]
+fn long_dh_tables_with_slides_get_recorded_kernels_in_both_conventions() {
+    // 16 joints, two of them prismatic, twisted links: past the closed forms' budget
+    for convention in ["standard", "modified"] {
+        let mut text = format!("convention = \"{convention}\"\n");
+        for i in 0..16 {
+            let alpha = ["pi/2", "-pi/2", "0.7", "1.1"][i % 4];
+            let (a, d) = (0.05 + 0.013 * i as f64, 0.21 - 0.017 * i as f64);
+            let row = if i == 3 || i == 9 {
+                format!("type = \"prismatic\"\na = \"{a}\"\nalpha = \"{alpha}\"")
+            } else {
+                format!("type = \"revolute\"\na = \"{a}\"\nd = \"{d}\"\nalpha = \"{alpha}\"")
+            };
+            text.push_str(&format!("[[joint]]\n{row}\n"));
+        }
+        let robot = kingen::robot::parse_robot(&text, "dh16").unwrap();
+        recorded_kernels_are_the_numeric_path(&robot);
+    }
+}
+
+/// The arm's `fk`, `fk_all`, `jacobian` and `jacobian_dot_qd` are recorded kernels (no closed forms in their
+/// documentation, cost linear in the joints) equal to the numeric FK, frames and Jacobian (1e-12) and to a
+/// central difference of the Jacobian along `qd` (1e-6), at random inputs.
+fn recorded_kernels_are_the_numeric_path(robot: &kingen::robot::Robot) {
+    use kingen::numeric::{self, JacobianFrame};
+    use kingen::sym::Name;
+    use rand::{Rng, SeedableRng};
+    let n = robot.dof();
+    let kernels = kingen::emit::module::kernels(robot, &["fk", "fk_all", "jacobian", "jacobian_dot_qd"]).unwrap();
     for k in &kernels {
         let ops = k.program.op_count().arithmetic();
-        // linear: about 20 (fk), 22 (fk_all), 43 (jacobian) and 95 (jacobian_dot_qd) operations a joint
+        // linear: for the snake about 20 (fk), 22 (fk_all), 43 (jacobian) and 95 (jacobian_dot_qd) a joint
         assert!(ops < 120 * n, "{}: {ops} operations for {n} joints", k.name);
         assert!(k.entries.is_empty(), "{}: no closed forms in the documentation", k.name);
     }
@@ -97,16 +125,6 @@ fn a_long_snake_gets_its_kinematic_kernels_from_the_recorded_product() {
             rate.map(|i| qd[i - 1]).or_else(|| name.joint_index().map(|i| q[i - 1]))
         };
         let [fk, fk_all, jac, jdot] = [0, 1, 2, 3].map(|i| kernels[i].program.eval(&value).unwrap());
-        // Jdot qd by central differences of the numeric Jacobian along qd
-        let h = 1e-6;
-        let shifted = |s: f64| -> Vec<f64> { q.iter().zip(&qd).map(|(a, b)| a + s * h * b).collect() };
-        let dj = (numeric::jacobian(&num, &shifted(1.0), JacobianFrame::Base)
-            - numeric::jacobian(&num, &shifted(-1.0), JacobianFrame::Base))
-            / (2.0 * h);
-        let expected = dj * nalgebra::DVector::from_vec(qd.clone());
-        for r in 0..6 {
-            assert!((jdot[r] - expected[r]).abs() < 1e-6, "Jdot qd [{r}]: {} vs {}", jdot[r], expected[r]);
-        }
         let t = numeric::fk(&num, &q);
         let frames = numeric::fk_all(&num, &q);
         let j = numeric::jacobian(&num, &q, JacobianFrame::Base);
@@ -122,6 +140,16 @@ fn a_long_snake_gets_its_kinematic_kernels_from_the_recorded_product() {
             for c in 0..n {
                 assert!((jac[n * r + c] - j[(r, c)]).abs() < 1e-12, "J[{r}][{c}]");
             }
+        }
+        // Jdot qd by central differences of the numeric Jacobian along qd
+        let h = 1e-6;
+        let shifted = |s: f64| -> Vec<f64> { q.iter().zip(&qd).map(|(a, b)| a + s * h * b).collect() };
+        let dj = (numeric::jacobian(&num, &shifted(1.0), JacobianFrame::Base)
+            - numeric::jacobian(&num, &shifted(-1.0), JacobianFrame::Base))
+            / (2.0 * h);
+        let expected = dj * nalgebra::DVector::from_vec(qd.clone());
+        for r in 0..6 {
+            assert!((jdot[r] - expected[r]).abs() < 1e-6, "Jdot qd [{r}]: {} vs {}", jdot[r], expected[r]);
         }
     }
 }
