@@ -386,10 +386,12 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
     let s = derive_singularities(&fk);
     if let Some(rank) = &s.rank {
         // the rest of det(J J^T) is a sum of squares far too long to present: it is named instead
-        return redundant_singularities(&s, rank, "det(J J^T)", "\\det(J J^T)", format);
+        let meaning = |p: &TrigPoly| crate::kinematics::meaning(&fk, p);
+        return redundant_singularities(&s, rank, &meaning, format);
     }
     let det = s.present();
     let conditions: Vec<Expr> = s.conditions().map(|f| f.present()).collect();
+    let meanings: Vec<Option<String>> = s.conditions().map(|f| crate::kinematics::meaning(&fk, &f.poly)).collect();
     let note = match &s.measure {
         Measure::Det => None,
         m => Some(m.describe()),
@@ -412,8 +414,9 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
                 out.push_str("never singular\n");
             } else {
                 out.push_str("singular when:\n");
-                for c in &conditions {
-                    let _ = writeln!(out, "  {} = 0", text(c));
+                for (c, m) in conditions.iter().zip(&meanings) {
+                    let why = m.as_ref().map_or_else(String::new, |m| format!("  ({m})"));
+                    let _ = writeln!(out, "  {} = 0{why}", text(c));
                 }
             }
         }
@@ -424,9 +427,10 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
             let _ = writeln!(out, "{latex_label} = {}", latex(&det));
             if !conditions.is_empty() {
                 out.push_str("\\begin{aligned}\n");
-                for (i, c) in conditions.iter().enumerate() {
+                for (i, (c, m)) in conditions.iter().zip(&meanings).enumerate() {
                     let end = if i + 1 < conditions.len() { " \\\\" } else { "" };
-                    let _ = writeln!(out, "  {} &= 0{end}", latex(c));
+                    let why = m.as_ref().map_or_else(String::new, |m| format!(" \\quad \\text{{({m})}}"));
+                    let _ = writeln!(out, "  {} &= 0{why}{end}", latex(c));
                 }
                 out.push_str("\\end{aligned}\n");
             }
@@ -441,6 +445,7 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
                     "condition": f.is_condition(),
                 })).collect::<Vec<_>>(),
                 "conditions": conditions.iter().map(|c| format!("{} = 0", text(c))).collect::<Vec<_>>(),
+                "meanings": meanings,
             });
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
         }
@@ -456,10 +461,10 @@ pub fn singularities(name: &str, format: Format) -> CliResult {
 fn redundant_singularities(
     s: &crate::kinematics::Singularities,
     rank: &crate::kinematics::RankConditions,
-    label: &str,
-    latex_label: &str,
+    meaning: crate::emit::rank::Meaning<'_>,
     format: Format,
 ) -> CliResult {
+    let (label, latex_label) = ("det(J J^T)", "\\det(J J^T)");
     let rest = Name::new("R").expect("R is a name");
     let mut fs = vec![Expr::Num(s.constant.clone())];
     let mut rest_terms = 0;
@@ -481,17 +486,17 @@ fn redundant_singularities(
     match format {
         Format::Text => {
             let _ = writeln!(out, "{label} = {}\n  ({about})", text(&det));
-            out.push_str(&crate::emit::rank::to_text(rank));
+            out.push_str(&crate::emit::rank::to_text(rank, meaning));
         }
         Format::Latex => {
             let _ = writeln!(out, "% {about}\n{latex_label} = {}", latex(&det));
-            out.push_str(&crate::emit::rank::to_latex(rank));
+            out.push_str(&crate::emit::rank::to_latex(rank, meaning));
         }
         Format::Rust => {
             return Err("--format rust: not available for singularities (a condition is not a kernel)".into())
         }
         Format::Json => {
-            let r = crate::emit::rank::render(rank);
+            let r = crate::emit::rank::render(rank, meaning);
             let json = serde_json::json!({
                 "measure": s.measure.describe(),
                 "det": text(&det),
@@ -499,9 +504,10 @@ fn redundant_singularities(
                     .collect::<Vec<_>>(),
                 "named": r.named.iter().map(|(n, f)| serde_json::json!({"name": n.to_string(), "factor": text(f)}))
                     .collect::<Vec<_>>(),
-                "conditions": r.common.iter().map(|c| vec![format!("{} = 0", text(c))])
-                    .chain(r.sets.iter().map(|set| set.iter().map(|e| format!("{} = 0", text(e))).collect()))
+                "conditions": r.common.iter().map(|(c, _)| vec![format!("{} = 0", text(c))])
+                    .chain(r.sets.iter().map(|(set, _)| set.iter().map(|e| format!("{} = 0", text(e))).collect()))
                     .collect::<Vec<Vec<String>>>(),
+                "meanings": r.common.iter().map(|(_, m)| m).chain(r.sets.iter().map(|(_, m)| m)).collect::<Vec<_>>(),
                 "conditions_complete": r.enumerated,
             });
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));

@@ -25,7 +25,9 @@ fn printed(name: &str) -> (TrigPoly, Vec<TrigPoly>) {
         .skip_while(|l| *l != "singular when:")
         .skip(1)
         .map(|l| {
-            let lhs = l.trim().strip_suffix(" = 0").unwrap_or_else(|| panic!("`{l}` is a condition"));
+            // `s5 = 0  (axes 4 and 6 parallel)`: the condition, then what it means where that is known
+            let condition = l.trim().split("  (").next().unwrap();
+            let lhs = condition.strip_suffix(" = 0").unwrap_or_else(|| panic!("`{l}` is a condition"));
             parse(lhs).unwrap().to_trig().unwrap()
         })
         .collect();
@@ -84,6 +86,16 @@ fn planar_2r_prints_l1_l2_s2() {
     let (det, conditions) = printed("planar2r");
     assert_eq!(det, parse("L1*L2*s2").unwrap().to_trig().unwrap());
     assert_eq!(conditions, vec![parse("s2").unwrap().to_trig().unwrap()]);
+}
+
+#[test]
+fn conditions_that_align_axes_say_which() {
+    let out = kingen::cli::singularities("puma560", kingen::cli::Format::Text).unwrap();
+    assert!(out.contains("  s5 = 0  (axes 4 and 6 parallel)\n"), "{out}");
+    let out = kingen::cli::singularities("ur5", kingen::cli::Format::Text).unwrap();
+    assert!(out.contains("  s5 = 0  (axes 2, 3, 4 and 6 parallel)\n") && out.contains("  s3 = 0\n"), "{out}");
+    let out = kingen::cli::singularities("iiwa14", kingen::cli::Format::Text).unwrap();
+    assert!(out.contains("  s2 = 0 and s6 = 0  (axes 1 and 3 parallel; axes 5 and 7 parallel)\n"), "{out}");
 }
 
 #[test]
@@ -273,7 +285,9 @@ fn printed_redundant(name: &str) -> Redundant {
         .collect();
     let conditions = section("singular (rank J < 6) when:")
         .iter()
-        .map(|l| l.split(" and ").map(|eq| read(eq.strip_suffix(" = 0").unwrap())).collect())
+        .map(|l| {
+            l.split("  (").next().unwrap().split(" and ").map(|eq| read(eq.strip_suffix(" = 0").unwrap())).collect()
+        })
         .collect();
     Redundant { minors, conditions }
 }

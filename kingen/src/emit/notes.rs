@@ -845,7 +845,7 @@ fn singularities_section(robot: &Robot) -> Option<String> {
     }
     let page = PAGE();
     if let Some(rank) = &s.rank {
-        return Some(rank_section(&page, rank));
+        return Some(rank_section(&page, rank, &|p: &TrigPoly| crate::kinematics::meaning(&fk, p)));
     }
     let which = match &s.measure {
         Measure::Det => "the determinant of the Jacobian".to_string(),
@@ -866,7 +866,15 @@ fn singularities_section(robot: &Robot) -> Option<String> {
     if fits {
         out.push_str(&align(&page, &[Equation::new("\\det J", det)]));
         let _ = writeln!(out, "\nso the singular configurations are those where one of these factors vanishes:");
-        let equations: Vec<Equation> = conditions.iter().map(|c| Equation::new(latex(c), "0")).collect();
+        let equations: Vec<Equation> = conditions
+            .iter()
+            .zip(s.conditions())
+            .map(|(c, f)| {
+                let why = crate::kinematics::meaning(&fk, &f.poly)
+                    .map_or_else(String::new, |m| format!(" \\quad \\text{{({m})}}"));
+                Equation::new(latex(c), format!("0{why}"))
+            })
+            .collect();
         out.push_str(&align(&page, &equations));
         return Some(out);
     }
@@ -891,8 +899,12 @@ fn singularities_section(robot: &Robot) -> Option<String> {
 }
 
 /// A redundant arm's singularities: its maximal minors factored and where they vanish together.
-fn rank_section(page: &Page, rank: &crate::kinematics::RankConditions) -> String {
-    let (rows, conditions) = crate::emit::rank::latex_rows(rank);
+fn rank_section(
+    page: &Page,
+    rank: &crate::kinematics::RankConditions,
+    meaning: crate::emit::rank::Meaning<'_>,
+) -> String {
+    let (rows, conditions) = crate::emit::rank::latex_rows(rank, meaning);
     let equations = |rows: Vec<(String, String)>| -> Vec<Equation> {
         rows.into_iter().map(|(lhs, rhs)| Equation::new(lhs, rhs)).collect()
     };

@@ -13,10 +13,10 @@ pub struct Rendered {
     pub minors: Vec<(String, Expr)>,
     /// `(name, factor)` for every named factor, in order of first use.
     pub named: Vec<(Name, Expr)>,
-    /// The common factors, each a condition alone.
-    pub common: Vec<Expr>,
-    /// The sets of factors that vanish together.
-    pub sets: Vec<Vec<Expr>>,
+    /// The common factors, each a condition alone, with what each means where that is known.
+    pub common: Vec<(Expr, Option<String>)>,
+    /// The sets of factors that vanish together, with the meanings of their members that have one.
+    pub sets: Vec<(Vec<Expr>, Option<String>)>,
     /// False when the sets were too large to enumerate: then rank drops where every minor vanishes together.
     pub enumerated: bool,
 }
@@ -26,9 +26,12 @@ pub const EVERY_MINOR: &str =
     "every minor above = 0 (the sets of factors that make them vanish together are too large \
                                to list)";
 
+/// What a condition means, where that is known ([`crate::kinematics::meaning`]).
+pub type Meaning<'a> = &'a dyn Fn(&TrigPoly) -> Option<String>;
+
 /// Names the polynomial factors and presents the rest.
 #[must_use]
-pub fn render(rank: &RankConditions) -> Rendered {
+pub fn render(rank: &RankConditions, meaning: Meaning<'_>) -> Rendered {
     let named: Vec<(TrigPoly, Name)> = rank
         .named()
         .into_iter()
@@ -45,16 +48,24 @@ pub fn render(rank: &RankConditions) -> Rendered {
     Rendered {
         minors: rank.minors.iter().map(minor).collect(),
         named: named.iter().map(|(p, n)| (*n, present(p))).collect(),
-        common: rank.common.iter().map(|f| present(&f.poly)).collect(),
-        sets: rank.sets.iter().flatten().map(|s| s.iter().map(&show).collect()).collect(),
+        common: rank.common.iter().map(|f| (present(&f.poly), meaning(&f.poly))).collect(),
+        sets: rank
+            .sets
+            .iter()
+            .flatten()
+            .map(|s| {
+                let meanings: Vec<String> = s.iter().filter_map(meaning).collect();
+                (s.iter().map(&show).collect(), (!meanings.is_empty()).then(|| meanings.join("; ")))
+            })
+            .collect(),
         enumerated: rank.sets.is_some(),
     }
 }
 
 /// The minors, the named factors and the conditions, as `kingen singularities` prints them.
 #[must_use]
-pub fn to_text(rank: &RankConditions) -> String {
-    let r = render(rank);
+pub fn to_text(rank: &RankConditions, meaning: Meaning<'_>) -> String {
+    let r = render(rank, meaning);
     let mut out = String::new();
     let (joints, n) = (rank.joints(), rank.left_out());
     let _ = writeln!(
@@ -80,12 +91,13 @@ pub fn to_text(rank: &RankConditions) -> String {
         return out;
     }
     out.push_str("singular (rank J < 6) when:\n");
-    for c in &r.common {
-        let _ = writeln!(out, "  {} = 0", text(c));
+    let why = |m: &Option<String>| m.as_ref().map_or_else(String::new, |m| format!("  ({m})"));
+    for (c, m) in &r.common {
+        let _ = writeln!(out, "  {} = 0{}", text(c), why(m));
     }
-    for set in &r.sets {
+    for (set, m) in &r.sets {
         let eqs: Vec<String> = set.iter().map(|e| format!("{} = 0", text(e))).collect();
-        let _ = writeln!(out, "  {}", eqs.join(" and "));
+        let _ = writeln!(out, "  {}{}", eqs.join(" and "), why(m));
     }
     if !r.enumerated {
         let _ = writeln!(out, "  {EVERY_MINOR}");
@@ -99,16 +111,18 @@ pub type LatexRow = (String, String);
 /// The LaTeX rows `(lhs, rhs)`: the minors `\det J_{(k)}` and the named factors; and the conditions, each set
 /// as `s_{2} = 0,\ s_{6} = 0`.
 #[must_use]
-pub fn latex_rows(rank: &RankConditions) -> (Vec<LatexRow>, Vec<LatexRow>) {
-    let r = render(rank);
+pub fn latex_rows(rank: &RankConditions, meaning: Meaning<'_>) -> (Vec<LatexRow>, Vec<LatexRow>) {
+    let r = render(rank, meaning);
+    let why = |m: &Option<String>| m.as_ref().map_or_else(String::new, |m| format!(" \\quad \\text{{({m})}}"));
     let mut rows: Vec<(String, String)> =
         r.minors.iter().map(|(k, m)| (format!("\\det J_{{({})}}", k.replace(' ', "")), latex(m))).collect();
     rows.extend(r.named.iter().map(|(name, f)| (latex(&Expr::Sym(*name)), latex(f))));
-    let mut conditions: Vec<(String, String)> = r.common.iter().map(|c| (latex(c), "0".to_string())).collect();
-    conditions.extend(r.sets.iter().map(|set| {
+    let mut conditions: Vec<(String, String)> =
+        r.common.iter().map(|(c, m)| (latex(c), format!("0{}", why(m)))).collect();
+    conditions.extend(r.sets.iter().map(|(set, m)| {
         let (last, first) = set.split_last().expect("a set has members");
         let lhs: Vec<String> = first.iter().map(|e| format!("{} = 0,\\ ", latex(e))).collect();
-        (format!("{}{}", lhs.concat(), latex(last)), "0".to_string())
+        (format!("{}{}", lhs.concat(), latex(last)), format!("0{}", why(m)))
     }));
     if !r.enumerated {
         conditions.push(("\\det J_{(k)}".to_string(), "0 \\text{ for every } k".to_string()));
@@ -118,8 +132,8 @@ pub fn latex_rows(rank: &RankConditions) -> (Vec<LatexRow>, Vec<LatexRow>) {
 
 /// The same as LaTeX: the minors and the named factors in one `aligned` block, the conditions in another.
 #[must_use]
-pub fn to_latex(rank: &RankConditions) -> String {
-    let (rows, conditions) = latex_rows(rank);
+pub fn to_latex(rank: &RankConditions, meaning: Meaning<'_>) -> String {
+    let (rows, conditions) = latex_rows(rank, meaning);
     let mut out = String::new();
     let _ =
         writeln!(out, "% J_(k): J without the columns of the joints k; rank J < 6 exactly where every det J_(k) = 0");

@@ -5,6 +5,7 @@ mod dh_fit;
 mod extract;
 mod fk;
 mod jacobian;
+mod meaning;
 mod rank;
 pub mod rotation;
 mod singularities;
@@ -24,6 +25,7 @@ pub use fk::{
 pub use jacobian::{
     jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES,
 };
+pub use meaning::meaning;
 pub use rank::{rank_conditions, Minor, RankConditions};
 pub use rotation::{elementary_transform, AngleConvention, AngleKind, NamedRotation, Rot3};
 pub use singularities::{
