@@ -55,7 +55,10 @@ pub fn render(rank: &RankConditions, meaning: Meaning<'_>) -> Rendered {
             .flatten()
             .map(|s| {
                 let meanings: Vec<String> = s.iter().filter_map(meaning).collect();
-                (s.iter().map(&show).collect(), (!meanings.is_empty()).then(|| meanings.join("; ")))
+                // the single atoms as the set has them, then the named factors in the order of their names
+                let mut members: Vec<&TrigPoly> = s.iter().collect();
+                members.sort_by_key(|p| named.iter().position(|(q, _)| q == *p));
+                (members.into_iter().map(&show).collect(), (!meanings.is_empty()).then(|| meanings.join("; ")))
             })
             .collect(),
         enumerated: rank.sets.is_some(),
