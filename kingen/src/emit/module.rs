@@ -659,33 +659,41 @@ fn kinematic_kernel(
     of: fn(&Robot, &Fk) -> KinematicOutputs,
 ) -> Result<Kernel, DeriveError> {
     let args = || vec![KernelArg::joints("q", "q", d.robot.dof())];
+    let closed = |fk: &Fk| {
+        let o = of(d.robot, fk);
+        let build = if o.transforms { transforms_program } else { Program::build };
+        let k = kernel_with_program(args(), name, o.summary, o.shape, o.outputs, build);
+        Kernel { printed_by: o.printed_by, ..k }
+    };
+    closed_or_recorded(d, closed, |_, fk| {
+        let o = of(d.robot, fk);
+        let outputs = o.outputs.into_iter().map(|(n, _, p)| (n, p)).collect();
+        (name.to_string(), format!("{}{RECORDED}", o.summary), args(), o.shape, outputs)
+    })
+}
+
+/// What a recorded kernel is: its name, summary, arguments, shape and outputs in terms of the recorder's
+/// temporaries.
+type RecordedOutputs = (String, String, Vec<KernelArg>, Vec<usize>, Vec<(String, TrigPoly)>);
+
+/// `closed` on the closed-form FK when it (and what `closed` derives from it) stays within [`CLOSED_FORM`];
+/// else the straight-line program of `recorded`'s outputs over the recorded FK ([`recorded_fk`]). A closed-form
+/// FK past the budget is remembered, so the next kernel goes straight to the recorded one.
+fn closed_or_recorded(
+    d: &Derived<'_>,
+    closed: impl FnOnce(&Fk) -> Kernel,
+    recorded: impl FnOnce(&mut crate::dynamics::Recorder, &Fk) -> RecordedOutputs,
+) -> Result<Kernel, DeriveError> {
     if !d.fk_too_large.get() {
-        let closed = crate::sym::budget::within(CLOSED_FORM, || -> Result<Kernel, DeriveError> {
-            let o = of(d.robot, d.fk()?);
-            let build = if o.transforms { transforms_program } else { Program::build };
-            let k = kernel_with_program(args(), name, o.summary, o.shape, o.outputs, build);
-            Ok(Kernel { printed_by: o.printed_by, ..k })
-        });
-        match closed {
+        match crate::sym::budget::within(CLOSED_FORM, || d.fk().map(closed)) {
             Ok(kernel) => return kernel,
             Err(_) => d.fk_too_large.set(d.fk.get().is_none()),
         }
     }
-    let (recorder, fk) = recorded_fk(d.robot)?;
-    let o = of(d.robot, &fk);
-    let outputs: Vec<(String, TrigPoly)> = o.outputs.into_iter().map(|(n, _, p)| (n, p)).collect();
-    let inputs = args().iter().flat_map(|a| a.elements.clone()).collect();
-    let summary = format!("{}{RECORDED}", o.summary);
-    Ok(Kernel {
-        name: name.into(),
-        summary,
-        args: args(),
-        shape: o.shape,
-        entries: Vec::new(),
-        printed_by: String::new(),
-        program: recorder.program(inputs, &outputs),
-        flags: 0,
-    })
+    let (mut recorder, fk) = recorded_fk(d.robot)?;
+    let (name, summary, args, shape, outputs) = recorded(&mut recorder, &fk);
+    let program = recorder.program(args.iter().flat_map(|a| a.elements.clone()).collect(), &outputs);
+    Ok(program_kernel(&name, summary, args, shape, program))
 }
 
 /// The argument arrays `q`, `qd`, `qdd` (the first `count`).
@@ -826,41 +834,22 @@ fn jacobian_dot_qd_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
                    acceleration of the tool `[a; alpha] = J qdd + Jdot qd` at `qdd = 0`, what operational-space and \
                    task-space controllers subtract."
         .to_string();
-    if !d.fk_too_large.get() {
-        let closed = crate::sym::budget::within(CLOSED_FORM, || -> Result<Kernel, DeriveError> {
-            let outputs = velocity(d.fk()?)
-                .iter()
-                .zip(names)
-                .map(|(v, name)| {
-                    let dot =
-                        (1..=n).fold(TrigPoly::zero(), |acc, k| &acc + &(&v.diff(Name::joint(k)) * &rates[k - 1]));
-                    (format!("Jdot_qd_{name}"), format!("(\\dot J \\dot q)_{{{name}}}"), dot)
-                })
-                .collect();
-            Ok(kernel_over(rate_args(n, 2), "jacobian_dot_qd", summary.clone(), vec![6], outputs))
-        });
-        match closed {
-            Ok(kernel) => return kernel,
-            Err(_) => d.fk_too_large.set(d.fk.get().is_none()),
-        }
-    }
-    let (recorder, fk) = recorded_fk(d.robot)?;
-    let mut recorder = recorder;
-    let along: Vec<(Name, TrigPoly)> = (1..=n).map(|k| (Name::joint(k), rates[k - 1].clone())).collect();
-    let dots = recorder.time_derivatives(&velocity(&fk), &along);
-    let outputs: Vec<(String, TrigPoly)> =
-        names.iter().zip(dots).map(|(name, p)| (format!("Jdot_qd_{name}"), p)).collect();
-    let args = rate_args(n, 2);
-    let inputs = args.iter().flat_map(|a| a.elements.clone()).collect();
-    Ok(Kernel {
-        name: "jacobian_dot_qd".into(),
-        summary: format!("{summary}{RECORDED}"),
-        args,
-        shape: vec![6],
-        entries: Vec::new(),
-        printed_by: String::new(),
-        program: recorder.program(inputs, &outputs),
-        flags: 0,
+    let closed = |fk: &Fk| {
+        let outputs = velocity(fk)
+            .iter()
+            .zip(names)
+            .map(|(v, name)| {
+                let dot = (1..=n).fold(TrigPoly::zero(), |acc, k| &acc + &(&v.diff(Name::joint(k)) * &rates[k - 1]));
+                (format!("Jdot_qd_{name}"), format!("(\\dot J \\dot q)_{{{name}}}"), dot)
+            })
+            .collect();
+        kernel_over(rate_args(n, 2), "jacobian_dot_qd", summary.clone(), vec![6], outputs)
+    };
+    closed_or_recorded(d, closed, |recorder, fk| {
+        let along: Vec<(Name, TrigPoly)> = (1..=n).map(|k| (Name::joint(k), rates[k - 1].clone())).collect();
+        let dots = recorder.time_derivatives(&velocity(fk), &along);
+        let outputs = names.iter().zip(dots).map(|(name, p)| (format!("Jdot_qd_{name}"), p)).collect();
+        ("jacobian_dot_qd".into(), format!("{summary}{RECORDED}"), rate_args(n, 2), vec![6], outputs)
     })
 }
 

@@ -21,7 +21,7 @@ pub struct Jacobian {
     pub columns: Vec<[TrigPoly; 6]>,
 }
 
-fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
+pub(super) fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
     let m = |i: usize, j: usize| &(&a[i] * &b[j]) - &(&a[j] * &b[i]);
     [m(1, 2), m(2, 0), m(0, 1)]
 }

@@ -6,6 +6,7 @@
 //! writes `s_k^2` as `1 - c_k^2`, so a product that vanishes with `s_k` need not show it as a factor); `c_k = 0`
 //! likewise with `s_k = +-1`. Conditions of several terms are not named.
 
+use super::jacobian::cross;
 use super::Fk;
 use crate::robot::JointKind;
 use crate::sym::{Atom, Mono, Poly, TrigPoly, Q};
@@ -36,12 +37,7 @@ pub fn meaning(fk: &Fk, factor: &TrigPoly) -> Option<String> {
     }
     for (k, &i) in revolute.iter().enumerate() {
         for &j in &revolute[k + 1..] {
-            let (a, b) = (&fk.joints[i].axis, &fk.joints[j].axis);
-            let cross = [
-                &(&a[1] * &b[2]) - &(&a[2] * &b[1]),
-                &(&a[2] * &b[0]) - &(&a[0] * &b[2]),
-                &(&a[0] * &b[1]) - &(&a[1] * &b[0]),
-            ];
+            let cross = cross(&fk.joints[i].axis, &fk.joints[j].axis);
             if cross.iter().all(vanishes) {
                 let (ri, rj) = (root(&mut group, i), root(&mut group, j));
                 let made = !cross.iter().all(TrigPoly::is_zero);
