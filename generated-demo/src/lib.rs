@@ -21,7 +21,7 @@ kingen_macros::robot! {
 
 kingen_macros::robot! {
     /// The PUMA 560 with the published inertias, motors and friction (Corke's `mdl_puma560`): kinematics, dynamics
-    /// and inverse kinematics.
+    /// and inverse kinematics, with fused multiply-adds where the target has them.
     pub mod puma560_dyn {
         file: "../kingen/robots/puma560-dyn.toml",
         functions: [
@@ -29,6 +29,16 @@ kingen_macros::robot! {
             inverse_dynamics, forward_dynamics, inverse_dynamics_derivatives, forward_dynamics_derivatives, ik,
         ],
         batch: true,
+        fma: true,
+    }
+}
+
+kingen_macros::robot! {
+    /// `puma560_dyn`'s main kernels without `fma`: what its multiply-adds must equal to the bit where the target
+    /// has no fused ones (`tests/fma.rs`).
+    pub mod puma560_dyn_plain {
+        file: "../kingen/robots/puma560-dyn.toml",
+        functions: [fk, jacobian, mass_matrix, inverse_dynamics, ik],
     }
 }
 

@@ -80,6 +80,7 @@ const OPTIONS: &[&str] = &[
     "budget",
     "friction",
     "batch",
+    "fma",
 ];
 
 const FIELDS: &[&str] = &["a", "alpha", "d", "theta", "offset", "mass", "com", "inertia"];
@@ -250,6 +251,8 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             "source" => options.source_consts = errs.ok(boolean(opt)).unwrap_or(false),
             // `batch: true`: also `fk_batch::<L>` over L configurations at once, and `fk_many` over slices
             "batch" => options.batch = errs.ok(boolean(opt)).unwrap_or(false),
+            // `fma: true`: `a * b + c` as fused multiply-adds where the target has them
+            "fma" => options.fma = errs.ok(boolean(opt)).unwrap_or(false),
             // `friction: false`: the rigid-body model, the file's motors and friction left out
             "friction" => friction = errs.ok(boolean(opt)).unwrap_or(true),
             "budget" => {

@@ -1339,6 +1339,8 @@ pub struct RustArgs<'a> {
     pub no_std: bool,
     /// Also generate the batch variants (`fk_batch::<L>`, `fk_many`, ...).
     pub batch: bool,
+    /// Write `a * b + c` as fused multiply-adds where the target has them.
+    pub fma: bool,
     /// Parameter values, `a2=0.4318,d4=0.4318`; parameters left out become run-time `Params`.
     pub set: Option<&'a str>,
     /// A seven-joint arm's joint that `ik` holds at a value given at run time (`q7`), as the macro's
@@ -1363,7 +1365,7 @@ impl RustArgs<'_> {
             "libm" => Trig::Libm,
             other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
         };
-        Ok(RustOptions { scalar, trig, no_std: self.no_std, source_consts: false, batch: self.batch })
+        Ok(RustOptions { scalar, trig, no_std: self.no_std, source_consts: false, batch: self.batch, fma: self.fma })
     }
 
     /// The generated file, printed, or written to `-o FILE` (then a line saying so).

@@ -38,8 +38,12 @@
 //! `atan2` (see [`atan2_f64`]) folds the octant into the argument of one division and one
 //! polynomial, then adds the octant's multiple of pi/4 from a table.
 //!
-//! No `f64::mul_add` is used (it is `std`-only), so every product is rounded;
-//! the error budgets above account for that.
+//! The kernels' polynomials are written as multiply-adds ([`sincos_mul_add`]):
+//! fused (one rounding, and half the dependent steps) where the target has
+//! them, `a * b + c` otherwise; the error budgets above hold for both, and the
+//! range reduction never fuses, so its exactness does not depend on it. Copied
+//! into a `no_std` module (where `f64::mul_add` is not available) the helper is
+//! always `a * b + c`.
 
 /// `1.5 * 2^52`: adding then subtracting it rounds an `f64` of magnitude
 /// `< 2^51` to the nearest integer (ties to even), leaving the integer in
@@ -59,6 +63,18 @@ const SINCOS_PIO2_3T: f64 = 8.4784276603689e-32;
 const SINCOS_SIGN_64: u64 = 1 << 63;
 /// pi/2 minus [`SINCOS_PIO2_1`], rounded to `f64` (two-part split for `f32`).
 const SINCOS_PIO2_1T: f64 = 6.077100506506192e-11;
+
+/// `a * b + c`: one fused multiply-add where the target has them (x86-64 with
+/// `fma`, as `-C target-cpu=native` gives on this decade's CPUs; every
+/// aarch64), else a product and a sum.
+#[inline(always)]
+fn sincos_mul_add(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+    let fused = a.mul_add(b, c);
+    #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+    let fused = a * b + c;
+    fused
+}
 
 /// Sine and cosine of `x` (radians), returned as `(sin x, cos x)`.
 ///
@@ -107,19 +123,32 @@ pub fn sincos_f64(x: f64) -> (f64, f64) {
     let z = r * r;
     let w = z * z;
     let w2 = w * w;
-    let ps = (-0.16666666666666632 + z * 0.00833333333332249)
-        + w * (-0.0001984126982985795 + z * 2.7557313707070068e-06)
-        + w2 * (-2.5050760253406863e-08 + z * 1.58969099521155e-10);
-    let pc = (0.0416666666666666 + z * -0.001388888888887411)
-        + w * (2.480158728947673e-05 + z * -2.7557314351390663e-07)
-        + w2 * (2.087572321298175e-09 + z * -1.1359647557788195e-11);
+    let madd = sincos_mul_add;
+    let ps = madd(
+        w2,
+        madd(z, 1.58969099521155e-10, -2.5050760253406863e-08),
+        madd(
+            w,
+            madd(z, 2.7557313707070068e-06, -0.0001984126982985795),
+            madd(z, 0.00833333333332249, -0.16666666666666632),
+        ),
+    );
+    let pc = madd(
+        w2,
+        madd(z, -1.1359647557788195e-11, 2.087572321298175e-09),
+        madd(
+            w,
+            madd(z, -2.7557314351390663e-07, 2.480158728947673e-05),
+            madd(z, -0.001388888888887411, 0.0416666666666666),
+        ),
+    );
     let hz = 0.5 * z;
     // sin(r + y) ~= r + y*(1 - z/2) + r^3 * ps(z).
-    let s = r + ((y - hz * y) + (r * z) * ps);
+    let s = r + madd(r * z, ps, y - hz * y);
     // cos(r + y) ~= (1 - z/2) - r*y + z^2 * pc(z), with fdlibm's exact
     // recovery of the rounding error of `1 - z/2`.
     let one_m_hz = 1.0 - hz;
-    let c = one_m_hz + ((((1.0 - one_m_hz) - hz) - r * y) + w * pc);
+    let c = one_m_hz + madd(w, pc, ((1.0 - one_m_hz) - hz) - r * y);
     // sin(r) has the sign of r; OR-ing r's sign bit only matters for r = -0.0
     // (where the polynomial alone would return +0.0).
     let sb = s.to_bits() | (r.to_bits() & SINCOS_SIGN_64);
@@ -169,11 +198,18 @@ pub fn sincos_f32(x: f32) -> (f32, f32) {
     let z = r * r;
     let w = z * z;
     let v = z * r;
-    let s = (r + v * (-0.16666666641626524 + z * 0.008333329385889463))
-        + v * w * (-0.00019839334836096632 + z * 2.718311493989822e-06);
+    let madd = sincos_mul_add;
+    let s = madd(
+        v * w,
+        madd(z, 2.718311493989822e-06, -0.00019839334836096632),
+        madd(v, madd(z, 0.008333329385889463, -0.16666666641626524), r),
+    );
     // FreeBSD __kernel_cosdf: |cos(r) - poly| < 2^-34.1.
-    let c = ((1.0 + z * -0.499999997251031) + w * 0.04166662332373906)
-        + (w * z) * (-0.001388676377460993 + z * 2.439044879627741e-05);
+    let c = madd(
+        w * z,
+        madd(z, 2.439044879627741e-05, -0.001388676377460993),
+        madd(w, 0.04166662332373906, madd(z, -0.499999997251031, 1.0)),
+    );
 
     // Keep sin(-0.0) = -0.0 (sin(r) has the sign of r).
     let s = f64::from_bits(s.to_bits() | (r.to_bits() & SINCOS_SIGN_64));

@@ -261,6 +261,10 @@ enum Command {
         /// Also generate batch variants over L configurations at once (fk_batch::<L>, fk_many, ...).
         #[arg(long)]
         batch: bool,
+        /// Write a * b + c as mul_add(a, b, c): fused where the target has FMA (e.g. -C target-cpu=native) and
+        /// std is there, the same value to the bit as without it elsewhere.
+        #[arg(long)]
+        fma: bool,
         /// Write the module to FILE instead of printing it.
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
@@ -474,7 +478,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Ik { robot, format, pose, set, free } => {
             cli::ik_free(&robot, cli_format(format)?, pose.as_deref(), set.as_deref(), free.as_deref())
         }
-        Command::Rust { generate, scalar, trig, no_std, batch, output } => cli::rust(
+        Command::Rust { generate, scalar, trig, no_std, batch, fma, output } => cli::rust(
             &generate.robot,
             &cli::RustArgs {
                 what: generate.what.as_deref(),
@@ -482,6 +486,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 trig: trig.as_deref(),
                 no_std,
                 batch,
+                fma,
                 set: generate.set.as_deref(),
                 free: generate.free.as_deref(),
                 output: output.as_deref(),

@@ -110,3 +110,69 @@ fn every_builtin_arm_with_symbolic_inertia_matches_rnea_and_crba() {
         check(&with_symbolic_inertia(&builtin(name).unwrap()), 50, 100 + i as u64, false);
     }
 }
+
+/// A last link that no turn about its joint's axis changes (its centre of mass on the axis, its inertia symmetric
+/// about it) is written in its frame at the joint's zero, so the torques never need that joint's sine and cosine:
+/// they must still equal the numeric path, with a twist and an angle offset on that joint, in both conventions.
+#[test]
+fn a_last_link_symmetric_about_its_axis_matches_rnea_without_its_joints_trig() {
+    let standard = r#"
+        name = "symmetric-flange"
+        convention = "standard"
+        [[joint]]
+        type = "revolute"
+        alpha = "pi/2"
+        mass = 1.5
+        com = [0, -0.1, 0.05]
+        inertia = [0.02, 0.03, 0.04, 0.001, 0, 0]
+        [[joint]]
+        type = "revolute"
+        a = 0.5
+        mass = 3
+        com = [-0.25, 0.01, 0.02]
+        inertia = [0.01, 0.2, 0.21, 0, 0.002, 0]
+        [[joint]]
+        type = "revolute"
+        a = 0.3
+        d = 0.1
+        alpha = "pi/2"
+        offset = "pi/4"
+        mass = 2
+        com = [-0.3, 0.2, 0]
+        inertia = [0.05, 0.02, 0.05, 0, 0, 0]
+    "#;
+    let modified = r#"
+        name = "symmetric-flange-modified"
+        convention = "modified"
+        [[joint]]
+        type = "revolute"
+        mass = 1.5
+        com = [0.1, 0, 0.05]
+        inertia = [0.02, 0.03, 0.04, 0, 0.001, 0]
+        [[joint]]
+        type = "revolute"
+        alpha = "pi/2"
+        mass = 3
+        com = [0.25, 0.01, 0]
+        inertia = [0.01, 0.2, 0.21, 0, 0, 0.002]
+        [[joint]]
+        type = "revolute"
+        a = 0.5
+        d = 0.1
+        alpha = "-pi/2"
+        offset = "pi/4"
+        mass = 2
+        com = [0, 0, 0.15]
+        inertia = [0.05, 0.05, 0.02, 0, 0, 0]
+    "#;
+    for (k, text) in [standard, modified].into_iter().enumerate() {
+        let robot = kingen::robot::parse_robot(text, "symmetric.toml").unwrap();
+        check(&robot, 300, 40 + k as u64, true);
+        let tau = newton_euler(&robot, &[Quantity::Torque]).unwrap().program();
+        let q3 = kingen::sym::Expr::Sym(Name::joint(3));
+        let trig_of_q3 = tau.lets.iter().any(|l| {
+            matches!(l, kingen::sym::Expr::Call(kingen::sym::Func::Sin | kingen::sym::Func::Cos, args) if args[0] == q3)
+        });
+        assert!(!trig_of_q3, "{}: the torques compute sin/cos of q3", robot.name);
+    }
+}

@@ -1,6 +1,6 @@
-//! The operation counts of the PUMA 560's generated programs (issue 23's targets: `fk` <= 70, `jacobian` <= 60
-//! mul + add + neg, trig apart; `inverse_dynamics` held at what it reached), and the programs' values against the
-//! numeric path on random configurations:
+//! The operation counts of the PUMA 560's generated programs (issue 23's targets: `fk` <= 70, `jacobian` <= 60,
+//! `inverse_dynamics` <= 330 for the rigid arm, mul + add + neg, trig apart; with the drives held at what it
+//! reached), and the programs' values against the numeric path on 10,000 random configurations:
 //! the cheaper programs (shared pairs of factors, regrouped constants, signs taken out, a rotation column as a
 //! cross product) compute the same thing.
 
@@ -12,8 +12,11 @@ use rand::{Rng, SeedableRng};
 
 /// The cost of each named program as `kingen rust puma560-dyn --what ...` states it in the doc comments:
 /// mul + add + neg.
-fn costs(names: &[&str]) -> Vec<usize> {
-    let (code, out, err) = kingen_tests::run_kingen(&["rust", "puma560-dyn", "--what", &names.join(",")]);
+fn costs(names: &[&str], extra: &[&str]) -> Vec<usize> {
+    let what = names.join(",");
+    let mut args = vec!["rust", "puma560-dyn", "--what", &what];
+    args.extend(extra);
+    let (code, out, err) = kingen_tests::run_kingen(&args);
     assert_eq!(code, Some(0), "{err}");
     out.lines()
         .filter_map(|l| l.trim().strip_prefix("/// Cost: "))
@@ -32,13 +35,17 @@ fn costs(names: &[&str]) -> Vec<usize> {
 
 #[test]
 fn the_puma_programs_meet_their_operation_targets() {
-    let [fk, jacobian, id] = costs(&["fk", "jacobian", "inverse_dynamics"])[..] else { panic!("three kernels") };
+    let [fk, jacobian, id] = costs(&["fk", "jacobian", "inverse_dynamics"], &[])[..] else { panic!("three kernels") };
     assert!(fk <= 70, "fk costs {fk} operations");
     assert!(jacobian <= 60, "jacobian costs {jacobian} operations");
-    // with the drives' inertia and their viscous and Coulomb friction: 474 before the sharing passes, 447 after,
-    // 379 with the grouped parameters in Khalil and Kleinfinger's form (335 for the rigid arm); issue 23's 330 is
-    // not reached, so this holds what was gained
-    assert!(id <= 380, "inverse_dynamics costs {id} operations");
+    // issue 23's 330 was set when puma560-dyn had no drives (its inverse dynamics then cost 427): the rigid arm's
+    // program. 403 about the centres of mass, 335 in Khalil and Kleinfinger's form, 322 with the wrist flange
+    // written in its frame at q6 = 0.
+    let [rigid] = costs(&["inverse_dynamics"], &["--rigid"])[..] else { panic!("one kernel") };
+    assert!(rigid <= 330, "the rigid arm's inverse_dynamics costs {rigid} operations");
+    // the drives add the rotors' inertia and the viscous and Coulomb friction: 447 before the grouping, 379 after
+    // it, 366 now; this holds what was gained
+    assert!(id <= 366, "inverse_dynamics costs {id} operations");
 }
 
 #[test]
@@ -47,7 +54,7 @@ fn the_inverse_dynamics_program_agrees_with_the_numeric_newton_euler() {
     let num = robot.numeric(&|_| None).unwrap();
     let ks = kernels(&robot, &["inverse_dynamics"]).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(330);
-    for _ in 0..2_000 {
+    for _ in 0..10_000 {
         let mut draw = || -> Vec<f64> { (0..6).map(|_| rng.gen_range(-3.1..3.1)).collect() };
         let (q, qd, qdd) = (draw(), draw(), draw());
         let value = |n: Name| {
@@ -76,7 +83,7 @@ fn the_cheaper_programs_agree_with_the_numeric_path() {
     let num = robot.numeric(&|_| None).unwrap();
     let ks = kernels(&robot, &["fk", "fk_all", "jacobian"]).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
-    for _ in 0..2_000 {
+    for _ in 0..10_000 {
         let q: Vec<f64> = (0..6).map(|_| rng.gen_range(-3.1..3.1)).collect();
         let value = |n: Name| n.as_str().strip_prefix('q').and_then(|i| i.parse::<usize>().ok()).map(|i| q[i - 1]);
         let t = fk(&num, &q);

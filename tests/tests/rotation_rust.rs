@@ -257,9 +257,16 @@ fn generated_names() -> Vec<String> {
 }
 
 const OPTION_SETS: [RustOptions; 3] = [
-    RustOptions { scalar: Scalar::F64, trig: Trig::Fast, no_std: false, source_consts: false, batch: false },
-    RustOptions { scalar: Scalar::F32, trig: Trig::Std, no_std: false, source_consts: false, batch: false },
-    RustOptions { scalar: Scalar::F32, trig: Trig::Fast, no_std: true, source_consts: false, batch: false },
+    RustOptions {
+        scalar: Scalar::F64,
+        trig: Trig::Fast,
+        no_std: false,
+        source_consts: false,
+        batch: false,
+        fma: false,
+    },
+    RustOptions { scalar: Scalar::F32, trig: Trig::Std, no_std: false, source_consts: false, batch: false, fma: false },
+    RustOptions { scalar: Scalar::F32, trig: Trig::Fast, no_std: true, source_consts: false, batch: false, fma: false },
 ];
 
 #[test]

@@ -99,6 +99,21 @@ fn invariant_part(link: &LinkInertia, a: &V3, e: usize) -> LinkInertia {
     LinkInertia { mass: link.mass.clone(), moment: vec3::times(&along, a), inertia }
 }
 
+/// Whether `link` is unchanged by every turn about the unit axis `a` through its reference point: its first
+/// moment along `a` and its inertia commuting with `[a]x` (the turns' generator), exactly.
+pub(crate) fn turn_invariant(link: &LinkInertia, a: &V3) -> bool {
+    let zero = TrigPoly::zero();
+    let generator: M3 =
+        [[zero.clone(), -&a[2], a[1].clone()], [a[2].clone(), zero.clone(), -&a[0]], [-&a[1], a[0].clone(), zero]];
+    let product = |x: &M3, y: &M3| -> M3 {
+        std::array::from_fn(|r| {
+            std::array::from_fn(|c| vec3::dot(&x[r], &[y[0][c].clone(), y[1][c].clone(), y[2][c].clone()]))
+        })
+    };
+    vec3::cross(a, &link.moment).iter().all(TrigPoly::is_zero)
+        && product(&link.inertia, &generator) == product(&generator, &link.inertia)
+}
+
 fn is_zero(link: &LinkInertia) -> bool {
     link.mass.is_zero()
         && link.moment.iter().all(TrigPoly::is_zero)

@@ -10,12 +10,13 @@
 //! moment and its inertia there (no acceleration of the centre of mass), `w' x p + w x (w x p)` as `U p` with `U`
 //! formed once per body, Euler's equation linear in the inertias, and the inertial parameters grouped
 //! (`grouping.rs`), so that the products of the parameters the grouping removes are never formed. For the
-//! PUMA 560 this is 335 operations for the rigid arm's `tau`, where the form about the centres of mass took 403.
+//! PUMA 560 this is 322 operations for the rigid arm's `tau`, where the form about the centres of mass took 403
+//! (335 before the wrist flange was written in its frame at `q6 = 0`, see [`carrying_rotations`]).
 
 use super::composite;
 use super::friction::coulomb_torque;
-use super::grouping::{grouped, spans, LinkInertia};
-use super::model::{model, Model};
+use super::grouping::{grouped, spans, turn_invariant, LinkInertia};
+use super::model::{model, Body, Model};
 use super::recorder::Recorder;
 use super::vec3::{self, M3, V3};
 use super::{entry_name, qd, qdd, Quantity};
@@ -248,6 +249,27 @@ fn euler_moment(j: &M3, w: &V3, w_dot: &V3, u: &M3) -> V3 {
     ]
 }
 
+/// The rotation each body's quantities are carried into its frame by: `rot`, except for a last body on a
+/// revolute joint whose grouped parameters no turn about its axis changes (the PUMA's wrist flange): its
+/// equations read the same in its frame at the joint's zero (`rot = rot_at_zero R_a(q)`, and `R_a` leaves the
+/// parameters and the axis alone), so they are written there and its joint's sine and cosine are never needed.
+fn carrying_rotations<'a>(bodies: &'a [Body], links: &[LinkInertia]) -> Vec<&'a M3> {
+    let last = bodies.len().saturating_sub(1);
+    bodies
+        .iter()
+        .zip(links)
+        .enumerate()
+        .map(|(i, (body, link))| {
+            let symmetric = i == last && body.kind == JointKind::Revolute && turn_invariant(link, &body.axis);
+            if symmetric {
+                &body.rot_at_zero
+            } else {
+                &body.rot
+            }
+        })
+        .collect()
+}
+
 /// One Newton–Euler pass: the joint torques for the given rates, accelerations and gravity. Each body's
 /// Newton–Euler equations are taken about its reference point `B_i` with its parameters `links[i]` (mass `m`,
 /// first moment `h`, inertia `J` about `B_i`; Khalil and Kleinfinger's form, which needs no acceleration of the
@@ -262,6 +284,7 @@ fn torques(
 ) -> Vec<TrigPoly> {
     let bodies = &model.bodies;
     let span = spans(bodies);
+    let rot = carrying_rotations(bodies, links);
     // The world as body 0: at rest, its reference point at the origin, accelerating upward at -g so that
     // gravity acts on every link at once.
     let mut omega = vec3::zero();
@@ -274,9 +297,9 @@ fn torques(
         // acceleration of B_i as a point of body i-1, in frame i-1
         let at_b = rec.bind3(vec3::add(&accel, &vec3::mul(&turning, &span[i])));
         let a = &body.axis;
-        let carried = rec.bind3(vec3::mul_t(&body.rot, &omega));
-        let carried_dot = vec3::mul_t(&body.rot, &omega_dot);
-        let at_b = vec3::mul_t(&body.rot, &at_b);
+        let carried = rec.bind3(vec3::mul_t(rot[i], &omega));
+        let carried_dot = vec3::mul_t(rot[i], &omega_dot);
+        let at_b = vec3::mul_t(rot[i], &at_b);
         match body.kind {
             JointKind::Revolute => {
                 omega = rec.bind3(vec3::add(&carried, &vec3::times(&qd[i], a)));
@@ -302,10 +325,10 @@ fn torques(
     let mut f = vec3::zero();
     let mut nm = vec3::zero();
     for i in (0..bodies.len()).rev() {
-        let (rf, rn, lever) = match bodies.get(i + 1) {
+        let (rf, rn, lever) = match rot.get(i + 1) {
             Some(next) => {
-                let rf = rec.bind3(vec3::mul(&next.rot, &f));
-                let rn = rec.bind3(vec3::mul(&next.rot, &nm));
+                let rf = rec.bind3(vec3::mul(next, &f));
+                let rn = rec.bind3(vec3::mul(next, &nm));
                 let lever = vec3::cross(&span[i + 1], &rf);
                 (rf, rn, lever)
             }

@@ -85,6 +85,17 @@ pub fn lanes_items(opts: &RustOptions, sincos: bool, atan2: bool) -> Result<Toke
             }
         });
     }
+    if opts.fma {
+        fns.extend(quote! {
+            /// `a * b + c` of each lane through the module's `mul_add`.
+            #[inline(always)]
+            pub fn mul_add(self, b: Self, c: Self) -> Self {
+                let mut out = self.0;
+                out.iter_mut().zip(b.0.iter().zip(c.0)).for_each(|(a, (b, c))| *a = mul_add(*a, *b, c));
+                Lanes(out)
+            }
+        });
+    }
     if sincos {
         fns.extend(quote! {
             /// `(sin, cos)` of each lane through the module's `sincos`.

@@ -2,7 +2,9 @@
  * documented), ported to C99 line for line: Cody-Waite reduction by pi/2 with a 33/33/33/53-bit split, fdlibm's
  * minimax kernels in Estrin form, a bit-mask quadrant fix-up; no branch, no table lookup by a data-dependent
  * branch, no libm. The reduction needs IEEE double arithmetic rounded at every operation: do not compile it
- * with -ffast-math, with contraction into fused multiply-adds (-ffp-contract=fast) or for x87. */
+ * with -ffast-math, with contraction into fused multiply-adds (-ffp-contract=fast) or for x87. The kernels'
+ * polynomials are written as multiply-adds (KINGEN_MADD), fused where the target has them (__FMA__, aarch64)
+ * as in the Rust original. */
 #ifndef KINGEN_FASTMATH_H
 #define KINGEN_FASTMATH_H
 
@@ -19,6 +21,13 @@
 #define KINGEN_SIGN_64 ((uint64_t)1 << 63)
 #define KINGEN_ATAN2_SHIFT_ABOVE 0.5463024898437905
 #define KINGEN_ATAN2_TINY 1.1754943508222875e-38
+
+/* a * b + c: one fused multiply-add where the target has them, else a product and a sum. */
+#if defined(__FMA__) || defined(__aarch64__)
+#define KINGEN_MADD(a, b, c) __builtin_fma((a), (b), (c))
+#else
+#define KINGEN_MADD(a, b, c) ((a) * (b) + (c))
+#endif
 
 /* The sine and cosine of one angle. */
 typedef struct { double s, c; } kingen_sincos64;
@@ -45,16 +54,16 @@ static inline kingen_sincos64 kingen_sincos_f64(double x) {
     const double z = r * r;
     const double w = z * z;
     const double w2 = w * w;
-    const double ps = (-0.16666666666666632 + z * 0.00833333333332249)
-        + w * (-0.0001984126982985795 + z * 2.7557313707070068e-06)
-        + w2 * (-2.5050760253406863e-08 + z * 1.58969099521155e-10);
-    const double pc = (0.0416666666666666 + z * -0.001388888888887411)
-        + w * (2.480158728947673e-05 + z * -2.7557314351390663e-07)
-        + w2 * (2.087572321298175e-09 + z * -1.1359647557788195e-11);
+    const double ps = KINGEN_MADD(w2, KINGEN_MADD(z, 1.58969099521155e-10, -2.5050760253406863e-08),
+        KINGEN_MADD(w, KINGEN_MADD(z, 2.7557313707070068e-06, -0.0001984126982985795),
+            KINGEN_MADD(z, 0.00833333333332249, -0.16666666666666632)));
+    const double pc = KINGEN_MADD(w2, KINGEN_MADD(z, -1.1359647557788195e-11, 2.087572321298175e-09),
+        KINGEN_MADD(w, KINGEN_MADD(z, -2.7557314351390663e-07, 2.480158728947673e-05),
+            KINGEN_MADD(z, -0.001388888888887411, 0.0416666666666666)));
     const double hz = 0.5 * z;
-    const double s = r + ((y - hz * y) + (r * z) * ps);
+    const double s = r + KINGEN_MADD(r * z, ps, y - hz * y);
     const double one_m_hz = 1.0 - hz;
-    const double c = one_m_hz + ((((1.0 - one_m_hz) - hz) - r * y) + w * pc);
+    const double c = one_m_hz + KINGEN_MADD(w, pc, ((1.0 - one_m_hz) - hz) - r * y);
     const uint64_t sb = kingen_bits64(s) | (kingen_bits64(r) & KINGEN_SIGN_64);
     const uint64_t cb = kingen_bits64(c);
     const uint64_t swap = (uint64_t)0 - (q & 1);
@@ -75,10 +84,10 @@ static inline kingen_sincos32 kingen_sincos_f32(float x) {
     const double z = r * r;
     const double w = z * z;
     const double v = z * r;
-    const double s = (r + v * (-0.16666666641626524 + z * 0.008333329385889463))
-        + v * w * (-0.00019839334836096632 + z * 2.718311493989822e-06);
-    const double c = ((1.0 + z * -0.499999997251031) + w * 0.04166662332373906)
-        + (w * z) * (-0.001388676377460993 + z * 2.439044879627741e-05);
+    const double s = KINGEN_MADD(v * w, KINGEN_MADD(z, 2.718311493989822e-06, -0.00019839334836096632),
+        KINGEN_MADD(v, KINGEN_MADD(z, 0.008333329385889463, -0.16666666641626524), r));
+    const double c = KINGEN_MADD(w * z, KINGEN_MADD(z, 2.439044879627741e-05, -0.001388676377460993),
+        KINGEN_MADD(w, 0.04166662332373906, KINGEN_MADD(z, -0.499999997251031, 1.0)));
     const float sf = (float)kingen_from_bits64(kingen_bits64(s) | (kingen_bits64(r) & KINGEN_SIGN_64));
     const float cf = (float)c;
     const uint32_t swap = (uint32_t)0 - (q & 1u);

@@ -64,6 +64,10 @@ pub struct RustOptions {
     /// outer index the joint, the inner the lane) and, where every argument is an array, the slice API `f_many`:
     /// the same program on `L` configurations at once, in a lane type whose operations the compiler vectorises.
     pub batch: bool,
+    /// Write `a * b + c` as the module's `mul_add(a, b, c)`: one fused multiply-add where the target has them
+    /// (`target_feature = "fma"`, every aarch64) and `std` is there, else the product and the sum, which is then
+    /// the same value to the bit as without this option. rustc never fuses on its own.
+    pub fma: bool,
 }
 
 impl RustOptions {

@@ -364,22 +364,69 @@ fn helper_items(opts: &RustOptions, helpers: Helpers) -> Result<TokenStream, Str
     }
     if helpers.sincos_all {
         out.extend(quote! {
-            /// `(sin x, cos x)` of every angle of one call, computed side by side: the compiler unrolls this
-            /// fixed-length walk and evaluates the branch-free `sincos` of several angles in SIMD lanes. The
-            /// sines and cosines go to two arrays first (not to pairs), so that where the walk is not unrolled
-            /// (AVX2) the compiler's vectoriser still takes it: the PUMA's `fk` with `target-cpu=native` took
-            /// 65 ns walked one angle at a time and 40 ns so.
+            /// How many angles `sincos_all` takes side by side: a SIMD register of `f64` (also with `f32`, as
+            /// `sincos` computes in `f64`).
+            #[cfg(target_feature = "avx")]
+            const SINCOS_LANES: usize = 4;
+            /// How many angles `sincos_all` takes side by side: a SIMD register of `f64` (also with `f32`, as
+            /// `sincos` computes in `f64`).
+            #[cfg(not(target_feature = "avx"))]
+            const SINCOS_LANES: usize = 2;
+
+            /// The number of blocks of [`SINCOS_LANES`] angles that `n` angles fill.
+            const fn sincos_blocks(n: usize) -> usize {
+                n.div_ceil(SINCOS_LANES)
+            }
+
+            /// `(sin x, cos x)` of every angle of one call, computed side by side: the angles in `B` full blocks
+            /// of [`SINCOS_LANES`] (the last one padded with zeros), so that the compiler evaluates the
+            /// branch-free `sincos` of each block in one SIMD register, with no partial (masked) block. The
+            /// PUMA's `fk` with `target-cpu=native` took 65 ns walked one angle at a time, 40 ns over arrays of
+            /// exactly `N` angles (a masked last block) and 34 ns so; on the default target it is as fast.
             #[inline(always)]
-            fn sincos_all<const N: usize>(x: [#t; N]) -> [(#t, #t); N] {
-                let (mut s, mut c) = ([0.0; N], [0.0; N]);
+            fn sincos_all<const N: usize, const B: usize>(x: [#t; N]) -> [(#t, #t); N] {
+                let mut blocks = [[0.0; SINCOS_LANES]; B];
                 for i in 0..N {
-                    (s[i], c[i]) = sincos(x[i]);
+                    blocks[i / SINCOS_LANES][i % SINCOS_LANES] = x[i];
+                }
+                let (mut s, mut c) = ([[0.0; SINCOS_LANES]; B], [[0.0; SINCOS_LANES]; B]);
+                for b in 0..B {
+                    for l in 0..SINCOS_LANES {
+                        (s[b][l], c[b][l]) = sincos(blocks[b][l]);
+                    }
                 }
                 let mut out = [(0.0, 0.0); N];
                 for i in 0..N {
-                    out[i] = (s[i], c[i]);
+                    out[i] = (s[i / SINCOS_LANES][i % SINCOS_LANES], c[i / SINCOS_LANES][i % SINCOS_LANES]);
                 }
                 out
+            }
+        });
+    }
+    if opts.fma {
+        let body = if opts.no_std {
+            quote!(a * b + c)
+        } else {
+            quote! {
+                #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+                let fused = a.mul_add(b, c);
+                #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+                let fused = a * b + c;
+                fused
+            }
+        };
+        let doc = if opts.no_std {
+            "`a * b + c` (`no_std`: `mul_add` is `std`'s, so the product and the sum)."
+        } else {
+            "`a * b + c`: one fused multiply-add where the target has them (`fma`, every aarch64), else the product \
+             and the sum."
+        };
+        out.extend(quote! {
+            #[doc = #doc]
+            #[allow(dead_code)]
+            #[inline(always)]
+            fn mul_add(a: #t, b: #t, c: #t) -> #t {
+                #body
             }
         });
     }
@@ -395,7 +442,7 @@ fn helper_items(opts: &RustOptions, helpers: Helpers) -> Result<TokenStream, Str
         fast.push(format!("atan2_{suffix}"));
     }
     if !fast.is_empty() {
-        out.extend(fastmath_module(&fast)?);
+        out.extend(fastmath_module(&fast, opts.no_std)?);
     }
     Ok(out)
 }
@@ -423,9 +470,19 @@ fn sincos_item(opts: &RustOptions) -> Result<TokenStream, String> {
     })
 }
 
-/// `mod fastmath { .. }`: the functions `roots` of kingen's `fastmath.rs` and every item they refer to.
-fn fastmath_module(roots: &[String]) -> Result<TokenStream, String> {
-    let file = syn::parse_file(FASTMATH).map_err(|e| format!("fastmath.rs does not parse: {e}"))?;
+/// `mod fastmath { .. }`: the functions `roots` of kingen's `fastmath.rs` and every item they refer to; under
+/// `no_std` its multiply-add is the plain `a * b + c` (`f64::mul_add` is `std`'s).
+fn fastmath_module(roots: &[String], no_std: bool) -> Result<TokenStream, String> {
+    let mut file = syn::parse_file(FASTMATH).map_err(|e| format!("fastmath.rs does not parse: {e}"))?;
+    if no_std {
+        for item in &mut file.items {
+            if let syn::Item::Fn(f) = item {
+                if f.sig.ident == "sincos_mul_add" {
+                    *f.block = syn::parse_quote!({ a * b + c });
+                }
+            }
+        }
+    }
     let name_of = |item: &syn::Item| -> Option<String> {
         match item {
             syn::Item::Fn(f) => Some(f.sig.ident.to_string()),
@@ -649,7 +706,12 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
                                 pats.push(if entry_angles.contains(&&e) { pair_pat(&e) } else { quote!(_) });
                             }
                             let arg = ident(&arg.name)?;
-                            body.extend(quote!(let [#(#pats),*] = sincos_all(*#arg);));
+                            let n = Literal::usize_unsuffixed(pats.len());
+                            body.extend(quote! {
+                                const BLOCKS: usize = sincos_blocks(#n);
+                                let sin_cos = sincos_all::<#n, BLOCKS>(*#arg);
+                                let [#(#pats),*] = sin_cos;
+                            });
                         }
                         None => {
                             let mut xs = Vec::with_capacity(entry_angles.len());
@@ -657,7 +719,12 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
                                 pats.push(pair_pat(a));
                                 xs.push(emitter.at(a, Prec::Sum)?);
                             }
-                            body.extend(quote!(let [#(#pats),*] = sincos_all([#(#xs),*]);));
+                            let n = Literal::usize_unsuffixed(pats.len());
+                            body.extend(quote! {
+                                const BLOCKS: usize = sincos_blocks(#n);
+                                let sin_cos = sincos_all::<#n, BLOCKS>([#(#xs),*]);
+                                let [#(#pats),*] = sin_cos;
+                            });
                         }
                     }
                 }
@@ -1143,6 +1210,71 @@ impl<'a> Emitter<'a> {
         Ok((copied, Prec::Atom))
     }
 
+    /// A sum as multiply-adds, left to right as the plain form adds: `a + b c - d e` is
+    /// `mul_add(-d, e, mul_add(b, c, a))`, `b c + a` is `mul_add(b, c, a)`. Without fused hardware each step is
+    /// the product and the sum the plain form rounds (negation is exact and addition commutes), so the value is
+    /// the same to the bit; with it, one rounding fewer per step.
+    fn fused_sum(&self, ts: &[Expr]) -> Result<(TokenStream, Prec), String> {
+        enum Acc {
+            Product(TokenStream, TokenStream),
+            Value(TokenStream),
+        }
+        let mut acc: Option<Acc> = None;
+        // a sum that ends in a multiply-add is one call
+        let mut prec = Prec::Sum;
+        for term in ts {
+            let (neg, body) = self.split_sign(term);
+            let product = match &body {
+                Expr::Mul(fs) if fs.len() >= 2 && self.value(&body).is_none() => {
+                    let (last, rest) = fs.split_last().expect("two factors");
+                    let rest = if rest.len() == 1 { rest[0].clone() } else { Expr::Mul(rest.to_vec()) };
+                    Some((self.operand(&rest, neg)?, self.operand(last, false)?))
+                }
+                _ => None,
+            };
+            acc = Some(match (acc, product) {
+                (None, Some((x, y))) => Acc::Product(x, y),
+                (None, None) => Acc::Value(self.operand(&body, neg)?),
+                (Some(Acc::Product(x, y)), _) => {
+                    prec = Prec::Atom;
+                    Acc::Value(self.mul_add(&x, &y, &self.operand(&body, neg)?))
+                }
+                (Some(Acc::Value(a)), Some((x, y))) => {
+                    prec = Prec::Atom;
+                    Acc::Value(self.mul_add(&x, &y, &a))
+                }
+                (Some(Acc::Value(a)), None) => {
+                    let b = self.at(&body, Prec::Product)?;
+                    prec = Prec::Sum;
+                    Acc::Value(if neg { quote!(#a - #b) } else { quote!(#a + #b) })
+                }
+            });
+        }
+        match acc {
+            Some(Acc::Value(a)) => Ok((a, prec)),
+            Some(Acc::Product(x, y)) => Ok((quote!(#x * #y), Prec::Product)),
+            None => self.number(0.0),
+        }
+    }
+
+    /// `e` (or `-e`) as an argument of a multiply-add: a number spread over the lanes in a batch function.
+    fn operand(&self, e: &Expr, neg: bool) -> Result<TokenStream, String> {
+        let t = if neg { self.negated(e)?.0 } else { self.at(e, Prec::Sum)? };
+        Ok(if self.batch && (self.value(e).is_some() || matches!(e, Expr::Num(_))) {
+            quote!(Lanes::<L>::splat(#t))
+        } else {
+            t
+        })
+    }
+
+    fn mul_add(&self, x: &TokenStream, y: &TokenStream, c: &TokenStream) -> TokenStream {
+        if self.batch {
+            quote!(Lanes::mul_add(#x, #y, #c))
+        } else {
+            quote!(mul_add(#x, #y, #c))
+        }
+    }
+
     fn call(&self, libm: &str, args: &[TokenStream]) -> TokenStream {
         let name = format_ident!("{}{}", libm, if self.opts.scalar == Scalar::F32 { "f" } else { "" });
         quote!(::libm::#name(#(#args),*))
@@ -1166,6 +1298,7 @@ impl<'a> Emitter<'a> {
                 (None, Some(id)) => (quote!(#id), Prec::Atom),
                 (None, None) => return Err(format!("program variable t{i} has no binding")),
             },
+            Expr::Add(ts) if self.opts.fma => self.fused_sum(ts)?,
             Expr::Add(ts) => {
                 let mut acc: Option<TokenStream> = None;
                 for term in ts {
@@ -1352,6 +1485,24 @@ mod tests {
     }
 
     #[test]
+    fn multiply_adds_keep_the_plain_order_and_fuse_only_where_the_target_can() {
+        let r = builtin("puma560-dyn").unwrap();
+        let ks = kernels(&r, &["fk"]).unwrap();
+        let plain = module_file(&r, &ks, &RustOptions::default()).unwrap();
+        assert!(!plain.contains("fn mul_add(") && !plain.contains(" = mul_add("), "{plain}");
+        assert!(plain.contains("let c23 = c2 * c3 - s2 * s3;"), "{plain}");
+        let fused = module_file(&r, &ks, &RustOptions { fma: true, ..RustOptions::default() }).unwrap();
+        // `a b - c d` left to right: `a b + (-(c d))`, the same two roundings without fused hardware
+        assert!(fused.contains("let c23 = mul_add(c2, c3, -s2 * s3);"), "{fused}");
+        assert!(fused.contains("let fused = a.mul_add(b, c);"), "{fused}");
+        assert!(fused.contains(r#"#[cfg(any(target_feature = "fma", target_arch = "aarch64"))]"#), "{fused}");
+        let bare = RustOptions { fma: true, no_std: true, ..RustOptions::default() };
+        let no_std = module_file(&r, &ks, &bare).unwrap();
+        assert!(!no_std.contains(".mul_add("), "`f64::mul_add` is std's: {no_std}");
+        assert!(no_std.contains("mul_add(c2, c3, -s2 * s3)"), "{no_std}");
+    }
+
+    #[test]
     fn sin_and_cos_of_one_angle_share_one_call_and_sums_are_named() {
         let r = builtin("planar3r").unwrap();
         let ks = kernels(&r, &["fk"]).unwrap();
@@ -1361,10 +1512,11 @@ mod tests {
         let fk = &src[src.find("pub fn fk").unwrap()..];
         let fk = &fk[..fk.find("\n}\n").unwrap()];
         assert_eq!(fk.matches("sincos(").count(), 0, "{fk}");
-        assert!(src.contains("let [(s1, c1), (s2, c2), (s3, c3)] = sincos_all(*q);"), "{src}");
+        assert!(src.contains("let sin_cos = sincos_all::<3, BLOCKS>(*q);"), "{src}");
+        assert!(src.contains("let [(s1, c1), (s2, c2), (s3, c3)] = sin_cos;"), "{src}");
         assert!(src.contains("let c12 = c1 * c2 - s1 * s2;"), "{src}");
-        // `sincos_all`'s fixed-length lane walk is the one loop; it is unrolled (generated-demo's branch_free test
-        // checks the machine code), so it is left out here
+        // `sincos_all`'s fixed-length lane walks are the only loops; they are unrolled (generated-demo's
+        // branch_free test checks the machine code), so they are left out here
         let helper = src.find("fn sincos_all").unwrap();
         let helper_end = helper + src[helper..].find("\n}\n").unwrap();
         let body = format!("{}{}", &src[src.find("pub fn fk").unwrap()..helper], &src[helper_end..]);

@@ -27,7 +27,9 @@
 #[inline]
 #[must_use]
 pub fn matrix(angles: &[f64; 3]) -> [[f64; 3]; 3] {
-    let [(t1, t0), (t3, t2), (t5, t4)] = sincos_all(*angles);
+    const BLOCKS: usize = sincos_blocks(3);
+    let sin_cos = sincos_all::<3, BLOCKS>(*angles);
+    let [(t1, t0), (t3, t2), (t5, t4)] = sin_cos;
     let t6 = t0 * t2;
     let t7 = t1 * t2;
     [
@@ -66,20 +68,41 @@ pub fn angles(r: &[[f64; 3]; 3]) -> [f64; 3] {
 fn sincos(x: f64) -> (f64, f64) {
     fastmath::sincos_f64(x)
 }
-/// `(sin x, cos x)` of every angle of one call, computed side by side: the compiler unrolls this
-/// fixed-length walk and evaluates the branch-free `sincos` of several angles in SIMD lanes. The
-/// sines and cosines go to two arrays first (not to pairs), so that where the walk is not unrolled
-/// (AVX2) the compiler's vectoriser still takes it: the PUMA's `fk` with `target-cpu=native` took
-/// 65 ns walked one angle at a time and 40 ns so.
+/// How many angles `sincos_all` takes side by side: a SIMD register of `f64` (also with `f32`, as
+/// `sincos` computes in `f64`).
+#[cfg(target_feature = "avx")]
+const SINCOS_LANES: usize = 4;
+/// How many angles `sincos_all` takes side by side: a SIMD register of `f64` (also with `f32`, as
+/// `sincos` computes in `f64`).
+#[cfg(not(target_feature = "avx"))]
+const SINCOS_LANES: usize = 2;
+/// The number of blocks of [`SINCOS_LANES`] angles that `n` angles fill.
+const fn sincos_blocks(n: usize) -> usize {
+    n.div_ceil(SINCOS_LANES)
+}
+/// `(sin x, cos x)` of every angle of one call, computed side by side: the angles in `B` full blocks
+/// of [`SINCOS_LANES`] (the last one padded with zeros), so that the compiler evaluates the
+/// branch-free `sincos` of each block in one SIMD register, with no partial (masked) block. The
+/// PUMA's `fk` with `target-cpu=native` took 65 ns walked one angle at a time, 40 ns over arrays of
+/// exactly `N` angles (a masked last block) and 34 ns so; on the default target it is as fast.
 #[inline(always)]
-fn sincos_all<const N: usize>(x: [f64; N]) -> [(f64, f64); N] {
-    let (mut s, mut c) = ([0.0; N], [0.0; N]);
+fn sincos_all<const N: usize, const B: usize>(x: [f64; N]) -> [(f64, f64); N] {
+    let mut blocks = [[0.0; SINCOS_LANES]; B];
     for i in 0..N {
-        (s[i], c[i]) = sincos(x[i]);
+        blocks[i / SINCOS_LANES][i % SINCOS_LANES] = x[i];
+    }
+    let (mut s, mut c) = ([[0.0; SINCOS_LANES]; B], [[0.0; SINCOS_LANES]; B]);
+    for b in 0..B {
+        for l in 0..SINCOS_LANES {
+            (s[b][l], c[b][l]) = sincos(blocks[b][l]);
+        }
     }
     let mut out = [(0.0, 0.0); N];
     for i in 0..N {
-        out[i] = (s[i], c[i]);
+        out[i] = (
+            s[i / SINCOS_LANES][i % SINCOS_LANES],
+            c[i / SINCOS_LANES][i % SINCOS_LANES],
+        );
     }
     out
 }
@@ -107,6 +130,17 @@ mod fastmath {
     const SINCOS_PIO2_3T: f64 = 8.4784276603689e-32;
     /// Sign bit of an `f64`.
     const SINCOS_SIGN_64: u64 = 1 << 63;
+    /// `a * b + c`: one fused multiply-add where the target has them (x86-64 with
+    /// `fma`, as `-C target-cpu=native` gives on this decade's CPUs; every
+    /// aarch64), else a product and a sum.
+    #[inline(always)]
+    fn sincos_mul_add(a: f64, b: f64, c: f64) -> f64 {
+        #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+        let fused = a.mul_add(b, c);
+        #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+        let fused = a * b + c;
+        fused
+    }
     /// Sine and cosine of `x` (radians), returned as `(sin x, cos x)`.
     ///
     /// Branch-free straight-line code (Cody–Waite reduction by pi/2 with a
@@ -143,16 +177,29 @@ mod fastmath {
         let z = r * r;
         let w = z * z;
         let w2 = w * w;
-        let ps = (-0.16666666666666632 + z * 0.00833333333332249)
-            + w * (-0.0001984126982985795 + z * 2.7557313707070068e-06)
-            + w2 * (-2.5050760253406863e-08 + z * 1.58969099521155e-10);
-        let pc = (0.0416666666666666 + z * -0.001388888888887411)
-            + w * (2.480158728947673e-05 + z * -2.7557314351390663e-07)
-            + w2 * (2.087572321298175e-09 + z * -1.1359647557788195e-11);
+        let madd = sincos_mul_add;
+        let ps = madd(
+            w2,
+            madd(z, 1.58969099521155e-10, -2.5050760253406863e-08),
+            madd(
+                w,
+                madd(z, 2.7557313707070068e-06, -0.0001984126982985795),
+                madd(z, 0.00833333333332249, -0.16666666666666632),
+            ),
+        );
+        let pc = madd(
+            w2,
+            madd(z, -1.1359647557788195e-11, 2.087572321298175e-09),
+            madd(
+                w,
+                madd(z, -2.7557314351390663e-07, 2.480158728947673e-05),
+                madd(z, -0.001388888888887411, 0.0416666666666666),
+            ),
+        );
         let hz = 0.5 * z;
-        let s = r + ((y - hz * y) + (r * z) * ps);
+        let s = r + madd(r * z, ps, y - hz * y);
         let one_m_hz = 1.0 - hz;
-        let c = one_m_hz + ((((1.0 - one_m_hz) - hz) - r * y) + w * pc);
+        let c = one_m_hz + madd(w, pc, ((1.0 - one_m_hz) - hz) - r * y);
         let sb = s.to_bits() | (r.to_bits() & SINCOS_SIGN_64);
         let cb = c.to_bits();
         let swap = 0u64.wrapping_sub(q & 1);

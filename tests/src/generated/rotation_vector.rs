@@ -166,6 +166,17 @@ mod fastmath {
     const SINCOS_PIO2_3T: f64 = 8.4784276603689e-32;
     /// Sign bit of an `f64`.
     const SINCOS_SIGN_64: u64 = 1 << 63;
+    /// `a * b + c`: one fused multiply-add where the target has them (x86-64 with
+    /// `fma`, as `-C target-cpu=native` gives on this decade's CPUs; every
+    /// aarch64), else a product and a sum.
+    #[inline(always)]
+    fn sincos_mul_add(a: f64, b: f64, c: f64) -> f64 {
+        #[cfg(any(target_feature = "fma", target_arch = "aarch64"))]
+        let fused = a.mul_add(b, c);
+        #[cfg(not(any(target_feature = "fma", target_arch = "aarch64")))]
+        let fused = a * b + c;
+        fused
+    }
     /// Sine and cosine of `x` (radians), returned as `(sin x, cos x)`.
     ///
     /// Branch-free straight-line code (Cody–Waite reduction by pi/2 with a
@@ -202,16 +213,29 @@ mod fastmath {
         let z = r * r;
         let w = z * z;
         let w2 = w * w;
-        let ps = (-0.16666666666666632 + z * 0.00833333333332249)
-            + w * (-0.0001984126982985795 + z * 2.7557313707070068e-06)
-            + w2 * (-2.5050760253406863e-08 + z * 1.58969099521155e-10);
-        let pc = (0.0416666666666666 + z * -0.001388888888887411)
-            + w * (2.480158728947673e-05 + z * -2.7557314351390663e-07)
-            + w2 * (2.087572321298175e-09 + z * -1.1359647557788195e-11);
+        let madd = sincos_mul_add;
+        let ps = madd(
+            w2,
+            madd(z, 1.58969099521155e-10, -2.5050760253406863e-08),
+            madd(
+                w,
+                madd(z, 2.7557313707070068e-06, -0.0001984126982985795),
+                madd(z, 0.00833333333332249, -0.16666666666666632),
+            ),
+        );
+        let pc = madd(
+            w2,
+            madd(z, -1.1359647557788195e-11, 2.087572321298175e-09),
+            madd(
+                w,
+                madd(z, -2.7557314351390663e-07, 2.480158728947673e-05),
+                madd(z, -0.001388888888887411, 0.0416666666666666),
+            ),
+        );
         let hz = 0.5 * z;
-        let s = r + ((y - hz * y) + (r * z) * ps);
+        let s = r + madd(r * z, ps, y - hz * y);
         let one_m_hz = 1.0 - hz;
-        let c = one_m_hz + ((((1.0 - one_m_hz) - hz) - r * y) + w * pc);
+        let c = one_m_hz + madd(w, pc, ((1.0 - one_m_hz) - hz) - r * y);
         let sb = s.to_bits() | (r.to_bits() & SINCOS_SIGN_64);
         let cb = c.to_bits();
         let swap = 0u64.wrapping_sub(q & 1);
