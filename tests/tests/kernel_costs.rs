@@ -50,10 +50,18 @@ fn the_puma_programs_meet_their_operation_targets() {
 
 #[test]
 fn the_inverse_dynamics_program_agrees_with_the_numeric_newton_euler() {
-    let robot = builtin("puma560-dyn").unwrap();
+    let rigid = kingen::robot::LoadOptions { rigid: true, ..Default::default() };
+    for (robot, seed) in
+        [(builtin("puma560-dyn").unwrap(), 330), (kingen::robot::load_with("puma560-dyn", &rigid).unwrap(), 331)]
+    {
+        agrees_with_the_rnea(&robot, seed);
+    }
+}
+
+fn agrees_with_the_rnea(robot: &kingen::robot::Robot, seed: u64) {
     let num = robot.numeric(&|_| None).unwrap();
-    let ks = kernels(&robot, &["inverse_dynamics"]).unwrap();
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(330);
+    let ks = kernels(robot, &["inverse_dynamics"]).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     for _ in 0..10_000 {
         let mut draw = || -> Vec<f64> { (0..6).map(|_| rng.gen_range(-3.1..3.1)).collect() };
         let (q, qd, qdd) = (draw(), draw(), draw());

@@ -80,13 +80,25 @@ const SINCOS_LANES: usize = 2;
 const fn sincos_blocks(n: usize) -> usize {
     n.div_ceil(SINCOS_LANES)
 }
-/// `(sin x, cos x)` of every angle of one call, computed side by side: the angles in `B` full blocks
-/// of [`SINCOS_LANES`] (the last one padded with zeros), so that the compiler evaluates the
-/// branch-free `sincos` of each block in one SIMD register, with no partial (masked) block. The
-/// PUMA's `fk` with `target-cpu=native` took 65 ns walked one angle at a time, 40 ns over arrays of
-/// exactly `N` angles (a masked last block) and 34 ns so; on the default target it is as fast.
+/// `(sin x, cos x)` of every angle of one call, computed side by side in SIMD lanes: the compiler
+/// vectorises the fixed-length walk over the angles. When `N` does not fill whole registers the
+/// angles go in `B` full blocks of [`SINCOS_LANES`] (the last one padded with zeros), so that no
+/// block is partial (masked loads and stores): the PUMA's `fk` with `target-cpu=native` (six
+/// angles, blocks of four) took 37 ns walked over exactly six angles and 33 ns so. When `N` fills
+/// them the plain walk is as fast or faster (the test is on constants: no branch is left).
 #[inline(always)]
 fn sincos_all<const N: usize, const B: usize>(x: [f64; N]) -> [(f64, f64); N] {
+    if N % SINCOS_LANES == 0 {
+        let (mut s, mut c) = ([0.0; N], [0.0; N]);
+        for i in 0..N {
+            (s[i], c[i]) = sincos(x[i]);
+        }
+        let mut out = [(0.0, 0.0); N];
+        for i in 0..N {
+            out[i] = (s[i], c[i]);
+        }
+        return out;
+    }
     let mut blocks = [[0.0; SINCOS_LANES]; B];
     for i in 0..N {
         blocks[i / SINCOS_LANES][i % SINCOS_LANES] = x[i];
