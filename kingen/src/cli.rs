@@ -370,7 +370,9 @@ fn jacobian_inverse(r: &Robot, format: Format, frame: JacobianFrame) -> CliResul
             });
             let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
         }
-        Format::Rust => return Err("--format rust: not available yet; it comes with the Rust emitter".into()),
+        Format::Rust => {
+            return Err("--format rust: the generated kernels have no Jacobian inverse (it is singular on whole sets of configurations); `kingen rust ROBOT --what jacobian` generates the Jacobian".into())
+        }
     }
     Ok(out)
 }
@@ -617,7 +619,7 @@ pub fn eval_forward(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, ta
 /// singular cases) and `kingen rotation --list`.
 ///
 /// # Errors
-/// No name and no `--list`, an unknown name, `--format rust` (not available yet).
+/// No name and no `--list`, or an unknown name.
 pub fn rotation(name: Option<&str>, list: bool, format: Format) -> CliResult {
     use crate::kinematics::{Derivation, NamedRotation};
     let mut out = String::new();

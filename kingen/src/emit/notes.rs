@@ -565,9 +565,8 @@ fn join_words(items: &[String]) -> String {
 // The Jacobian
 
 /// The geometric Jacobian's columns `[v; omega]` in base coordinates, for the tool point: `z × (p_t - o); z` for
-/// a revolute joint, `z; 0` for a prismatic one, with `z`, `o` the joint's axis and a point on it.
-///
-/// A private stand-in until the Jacobian module lands (issue 3); the notes then read that module instead.
+/// a revolute joint, `z; 0` for a prismatic one, with `z`, `o` the joint's axis and a point on it (the
+/// kinematics module's Jacobian).
 fn jacobian_columns(fk: &Fk) -> Vec<[TrigPoly; 6]> {
     crate::kinematics::jacobian(fk, crate::numeric::JacobianFrame::Base).columns
 }
