@@ -100,6 +100,8 @@ fn bad_input_is_refused_with_a_message() {
     assert!(err.contains("--inverse") && err.contains("6 x 6"), "{err}");
     let err = cli::jacobian("planar2r", Format::Text, JacobianFrame::Tool, true).unwrap_err();
     assert!(err.contains("--inverse"), "{err}");
+    let err = cli::jacobian("planar2r", Format::Rust, base, true).unwrap_err();
+    assert!(err.contains("--what jacobian"), "the inverse has no kernel; the message says what to run: {err}");
     let err = cli::singularities("puma560", Format::Rust).unwrap_err();
     assert!(err.contains("--format rust"), "{err}");
     let err = cli::eval_numeric("puma560", "0,0,0", None, None, None).unwrap_err();
