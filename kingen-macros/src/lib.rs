@@ -55,6 +55,8 @@
 //! | `description` | `"..."`, shown in the module's documentation | |
 //! | `source` | `true`: also emit `SOURCE` (the module as `kingen rust` writes it) and `LATEX` | `false` |
 //! | `friction` | `false`: the rigid-body model, the robot file's motors and friction (`motor_inertia`, `gear_ratio`, `viscous_friction`, `coulomb_friction`, a URDF's `<dynamics>`) left out of `mass_matrix`, `inverse_dynamics`, `forward_dynamics` and their derivatives | `true` |
+//! | `batch` | `true`: also `f_batch::<L>` over `L` configurations at once (structure of arrays) and `f_many` over slices | `false` |
+//! | `fma` | `true`: sums with products as `mul_add(a, b, c)`, fused where the target has FMA and `std` is there, the same value to the bit elsewhere | `false` |
 //! | `budget` | how large the derivation may grow, a multiple of the default (`kingen::sym::budget`); past it the arm is a compile error, not a compiler eating the machine | `1` |
 //!
 //! A row is `revolute` or `prismatic`, written either with named fields, `revolute { a: .., alpha: .., d: ..,
