@@ -6,7 +6,7 @@ use super::friction::{joint_drive, JointDrive};
 use super::vec3::{self, M3, V3};
 use crate::kinematics::{forward_kinematics, DeriveError, Fk, Transform};
 use crate::robot::{JointKind, Robot};
-use crate::sym::{Expr, Name, TrigPoly};
+use crate::sym::{Expr, TrigPoly};
 
 /// One moving body: the link that joint `i` moves, carrying frame `i`.
 #[derive(Clone, Debug)]
@@ -14,9 +14,6 @@ pub(crate) struct Body {
     pub kind: JointKind,
     /// Rotation of frame `i` in frame `i-1` (frame 0 being the world).
     pub rot: M3,
-    /// `rot` with the joint at zero (its offset kept): `rot = rot_at_zero R_a(q_i)` for a revolute joint, `R_a`
-    /// the turn about the axis in frame `i`'s coordinates.
-    pub rot_at_zero: M3,
     /// Origin of frame `i` in frame `i-1`.
     pub pos: V3,
     /// Unit direction of the joint's axis, in frame `i`.
@@ -87,11 +84,7 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
             }
         };
         let drive = joint_drive(robot, i)?;
-        let joint = Name::joint(n);
-        let at_zero =
-            |p: &TrigPoly| p.substitute(&|_| None, &|m| (m == joint).then(|| (TrigPoly::one(), TrigPoly::zero())));
-        let rot_at_zero = rel.r.each_ref().map(|row| row.each_ref().map(at_zero));
-        bodies.push(Body { kind, rot: rel.r, rot_at_zero, pos: rel.p, axis, point, mass, com, inertia, drive });
+        bodies.push(Body { kind, rot: rel.r, pos: rel.p, axis, point, mass, com, inertia, drive });
     }
     let mut gravity = vec3::zero();
     for (k, g) in robot.gravity.iter().enumerate() {

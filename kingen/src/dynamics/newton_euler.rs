@@ -23,6 +23,7 @@ use super::{entry_name, qd, qdd, Quantity};
 use crate::kinematics::DeriveError;
 use crate::robot::{JointKind, Robot};
 use crate::sym::{Expr, Name, Program, TrigPoly, Q};
+use std::borrow::Cow;
 
 /// The Newton–Euler derivation of the chosen quantities: named outputs over shared temporaries.
 #[derive(Clone, Debug)]
@@ -251,9 +252,10 @@ fn euler_moment(j: &M3, w: &V3, w_dot: &V3, u: &M3) -> V3 {
 
 /// The rotation each body's quantities are carried into its frame by: `rot`, except for a last body on a
 /// revolute joint whose grouped parameters no turn about its axis changes (the PUMA's wrist flange): its
-/// equations read the same in its frame at the joint's zero (`rot = rot_at_zero R_a(q)`, and `R_a` leaves the
-/// parameters and the axis alone), so they are written there and its joint's sine and cosine are never needed.
-fn carrying_rotations<'a>(bodies: &'a [Body], links: &[LinkInertia]) -> Vec<&'a M3> {
+/// equations read the same in its frame at the joint's zero, `rot` with `q = 0` (its offset kept): `rot =
+/// rot(0) R_a(q)`, and the turn `R_a` leaves the parameters and the axis alone. So they are written there and its
+/// joint's sine and cosine are never needed.
+fn carrying_rotations<'a>(bodies: &'a [Body], links: &[LinkInertia]) -> Vec<Cow<'a, M3>> {
     let last = bodies.len().saturating_sub(1);
     bodies
         .iter()
@@ -261,11 +263,13 @@ fn carrying_rotations<'a>(bodies: &'a [Body], links: &[LinkInertia]) -> Vec<&'a 
         .enumerate()
         .map(|(i, (body, link))| {
             let symmetric = i == last && body.kind == JointKind::Revolute && turn_invariant(link, &body.axis);
-            if symmetric {
-                &body.rot_at_zero
-            } else {
-                &body.rot
+            if !symmetric {
+                return Cow::Borrowed(&body.rot);
             }
+            let joint = Name::joint(i + 1);
+            let at_zero =
+                |p: &TrigPoly| p.substitute(&|_| None, &|m| (m == joint).then(|| (TrigPoly::one(), TrigPoly::zero())));
+            Cow::Owned(body.rot.each_ref().map(|row| row.each_ref().map(at_zero)))
         })
         .collect()
 }
@@ -297,9 +301,9 @@ fn torques(
         // acceleration of B_i as a point of body i-1, in frame i-1
         let at_b = rec.bind3(vec3::add(&accel, &vec3::mul(&turning, &span[i])));
         let a = &body.axis;
-        let carried = rec.bind3(vec3::mul_t(rot[i], &omega));
-        let carried_dot = vec3::mul_t(rot[i], &omega_dot);
-        let at_b = vec3::mul_t(rot[i], &at_b);
+        let carried = rec.bind3(vec3::mul_t(&rot[i], &omega));
+        let carried_dot = vec3::mul_t(&rot[i], &omega_dot);
+        let at_b = vec3::mul_t(&rot[i], &at_b);
         match body.kind {
             JointKind::Revolute => {
                 omega = rec.bind3(vec3::add(&carried, &vec3::times(&qd[i], a)));
