@@ -120,8 +120,8 @@ fn primitive(p: &Poly<Atom>) -> (Q, Poly<Atom>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::emit::text;
     use crate::sym::parse;
+    use crate::sym::text;
 
     #[test]
     fn rate_monomials_with_proportional_coefficients_share_them() {

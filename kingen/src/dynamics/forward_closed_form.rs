@@ -9,8 +9,7 @@ use crate::sym::{present, Expr, Name, TrigPoly};
 /// The most joints for which the closed form is written.
 pub const MAX_FORWARD_CLOSED_FORM: usize = 3;
 
-/// The name of the determinant in the closed form.
-pub const DET_M: &str = "det_M";
+pub use crate::sym::DET_M;
 
 /// `det_M = det M`, then `qdd_i = (sum_j adj(M)_ij u_j) / det_M` with `u_j = tau_j - C_j - G_j - F_j`; where a joint
 /// has Coulomb friction (a step, not a polynomial) the torque it leaves, `u_j = tau_j - Fc_j(qd_j)`, comes first

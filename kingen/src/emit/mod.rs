@@ -6,14 +6,12 @@ pub mod c;
 pub mod infix;
 pub mod matlab;
 pub mod module;
-pub mod precedence;
-mod print;
 pub mod python;
 pub mod rank;
 pub mod rust;
 pub mod sympy;
 
-pub use print::{latex, latex_name, text, Notation, Printer};
+pub use crate::sym::{latex, latex_name, text, Notation, Printer};
 pub mod draw;
 pub mod latex_layout;
 pub mod notes;

@@ -939,7 +939,7 @@ mod tests {
             assert_eq!(fit.robot.tool, None, "{convention:?}");
         }
         let fit = dh_fit(&chain(UR5), Convention::Standard).unwrap();
-        let a: Vec<String> = fit.robot.joints.iter().map(|j| crate::emit::text(&j.a)).collect();
+        let a: Vec<String> = fit.robot.joints.iter().map(|j| crate::sym::text(&j.a)).collect();
         assert_eq!(a, ["0", "0.425", "0.39225", "0", "0", "0"]);
     }
 

@@ -510,8 +510,8 @@ fn angle_blocks(e: &AngleExtraction) -> Vec<Block> {
                 "singular (gimbal lock): {} = {} (beta = {}); only {} is determined, alpha = 0 is chosen",
                 entry_text(case.entry.0),
                 case.entry.1,
-                crate::emit::text(&case.beta),
-                crate::emit::text(&case.determined)
+                crate::sym::text(&case.beta),
+                crate::sym::text(&case.determined)
             ),
             formulas: case.formulas.clone(),
         });
@@ -579,7 +579,7 @@ impl Derivation {
                         Block {
                             heading: format!(
                                 "quaternion from R, {note}used when {} (= 4 {}^2) is the largest of the four radicands (it is then at least 1)",
-                                crate::emit::text(&b.radicand),
+                                crate::sym::text(&b.radicand),
                                 b.component
                             ),
                             formulas: b.formulas.clone(),
@@ -597,7 +597,7 @@ impl Derivation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::emit::text;
+    use crate::sym::text;
 
     fn show(f: &[Formula]) -> Vec<String> {
         f.iter().map(|(n, e)| format!("{n} = {}", text(e))).collect()

@@ -64,7 +64,7 @@ pub fn jacobian_at(fk: &Fk, point: &Vec3) -> Jacobian {
 /// let j = jacobian(&fk, JacobianFrame::Base);
 /// // the lecture's dx/dq1 = -L1 s1 - L2 s12
 /// assert_eq!(j.entry(0, 0), parse("-L1*s1 - L2*s12").unwrap().to_trig().unwrap());
-/// assert_eq!(kingen::emit::text(&present(&j.entry(1, 1))), "L2*c12");
+/// assert_eq!(kingen::sym::text(&present(&j.entry(1, 1))), "L2*c12");
 /// ```
 #[must_use]
 pub fn jacobian(fk: &Fk, frame: JacobianFrame) -> Jacobian {

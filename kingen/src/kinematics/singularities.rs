@@ -458,7 +458,7 @@ fn exponent_in_common(common: &[Factor], p: &TrigPoly) -> u32 {
 /// use kingen::kinematics::{forward_kinematics, singularities};
 /// let fk = forward_kinematics(&kingen::robot::builtin("planar2r").unwrap()).unwrap();
 /// let s = singularities(&fk);
-/// assert_eq!(kingen::emit::text(&s.present()), "L1*L2*s2");
+/// assert_eq!(kingen::sym::text(&s.present()), "L1*L2*s2");
 /// ```
 #[must_use]
 pub fn singularities(fk: &Fk) -> Singularities {
@@ -658,10 +658,10 @@ pub fn inverse_jacobian(fk: &Fk) -> Result<InverseJacobian, DeriveError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::emit::text;
     use crate::kinematics::forward_kinematics;
     use crate::robot::builtin;
     use crate::sym::parse;
+    use crate::sym::text;
 
     fn tp(s: &str) -> TrigPoly {
         parse(s).unwrap().to_trig().unwrap()

@@ -142,7 +142,7 @@ pub fn read_table_angles(joints: &mut [Joint], reading: AngleReading) -> Vec<Str
             if !is_angle {
                 continue;
             }
-            let written = crate::emit::text(e);
+            let written = crate::sym::text(e);
             let (read, snapped) = read_angle(e, &written, reading);
             if let Some(s) = snapped {
                 notes.push(format!("joint {}, {name}: {} read as {}", i + 1, s.written, s.read_as));

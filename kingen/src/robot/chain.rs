@@ -85,7 +85,7 @@ impl fmt::Display for Elementary {
     /// `Rz(q1)`, `Tx(a2)`: the notation it is read from.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let m = if self.motion == Motion::Rotation { 'R' } else { 'T' };
-        write!(f, "{m}{}({})", self.axis.letter(), crate::emit::text(&self.amount))
+        write!(f, "{m}{}({})", self.axis.letter(), crate::sym::text(&self.amount))
     }
 }
 

@@ -285,8 +285,8 @@ impl Ctx<'_> {
                         format!(
                             "{what}, field `coulomb_friction`: expected [Tc+, Tc-] with Tc+ >= 0 and Tc- <= 0 (the \
                              friction opposes the motion), found [{}, {}]",
-                            crate::emit::text(&plus),
-                            crate::emit::text(&minus)
+                            crate::sym::text(&plus),
+                            crate::sym::text(&minus)
                         ),
                     ));
                 }
@@ -401,7 +401,7 @@ fn parse_toml(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, Ro
             .enumerate()
             .map(|(k, m)| match m.motion {
                 Motion::Rotation => {
-                    let written = crate::emit::text(&m.amount);
+                    let written = crate::sym::text(&m.amount);
                     let amount = ctx.angle_of(m.amount.clone(), &written, &format!("chain motion {} `{m}`", k + 1));
                     Elementary { amount, ..m }
                 }

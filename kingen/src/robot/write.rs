@@ -2,7 +2,7 @@
 //! writes).
 
 use super::{Convention, JointKind, Robot};
-use crate::emit::text;
+use crate::sym::text;
 use crate::sym::{Expr, Q};
 use std::fmt::Write;
 

@@ -16,6 +16,9 @@ use std::fmt;
 use std::hash::{Hash, Hasher};
 use std::sync::{OnceLock, RwLock};
 
+/// The name of `det M` in the closed-form forward dynamics (printed `\det M` in LaTeX).
+pub const DET_M: &str = "det_M";
+
 /// The longest name in bytes.
 pub const MAX_NAME_LEN: usize = 23;
 

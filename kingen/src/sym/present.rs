@@ -428,7 +428,7 @@ fn positive_first(e: Expr) -> Expr {
 /// ```
 /// use kingen::sym::{parse, present};
 /// let expanded = parse("L2*(c1*c2 - s1*s2) + L1*c1").unwrap().to_trig().unwrap();
-/// assert_eq!(kingen::emit::text(&present(&expanded)), "L1*c1 + L2*c12");
+/// assert_eq!(kingen::sym::text(&present(&expanded)), "L1*c1 + L2*c12");
 /// ```
 #[must_use]
 pub fn present(p: &TrigPoly) -> Expr {
@@ -448,8 +448,8 @@ pub fn present(p: &TrigPoly) -> Expr {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::emit::text;
     use crate::sym::parse;
+    use crate::sym::text;
 
     fn show(s: &str) -> String {
         text(&present(&parse(s).unwrap().to_trig().unwrap()))

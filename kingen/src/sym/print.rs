@@ -4,7 +4,7 @@
 //! leaves and operators differ, so the two can never disagree about what an expression is.
 
 use super::precedence::{parenthesize, ATOM, POWER, PRODUCT, SUM};
-use crate::sym::{Angle, Expr, Func, Name, Q};
+use super::{Angle, Expr, Func, Name, DET_M, Q};
 
 /// Which notation to print in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -31,6 +31,13 @@ fn default_var_name(i: usize) -> String {
 #[must_use]
 pub fn text(e: &Expr) -> String {
     Printer { notation: Notation::Text, var_name: &default_var_name }.print(e)
+}
+
+/// The text notation, the parser's inverse: `format!("{e}")` is [`text`].
+impl std::fmt::Display for Expr {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&text(self))
+    }
 }
 
 /// `e` in LaTeX.
@@ -77,7 +84,7 @@ pub fn latex_name(n: &str) -> String {
     if let Some(hash) = n.strip_prefix('#') {
         return constant_latex(hash);
     }
-    if n == crate::dynamics::DET_M {
+    if n == DET_M {
         return "\\det M".into();
     }
     for (prefix, accent) in [("qdd", "\\ddot{q}"), ("qd", "\\dot{q}")] {

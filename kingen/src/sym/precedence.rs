@@ -1,6 +1,6 @@
 //! The one precedence table every printer shares, and the one rule for parentheses.
 
-use crate::sym::Expr;
+use super::Expr;
 
 /// Binding strength: a child binding more loosely than its context needs parentheses.
 pub const SUM: u8 = 1;
