@@ -8,10 +8,10 @@
 //! sine and cosine come from one `sincos` call; angle sums (`c23 = c2*c3 - s2*s3`) are bindings, not calls;
 //! constant subexpressions (such as `cos` of a constant offset) are folded to literals at generation time.
 
-use super::module::{decimal_display, Entry, Kernel, RustOptions, Scalar, Trig, SHOWN_CHARS};
+use super::module::{decimal_display, Entry, Kernel, KernelArg, RustOptions, Scalar, Trig, SHOWN_CHARS};
 use super::text;
 use crate::robot::{Convention, Elementary, JointKind, Robot};
-use crate::sym::{Expr, Func, Name, OpCount, Q};
+use crate::sym::{Expr, Func, Name, OpCount, Program, Q};
 use proc_macro2::{Ident, Literal, TokenStream, TokenTree};
 use quote::{format_ident, quote};
 use std::collections::{BTreeSet, HashMap};
@@ -572,61 +572,16 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
         let c = constant_value(l, &consts);
         consts.push(c);
     }
-    // The angles that are known on entry (no binding in their argument: the joint angles) are taken together,
-    // `sincos_all([q1, q2, ..])`: one call's angles side by side, which the compiler evaluates in SIMD lanes
-    // (the branch-free sincos has no lane-dependent step). A batch kernel's lanes already are the SIMD lanes.
-    let entry_angles: Vec<&Expr> = if batch {
-        Vec::new()
-    } else {
-        let mut seen: Vec<&Expr> = Vec::new();
-        for (i, l) in prog.lets.iter().enumerate() {
-            if let (Expr::Call(Func::Sin | Func::Cos, args), None) = (l, consts[i]) {
-                let mut known = true;
-                args[0].visit(&mut |e| known &= !matches!(e, Expr::Var(_)));
-                if known && !seen.contains(&&args[0]) {
-                    seen.push(&args[0]);
-                }
-            }
-        }
-        if seen.len() >= 2 {
-            // in joint order where they are joint angles (`q1, q2, ..`), else as met
-            if seen.iter().all(|e| matches!(e, Expr::Sym(_))) {
-                seen.sort_by(|a, b| match (a, b) {
-                    (Expr::Sym(x), Expr::Sym(y)) => x.natural_cmp(y),
-                    _ => std::cmp::Ordering::Equal,
-                });
-            }
-            seen
-        } else {
-            Vec::new()
-        }
-    };
-    // The whole argument array is passed (`sincos_all(*q)`) when the entry angles are its elements with at most
-    // one unused: more would cost lanes of their own (the mass matrix, which needs no `q1` and no `q6`, measured
-    // 5% slower with them).
-    let whole = k.args.iter().find(|a| {
-        !entry_angles.is_empty()
-            && a.shape.len() == 1
-            && a.elements.len() <= entry_angles.len() + 1
-            && entry_angles.iter().all(|e| a.elements.iter().any(|n| **e == Expr::Sym(*n)))
-    });
-    // The symbols read; with the whole array passed, an element read only as an entry angle is not destructured.
-    let mut used = BTreeSet::new();
-    for (i, e) in prog.lets.iter().enumerate().chain(prog.outputs.iter().map(|o| (usize::MAX, &o.expr))) {
-        let passed_whole = whole.is_some()
-            && i != usize::MAX
-            && matches!(e, Expr::Call(Func::Sin | Func::Cos, args) if consts[i].is_none() && entry_angles.contains(&&args[0]));
-        if !passed_whole {
-            symbols(e, &mut used);
-        }
-    }
+    let entry_angles = if batch { Vec::new() } else { entry_angles(prog, &consts) };
+    let whole = whole_argument(k, &entry_angles);
+    let used = used_symbols(prog, &consts, &entry_angles, whole.is_some());
     let mut taken: BTreeSet<String> = prog.inputs.iter().chain(params).map(|n| n.as_str().to_string()).collect();
     taken.extend(k.args.iter().map(|a| a.name.clone()));
     taken.extend(["p", "sincos", "atan2", "fastmath"].map(String::from));
     let names = let_names(prog, &consts, k.args.first().map_or(0, |a| a.elements.len()), &mut taken);
     let idents: Vec<Option<Ident>> =
         names.iter().map(|n| n.as_ref().map(|n| ident(n)).transpose()).collect::<Result<_, _>>()?;
-    let mut emitter = Emitter::new(opts, &consts, idents.clone());
+    let mut emitter = Emitter::new(opts, &consts, idents);
     emitter.batch = batch;
     emitter.inline = prog
         .lets
@@ -637,131 +592,11 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
         })
         .collect();
 
-    let mut body = TokenStream::new();
-    let mut signature = Vec::new();
-    for arg in &k.args {
-        let name = ident(&arg.name)?;
-        if arg.shape.is_empty() {
-            // a scalar, by value (the free joint of `ik(free: q7)`), named as its one element
-            signature.push(quote!(#name: #lane_t));
-            if batch {
-                let e = ident(arg.elements.first().map_or(arg.name.as_str(), |n| n.as_str()))?;
-                body.extend(quote!(let #e = Lanes(#name);));
-            }
-            continue;
-        }
-        let ty = array_type(&arg.shape, &lane_t);
-        signature.push(quote!(#name: &#ty));
-        let pats: Vec<TokenStream> = arg
-            .elements
-            .iter()
-            .map(|n| if used.contains(n) { ident(n.as_str()).map(|i| quote!(#i)) } else { Ok(quote!(_)) })
-            .collect::<Result<_, _>>()?;
-        let pattern = nest(&arg.shape, &pats);
-        if batch {
-            // `(*q).map(Lanes)`, `(*pose).map(|x| x.map(Lanes))`: each element's lanes as one value
-            let lanes = arg.shape[1..].iter().fold(quote!(Lanes), |inner, _| quote!(|x| x.map(#inner)));
-            body.extend(quote!(let #pattern = (*#name).map(#lanes);));
-        } else if !(whole.is_some_and(|w| w.name == arg.name) && arg.elements.iter().all(|n| !used.contains(n))) {
-            // (an array whose elements are read only by `sincos_all(*q)` is not destructured)
-            body.extend(quote!(let #pattern = *#name;));
-        }
-    }
-    let used_params: Vec<Ident> =
-        params.iter().filter(|p| used.contains(*p)).map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
-    if !params.is_empty() {
-        signature.push(quote!(p: &Params));
-        body.extend(quote!(let Params { #(#used_params,)* .. } = *p;));
-        if batch {
-            body.extend(quote!(#(let #used_params = Lanes::<L>::splat(#used_params);)*));
-        }
-    }
-
-    // sin/cos bindings of one argument share one sincos call.
-    let mut pairs: HashMap<&Expr, [Option<usize>; 2]> = HashMap::new();
-    for (i, l) in prog.lets.iter().enumerate() {
-        if let (Expr::Call(f @ (Func::Sin | Func::Cos), args), None) = (l, consts[i]) {
-            pairs.entry(&args[0]).or_default()[usize::from(*f == Func::Cos)] = Some(i);
-        }
-    }
-    let mut sincos_calls = 0usize;
-    let mut count = OpCount::default();
-    let pat = |j: Option<usize>| match j.and_then(|j| idents[j].clone()) {
-        Some(id) => quote!(#id),
-        None => quote!(_),
-    };
-    let mut entry_done = false;
-    for (i, l) in prog.lets.iter().enumerate() {
-        if consts[i].is_some() || emitter.inline[i].is_some() {
-            continue;
-        }
-        let name = idents[i].clone().expect("non-constant bindings are named");
-        if let Expr::Call(Func::Sin | Func::Cos, args) = l {
-            if entry_angles.contains(&&args[0]) {
-                if !entry_done {
-                    entry_done = true;
-                    // the whole argument array (see `whole`), else the angles as an array
-                    let mut pats = Vec::new();
-                    for a in &entry_angles {
-                        count += OpCount::of(&emitter.folded(a));
-                        sincos_calls += 1;
-                    }
-                    let pair_pat = |a: &Expr| {
-                        let [s, c] = pairs[a];
-                        let (ps, pc) = (pat(s), pat(c));
-                        quote!((#ps, #pc))
-                    };
-                    match whole {
-                        Some(arg) => {
-                            for n in &arg.elements {
-                                let e = Expr::Sym(*n);
-                                pats.push(if entry_angles.contains(&&e) { pair_pat(&e) } else { quote!(_) });
-                            }
-                            let arg = ident(&arg.name)?;
-                            let n = Literal::usize_unsuffixed(pats.len());
-                            body.extend(quote! {
-                                const BLOCKS: usize = sincos_blocks(#n);
-                                let sin_cos = sincos_all::<#n, BLOCKS>(*#arg);
-                                let [#(#pats),*] = sin_cos;
-                            });
-                        }
-                        None => {
-                            let mut xs = Vec::with_capacity(entry_angles.len());
-                            for a in &entry_angles {
-                                pats.push(pair_pat(a));
-                                xs.push(emitter.at(a, Prec::Sum)?);
-                            }
-                            let n = Literal::usize_unsuffixed(pats.len());
-                            body.extend(quote! {
-                                const BLOCKS: usize = sincos_blocks(#n);
-                                let sin_cos = sincos_all::<#n, BLOCKS>([#(#xs),*]);
-                                let [#(#pats),*] = sin_cos;
-                            });
-                        }
-                    }
-                }
-                continue;
-            }
-            let [s, c] = pairs[&args[0]];
-            // emitted at the first of the two (a program may use the cosine before it asks for the sine)
-            if [s, c].into_iter().flatten().min() != Some(i) {
-                continue; // emitted with its partner
-            }
-            let (ps, pc) = (pat(s), pat(c));
-            let x = emitter.at(&args[0], Prec::Sum)?;
-            count += OpCount::of(&emitter.folded(&args[0]));
-            sincos_calls += 1;
-            if batch {
-                body.extend(quote!(let (#ps, #pc) = Lanes::sincos(#x);));
-            } else {
-                body.extend(quote!(let (#ps, #pc) = sincos(#x);));
-            }
-            continue;
-        }
-        let value = emitter.at(l, Prec::Sum)?;
-        count += OpCount::of(&emitter.folded(l));
-        body.extend(quote!(let #name = #value;));
-    }
+    let unpacked = Unpacking { args: &k.args, params, used: &used, whole, lane_t: &lane_t, batch };
+    let (signature, mut body) = unpacked.signature_and_unpacking()?;
+    let statements = Statements { prog, emitter: &emitter, entry_angles: &entry_angles, whole, batch }.emit()?;
+    body.extend(statements.body);
+    let mut count = statements.count;
     let outputs: Vec<TokenStream> = prog
         .outputs
         .iter()
@@ -775,19 +610,301 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
         count += OpCount::of(&emitter.folded(&o.expr));
     }
     let calls = count.trig;
+    let (ret, value) = return_value(k, &outputs, &lane_t, batch);
+    let item = FunctionItem { signature: &signature, ret: &ret, body: &body, value: &value };
+    let f = if batch { item.batch(k)? } else { item.scalar(k, statements.sincos_calls, &count)? };
+    let mut atan2 = false;
+    for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
+        e.visit(&mut |x| atan2 |= matches!(x, Expr::Call(Func::Atan2, _)));
+    }
+    Ok((
+        f,
+        Helpers {
+            sincos: statements.sincos_calls + calls > 0,
+            sincos_all: statements.entry_done,
+            atan2: atan2 && opts.trig == Trig::Fast,
+            any_atan2: atan2,
+        },
+    ))
+}
+
+/// The angles that are known on entry (no binding in their argument: the joint angles), taken together,
+/// `sincos_all([q1, q2, ..])`: one call's angles side by side, which the compiler evaluates in SIMD lanes (the
+/// branch-free sincos has no lane-dependent step). A batch kernel's lanes already are the SIMD lanes, so it has
+/// none. In joint order where they are joint angles (`q1, q2, ..`), else as met; none when fewer than two.
+fn entry_angles<'p>(prog: &'p Program, consts: &[Option<f64>]) -> Vec<&'p Expr> {
+    let mut seen: Vec<&Expr> = Vec::new();
+    for (i, l) in prog.lets.iter().enumerate() {
+        if let (Expr::Call(Func::Sin | Func::Cos, args), None) = (l, consts[i]) {
+            let mut known = true;
+            args[0].visit(&mut |e| known &= !matches!(e, Expr::Var(_)));
+            if known && !seen.contains(&&args[0]) {
+                seen.push(&args[0]);
+            }
+        }
+    }
+    if seen.len() < 2 {
+        return Vec::new();
+    }
+    if seen.iter().all(|e| matches!(e, Expr::Sym(_))) {
+        seen.sort_by(|a, b| match (a, b) {
+            (Expr::Sym(x), Expr::Sym(y)) => x.natural_cmp(y),
+            _ => std::cmp::Ordering::Equal,
+        });
+    }
+    seen
+}
+
+/// The argument passed whole (`sincos_all(*q)`) when the entry angles are its elements with at most one unused:
+/// more would cost lanes of their own (the mass matrix, which needs no `q1` and no `q6`, measured 5% slower with
+/// them).
+fn whole_argument<'k>(k: &'k Kernel, entry_angles: &[&Expr]) -> Option<&'k KernelArg> {
+    k.args.iter().find(|a| {
+        !entry_angles.is_empty()
+            && a.shape.len() == 1
+            && a.elements.len() <= entry_angles.len() + 1
+            && entry_angles.iter().all(|e| a.elements.iter().any(|n| **e == Expr::Sym(*n)))
+    })
+}
+
+/// The symbols read; with the whole array passed, an element read only as an entry angle is not destructured.
+fn used_symbols(prog: &Program, consts: &[Option<f64>], entry_angles: &[&Expr], whole: bool) -> BTreeSet<Name> {
+    let mut used = BTreeSet::new();
+    for (i, e) in prog.lets.iter().enumerate().chain(prog.outputs.iter().map(|o| (usize::MAX, &o.expr))) {
+        let passed_whole = whole
+            && i != usize::MAX
+            && matches!(e, Expr::Call(Func::Sin | Func::Cos, args) if consts[i].is_none() && entry_angles.contains(&&args[0]));
+        if !passed_whole {
+            symbols(e, &mut used);
+        }
+    }
+    used
+}
+
+/// How a kernel takes its arguments: the signature, and the statements that name the elements it reads.
+struct Unpacking<'a> {
+    args: &'a [KernelArg],
+    params: &'a [Name],
+    used: &'a BTreeSet<Name>,
+    whole: Option<&'a KernelArg>,
+    lane_t: &'a TokenStream,
+    batch: bool,
+}
+
+impl Unpacking<'_> {
+    fn signature_and_unpacking(&self) -> Result<(Vec<TokenStream>, TokenStream), String> {
+        let (lane_t, batch, used) = (self.lane_t, self.batch, self.used);
+        let mut body = TokenStream::new();
+        let mut signature = Vec::new();
+        for arg in self.args {
+            let name = ident(&arg.name)?;
+            if arg.shape.is_empty() {
+                // a scalar, by value (the free joint of `ik(free: q7)`), named as its one element
+                signature.push(quote!(#name: #lane_t));
+                if batch {
+                    let e = ident(arg.elements.first().map_or(arg.name.as_str(), |n| n.as_str()))?;
+                    body.extend(quote!(let #e = Lanes(#name);));
+                }
+                continue;
+            }
+            let ty = array_type(&arg.shape, lane_t);
+            signature.push(quote!(#name: &#ty));
+            let pats: Vec<TokenStream> = arg
+                .elements
+                .iter()
+                .map(|n| if used.contains(n) { ident(n.as_str()).map(|i| quote!(#i)) } else { Ok(quote!(_)) })
+                .collect::<Result<_, _>>()?;
+            let pattern = nest(&arg.shape, &pats);
+            if batch {
+                // `(*q).map(Lanes)`, `(*pose).map(|x| x.map(Lanes))`: each element's lanes as one value
+                let lanes = arg.shape[1..].iter().fold(quote!(Lanes), |inner, _| quote!(|x| x.map(#inner)));
+                body.extend(quote!(let #pattern = (*#name).map(#lanes);));
+            } else if !(self.whole.is_some_and(|w| w.name == arg.name)
+                && arg.elements.iter().all(|n| !used.contains(n)))
+            {
+                // (an array whose elements are read only by `sincos_all(*q)` is not destructured)
+                body.extend(quote!(let #pattern = *#name;));
+            }
+        }
+        let used_params: Vec<Ident> =
+            self.params.iter().filter(|p| used.contains(*p)).map(|p| ident(p.as_str())).collect::<Result<_, _>>()?;
+        if !self.params.is_empty() {
+            signature.push(quote!(p: &Params));
+            body.extend(quote!(let Params { #(#used_params,)* .. } = *p;));
+            if batch {
+                body.extend(quote!(#(let #used_params = Lanes::<L>::splat(#used_params);)*));
+            }
+        }
+        Ok((signature, body))
+    }
+}
+
+/// A kernel's `let` statements: the bindings in order, sin/cos pairs of one argument as one `sincos` call, the
+/// entry angles as one `sincos_all`.
+struct Statements<'a> {
+    prog: &'a Program,
+    emitter: &'a Emitter<'a>,
+    entry_angles: &'a [&'a Expr],
+    whole: Option<&'a KernelArg>,
+    batch: bool,
+}
+
+/// The statements, with what they cost.
+struct EmittedStatements {
+    body: TokenStream,
+    count: OpCount,
+    sincos_calls: usize,
+    /// Whether the entry angles were taken together (`sincos_all`).
+    entry_done: bool,
+}
+
+impl Statements<'_> {
+    fn emit(&self) -> Result<EmittedStatements, String> {
+        let (prog, emitter) = (self.prog, self.emitter);
+        let consts = emitter.consts;
+        // sin/cos bindings of one argument share one sincos call.
+        let mut pairs: HashMap<&Expr, [Option<usize>; 2]> = HashMap::new();
+        for (i, l) in prog.lets.iter().enumerate() {
+            if let (Expr::Call(f @ (Func::Sin | Func::Cos), args), None) = (l, consts[i]) {
+                pairs.entry(&args[0]).or_default()[usize::from(*f == Func::Cos)] = Some(i);
+            }
+        }
+        let mut out = EmittedStatements {
+            body: TokenStream::new(),
+            count: OpCount::default(),
+            sincos_calls: 0,
+            entry_done: false,
+        };
+        for (i, l) in prog.lets.iter().enumerate() {
+            if consts[i].is_some() || emitter.inline[i].is_some() {
+                continue;
+            }
+            let name = emitter.names[i].clone().expect("non-constant bindings are named");
+            let Expr::Call(Func::Sin | Func::Cos, args) = l else {
+                let value = emitter.at(l, Prec::Sum)?;
+                out.count += OpCount::of(&emitter.folded(l));
+                out.body.extend(quote!(let #name = #value;));
+                continue;
+            };
+            if self.entry_angles.contains(&&args[0]) {
+                if !out.entry_done {
+                    out.entry_done = true;
+                    self.sincos_all(&pairs, &mut out)?;
+                }
+                continue;
+            }
+            let [s, c] = pairs[&args[0]];
+            // emitted at the first of the two (a program may use the cosine before it asks for the sine)
+            if [s, c].into_iter().flatten().min() != Some(i) {
+                continue; // emitted with its partner
+            }
+            let (ps, pc) = (self.pattern(s), self.pattern(c));
+            let x = emitter.at(&args[0], Prec::Sum)?;
+            out.count += OpCount::of(&emitter.folded(&args[0]));
+            out.sincos_calls += 1;
+            if self.batch {
+                out.body.extend(quote!(let (#ps, #pc) = Lanes::sincos(#x);));
+            } else {
+                out.body.extend(quote!(let (#ps, #pc) = sincos(#x);));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The binding's name in a pattern, `_` when nothing reads it.
+    fn pattern(&self, j: Option<usize>) -> TokenStream {
+        match j.and_then(|j| self.emitter.names[j].clone()) {
+            Some(id) => quote!(#id),
+            None => quote!(_),
+        }
+    }
+
+    /// The entry angles' sines and cosines in one call: of the whole argument array (see [`whole_argument`]),
+    /// else of the angles as an array.
+    fn sincos_all(
+        &self,
+        pairs: &HashMap<&Expr, [Option<usize>; 2]>,
+        out: &mut EmittedStatements,
+    ) -> Result<(), String> {
+        for a in self.entry_angles {
+            out.count += OpCount::of(&self.emitter.folded(a));
+            out.sincos_calls += 1;
+        }
+        let pair_pat = |a: &Expr| {
+            let [s, c] = pairs[a];
+            let (ps, pc) = (self.pattern(s), self.pattern(c));
+            quote!((#ps, #pc))
+        };
+        let mut pats = Vec::new();
+        let argument = match self.whole {
+            Some(arg) => {
+                for n in &arg.elements {
+                    let e = Expr::Sym(*n);
+                    pats.push(if self.entry_angles.contains(&&e) { pair_pat(&e) } else { quote!(_) });
+                }
+                let arg = ident(&arg.name)?;
+                quote!(*#arg)
+            }
+            None => {
+                let mut xs = Vec::with_capacity(self.entry_angles.len());
+                for a in self.entry_angles {
+                    pats.push(pair_pat(a));
+                    xs.push(self.emitter.at(a, Prec::Sum)?);
+                }
+                quote!([#(#xs),*])
+            }
+        };
+        let n = Literal::usize_unsuffixed(pats.len());
+        out.body.extend(quote! {
+            const BLOCKS: usize = sincos_blocks(#n);
+            let sin_cos = sincos_all::<#n, BLOCKS>(#argument);
+            let [#(#pats),*] = sin_cos;
+        });
+        Ok(())
+    }
+}
+
+/// The return type and the returned value: the array, or with flags `(array, [bool; flags])`.
+fn return_value(k: &Kernel, outputs: &[TokenStream], lane_t: &TokenStream, batch: bool) -> (TokenStream, TokenStream) {
     let (outputs, flags) = outputs.split_at(outputs.len() - k.flags.min(outputs.len()));
-    let (ret, value) = if k.flags == 0 {
-        (array_type(&k.shape, &lane_t), nest(&k.shape, outputs))
-    } else {
-        // flags are 1 or 0 in the program: compared with 0.5, no branch
-        let flags: Vec<TokenStream> =
-            flags.iter().map(|f| if batch { quote!(#f.map(|v| v >= 0.5)) } else { quote!((#f) >= 0.5) }).collect();
-        let bool_t = if batch { quote!([bool; L]) } else { quote!(bool) };
-        let (values, bools) = (array_type(&k.shape, &lane_t), array_type(&[k.flags], &bool_t));
-        let (a, b) = (nest(&k.shape, outputs), nest(&[k.flags], &flags));
-        (quote!((#values, #bools)), quote!((#a, #b)))
-    };
-    let f = if batch {
+    if k.flags == 0 {
+        return (array_type(&k.shape, lane_t), nest(&k.shape, outputs));
+    }
+    // flags are 1 or 0 in the program: compared with 0.5, no branch
+    let flags: Vec<TokenStream> =
+        flags.iter().map(|f| if batch { quote!(#f.map(|v| v >= 0.5)) } else { quote!((#f) >= 0.5) }).collect();
+    let bool_t = if batch { quote!([bool; L]) } else { quote!(bool) };
+    let (values, bools) = (array_type(&k.shape, lane_t), array_type(&[k.flags], &bool_t));
+    let (a, b) = (nest(&k.shape, outputs), nest(&[k.flags], &flags));
+    (quote!((#values, #bools)), quote!((#a, #b)))
+}
+
+/// A kernel's parts, put together as a documented function.
+struct FunctionItem<'a> {
+    signature: &'a [TokenStream],
+    ret: &'a TokenStream,
+    body: &'a TokenStream,
+    value: &'a TokenStream,
+}
+
+impl FunctionItem<'_> {
+    fn scalar(&self, k: &Kernel, sincos_calls: usize, count: &OpCount) -> Result<TokenStream, String> {
+        let FunctionItem { signature, ret, body, value } = self;
+        let name = ident(&k.name)?;
+        let docs = doc_lines(&function_doc(k, sincos_calls, count));
+        Ok(quote! {
+            #(#[doc = #docs])*
+            #[inline]
+            #[must_use]
+            pub fn #name(#(#signature),*) -> #ret {
+                #body
+                #value
+            }
+        })
+    }
+
+    fn batch(&self, k: &Kernel) -> Result<TokenStream, String> {
+        let FunctionItem { signature, ret, body, value } = self;
         let name = ident(&format!("{}_batch", k.name))?;
         let doc = format!(
             "[`{}`] on `L` configurations at once, structure of arrays: each argument's and the result's innermost \
@@ -796,7 +913,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
             k.name, k.name
         );
         let docs = doc_lines(&doc);
-        quote! {
+        Ok(quote! {
             #(#[doc = #docs])*
             #[inline]
             #[must_use]
@@ -804,33 +921,8 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
                 #body
                 #value
             }
-        }
-    } else {
-        let name = ident(&k.name)?;
-        let docs = doc_lines(&function_doc(k, sincos_calls, &count));
-        quote! {
-            #(#[doc = #docs])*
-            #[inline]
-            #[must_use]
-            pub fn #name(#(#signature),*) -> #ret {
-                #body
-                #value
-            }
-        }
-    };
-    let mut atan2 = false;
-    for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
-        e.visit(&mut |x| atan2 |= matches!(x, Expr::Call(Func::Atan2, _)));
+        })
     }
-    Ok((
-        f,
-        Helpers {
-            sincos: sincos_calls + calls > 0,
-            sincos_all: entry_done,
-            atan2: atan2 && opts.trig == Trig::Fast,
-            any_atan2: atan2,
-        },
-    ))
 }
 
 /// The tokens of `f` on the scalars named `args`, as a scalar function writes it (`a.sqrt()`, `f64::max(a, b)`,
@@ -1311,31 +1403,7 @@ impl<'a> Emitter<'a> {
                 (None, None) => return Err(format!("program variable t{i} has no binding")),
             },
             Expr::Add(ts) if self.opts.fma => self.fused_sum(ts)?,
-            Expr::Add(ts) => {
-                let mut acc: Option<TokenStream> = None;
-                for term in ts {
-                    let (neg, body) = self.split_sign(term);
-                    acc = Some(match acc {
-                        None if neg => self.negated(&body)?.0,
-                        None => self.at(&body, Prec::Sum)?,
-                        Some(a) => {
-                            let b = self.at(&body, Prec::Product)?;
-                            if neg {
-                                quote!(#a - #b)
-                            } else {
-                                quote!(#a + #b)
-                            }
-                        }
-                    });
-                }
-                (
-                    match acc {
-                        Some(a) => a,
-                        None => self.number(0.0)?.0,
-                    },
-                    Prec::Sum,
-                )
-            }
+            Expr::Add(ts) => self.sum(ts)?,
             Expr::Mul(fs) => {
                 let mut acc = self.at(&fs[0], Prec::Product)?;
                 for f in &fs[1..] {
@@ -1345,99 +1413,135 @@ impl<'a> Emitter<'a> {
                 (acc, Prec::Product)
             }
             Expr::Neg(x) => self.negated(x)?,
-            Expr::Pow(b, k) => {
-                let base = self.at(b, Prec::Unary)?;
-                let n = k.unsigned_abs() as usize;
-                let mut acc = base.clone();
-                for _ in 1..n {
-                    acc = quote!(#acc * #base);
-                }
-                match (*k, n) {
-                    (0, _) => return self.number(1.0),
-                    (k, 1) if k > 0 => return self.emit(b),
-                    (k, _) if k > 0 => (acc, Prec::Product),
-                    (_, 1) => {
-                        let one = self.number(1.0)?.0;
-                        (quote!(#one / #base), Prec::Product)
-                    }
-                    _ => {
-                        let one = self.number(1.0)?.0;
-                        (quote!(#one / (#acc)), Prec::Product)
-                    }
-                }
-            }
+            Expr::Pow(b, k) => return self.power(b, *k),
             Expr::Div(a, b) => {
                 let (a, b) = (self.at(a, Prec::Product)?, self.at(b, Prec::Unary)?);
                 (quote!(#a / #b), Prec::Product)
             }
-            Expr::Call(f, args) if self.batch => {
-                let args: Vec<TokenStream> = args.iter().map(|a| self.lane_arg(a)).collect::<Result<_, _>>()?;
-                match f {
-                    Func::Sin | Func::Cos => {
-                        let field = Literal::usize_unsuffixed(usize::from(*f == Func::Cos));
-                        let x = &args[0];
-                        (quote!(Lanes::sincos(#x).#field), Prec::Atom)
-                    }
-                    _ => {
-                        let m = format_ident!("{}", f.name());
-                        (quote!(Lanes::#m(#(#args),*)), Prec::Atom)
-                    }
-                }
-            }
-            Expr::Call(f, args) => {
-                let std = !self.opts.no_std;
-                match f {
-                    Func::Sin | Func::Cos => {
-                        let x = self.at(&args[0], Prec::Sum)?;
-                        let field = Literal::usize_unsuffixed(usize::from(*f == Func::Cos));
-                        (quote!(sincos(#x).#field), Prec::Atom)
-                    }
-                    Func::Sqrt | Func::Abs if std => {
-                        let x = self.at(&args[0], Prec::Atom)?;
-                        let m = format_ident!("{}", f.name());
-                        (quote!(#x.#m()), Prec::Atom)
-                    }
-                    Func::Sqrt => (self.call("sqrt", &[self.at(&args[0], Prec::Sum)?]), Prec::Atom),
-                    Func::Abs => (self.call("fabs", &[self.at(&args[0], Prec::Sum)?]), Prec::Atom),
-                    Func::Atan2 if self.opts.trig == Trig::Fast => {
-                        let (y, x) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
-                        (quote!(atan2(#y, #x)), Prec::Atom)
-                    }
-                    Func::Atan2 if self.opts.trig == Trig::Std => {
-                        let (y, x) = (self.at(&args[0], Prec::Atom)?, self.at(&args[1], Prec::Sum)?);
-                        (quote!(#y.atan2(#x)), Prec::Atom)
-                    }
-                    Func::Atan2 => {
-                        let (y, x) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
-                        (self.call("atan2", &[y, x]), Prec::Atom)
-                    }
-                    Func::Max | Func::Min if std => {
-                        // `f64::max(0.0, x)`: a literal receiver would have an ambiguous type
-                        let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
-                        let m = format_ident!("{}", f.name());
-                        let t = scalar(self.opts.scalar);
-                        (quote!(#t::#m(#a, #b)), Prec::Atom)
-                    }
-                    Func::Max | Func::Min => {
-                        let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
-                        let name = if *f == Func::Max { "fmax" } else { "fmin" };
-                        (self.call(name, &[a, b]), Prec::Atom)
-                    }
-                    // 1 when a >= b, else 0, without a branch: the comparison's bit as a number
-                    Func::Ge => {
-                        let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
-                        let t = scalar(self.opts.scalar);
-                        (quote!((((#a) >= (#b)) as u8 as #t)), Prec::Atom)
-                    }
-                    Func::Gt => {
-                        let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
-                        let t = scalar(self.opts.scalar);
-                        (quote!((((#a) > (#b)) as u8 as #t)), Prec::Atom)
-                    }
-                }
-            }
+            Expr::Call(f, args) if self.batch => self.lanes_call(*f, args)?,
+            Expr::Call(f, args) => self.scalar_function(*f, args)?,
             Expr::Cos(_) | Expr::Sin(_) => {
                 return Err(format!("`{}`: a trig atom outside a program's bindings", text(e)));
+            }
+        })
+    }
+
+    /// `a + b - c`, left to right.
+    fn sum(&self, ts: &[Expr]) -> Result<(TokenStream, Prec), String> {
+        let mut acc: Option<TokenStream> = None;
+        for term in ts {
+            let (neg, body) = self.split_sign(term);
+            acc = Some(match acc {
+                None if neg => self.negated(&body)?.0,
+                None => self.at(&body, Prec::Sum)?,
+                Some(a) => {
+                    let b = self.at(&body, Prec::Product)?;
+                    if neg {
+                        quote!(#a - #b)
+                    } else {
+                        quote!(#a + #b)
+                    }
+                }
+            });
+        }
+        Ok((
+            match acc {
+                Some(a) => a,
+                None => self.number(0.0)?.0,
+            },
+            Prec::Sum,
+        ))
+    }
+
+    /// An integer power as repeated products (`1 / (x * x)` for `x^-2`).
+    fn power(&self, b: &Expr, k: i32) -> Result<(TokenStream, Prec), String> {
+        let base = self.at(b, Prec::Unary)?;
+        let n = k.unsigned_abs() as usize;
+        let mut acc = base.clone();
+        for _ in 1..n {
+            acc = quote!(#acc * #base);
+        }
+        Ok(match (k, n) {
+            (0, _) => return self.number(1.0),
+            (k, 1) if k > 0 => return self.emit(b),
+            (k, _) if k > 0 => (acc, Prec::Product),
+            (_, 1) => {
+                let one = self.number(1.0)?.0;
+                (quote!(#one / #base), Prec::Product)
+            }
+            _ => {
+                let one = self.number(1.0)?.0;
+                (quote!(#one / (#acc)), Prec::Product)
+            }
+        })
+    }
+
+    /// A function in a batch kernel: `Lanes`' own, lane by lane.
+    fn lanes_call(&self, f: Func, args: &[Expr]) -> Result<(TokenStream, Prec), String> {
+        let args: Vec<TokenStream> = args.iter().map(|a| self.lane_arg(a)).collect::<Result<_, _>>()?;
+        Ok(match f {
+            Func::Sin | Func::Cos => {
+                let field = Literal::usize_unsuffixed(usize::from(f == Func::Cos));
+                let x = &args[0];
+                (quote!(Lanes::sincos(#x).#field), Prec::Atom)
+            }
+            _ => {
+                let m = format_ident!("{}", f.name());
+                (quote!(Lanes::#m(#(#args),*)), Prec::Atom)
+            }
+        })
+    }
+
+    /// A function on scalars, as the backend (`std`, `libm`, kingen's fast trig) writes it.
+    fn scalar_function(&self, f: Func, args: &[Expr]) -> Result<(TokenStream, Prec), String> {
+        let std = !self.opts.no_std;
+        Ok(match f {
+            Func::Sin | Func::Cos => {
+                let x = self.at(&args[0], Prec::Sum)?;
+                let field = Literal::usize_unsuffixed(usize::from(f == Func::Cos));
+                (quote!(sincos(#x).#field), Prec::Atom)
+            }
+            Func::Sqrt | Func::Abs if std => {
+                let x = self.at(&args[0], Prec::Atom)?;
+                let m = format_ident!("{}", f.name());
+                (quote!(#x.#m()), Prec::Atom)
+            }
+            Func::Sqrt => (self.call("sqrt", &[self.at(&args[0], Prec::Sum)?]), Prec::Atom),
+            Func::Abs => (self.call("fabs", &[self.at(&args[0], Prec::Sum)?]), Prec::Atom),
+            Func::Atan2 if self.opts.trig == Trig::Fast => {
+                let (y, x) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
+                (quote!(atan2(#y, #x)), Prec::Atom)
+            }
+            Func::Atan2 if self.opts.trig == Trig::Std => {
+                let (y, x) = (self.at(&args[0], Prec::Atom)?, self.at(&args[1], Prec::Sum)?);
+                (quote!(#y.atan2(#x)), Prec::Atom)
+            }
+            Func::Atan2 => {
+                let (y, x) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
+                (self.call("atan2", &[y, x]), Prec::Atom)
+            }
+            Func::Max | Func::Min if std => {
+                // `f64::max(0.0, x)`: a literal receiver would have an ambiguous type
+                let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
+                let m = format_ident!("{}", f.name());
+                let t = scalar(self.opts.scalar);
+                (quote!(#t::#m(#a, #b)), Prec::Atom)
+            }
+            Func::Max | Func::Min => {
+                let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
+                let name = if f == Func::Max { "fmax" } else { "fmin" };
+                (self.call(name, &[a, b]), Prec::Atom)
+            }
+            // 1 when a >= b, else 0, without a branch: the comparison's bit as a number
+            Func::Ge => {
+                let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
+                let t = scalar(self.opts.scalar);
+                (quote!((((#a) >= (#b)) as u8 as #t)), Prec::Atom)
+            }
+            Func::Gt => {
+                let (a, b) = (self.at(&args[0], Prec::Sum)?, self.at(&args[1], Prec::Sum)?);
+                let t = scalar(self.opts.scalar);
+                (quote!((((#a) > (#b)) as u8 as #t)), Prec::Atom)
             }
         })
     }
