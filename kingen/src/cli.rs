@@ -1426,32 +1426,6 @@ pub fn rotation_rust(name: &str, args: &RustArgs<'_>) -> CliResult {
     args.deliver(file)
 }
 
-/// A DH cell as text or LaTeX, lengths as decimals (`0.4`, not `2/5`).
-fn dh_cell(e: &Expr, tex: bool) -> String {
-    if let Expr::Num(q) = e {
-        let s = format!("{}", q.to_f64());
-        if crate::sym::Q::parse_decimal(&s).as_ref() == Some(q) {
-            return s;
-        }
-    }
-    if tex {
-        latex(e)
-    } else {
-        text(e)
-    }
-}
-
-/// `q2`, `q2 + pi`, `q2 - pi/2`: joint `i`'s variable plus the printed offset.
-fn joint_plus(i: usize, offset: &str) -> String {
-    match offset {
-        "0" => format!("q{i}"),
-        o => match o.strip_prefix('-') {
-            Some(rest) => format!("q{i} - {rest}"),
-            None => format!("q{i} + {o}"),
-        },
-    }
-}
-
 /// `kingen dh ROBOT [--convention standard|modified] [-o arm.toml] [--format text|latex|json]`: the DH table
 /// found from the robot's joint axes (see [`crate::kinematics::dh_fit`]) with its base and tool transforms, as
 /// a table; with `-o` also written as a robot file that reads back to the same forward kinematics.
@@ -1460,138 +1434,15 @@ fn joint_plus(i: usize, offset: &str) -> String {
 /// An unknown robot, a robot whose table cannot be found (symbolic and not DH-shaped, degenerate decimal
 /// geometry), `--format rust`, an unwritable output file.
 pub fn dh(name: &str, convention: crate::robot::Convention, output: Option<&str>, format: Format) -> CliResult {
-    use crate::robot::Convention;
+    use crate::emit::dh_table;
     let r = robot(name)?;
     let fit = crate::kinematics::dh_fit(&r, convention).map_err(|e| e.to_string())?;
-    let t = &fit.robot;
-    let words = match convention {
-        Convention::Standard => "standard",
-        Convention::Modified => "modified",
-    };
-    let check = if fit.exact {
-        "forward kinematics checked equal exactly".to_string()
-    } else {
-        format!("forward kinematics checked numerically (largest difference {:.1e})", fit.max_error)
-    };
-    let rows: Vec<[String; 5]> = t
-        .joints
-        .iter()
-        .enumerate()
-        .map(|(i, j)| {
-            let joint = |offset: &Expr| joint_plus(i + 1, &dh_cell(offset, false));
-            let (d, theta) = match j.kind {
-                JointKind::Revolute => (dh_cell(&j.d, false), joint(&j.offset)),
-                JointKind::Prismatic => (joint(&j.offset), dh_cell(&j.theta, false)),
-            };
-            let kind = if j.kind == JointKind::Revolute { "revolute" } else { "prismatic" };
-            [kind.to_string(), dh_cell(&j.a, false), dh_cell(&j.alpha, false), d, theta]
-        })
-        .collect();
-    let matrix_text = |m: &Option<[[Expr; 4]; 4]>| -> Vec<String> {
-        match m {
-            None => vec!["identity".into()],
-            Some(m) => m
-                .iter()
-                .map(|row| format!("[{}]", row.iter().map(|e| dh_cell(e, false)).collect::<Vec<_>>().join(", ")))
-                .collect(),
-        }
-    };
-    let (a_head, alpha_head) =
-        if convention == Convention::Modified { ("a(i-1)", "alpha(i-1)") } else { ("a", "alpha") };
-    let mut out = String::new();
-    match format {
-        Format::Text => {
-            let _ =
-                writeln!(out, "# {}: DH table, {words} convention, from {}; {check}", r.name, fit.method.describe());
-            let head =
-                ["joint".to_string(), "type".into(), a_head.into(), alpha_head.into(), "d".into(), "theta".into()];
-            let mut table: Vec<Vec<String>> = vec![head.to_vec()];
-            for (i, row) in rows.iter().enumerate() {
-                let mut line = vec![(i + 1).to_string()];
-                line.extend(row.iter().cloned());
-                table.push(line);
-            }
-            let widths: Vec<usize> =
-                (0..6).map(|k| table.iter().map(|l| l[k].chars().count()).max().unwrap_or(0)).collect();
-            for line in &table {
-                let cells: Vec<String> = line.iter().zip(&widths).map(|(c, w)| format!("{c:<w$}")).collect();
-                let _ = writeln!(out, "{}", cells.join("  ").trim_end());
-            }
-            for (what, m) in [("base", &t.base), ("tool", &t.tool)] {
-                let lines = matrix_text(m);
-                if lines.len() == 1 {
-                    let _ = writeln!(out, "{what} = {}", lines[0]);
-                } else {
-                    let _ = writeln!(out, "{what} = [{}]", lines.join(",\n        "));
-                }
-            }
-        }
-        Format::Latex => {
-            let _ =
-                writeln!(out, "% {}: DH table, {words} convention, from {}; {check}", r.name, fit.method.describe());
-            let (a_l, alpha_l) =
-                if convention == Convention::Modified { ("a_{i-1}", "\\alpha_{i-1}") } else { ("a_i", "\\alpha_i") };
-            out.push_str("\\begin{tabular}{cccccc}\n");
-            let _ = writeln!(out, "$i$ & type & ${a_l}$ & ${alpha_l}$ & $d_i$ & $\\theta_i$ \\\\ \\hline");
-            for (i, j) in t.joints.iter().enumerate() {
-                let joint = |offset: &Expr| {
-                    joint_plus(i + 1, &dh_cell(offset, true))
-                        .replace(&format!("q{}", i + 1), &format!("q_{{{}}}", i + 1))
-                };
-                let (d, theta) = match j.kind {
-                    JointKind::Revolute => (dh_cell(&j.d, true), joint(&j.offset)),
-                    JointKind::Prismatic => (joint(&j.offset), dh_cell(&j.theta, true)),
-                };
-                let kind = if j.kind == JointKind::Revolute { "R" } else { "P" };
-                let _ = writeln!(
-                    out,
-                    "{} & {kind} & ${}$ & ${}$ & ${d}$ & ${theta}$ \\\\",
-                    i + 1,
-                    dh_cell(&j.a, true),
-                    dh_cell(&j.alpha, true)
-                );
-            }
-            out.push_str("\\end{tabular}\n");
-            for (what, m) in [("base", &t.base), ("tool", &t.tool)] {
-                match m {
-                    None => {
-                        let _ = writeln!(out, "% {what}: identity");
-                    }
-                    Some(m) => {
-                        let body: Vec<String> =
-                            m.iter().map(|row| row.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
-                        let _ = writeln!(
-                            out,
-                            "T_{{\\mathrm{{{what}}}}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}",
-                            body.join(" \\\\ ")
-                        );
-                    }
-                }
-            }
-        }
+    let mut out = match format {
+        Format::Text => dh_table::text_table(&r.name, &fit, convention),
+        Format::Latex => dh_table::latex_table(&r.name, &fit, convention),
         Format::Json => {
-            let joints: Vec<serde_json::Value> = t
-                .joints
-                .iter()
-                .map(|j| {
-                    serde_json::json!({
-                        "type": if j.kind == JointKind::Revolute { "revolute" } else { "prismatic" },
-                        "a": text(&j.a), "alpha": text(&j.alpha), "d": dh_cell(&j.d, false),
-                        "theta": dh_cell(&j.theta, false), "offset": text(&j.offset),
-                    })
-                })
-                .collect();
-            let m = |m: &Option<[[Expr; 4]; 4]>| -> serde_json::Value {
-                match m {
-                    None => serde_json::Value::Null,
-                    Some(m) => m.iter().map(|row| row.iter().map(text).collect::<Vec<_>>()).collect(),
-                }
-            };
-            let json = serde_json::json!({
-                "robot": r.name, "convention": words, "method": fit.method.describe(), "exact": fit.exact,
-                "max_error": fit.max_error, "joints": joints, "base": m(&t.base), "tool": m(&t.tool),
-            });
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
+            let json = dh_table::json_table(&r.name, &fit, convention);
+            format!("{}\n", serde_json::to_string_pretty(&json).expect("strings serialise"))
         }
         Format::Rust => {
             return Err(
@@ -1599,9 +1450,9 @@ pub fn dh(name: &str, convention: crate::robot::Convention, output: Option<&str>
                     .into(),
             )
         }
-    }
+    };
     if let Some(path) = output {
-        std::fs::write(path, crate::robot::robot_file(t))
+        std::fs::write(path, crate::robot::robot_file(&fit.robot))
             .map_err(|e| format!("-o {path}: cannot write the file: {e}"))?;
         if format == Format::Text {
             let _ = writeln!(out, "wrote {path}");

@@ -383,130 +383,7 @@ impl Drawing {
         );
         let _ = writeln!(out, "  <rect width=\"100%\" height=\"100%\" fill=\"white\"/>");
         for item in &self.items {
-            match item {
-                Item::Ground { at } => {
-                    let p = c.at(at);
-                    let w = 26.0 * u;
-                    let _ = writeln!(
-                        out,
-                        "  <g class=\"ground\" stroke=\"#555\" stroke-width=\"{:.2}\">\
-                         <line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\"/>{}</g>",
-                        1.2 * u,
-                        p[0] - w / 2.0,
-                        p[1],
-                        p[0] + w / 2.0,
-                        p[1],
-                        (0..6)
-                            .map(|k| {
-                                let x = p[0] - w / 2.0 + (k as f64 + 0.5) * w / 6.0;
-                                format!(
-                                    "<line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\"/>",
-                                    x,
-                                    p[1],
-                                    x - 4.0 * u,
-                                    p[1] + 5.0 * u
-                                )
-                            })
-                            .collect::<String>()
-                    );
-                }
-                Item::Links(ps) => {
-                    let pts: Vec<String> =
-                        ps.iter().map(|p| c.at(p)).map(|p| format!("{:.3},{:.3}", p[0], p[1])).collect();
-                    let _ = writeln!(
-                        out,
-                        "  <polyline class=\"links\" points=\"{}\" fill=\"none\" stroke=\"#333\" stroke-width=\"{:.2}\" \
-                         stroke-linejoin=\"round\" stroke-linecap=\"round\"/>",
-                        pts.join(" "),
-                        3.2 * u
-                    );
-                }
-                Item::Axis { from, to } => {
-                    let (a, b) = (c.at(from), c.at(to));
-                    let _ = writeln!(
-                        out,
-                        "  <line class=\"joint-axis\" x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"#888\" \
-                         stroke-width=\"{:.2}\" stroke-dasharray=\"{:.1} {:.1}\"/>",
-                        a[0],
-                        a[1],
-                        b[0],
-                        b[1],
-                        0.9 * u,
-                        5.0 * u,
-                        3.0 * u
-                    );
-                }
-                Item::Joint { index, kind, at, half } => {
-                    let p = c.at(at);
-                    let h = c.vector(half);
-                    let (fill, stroke) = match kind {
-                        JointKind::Revolute => ("#9aa4b1", "#4a5260"),
-                        JointKind::Prismatic => ("#d9c28f", "#7a6634"),
-                    };
-                    let _ = writeln!(
-                        out,
-                        "  <g class=\"joint\" data-joint=\"{index}\" data-x=\"{:.3}\" data-y=\"{:.3}\">\
-                         <line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"{stroke}\" stroke-width=\"{:.2}\" \
-                         stroke-linecap=\"butt\"/><line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"{fill}\" \
-                         stroke-width=\"{:.2}\" stroke-linecap=\"butt\"/></g>",
-                        p[0],
-                        p[1],
-                        p[0] - h[0],
-                        p[1] - h[1],
-                        p[0] + h[0],
-                        p[1] + h[1],
-                        11.0 * u,
-                        p[0] - h[0],
-                        p[1] - h[1],
-                        p[0] + h[0],
-                        p[1] + h[1],
-                        8.0 * u,
-                    );
-                }
-                Item::Arrow { from, to, axis, frame } => {
-                    let (a, b) = (c.at(from), c.at(to));
-                    let [r, g, bl] = axis.rgb().map(|v| (v * 255.0).round() as u8);
-                    let colour = format!("#{r:02x}{g:02x}{bl:02x}");
-                    let _ = writeln!(
-                        out,
-                        "  <line class=\"frame-axis\" x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"{colour}\" \
-                         stroke-width=\"{:.2}\" marker-end=\"url(#head-{})\"/>",
-                        a[0],
-                        a[1],
-                        b[0],
-                        b[1],
-                        1.6 * u,
-                        axis.letter()
-                    );
-                    let l = c.label_at(from, to);
-                    let _ = writeln!(
-                        out,
-                        "  <text x=\"{:.3}\" y=\"{:.3}\" fill=\"{colour}\" font-size=\"{:.1}\" text-anchor=\"middle\" \
-                         dominant-baseline=\"central\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\" \
-                         stroke-linejoin=\"round\"><tspan font-style=\"italic\">{}</tspan><tspan font-size=\"{:.1}\" \
-                         dy=\"{:.1}\">{}</tspan></text>",
-                        l[0],
-                        l[1],
-                        15.0 * u,
-                        axis.letter(),
-                        10.5 * u,
-                        4.0 * u,
-                        xml_escape(frame)
-                    );
-                }
-                Item::Origin { frame, at } => {
-                    let p = c.at(at);
-                    let _ = writeln!(
-                        out,
-                        "  <circle class=\"frame-origin\" data-frame=\"{frame}\" cx=\"{:.3}\" cy=\"{:.3}\" r=\"{:.2}\" \
-                         fill=\"white\" stroke=\"#222\" stroke-width=\"{:.2}\"/>",
-                        p[0],
-                        p[1],
-                        2.6 * u,
-                        1.1 * u
-                    );
-                }
-            }
+            svg_item(&mut out, item, &c);
         }
         let _ = writeln!(
             out,
@@ -813,6 +690,157 @@ fn marker(id: &str, rgb: [f64; 3]) -> String {
 
 fn xml_escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// One item of the picture as SVG elements.
+fn svg_item(out: &mut String, item: &Item, c: &Canvas) {
+    match item {
+        Item::Ground { at } => svg_ground(out, c, at),
+        Item::Links(ps) => svg_links(out, c, ps),
+        Item::Axis { from, to } => svg_joint_axis(out, c, from, to),
+        Item::Joint { index, kind, at, half } => svg_joint(out, c, *index, *kind, at, half),
+        Item::Arrow { from, to, axis, frame } => svg_frame_axis(out, c, from, to, *axis, frame),
+        Item::Origin { frame, at } => svg_origin(out, c, *frame, at),
+    }
+}
+
+/// The ground under the base: a line with hatching.
+fn svg_ground(out: &mut String, c: &Canvas, at: &[f64; 2]) {
+    let u = c.unit;
+    let p = c.at(at);
+    let w = 26.0 * u;
+    let _ = writeln!(
+        out,
+        "  <g class=\"ground\" stroke=\"#555\" stroke-width=\"{:.2}\">\
+             <line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\"/>{}</g>",
+        1.2 * u,
+        p[0] - w / 2.0,
+        p[1],
+        p[0] + w / 2.0,
+        p[1],
+        (0..6)
+            .map(|k| {
+                let x = p[0] - w / 2.0 + (k as f64 + 0.5) * w / 6.0;
+                format!(
+                    "<line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\"/>",
+                    x,
+                    p[1],
+                    x - 4.0 * u,
+                    p[1] + 5.0 * u
+                )
+            })
+            .collect::<String>()
+    );
+}
+
+/// The links, one polyline through the joints.
+fn svg_links(out: &mut String, c: &Canvas, ps: &[[f64; 2]]) {
+    let u = c.unit;
+    let pts: Vec<String> = ps.iter().map(|p| c.at(p)).map(|p| format!("{:.3},{:.3}", p[0], p[1])).collect();
+    let _ = writeln!(
+        out,
+        "  <polyline class=\"links\" points=\"{}\" fill=\"none\" stroke=\"#333\" stroke-width=\"{:.2}\" \
+             stroke-linejoin=\"round\" stroke-linecap=\"round\"/>",
+        pts.join(" "),
+        3.2 * u
+    );
+}
+
+/// A joint's axis, dashed.
+fn svg_joint_axis(out: &mut String, c: &Canvas, from: &[f64; 2], to: &[f64; 2]) {
+    let u = c.unit;
+    let (a, b) = (c.at(from), c.at(to));
+    let _ = writeln!(
+        out,
+        "  <line class=\"joint-axis\" x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"#888\" \
+             stroke-width=\"{:.2}\" stroke-dasharray=\"{:.1} {:.1}\"/>",
+        a[0],
+        a[1],
+        b[0],
+        b[1],
+        0.9 * u,
+        5.0 * u,
+        3.0 * u
+    );
+}
+
+/// A joint: a bar across its axis, coloured by kind.
+fn svg_joint(out: &mut String, c: &Canvas, index: usize, kind: JointKind, at: &[f64; 2], half: &[f64; 2]) {
+    let u = c.unit;
+    let p = c.at(at);
+    let h = c.vector(half);
+    let (fill, stroke) = match kind {
+        JointKind::Revolute => ("#9aa4b1", "#4a5260"),
+        JointKind::Prismatic => ("#d9c28f", "#7a6634"),
+    };
+    let _ = writeln!(
+        out,
+        "  <g class=\"joint\" data-joint=\"{index}\" data-x=\"{:.3}\" data-y=\"{:.3}\">\
+             <line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"{stroke}\" stroke-width=\"{:.2}\" \
+             stroke-linecap=\"butt\"/><line x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"{fill}\" \
+             stroke-width=\"{:.2}\" stroke-linecap=\"butt\"/></g>",
+        p[0],
+        p[1],
+        p[0] - h[0],
+        p[1] - h[1],
+        p[0] + h[0],
+        p[1] + h[1],
+        11.0 * u,
+        p[0] - h[0],
+        p[1] - h[1],
+        p[0] + h[0],
+        p[1] + h[1],
+        8.0 * u,
+    );
+}
+
+/// A frame's axis: an arrow and its label.
+fn svg_frame_axis(out: &mut String, c: &Canvas, from: &[f64; 2], to: &[f64; 2], axis: AxisName, frame: &str) {
+    let u = c.unit;
+    let (a, b) = (c.at(from), c.at(to));
+    let [r, g, bl] = axis.rgb().map(|v| (v * 255.0).round() as u8);
+    let colour = format!("#{r:02x}{g:02x}{bl:02x}");
+    let _ = writeln!(
+        out,
+        "  <line class=\"frame-axis\" x1=\"{:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"{colour}\" \
+             stroke-width=\"{:.2}\" marker-end=\"url(#head-{})\"/>",
+        a[0],
+        a[1],
+        b[0],
+        b[1],
+        1.6 * u,
+        axis.letter()
+    );
+    let l = c.label_at(from, to);
+    let _ = writeln!(
+        out,
+        "  <text x=\"{:.3}\" y=\"{:.3}\" fill=\"{colour}\" font-size=\"{:.1}\" text-anchor=\"middle\" \
+             dominant-baseline=\"central\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\" \
+             stroke-linejoin=\"round\"><tspan font-style=\"italic\">{}</tspan><tspan font-size=\"{:.1}\" \
+             dy=\"{:.1}\">{}</tspan></text>",
+        l[0],
+        l[1],
+        15.0 * u,
+        axis.letter(),
+        10.5 * u,
+        4.0 * u,
+        xml_escape(frame)
+    );
+}
+
+/// A frame's origin, a small circle.
+fn svg_origin(out: &mut String, c: &Canvas, frame: usize, at: &[f64; 2]) {
+    let u = c.unit;
+    let p = c.at(at);
+    let _ = writeln!(
+        out,
+        "  <circle class=\"frame-origin\" data-frame=\"{frame}\" cx=\"{:.3}\" cy=\"{:.3}\" r=\"{:.2}\" \
+             fill=\"white\" stroke=\"#222\" stroke-width=\"{:.2}\"/>",
+        p[0],
+        p[1],
+        2.6 * u,
+        1.1 * u
+    );
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 pub mod base_parameters;
 mod batch;
 pub mod c;
+pub mod dh_table;
 pub mod infix;
 pub mod matlab;
 pub mod module;
