@@ -411,50 +411,14 @@ fn main() -> ExitCode {
 fn run(command: Command) -> Result<(String, u8), String> {
     let result = match command {
         Command::Robots => cli::robots(),
-        Command::Fk { robot, format: Format::Sympy, frame } => kingen::cli_emit::fk_sympy(&robot, frame),
-        Command::Jacobian { robot, format: Format::Sympy, frame, inverse: false } => {
-            kingen::cli_emit::jacobian_sympy(&robot, jacobian_frame(frame))
-        }
-        Command::Dynamics { robot, format: Format::Sympy, what, .. } => {
-            kingen::cli_emit::dynamics_sympy(&robot, what.as_deref())
-        }
-        Command::Fk { robot, format: format @ (Format::C | Format::Matlab), frame } => {
-            kingen::cli_emit::fk_in(&robot, frame, language(format))
-        }
-        Command::Jacobian { robot, format: format @ (Format::C | Format::Matlab), frame, inverse } => {
-            kingen::cli_emit::jacobian_in(&robot, jacobian_frame(frame), inverse, language(format))
-        }
-        Command::Ik { robot, format: format @ (Format::C | Format::Matlab), pose, set, free } => {
-            kingen::cli_emit::ik_in(&robot, pose.as_deref(), set.as_deref(), free.as_deref(), language(format))
-        }
-        Command::Dynamics {
-            robot,
-            format: format @ (Format::C | Format::Matlab),
-            what,
-            symbolic_inertia: false,
-            ..
-        } => kingen::cli_emit::dynamics_in(&robot, what.as_deref(), language(format)),
-        Command::Fk { robot, format, frame } => cli::fk(&robot, cli_format(format)?, frame),
-        Command::Eval { robot, q, set, numeric, qd, tau: Some(tau), .. } => {
-            cli::eval_forward(&robot, &q, set.as_deref(), qd.as_deref(), &tau, numeric)
-        }
-        Command::Eval { robot, q, set, numeric: false, qd, qdd, tau: None } => {
-            cli::eval(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref())
-        }
-        Command::Eval { robot, q, set, numeric: true, qd, qdd, tau: None } => {
-            cli::eval_numeric(&robot, &q, set.as_deref(), qd.as_deref(), qdd.as_deref())
+        Command::Fk { robot, format, frame } => fk(&robot, format, frame),
+        Command::Eval { robot, q, set, numeric, qd, qdd, tau } => {
+            eval(&robot, &q, set.as_deref(), numeric, [qd.as_deref(), qdd.as_deref(), tau.as_deref()])
         }
         Command::Dynamics { robot, method, format, what, stats, symbolic_inertia, full } => {
-            let method = match method {
-                Method::Lagrange => cli::Method::Lagrange,
-                Method::NewtonEuler => cli::Method::NewtonEuler,
-            };
-            let options = cli::DynamicsOptions { symbolic_inertia, full };
-            cli::dynamics_with(&robot, method, cli_format(format)?, what.as_deref(), stats, &options)
+            dynamics(&robot, method, format, what.as_deref(), stats, cli::DynamicsOptions { symbolic_inertia, full })
         }
-        Command::Jacobian { robot, format, frame, inverse } => {
-            cli::jacobian(&robot, cli_format(format)?, jacobian_frame(frame), inverse)
-        }
+        Command::Jacobian { robot, format, frame, inverse } => jacobian(&robot, format, jacobian_frame(frame), inverse),
         Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)?),
         Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format)?, jacobian_frame(frame)),
         Command::Rotation { name: Some(name), list: false, format: Format::Rust, scalar, trig, no_std, output } => {
@@ -476,7 +440,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
                 .map_err(|e| e.to_string())
         }
         Command::Ik { robot, format, pose, set, free } => {
-            cli::ik_free(&robot, cli_format(format)?, pose.as_deref(), set.as_deref(), free.as_deref())
+            ik(&robot, format, pose.as_deref(), set.as_deref(), free.as_deref())
         }
         Command::Rust { generate, scalar, trig, no_std, batch, fma, output } => cli::rust(
             &generate.robot,
@@ -536,6 +500,68 @@ fn run(command: Command) -> Result<(String, u8), String> {
         }
     };
     result.map(|out| (out, 0)).map_err(|e| e.to_string())
+}
+
+/// `kingen fk`: the closed form in one of the formats, or the generated function in another language.
+fn fk(robot: &str, format: Format, frame: Option<usize>) -> cli::CliResult {
+    match format {
+        Format::Sympy => kingen::cli_emit::fk_sympy(robot, frame),
+        Format::C | Format::Matlab => kingen::cli_emit::fk_in(robot, frame, language(format)),
+        _ => cli::fk(robot, cli_format(format)?, frame),
+    }
+}
+
+/// `kingen jacobian`, like [`fk`]; the inverse has no SymPy form.
+fn jacobian(robot: &str, format: Format, frame: kingen::numeric::JacobianFrame, inverse: bool) -> cli::CliResult {
+    match format {
+        Format::Sympy if !inverse => kingen::cli_emit::jacobian_sympy(robot, frame),
+        Format::C | Format::Matlab => kingen::cli_emit::jacobian_in(robot, frame, inverse, language(format)),
+        _ => cli::jacobian(robot, cli_format(format)?, frame, inverse),
+    }
+}
+
+/// `kingen ik`: the derivation, every branch at a `--pose`, or the generated function in another language.
+fn ik(robot: &str, format: Format, pose: Option<&str>, set: Option<&str>, free: Option<&str>) -> cli::CliResult {
+    match format {
+        Format::C | Format::Matlab => kingen::cli_emit::ik_in(robot, pose, set, free, language(format)),
+        _ => cli::ik_free(robot, cli_format(format)?, pose, set, free),
+    }
+}
+
+/// `kingen dynamics`: the equations of motion, or the generated functions in another language (whose inertias
+/// are numbers).
+fn dynamics(
+    robot: &str,
+    method: Method,
+    format: Format,
+    what: Option<&str>,
+    stats: bool,
+    options: cli::DynamicsOptions,
+) -> cli::CliResult {
+    match format {
+        Format::Sympy => kingen::cli_emit::dynamics_sympy(robot, what),
+        Format::C | Format::Matlab if !options.symbolic_inertia => {
+            kingen::cli_emit::dynamics_in(robot, what, language(format))
+        }
+        _ => {
+            let method = match method {
+                Method::Lagrange => cli::Method::Lagrange,
+                Method::NewtonEuler => cli::Method::NewtonEuler,
+            };
+            cli::dynamics_with(robot, method, cli_format(format)?, what, stats, &options)
+        }
+    }
+}
+
+/// `kingen eval`: the closed forms at a configuration (`rates` are `--qd`, `--qdd`, `--tau`), the numeric path
+/// with `--numeric`, the forward dynamics with `--tau`.
+fn eval(robot: &str, q: &str, set: Option<&str>, numeric: bool, rates: [Option<&str>; 3]) -> cli::CliResult {
+    let [qd, qdd, tau] = rates;
+    match (tau, numeric) {
+        (Some(tau), _) => cli::eval_forward(robot, q, set, qd, tau, numeric),
+        (None, false) => cli::eval(robot, q, set, qd, qdd),
+        (None, true) => cli::eval_numeric(robot, q, set, qd, qdd),
+    }
 }
 
 fn cli_format(f: Format) -> Result<cli::Format, String> {
