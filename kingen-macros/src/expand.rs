@@ -2,41 +2,42 @@
 //! beside the errors, so that one typo does not cascade into "cannot find `fk`" everywhere it is used.
 
 use crate::ast::RobotInput;
+use crate::stub::stub_module;
 use crate::validate::{validate, Spec, Stub};
-use kingen::emit::module::{function, kernels_with, Scalar};
+use kingen::emit::module::kernels_with;
 use kingen::emit::rust::{module_body, module_doc};
-use proc_macro2::{Literal, TokenStream};
-use quote::{format_ident, quote};
+use proc_macro2::{Span, TokenStream};
+use quote::quote;
 
 /// The tokens `robot!` expands to.
 pub fn robot(input: &RobotInput) -> TokenStream {
-    match validate(input) {
-        // under a budget (the library's default unless `budget:` says): an arm whose closed forms explode is a
-        // compile error, not a compiler that eats the machine
-        Ok(spec) => match kingen::sym::budget::within(spec.budget, || generate(&spec)).unwrap_or_else(|e| {
-            Err(format!(
-                "{e}; fewer symbolic parameters (`params`), fewer `functions` or a larger `budget: 4` may help"
-            ))
-        }) {
-            Ok((doc, body)) => module(input, &doc, body),
-            Err(msg) => {
-                let stub =
-                    Stub { dof: spec.robot.dof(), functions: spec.functions.clone(), scalar: spec.options.scalar };
-                let err = syn::Error::new(input.ident.span(), msg).into_compile_error();
-                let stub = stub_module(input, &stub);
-                quote!(#err #stub)
-            }
-        },
-        Err((err, stub)) => {
-            let err = err.into_compile_error();
-            let stub = stub_module(input, &stub);
-            quote!(#err #stub)
-        }
+    let spec = match validate(input) {
+        Ok(spec) => spec,
+        Err((err, stub)) => return failed(input, err, &stub),
+    };
+    match derive(&spec, &spec.functions) {
+        Ok((doc, body)) => module(input, &doc, body),
+        Err(msg) => failed(input, blame(input, &spec, msg), &spec.stub()),
     }
 }
 
-fn generate(spec: &Spec) -> Result<(String, TokenStream), String> {
-    let ks = kernels_with(&spec.robot, &spec.functions, spec.ik_free)?;
+/// The errors and the stub that stands in for the module.
+fn failed(input: &RobotInput, err: syn::Error, stub: &Stub) -> TokenStream {
+    let err = err.into_compile_error();
+    let stub = stub_module(input, stub);
+    quote!(#err #stub)
+}
+
+/// The module's documentation and items with `functions`, derived under the budget (the library's default unless
+/// `budget:` says): an arm whose closed forms explode is a compile error, not a compiler that eats the machine.
+fn derive(spec: &Spec, functions: &[&str]) -> Result<(String, TokenStream), String> {
+    kingen::sym::budget::within(spec.budget, || generate(spec, functions)).unwrap_or_else(|e| {
+        Err(format!("{e}; fewer symbolic parameters (`params`), fewer `functions` or a larger `budget: 4` may help"))
+    })
+}
+
+fn generate(spec: &Spec, functions: &[&str]) -> Result<(String, TokenStream), String> {
+    let ks = kernels_with(&spec.robot, functions, spec.ik_free)?;
     let doc = module_doc(&spec.robot, &ks, &spec.options);
     let mut body = module_body(&spec.robot, &ks, &spec.options)?;
     if let Some(path) = &spec.file {
@@ -49,6 +50,28 @@ fn generate(spec: &Spec) -> Result<(String, TokenStream), String> {
     Ok((doc, body))
 }
 
+/// The derivation error `msg` at the token to blame. The first function whose derivation fails alone is named,
+/// at its row when the error is about one, else at its name in `functions: [..]` (at the module's name without
+/// that option); when none fails alone, `msg` at the module's name.
+fn blame(input: &RobotInput, spec: &Spec, msg: String) -> syn::Error {
+    // derived again one function at a time: only on this error path, so that success costs nothing more
+    let failing = spec.functions.iter().find_map(|&f| derive(spec, &[f]).err().map(|why| (f, why)));
+    let Some((name, why)) = failing else {
+        return syn::Error::new(input.ident.span(), msg);
+    };
+    let span = row_of(spec, &why)
+        .or_else(|| spec.function_spans.iter().find(|(f, _)| *f == name).map(|(_, span)| *span))
+        .unwrap_or_else(|| input.ident.span());
+    syn::Error::new(span, format!("`{name}`: {why}"))
+}
+
+/// The inline row a derivation error is about: the library names it first, `NAME: joint 3, mass: ...`.
+fn row_of(spec: &Spec, why: &str) -> Option<Span> {
+    let rest = why.strip_prefix(&format!("{}: joint ", spec.robot.name))?;
+    let (joint, _) = rest.split_once(", ")?;
+    spec.row_spans.get(joint.parse::<usize>().ok()?.checked_sub(1)?).copied()
+}
+
 fn module(input: &RobotInput, doc: &str, body: TokenStream) -> TokenStream {
     let RobotInput { attrs, vis, ident, .. } = input;
     let separator = (!attrs.is_empty()).then(|| quote!(#[doc = ""]));
@@ -59,36 +82,6 @@ fn module(input: &RobotInput, doc: &str, body: TokenStream) -> TokenStream {
         #(#[doc = #docs])*
         #vis mod #ident {
             #body
-        }
-    }
-}
-
-/// The expected items with bodies that never run (the build fails anyway).
-fn stub_module(input: &RobotInput, stub: &Stub) -> TokenStream {
-    let RobotInput { attrs, vis, ident, .. } = input;
-    let t = match stub.scalar {
-        Scalar::F64 => quote!(f64),
-        Scalar::F32 => quote!(f32),
-    };
-    let n = Literal::usize_unsuffixed(stub.dof);
-    let fns = stub.functions.iter().filter_map(|name| {
-        let f = function(name)?;
-        let id = format_ident!("{}", f.name);
-        let ret = match f.name {
-            "fk" => quote!([[#t; 4]; 4]),
-            "fk_all" => quote!([[[#t; 4]; 4]; #n]),
-            "jacobian" => quote!([[#t; #n]; 6]),
-            _ => return None,
-        };
-        // never runs: the stub exists only so that the errors reported above do not cascade into others
-        Some(quote!(pub fn #id(_q: &[#t; #n]) -> #ret { ::core::panic!("the robot! invocation has errors") }))
-    });
-    quote! {
-        #(#attrs)*
-        #[allow(dead_code, missing_docs)]
-        #vis mod #ident {
-            pub const DOF: usize = #n;
-            #(#fns)*
         }
     }
 }

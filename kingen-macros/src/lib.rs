@@ -89,6 +89,7 @@
 
 mod ast;
 mod expand;
+mod stub;
 mod validate;
 
 use proc_macro::TokenStream;
