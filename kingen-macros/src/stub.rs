@@ -15,7 +15,9 @@ enum Dim {
     /// The number of joints.
     Dof,
     /// A size only the derivation knows (the branches of `ik`, the columns of a regressor): a const generic of the
-    /// stub, so that a call type-checks whatever the size would have been.
+    /// stub, so that a call type-checks whatever the size would have been. Code that leaves it to inference
+    /// (`let (q, ok) = m::ik(&pose)`) is then asked for a type; a guessed size would instead break code that names
+    /// the right one.
     Derived(&'static str),
 }
 
