@@ -369,46 +369,8 @@ fn parse_toml(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, Ro
         ctx.err(e.span(), msg)
     })?;
     ctx.reading = angle_reading(&raw, &|span, m| ctx.err(Some(span), m), options)?;
-    let convention = match &raw.convention {
-        None => Convention::Standard,
-        Some(c) => match c.get_ref().as_str() {
-            "standard" => Convention::Standard,
-            "modified" => Convention::Modified,
-            other => {
-                return Err(ctx.err(
-                    Some(c.span()),
-                    format!("convention: expected \"standard\" or \"modified\", found \"{other}\""),
-                ))
-            }
-        },
-    };
-    let chain = match &raw.chain {
-        None => None,
-        Some(c) if !raw.joint.is_empty() => {
-            return Err(ctx.err(Some(c.span()), "give either `chain` or [[joint]] rows, not both".into()))
-        }
-        Some(c) => Some(parse_chain(c.get_ref()).map_err(|e| {
-            // point into the string when the file spells it verbatim (no escapes), else at its start
-            let s = c.span();
-            let verbatim = text.get(s.start + 1..s.end.saturating_sub(1)) == Some(c.get_ref().as_str());
-            let at = if verbatim { s.start + 1 + e.offset } else { s.start };
-            ctx.err(Some(at..at), format!("chain: {}", e.message))
-        })?),
-    };
-    let chain = chain.map(|motions| {
-        motions
-            .into_iter()
-            .enumerate()
-            .map(|(k, m)| match m.motion {
-                Motion::Rotation => {
-                    let written = crate::sym::text(&m.amount);
-                    let amount = ctx.angle_of(m.amount.clone(), &written, &format!("chain motion {} `{m}`", k + 1));
-                    Elementary { amount, ..m }
-                }
-                Motion::Translation => m,
-            })
-            .collect::<Vec<_>>()
-    });
+    let convention = file_convention(&ctx, &raw)?;
+    let chain = file_chain(&ctx, &raw)?;
     if raw.joint.is_empty() && chain.is_none() {
         return Err(ctx.err(
             None,
@@ -419,60 +381,9 @@ fn parse_toml(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, Ro
     let mut joints = Vec::with_capacity(raw.joint.len());
     let mut drives = Vec::with_capacity(raw.joint.len());
     for (i, sj) in raw.joint.iter().enumerate() {
-        let n = i + 1;
-        let j = sj.get_ref();
-        let kind = match j.kind.get_ref().as_str() {
-            "revolute" => JointKind::Revolute,
-            "prismatic" => JointKind::Prismatic,
-            other => {
-                return Err(ctx.err(
-                    Some(j.kind.span()),
-                    format!("joint {n}, field `type`: expected \"revolute\" or \"prismatic\", found \"{other}\""),
-                ))
-            }
-        };
-        let field = |c: &Option<Cell>, name: &str| -> Result<Expr, RobotFileError> {
-            c.as_ref().map_or(Ok(Expr::int(0)), |c| ctx.value(c, &format!("joint {n}, field `{name}`")))
-        };
-        let angle = |c: &Option<Cell>, name: &str| -> Result<Expr, RobotFileError> {
-            c.as_ref().map_or(Ok(Expr::int(0)), |c| ctx.angle(c, &format!("joint {n}, field `{name}`")))
-        };
-        let inertial = match (&j.mass, &j.com, &j.inertia) {
-            (None, None, None) => None,
-            (Some(m), com, inertia) => Some(Inertial {
-                mass: ctx.value(m, &format!("joint {n}, field `mass`"))?,
-                com: match com {
-                    Some(c) => ctx.vector::<3>(c, &format!("joint {n}, field `com`"))?,
-                    None => Default::default(),
-                },
-                inertia: match inertia {
-                    Some(c) => ctx.vector::<6>(c, &format!("joint {n}, field `inertia`"))?,
-                    None => Default::default(),
-                },
-            }),
-            (None, _, _) => {
-                return Err(ctx.err(
-                    Some(sj.span()),
-                    format!("joint {n}: `com` or `inertia` given without `mass`; add `mass = ...`"),
-                ))
-            }
-        };
-        let cells = DriveCells {
-            motor_inertia: &j.motor_inertia,
-            gear_ratio: &j.gear_ratio,
-            viscous_friction: &j.viscous_friction,
-            coulomb_friction: &j.coulomb_friction,
-        };
-        drives.push(ctx.drive(&cells, &format!("joint {n}"))?);
-        joints.push(Joint {
-            kind,
-            a: field(&j.a, "a")?,
-            alpha: angle(&j.alpha, "alpha")?,
-            d: field(&j.d, "d")?,
-            theta: angle(&j.theta, "theta")?,
-            offset: if kind == JointKind::Revolute { angle(&j.offset, "offset")? } else { field(&j.offset, "offset")? },
-            inertial,
-        });
+        let (joint, drive) = file_joint(&ctx, i + 1, sj)?;
+        joints.push(joint);
+        drives.push(drive);
     }
     let gravity = match &raw.gravity {
         Some(g) => ctx.vector::<3>(g, "gravity")?,
@@ -504,6 +415,110 @@ fn parse_toml(text: &str, file: &str, options: &LoadOptions) -> Result<Robot, Ro
         joint_labels: Vec::new(),
         notes: ctx.notes(),
     })
+}
+
+/// The file's `convention`, standard when absent.
+fn file_convention(ctx: &Ctx<'_>, raw: &FileRobot) -> Result<Convention, RobotFileError> {
+    Ok(match &raw.convention {
+        None => Convention::Standard,
+        Some(c) => match c.get_ref().as_str() {
+            "standard" => Convention::Standard,
+            "modified" => Convention::Modified,
+            other => {
+                return Err(ctx.err(
+                    Some(c.span()),
+                    format!("convention: expected \"standard\" or \"modified\", found \"{other}\""),
+                ))
+            }
+        },
+    })
+}
+
+/// The file's `chain` of elementary motions, its rotation angles read like the DH angles.
+fn file_chain(ctx: &Ctx<'_>, raw: &FileRobot) -> Result<Option<Vec<Elementary>>, RobotFileError> {
+    let chain = match &raw.chain {
+        None => return Ok(None),
+        Some(c) if !raw.joint.is_empty() => {
+            return Err(ctx.err(Some(c.span()), "give either `chain` or [[joint]] rows, not both".into()))
+        }
+        Some(c) => parse_chain(c.get_ref()).map_err(|e| {
+            // point into the string when the file spells it verbatim (no escapes), else at its start
+            let s = c.span();
+            let verbatim = ctx.text.get(s.start + 1..s.end.saturating_sub(1)) == Some(c.get_ref().as_str());
+            let at = if verbatim { s.start + 1 + e.offset } else { s.start };
+            ctx.err(Some(at..at), format!("chain: {}", e.message))
+        })?,
+    };
+    Ok(Some(
+        chain
+            .into_iter()
+            .enumerate()
+            .map(|(k, m)| match m.motion {
+                Motion::Rotation => {
+                    let written = crate::sym::text(&m.amount);
+                    let amount = ctx.angle_of(m.amount.clone(), &written, &format!("chain motion {} `{m}`", k + 1));
+                    Elementary { amount, ..m }
+                }
+                Motion::Translation => m,
+            })
+            .collect(),
+    ))
+}
+
+/// Row `n` of the file's [[joint]] tables: the DH row with its inertial data, and its drive.
+fn file_joint(ctx: &Ctx<'_>, n: usize, sj: &Spanned<FileJoint>) -> Result<(Joint, Option<Drive>), RobotFileError> {
+    let j = sj.get_ref();
+    let kind = match j.kind.get_ref().as_str() {
+        "revolute" => JointKind::Revolute,
+        "prismatic" => JointKind::Prismatic,
+        other => {
+            return Err(ctx.err(
+                Some(j.kind.span()),
+                format!("joint {n}, field `type`: expected \"revolute\" or \"prismatic\", found \"{other}\""),
+            ))
+        }
+    };
+    let field = |c: &Option<Cell>, name: &str| -> Result<Expr, RobotFileError> {
+        c.as_ref().map_or(Ok(Expr::int(0)), |c| ctx.value(c, &format!("joint {n}, field `{name}`")))
+    };
+    let angle = |c: &Option<Cell>, name: &str| -> Result<Expr, RobotFileError> {
+        c.as_ref().map_or(Ok(Expr::int(0)), |c| ctx.angle(c, &format!("joint {n}, field `{name}`")))
+    };
+    let inertial = match (&j.mass, &j.com, &j.inertia) {
+        (None, None, None) => None,
+        (Some(m), com, inertia) => Some(Inertial {
+            mass: ctx.value(m, &format!("joint {n}, field `mass`"))?,
+            com: match com {
+                Some(c) => ctx.vector::<3>(c, &format!("joint {n}, field `com`"))?,
+                None => Default::default(),
+            },
+            inertia: match inertia {
+                Some(c) => ctx.vector::<6>(c, &format!("joint {n}, field `inertia`"))?,
+                None => Default::default(),
+            },
+        }),
+        (None, _, _) => {
+            return Err(ctx
+                .err(Some(sj.span()), format!("joint {n}: `com` or `inertia` given without `mass`; add `mass = ...`")))
+        }
+    };
+    let cells = DriveCells {
+        motor_inertia: &j.motor_inertia,
+        gear_ratio: &j.gear_ratio,
+        viscous_friction: &j.viscous_friction,
+        coulomb_friction: &j.coulomb_friction,
+    };
+    let drive = ctx.drive(&cells, &format!("joint {n}"))?;
+    let joint = Joint {
+        kind,
+        a: field(&j.a, "a")?,
+        alpha: angle(&j.alpha, "alpha")?,
+        d: field(&j.d, "d")?,
+        theta: angle(&j.theta, "theta")?,
+        offset: if kind == JointKind::Revolute { angle(&j.offset, "offset")? } else { field(&j.offset, "offset")? },
+        inertial,
+    };
+    Ok((joint, drive))
 }
 
 /// What a chain's `[[body]]` tables give: per joint, the inertial data and the drive.
