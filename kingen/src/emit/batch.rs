@@ -24,6 +24,54 @@ pub const MANY_LANES: usize = 8;
 /// As the scalar emitter's.
 pub fn lanes_items(opts: &RustOptions, sincos: bool, atan2: bool) -> Result<TokenStream, String> {
     let t = scalar(opts.scalar);
+    let ops = operators(&t);
+    let fns = lane_functions(opts, sincos, atan2)?;
+    let many = Literal::usize_unsuffixed(MANY_LANES);
+    Ok(quote! {
+        /// `L` values of one quantity, one per configuration: what the `*_batch` functions compute in. Each
+        /// operation is elementwise over a plain array, which the compiler vectorises.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[repr(transparent)]
+        pub struct Lanes<const L: usize>(pub [#t; L]);
+
+        /// How many configurations the `*_many` functions give their batch function at a time.
+        pub const MANY_LANES: usize = #many;
+
+        #[allow(dead_code)]
+        impl<const L: usize> Lanes<L> {
+            /// `x` in every lane.
+            #[inline(always)]
+            #[must_use]
+            pub fn splat(x: #t) -> Self {
+                Lanes([x; L])
+            }
+            #[inline(always)]
+            fn map(self, f: impl Fn(#t) -> #t) -> Self {
+                let mut out = self.0;
+                out.iter_mut().for_each(|a| *a = f(*a));
+                Lanes(out)
+            }
+            #[inline(always)]
+            fn zip(self, other: Self, f: impl Fn(#t, #t) -> #t) -> Self {
+                let mut out = self.0;
+                out.iter_mut().zip(other.0).for_each(|(a, b)| *a = f(*a, b));
+                Lanes(out)
+            }
+            #fns
+        }
+        impl<const L: usize> ::core::ops::Neg for Lanes<L> {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                self.map(|a| -a)
+            }
+        }
+        #ops
+    })
+}
+
+/// `+ - * /` between lanes, and between lanes and a scalar on either side.
+fn operators(t: &TokenStream) -> TokenStream {
     let mut ops = TokenStream::new();
     for (tr, m, op) in
         [("Add", "add", quote!(+)), ("Sub", "sub", quote!(-)), ("Mul", "mul", quote!(*)), ("Div", "div", quote!(/))]
@@ -53,6 +101,12 @@ pub fn lanes_items(opts: &RustOptions, sincos: bool, atan2: bool) -> Result<Toke
             }
         });
     }
+    ops
+}
+
+/// `Lanes`' functions, lane by lane the scalar ones: `sqrt`, `abs`, `max`, `min`, the comparisons, and where the
+/// module has them `atan2`, `mul_add`, `sincos`.
+fn lane_functions(opts: &RustOptions, sincos: bool, atan2: bool) -> Result<TokenStream, String> {
     let mut fns = TokenStream::new();
     for f in [Func::Sqrt, Func::Abs] {
         let m = format_ident!("{}", f.name());
@@ -107,48 +161,7 @@ pub fn lanes_items(opts: &RustOptions, sincos: bool, atan2: bool) -> Result<Toke
             }
         });
     }
-    let many = Literal::usize_unsuffixed(MANY_LANES);
-    Ok(quote! {
-        /// `L` values of one quantity, one per configuration: what the `*_batch` functions compute in. Each
-        /// operation is elementwise over a plain array, which the compiler vectorises.
-        #[derive(Clone, Copy, Debug, PartialEq)]
-        #[repr(transparent)]
-        pub struct Lanes<const L: usize>(pub [#t; L]);
-
-        /// How many configurations the `*_many` functions give their batch function at a time.
-        pub const MANY_LANES: usize = #many;
-
-        #[allow(dead_code)]
-        impl<const L: usize> Lanes<L> {
-            /// `x` in every lane.
-            #[inline(always)]
-            #[must_use]
-            pub fn splat(x: #t) -> Self {
-                Lanes([x; L])
-            }
-            #[inline(always)]
-            fn map(self, f: impl Fn(#t) -> #t) -> Self {
-                let mut out = self.0;
-                out.iter_mut().for_each(|a| *a = f(*a));
-                Lanes(out)
-            }
-            #[inline(always)]
-            fn zip(self, other: Self, f: impl Fn(#t, #t) -> #t) -> Self {
-                let mut out = self.0;
-                out.iter_mut().zip(other.0).for_each(|(a, b)| *a = f(*a, b));
-                Lanes(out)
-            }
-            #fns
-        }
-        impl<const L: usize> ::core::ops::Neg for Lanes<L> {
-            type Output = Self;
-            #[inline(always)]
-            fn neg(self) -> Self {
-                self.map(|a| -a)
-            }
-        }
-        #ops
-    })
+    Ok(fns)
 }
 
 /// `f_many`: the batch function over slices of configurations (arrays of structs), [`MANY_LANES`] at a time,

@@ -407,91 +407,11 @@ fn construct<S: Num>(z: &AtZero<S>, convention: Convention) -> Option<Found<S>> 
     let axes: Vec<(V<S>, V<S>, JointKind)> =
         z.axes.iter().map(|(p, u, k)| Some((p.clone(), unit(u, tol)?, *k))).collect::<Option<_>>()?;
     let (to, tx, tz) = (&z.tool.0, unit(&z.tool.1, tol)?, unit(&z.tool.2, tol)?);
-    let mut frames: Vec<Frame<S>> = Vec::with_capacity(n + 1);
-    match convention {
-        Convention::Standard => {
-            // frame 0: on axis 1, nearest the base frame
-            let (p1, u1, _) = &axes[0];
-            let o = add(p1, &scale(u1, &dot(&neg(p1), u1)));
-            let x = unit(&perp(&e(0), u1), tol).or_else(|| unit(&perp(&e(1), u1), tol))?;
-            frames.push(Frame { o, x, z: u1.clone() });
-            for i in 1..n {
-                let prev = frames[i - 1].clone();
-                let (p, u) = (&axes[i - 1].0, &axes[i - 1].1);
-                let (q, w) = (&axes[i].0, &axes[i].1);
-                let (o, x) = match normal(p, u, q, w, tol, len_tol)? {
-                    Normal::Skew { to, x, .. } => (to, x),
-                    Normal::Intersecting { point, n } => (point, least_turn(&prev.x, n)),
-                    Normal::Parallel => {
-                        let o = add(q, &scale(w, &dot(&sub(&prev.o, q), w)));
-                        match unit(&sub(&o, &prev.o), len_tol) {
-                            Some(x) => (o, x),
-                            None => (prev.o.clone(), prev.x.clone()),
-                        }
-                    }
-                };
-                frames.push(Frame { o, x, z: w.clone() });
-            }
-            // frame n: the tool frame when it is a valid DH frame, else the valid frame nearest it
-            let prev = frames[n - 1].clone();
-            let valid = dot(&tx, &prev.z).small(tol) && dot(&sub(to, &prev.o), &cross(&prev.z, &tx)).small(len_tol);
-            if valid {
-                frames.push(Frame { o: to.clone(), x: tx.clone(), z: tz.clone() });
-            } else {
-                let ty = cross(&tz, &tx);
-                let x = unit(&perp(&tx, &prev.z), tol).or_else(|| unit(&perp(&ty, &prev.z), tol))?;
-                let zz = unit(&perp(&tz, &x), tol).unwrap_or_else(|| prev.z.clone());
-                let d = sub(to, &prev.o);
-                let o = add(&add(&prev.o, &scale(&prev.z, &dot(&d, &prev.z))), &scale(&x, &dot(&d, &x)));
-                frames.push(Frame { o, x, z: zz });
-            }
-        }
-        Convention::Modified => {
-            // frame 0: any frame whose x line meets axis 1 square; the base frame when it is one
-            let (p1, u1, _) = &axes[0];
-            let world_ok = dot(&e(0), u1).small(tol) && dot(p1, &cross(&e(0), u1)).small(len_tol);
-            let f0 = if world_ok {
-                Frame { o: [zero(), zero(), zero()], x: e(0), z: e(2) }
-            } else {
-                let x = unit(&perp(&e(0), u1), tol).or_else(|| unit(&perp(&e(1), u1), tol))?;
-                let zz = unit(&perp(&e(2), &x), tol).or_else(|| unit(&perp(&e(1), &x), tol))?;
-                let m = cross(&x, u1); // unit: x is perpendicular to u1
-                Frame { o: scale(&m, &dot(p1, &m)), x, z: zz }
-            };
-            // where the x line of the previous frame meets the current axis
-            let mut foot = add(&f0.o, &scale(&f0.x, &dot(&sub(p1, &f0.o), &f0.x)));
-            frames.push(f0);
-            for i in 1..n {
-                let prev_x = frames[i - 1].x.clone();
-                let (p, u) = (&axes[i - 1].0, &axes[i - 1].1);
-                let (q, w) = (&axes[i].0, &axes[i].1);
-                let (o, x, next) = match normal(p, u, q, w, tol, len_tol)? {
-                    Normal::Skew { from, to, x } => (from, x, to),
-                    Normal::Intersecting { point, n } => (point.clone(), least_turn(&prev_x, n), point),
-                    Normal::Parallel => {
-                        let g = add(q, &scale(w, &dot(&sub(&foot, q), w)));
-                        match unit(&sub(&g, &foot), len_tol) {
-                            Some(x) => (foot.clone(), x, g),
-                            None => (foot.clone(), prev_x, foot.clone()),
-                        }
-                    }
-                };
-                foot = next;
-                frames.push(Frame { o, x, z: u.clone() });
-            }
-            let (pn, un, _) = &axes[n - 1];
-            let on_axis = small_v(&cross(&sub(to, pn), un), len_tol);
-            let valid = small_v(&sub(&tz, un), tol) && on_axis;
-            if valid {
-                frames.push(Frame { o: to.clone(), x: tx.clone(), z: tz.clone() });
-            } else {
-                let ty = cross(&tz, &tx);
-                let x = unit(&perp(&tx, un), tol).or_else(|| unit(&perp(&ty, un), tol))?;
-                let o = add(pn, &scale(un, &dot(&sub(to, pn), un)));
-                frames.push(Frame { o, x, z: un.clone() });
-            }
-        }
-    }
+    let tool = (to, &tx, &tz);
+    let frames = match convention {
+        Convention::Standard => standard_frames(&axes, tool, tol, len_tol)?,
+        Convention::Modified => modified_frames(&axes, tool, tol, len_tol)?,
+    };
     let mut angles_exact = S::EXACT;
     let mut rows = Vec::with_capacity(n);
     for i in 1..=n {
@@ -524,6 +444,110 @@ fn construct<S: Num>(z: &AtZero<S>, convention: Convention) -> Option<Found<S>> 
     let local = |v: &V<S>| -> V<S> { [dot(v, &last.x), dot(v, &ly), dot(v, &last.z)] };
     let tool = (local(&sub(to, &last.o)), [local(&tx), local(&ty), local(&tz)]);
     Some(Found { rows, base: frames[0].clone(), tool, angles_exact })
+}
+
+/// The standard convention's frames 0..=n on the axes (`z_i` on axis `i + 1`, `x_i` along the common normal of
+/// axes `i` and `i + 1`), the last one the tool frame or the valid frame nearest it.
+fn standard_frames<S: Num>(
+    axes: &[(V<S>, V<S>, JointKind)],
+    (to, tx, tz): (&V<S>, &V<S>, &V<S>),
+    tol: f64,
+    len_tol: f64,
+) -> Option<Vec<Frame<S>>> {
+    let n = axes.len();
+    let mut frames: Vec<Frame<S>> = Vec::with_capacity(n + 1);
+    // frame 0: on axis 1, nearest the base frame
+    let (p1, u1, _) = &axes[0];
+    let o = add(p1, &scale(u1, &dot(&neg(p1), u1)));
+    let x = unit(&perp(&e(0), u1), tol).or_else(|| unit(&perp(&e(1), u1), tol))?;
+    frames.push(Frame { o, x, z: u1.clone() });
+    for i in 1..n {
+        let prev = frames[i - 1].clone();
+        let (p, u) = (&axes[i - 1].0, &axes[i - 1].1);
+        let (q, w) = (&axes[i].0, &axes[i].1);
+        let (o, x) = match normal(p, u, q, w, tol, len_tol)? {
+            Normal::Skew { to, x, .. } => (to, x),
+            Normal::Intersecting { point, n } => (point, least_turn(&prev.x, n)),
+            Normal::Parallel => {
+                let o = add(q, &scale(w, &dot(&sub(&prev.o, q), w)));
+                match unit(&sub(&o, &prev.o), len_tol) {
+                    Some(x) => (o, x),
+                    None => (prev.o.clone(), prev.x.clone()),
+                }
+            }
+        };
+        frames.push(Frame { o, x, z: w.clone() });
+    }
+    // frame n: the tool frame when it is a valid DH frame, else the valid frame nearest it
+    let prev = frames[n - 1].clone();
+    let valid = dot(&tx, &prev.z).small(tol) && dot(&sub(to, &prev.o), &cross(&prev.z, &tx)).small(len_tol);
+    if valid {
+        frames.push(Frame { o: to.clone(), x: tx.clone(), z: tz.clone() });
+    } else {
+        let ty = cross(&tz, &tx);
+        let x = unit(&perp(&tx, &prev.z), tol).or_else(|| unit(&perp(&ty, &prev.z), tol))?;
+        let zz = unit(&perp(&tz, &x), tol).unwrap_or_else(|| prev.z.clone());
+        let d = sub(to, &prev.o);
+        let o = add(&add(&prev.o, &scale(&prev.z, &dot(&d, &prev.z))), &scale(&x, &dot(&d, &x)));
+        frames.push(Frame { o, x, z: zz });
+    }
+    Some(frames)
+}
+
+/// The modified convention's frames 0..=n (`z_i` on axis `i`, `x_i` along the common normal of axes `i` and
+/// `i + 1`), the last one the tool frame or the valid frame nearest it.
+fn modified_frames<S: Num>(
+    axes: &[(V<S>, V<S>, JointKind)],
+    (to, tx, tz): (&V<S>, &V<S>, &V<S>),
+    tol: f64,
+    len_tol: f64,
+) -> Option<Vec<Frame<S>>> {
+    let n = axes.len();
+    let mut frames: Vec<Frame<S>> = Vec::with_capacity(n + 1);
+    // frame 0: any frame whose x line meets axis 1 square; the base frame when it is one
+    let (p1, u1, _) = &axes[0];
+    let world_ok = dot(&e(0), u1).small(tol) && dot(p1, &cross(&e(0), u1)).small(len_tol);
+    let f0 = if world_ok {
+        Frame { o: [zero(), zero(), zero()], x: e(0), z: e(2) }
+    } else {
+        let x = unit(&perp(&e(0), u1), tol).or_else(|| unit(&perp(&e(1), u1), tol))?;
+        let zz = unit(&perp(&e(2), &x), tol).or_else(|| unit(&perp(&e(1), &x), tol))?;
+        let m = cross(&x, u1); // unit: x is perpendicular to u1
+        Frame { o: scale(&m, &dot(p1, &m)), x, z: zz }
+    };
+    // where the x line of the previous frame meets the current axis
+    let mut foot = add(&f0.o, &scale(&f0.x, &dot(&sub(p1, &f0.o), &f0.x)));
+    frames.push(f0);
+    for i in 1..n {
+        let prev_x = frames[i - 1].x.clone();
+        let (p, u) = (&axes[i - 1].0, &axes[i - 1].1);
+        let (q, w) = (&axes[i].0, &axes[i].1);
+        let (o, x, next) = match normal(p, u, q, w, tol, len_tol)? {
+            Normal::Skew { from, to, x } => (from, x, to),
+            Normal::Intersecting { point, n } => (point.clone(), least_turn(&prev_x, n), point),
+            Normal::Parallel => {
+                let g = add(q, &scale(w, &dot(&sub(&foot, q), w)));
+                match unit(&sub(&g, &foot), len_tol) {
+                    Some(x) => (foot.clone(), x, g),
+                    None => (foot.clone(), prev_x, foot.clone()),
+                }
+            }
+        };
+        foot = next;
+        frames.push(Frame { o, x, z: u.clone() });
+    }
+    let (pn, un, _) = &axes[n - 1];
+    let on_axis = small_v(&cross(&sub(to, pn), un), len_tol);
+    let valid = small_v(&sub(&tz, un), tol) && on_axis;
+    if valid {
+        frames.push(Frame { o: to.clone(), x: tx.clone(), z: tz.clone() });
+    } else {
+        let ty = cross(&tz, &tx);
+        let x = unit(&perp(&tx, un), tol).or_else(|| unit(&perp(&ty, un), tol))?;
+        let o = add(pn, &scale(un, &dot(&sub(to, pn), un)));
+        frames.push(Frame { o, x, z: un.clone() });
+    }
+    Some(frames)
 }
 
 /// How two joint axes lie, with their common normal.
