@@ -200,6 +200,11 @@ fn quaternion_kernels() -> Vec<Kernel> {
 /// `matrix(v)` and `rotation_vector(r)` for the rotation vector `v = theta k`.
 fn rotation_vector_kernels() -> Vec<Kernel> {
     let v = ["rx", "ry", "rz"].map(name);
+    vec![rotation_vector_matrix(v), rotation_vector_of_matrix(v)]
+}
+
+/// `matrix(v)`: Rodrigues' formula on `theta = |v|`, `k = v / theta`.
+fn rotation_vector_matrix(v: [Name; 3]) -> Kernel {
     let sq = |e: Expr| Expr::pow(e, 2);
     let sqrt = |e: Expr| Expr::call(Func::Sqrt, vec![e]);
     // theta = |v|, k = v / theta; at v = 0 the axis is 0 (the denominator 1) and R = I
@@ -220,7 +225,7 @@ fn rotation_vector_kernels() -> Vec<Kernel> {
                    `R = cos(theta) I + sin(theta) [k]x + (1 - cos(theta)) k k^T` with `theta = |v|`, `k = v/theta`; \
                    `k = 0` at `v = 0`, where `R = I`), row-major."
         .to_string();
-    let matrix = Kernel {
+    Kernel {
         name: "matrix".into(),
         summary,
         args: vec![KernelArg { name: "v".into(), shape: vec![3], elements: v.to_vec() }],
@@ -229,8 +234,12 @@ fn rotation_vector_kernels() -> Vec<Kernel> {
         printed_by: String::new(),
         program: Program::build(v.to_vec(), presented),
         flags: 0,
-    };
+    }
+}
 
+/// `rotation_vector(r)`: the regular formulas and the half-turn ones, blended by flags.
+fn rotation_vector_of_matrix(v: [Name; 3]) -> Kernel {
+    let sq = |e: Expr| Expr::pow(e, 2);
     let x = RotationVectorExtraction::new();
     let r = |i: usize, j: usize| Expr::Sym(entry_name(i, j));
     let trace = Expr::add((0..3).map(|i| r(i, i)).collect());
@@ -310,7 +319,7 @@ fn rotation_vector_kernels() -> Vec<Kernel> {
          stays finite: no branch.\n\n{}",
         cases.join("\n")
     );
-    let rotation_vector = Kernel {
+    Kernel {
         name: "rotation_vector".into(),
         summary,
         args: vec![matrix_arg()],
@@ -319,8 +328,7 @@ fn rotation_vector_kernels() -> Vec<Kernel> {
         printed_by: String::new(),
         program: Program::build(matrix_arg().elements, outputs),
         flags: 0,
-    };
-    vec![matrix, rotation_vector]
+    }
 }
 
 /// The kernels of a named rotation.
