@@ -831,8 +831,8 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
             IkError::Derive(m) => m,
         })?;
         return match format {
-            Format::Text => Ok(ik.to_text()),
-            Format::Latex => Ok(ik.to_latex()),
+            Format::Text => Ok(crate::emit::ik_derivation::text(&ik)),
+            Format::Latex => Ok(crate::emit::ik_derivation::latex(&ik)),
             Format::Rust => {
                 let free = free.map(|f| format!("q{}", f.0 + 1));
                 rust(name, &RustArgs { what: Some("ik"), set, free: free.as_deref(), ..RustArgs::default() })

@@ -72,7 +72,7 @@
 //! let planar = kingen::robot::builtin("planar2r").unwrap();
 //! let ik = kingen::ik::derive(&planar).unwrap();
 //! assert_eq!(ik.branches, 2); // elbow up and elbow down
-//! println!("{}", ik.to_text()); // the derivation, step by step (`to_latex` for LaTeX)
+//! println!("{}", kingen::emit::ik_derivation::text(&ik)); // the derivation, step by step (`latex` for LaTeX)
 //!
 //! // every branch at a pose (the top three rows of 0T2), with values for L1 and L2
 //! let (c, s) = (0.3f64.cos(), 0.3f64.sin());

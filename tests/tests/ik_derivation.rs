@@ -59,7 +59,7 @@ fn puma_follows_the_textbook() {
         q4.equations.iter().map(|(l, r)| (trig(l), trig(r))).collect::<Vec<_>>(),
         [(tp("m13"), tp("c4*s5")), (tp("m23"), tp("s4*s5"))]
     );
-    assert!(q4.branch_note.as_ref().unwrap().text().contains("sign of s5"));
+    assert!(q4.branch_note.as_ref().unwrap().to_string().contains("sign of s5"));
     assert_eq!(ik.signs.iter().map(|s| s.to_string()).collect::<Vec<_>>(), ["sigma1", "sigma3", "sigma4"]);
 }
 

@@ -260,7 +260,7 @@ alpha = "pi/2"
     let mean = round_trip(&a, 2_000, 5);
     assert!(mean > 4.0, "a PUMA pose has 8 branches in most of its workspace, here {mean}");
     unreachable(&a, 6);
-    assert!(a.ik.class_note.contains("not a spherical wrist (axes 4, 5, 6"), "{}", a.ik.class_note);
+    assert!(a.ik.class_note.to_string().contains("not a spherical wrist (axes 4, 5, 6"), "{}", a.ik.class_note);
 }
 
 /// Random arms whose axes 1, 2, 3 meet and whose axes 5, 6 meet (random twists and lengths elsewhere), in both
@@ -334,17 +334,19 @@ fn the_class_line_says_why_the_other_classes_do_not_apply() {
         "not a spherical wrist (axes 4, 5, 6",
         "not a wrist at the base",
     ] {
-        assert!(ur5.class_note.contains(want), "ur5: `{want}` in {}", ur5.class_note);
+        assert!(ur5.class_note.to_string().contains(want), "ur5: `{want}` in {}", ur5.class_note);
     }
     let puma = derive(&builtin("puma560").unwrap()).unwrap();
     assert!(
-        puma.class_note.contains("not three parallel axes (axes 2 and 3 parallel, axes 3 and 4 not parallel"),
+        puma.class_note
+            .to_string()
+            .contains("not three parallel axes (axes 2 and 3 parallel, axes 3 and 4 not parallel"),
         "{}",
         puma.class_note
     );
     let iiwa = derive_free(&builtin("iiwa14").unwrap(), Some(2)).unwrap();
     for want in ["with q3 held fixed", "not a wrist at the base (axes 1, 2, 4"] {
-        assert!(iiwa.class_note.contains(want), "iiwa14: `{want}` in {}", iiwa.class_note);
+        assert!(iiwa.class_note.to_string().contains(want), "iiwa14: `{want}` in {}", iiwa.class_note);
     }
 }
 

@@ -283,7 +283,7 @@ fn unreachable_poses_have_no_valid_branch() {
 #[test]
 fn derivation_reads_like_a_model_answer() {
     let a = arm("ur5");
-    let text = a.ik.to_text();
+    let text = kingen::emit::ik_derivation::text(&a.ik);
     assert!(text.contains("axes 2, 3, 4 parallel"), "{text}");
     assert!(text.contains("not a spherical wrist"), "{text}");
     let order: Vec<usize> = ["Step 2: q1", "Step 3: q6", "Step 4: q5", "Step 6: q3", "Step 7: q2", "Step 8: q4"]
@@ -294,7 +294,7 @@ fn derivation_reads_like_a_model_answer() {
     assert!(text.contains("the shoulder left or right"));
     assert!(text.contains("the wrist flipped or not"));
     assert!(text.contains("the elbow up or down"));
-    let latex = a.ik.to_latex();
+    let latex = kingen::emit::ik_derivation::latex(&a.ik);
     assert!(latex.contains("\\paragraph{Step 2: $q_{1}$.}"), "{latex}");
 }
 

@@ -3,6 +3,7 @@
 pub mod base_parameters;
 mod batch;
 pub mod c;
+pub mod ik_derivation;
 pub mod infix;
 pub mod matlab;
 pub mod module;

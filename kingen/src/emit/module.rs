@@ -1017,7 +1017,7 @@ fn ik_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
          the most significant. Unreachable poses give `false` and finite values.{free}\n\n```text\n{}```",
         ik.class_note,
         signs.join(", "),
-        ik.to_text()
+        super::ik_derivation::text(&ik)
     );
     Ok(Kernel {
         name: "ik".into(),

@@ -926,37 +926,12 @@ fn rank_section(
     out
 }
 
-/// The closed-form IK derivation, step by step, where the arm is in a solvable class.
+/// The closed-form IK derivation, step by step, where the arm is in a solvable class (under the section's
+/// heading, long rows broken to the page).
 fn inverse_kinematics_section(robot: &Robot) -> Option<String> {
     let ik = crate::ik::derive(robot).ok()?;
-    let latex = ik.to_latex();
-    // the derivation's own heading is replaced by the section's
-    let body = latex.split_once('\n').map_or(latex.as_str(), |(_, rest)| rest);
-    Some(relayout_aligns(&PAGE(), body))
-}
-
-/// Sets every `align*` block of `body` again through [`align`], so that long rows break within the page.
-fn relayout_aligns(page: &Page, body: &str) -> String {
-    let (open, close) = ("\\begin{align*}\n", "\\end{align*}\n");
-    let mut out = String::new();
-    let mut rest = body;
-    while let Some(start) = rest.find(open) {
-        let Some(len) = rest[start..].find(close) else { break };
-        out.push_str(&rest[..start]);
-        let block = &rest[start + open.len()..start + len];
-        let equations: Vec<Equation> = block
-            .lines()
-            .filter_map(|line| {
-                let line = line.trim().trim_end_matches("\\\\").trim_end();
-                let (lhs, rhs) = line.split_once("&=")?;
-                Some(Equation::new(lhs.trim(), rhs.trim()))
-            })
-            .collect();
-        out.push_str(&align(page, &equations));
-        rest = &rest[start + len + close.len()..];
-    }
-    out.push_str(rest);
-    out
+    let page = PAGE();
+    Some(super::ik_derivation::latex_body(&ik, &|rows| align(&page, rows)))
 }
 
 /// `M(q)`, `C(q, qd) qd` and `G(q)` entry by entry, from Lagrange's equations, where the arm has inertial data.

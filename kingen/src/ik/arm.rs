@@ -35,20 +35,11 @@ pub(crate) struct Arm {
 
 /// `a*b` as one factor.
 fn join(a: Factor, b: Factor) -> Factor {
-    Factor {
-        text: format!("{}*{}", a.text, b.text),
-        latex: format!("({} {})", unparen(&a.latex), unparen(&b.latex)),
-        t: a.t.then(&b.t),
-    }
-}
-
-fn unparen(s: &str) -> &str {
-    s.strip_prefix('(').and_then(|s| s.strip_suffix(')')).unwrap_or(s)
+    Factor { name: a.name.then(b.name), t: a.t.then(&b.t) }
 }
 
 fn inverse(f: &Factor) -> Factor {
-    let text = if f.text.starts_with("inv(") { f.text.clone() } else { format!("inv({})", f.text) };
-    Factor { text, latex: format!("{}^{{-1}}", f.latex), t: f.t.inverse() }
+    Factor { name: f.name.inverse(), t: f.t.inverse() }
 }
 
 impl Arm {
@@ -104,15 +95,10 @@ impl Arm {
         self.factors[..k].iter().fold(start, |acc, f| acc.then(&f.t))
     }
 
-    /// The unknowns `from..to` as a list, `q1, q2, q3`.
-    pub(crate) fn names(&self, range: std::ops::Range<usize>) -> String {
-        self.unknowns[range].iter().map(|u| u.name.to_string()).collect::<Vec<_>>().join(", ")
-    }
-
     /// The joint numbers of the unknowns `from..to`, in increasing order: `1, 2, 3`.
-    pub(crate) fn numbers(&self, range: std::ops::Range<usize>) -> String {
+    pub(crate) fn numbers(&self, range: std::ops::Range<usize>) -> Vec<usize> {
         let mut k: Vec<usize> = self.unknowns[range].iter().map(|u| u.index).collect();
         k.sort_unstable();
-        k.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+        k
     }
 }

@@ -16,9 +16,10 @@
 //! only to `1e-6` (a calibrated arm) is not parallel here, and the message says how close it came
 //! ([`NEAR_TOLERANCE`]).
 
+use super::derivation::Note;
 use crate::kinematics::{Fk, JointAxis};
 use crate::robot::{JointKind, Robot};
-use crate::sym::{Name, TrigPoly};
+use crate::sym::{Expr, Name, TrigPoly};
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -66,27 +67,55 @@ impl Class {
     /// One line saying what the class is and how it is solved.
     #[must_use]
     pub fn describe(&self) -> String {
+        self.note().to_string()
+    }
+
+    /// [`Class::describe`] as words and formulas.
+    #[must_use]
+    pub fn note(&self) -> Note {
+        let q = |j: usize| Expr::Sym(Name::joint(j));
+        // `q1, q2, q3`
+        let joints = |js: &[usize]| {
+            js.iter().enumerate().fold(Note::default(), |n, (k, j)| if k == 0 { n } else { n.words(", ") }.math(q(*j)))
+        };
         match self {
-            Class::ParallelAxes { revolute, prismatic } => format!(
+            Class::ParallelAxes { revolute, prismatic } => Note::default().words(&format!(
                 "every joint axis parallel ({revolute} revolute{}): the position gives the joints in the plane{}{}",
                 if *prismatic > 0 { ", 1 prismatic along the axes" } else { "" },
                 if *prismatic > 0 { " and the slide" } else { "" },
                 if *revolute > 2 { ", the orientation about the axes the last turning joint" } else { "" }
+            )),
+            Class::SphericalWrist => {
+                let note = Note::default().words(
+                    "six joints with a spherical wrist (axes 4, 5, 6 meet in the wrist centre): the wrist centre's \
+                     position gives ",
+                );
+                note.then(joints(&[1, 2, 3]))
+                    .words(", the orientation ")
+                    .math(Expr::sym("R_36"))
+                    .words(" = ")
+                    .transposed(Name::new("R_03").expect("valid name"))
+                    .words(" R gives ")
+                    .then(joints(&[4, 5, 6]))
+            }
+            Class::ThreeParallel => Note::default()
+                .words(
+                    "six revolute joints with axes 2, 3, 4 parallel and axes 5 and 6 meeting (three parallel axes): \
+                     the point w where axes 5 and 6 meet has a constant offset along the parallel axes, which gives ",
+                )
+                .math(q(1))
+                .words("; the rotation's row along those axes gives ")
+                .math(q(6))
+                .words(" and ")
+                .math(q(5))
+                .words("; the planar 3R arm of joints 2, 3, 4 gives ")
+                .then(joints(&[3, 2, 4])),
+            Class::BaseWrist => Note::default().words(
+                "six joints with a wrist at the base (axes 1, 2, 3 meet in one point): read backwards, inv(T) = \
+                 inv(Tool)*inv(A6)*..*inv(A1)*inv(Base) is an arm with a spherical wrist; the point where axes 1, \
+                 2, 3 meet, seen from the tool, gives the last three joints, the rotation of the first three the \
+                 rest",
             ),
-            Class::SphericalWrist => "six joints with a spherical wrist (axes 4, 5, 6 meet in the wrist centre): \
-                the wrist centre's position gives q1, q2, q3, the orientation R_36 = R_03^T R gives q4, q5, q6"
-                .to_string(),
-            Class::ThreeParallel => "six revolute joints with axes 2, 3, 4 parallel and axes 5 and 6 meeting \
-                (three parallel axes): \
-                the point w where axes 5 and 6 meet has a constant offset along the parallel axes, which gives q1; \
-                the rotation's row along those axes gives q6 and q5; the planar 3R arm of joints 2, 3, 4 gives q3, \
-                q2, q4"
-                .to_string(),
-            Class::BaseWrist => "six joints with a wrist at the base (axes 1, 2, 3 meet in one point): read \
-                backwards, inv(T) = inv(Tool)*inv(A6)*..*inv(A1)*inv(Base) is an arm with a spherical wrist; the \
-                point where axes 1, 2, 3 meet, seen from the tool, gives the last three joints, the rotation of \
-                the first three the rest"
-                .to_string(),
         }
     }
 

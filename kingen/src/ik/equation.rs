@@ -8,8 +8,9 @@
 //! of those (or of two of its coordinates) loses every joint that only turns the vector: the classical
 //! "distance equation".
 
+use super::notation::{inverse_of, product as product_name, ChainEquation, Entry, FactorName, Term};
 use crate::kinematics::Transform;
-use crate::sym::TrigPoly;
+use crate::sym::{Name, TrigPoly};
 
 /// One scalar equation `lhs = rhs`.
 #[derive(Clone, Debug)]
@@ -21,7 +22,7 @@ pub(crate) struct Equation {
     /// `rhs - lhs`, the polynomial the solver reads (the chain's side first, so coefficients keep its signs).
     pub zero: TrigPoly,
     /// Which entry of its matrix equation: `(1,3)`, `x`, `|x,y|^2`.
-    pub entry: String,
+    pub entry: Entry,
     /// True for an entry of a rotation, or a position that uses the pose's orientation (the wrist point `p -
     /// R v`); such equations come after position ones of the same rank, and arms that cannot choose their
     /// orientation do without them.
@@ -31,21 +32,17 @@ pub(crate) struct Equation {
 /// The entries of one matrix (or vector) equation.
 #[derive(Clone, Debug)]
 pub(crate) struct EquationSet {
-    /// The equation in the text notation, e.g. `inv(A1)*w = A2*A3*v`.
-    pub text: String,
-    /// The same in LaTeX.
-    pub latex: String,
+    /// The matrix equation, e.g. `inv(A1)*w = A2*A3*v`.
+    pub name: ChainEquation,
     /// Its scalar entries (identities dropped).
     pub equations: Vec<Equation>,
 }
 
-/// A factor of a chain with its printed names.
+/// A factor of a chain with its name.
 #[derive(Clone, Debug)]
 pub(crate) struct Factor {
     /// `A1`.
-    pub text: String,
-    /// `A_{1}`.
-    pub latex: String,
+    pub name: FactorName,
     /// The transform.
     pub t: Transform,
 }
@@ -59,43 +56,9 @@ fn product(fs: &[Factor]) -> Transform {
     fs.iter().fold(Transform::identity(), |acc, f| acc.then(&f.t))
 }
 
-fn names(fs: &[Factor], latex: bool) -> String {
-    fs.iter().map(|f| if latex { f.latex.as_str() } else { f.text.as_str() }).collect::<Vec<_>>().join(if latex {
-        " "
-    } else {
-        "*"
-    })
+fn names(fs: &[Factor]) -> Vec<FactorName> {
+    fs.iter().map(|f| f.name.clone()).collect()
 }
-
-fn inverse_name(fs: &[Factor], latex: bool) -> String {
-    // a chain read backwards: the inverse of `inv(A7)*inv(A6)` is `A6*A7`
-    let undone: Option<Vec<&str>> = fs
-        .iter()
-        .rev()
-        .map(|f| {
-            if latex {
-                f.latex.strip_suffix("^{-1}")
-            } else {
-                f.text.strip_prefix("inv(").and_then(|t| t.strip_suffix(')'))
-            }
-        })
-        .collect();
-    if let Some(parts) = undone {
-        return parts.join(if latex { " " } else { "*" });
-    }
-    match (fs.len(), latex) {
-        (1, false) => format!("inv({})", fs[0].text),
-        (1, true) => format!("{}^{{-1}}", fs[0].latex),
-        (_, false) => format!("inv({})", names(fs, false)),
-        (_, true) => format!("({})^{{-1}}", names(fs, true)),
-    }
-}
-
-fn side(parts: &[String], latex: bool) -> String {
-    parts.iter().filter(|s| !s.is_empty()).cloned().collect::<Vec<_>>().join(if latex { " " } else { "*" })
-}
-
-const AXES: [&str; 3] = ["x", "y", "z"];
 
 /// True when `p` uses the pose's rotation entries `r11 .. r33`.
 fn uses_orientation(p: &TrigPoly) -> bool {
@@ -105,7 +68,7 @@ fn uses_orientation(p: &TrigPoly) -> bool {
     })
 }
 
-fn push(out: &mut Vec<Equation>, lhs: TrigPoly, rhs: TrigPoly, entry: String, rotation: bool) {
+fn push(out: &mut Vec<Equation>, lhs: TrigPoly, rhs: TrigPoly, entry: Entry, rotation: bool) {
     let zero = &rhs - &lhs;
     if !zero.is_zero() {
         let rotation = rotation || uses_orientation(&lhs);
@@ -117,8 +80,7 @@ fn push(out: &mut Vec<Equation>, lhs: TrigPoly, rhs: TrigPoly, entry: String, ro
 fn norms(out: &mut Vec<Equation>, lhs: &[TrigPoly; 3], rhs: &[TrigPoly; 3]) {
     for rows in [&[0usize, 1, 2][..], &[0, 1], &[0, 2], &[1, 2]] {
         let sq = |v: &[TrigPoly; 3]| rows.iter().fold(TrigPoly::zero(), |acc, &i| &acc + &(&v[i] * &v[i]));
-        let names: Vec<&str> = rows.iter().map(|&i| AXES[i]).collect();
-        push(out, sq(lhs), sq(rhs), format!("|{}|^2", names.join(",")), false);
+        push(out, sq(lhs), sq(rhs), Entry::SquaredLength(rows.to_vec()), false);
     }
 }
 
@@ -134,16 +96,14 @@ pub(crate) fn point_sets(chain: &[Factor], v: &[TrigPoly; 3], w: &[TrigPoly; 3])
         let right = apply(&product(&chain[k..]), v);
         let mut equations = Vec::new();
         for i in 0..3 {
-            push(&mut equations, left[i].clone(), right[i].clone(), AXES[i].to_string(), false);
+            push(&mut equations, left[i].clone(), right[i].clone(), Entry::Coordinate(i), false);
         }
         norms(&mut equations, &left, &right);
-        let lt = if k == 0 { "w".to_string() } else { format!("{}*w", inverse_name(&chain[..k], false)) };
-        let ll = if k == 0 { "w".to_string() } else { format!("{} w", inverse_name(&chain[..k], true)) };
-        out.push(EquationSet {
-            text: format!("{lt} = {}*v", names(&chain[k..], false)),
-            latex: format!("{ll} = {} v", names(&chain[k..], true)),
-            equations,
-        });
+        let mut lhs = inverse_of(&names(&chain[..k]));
+        lhs.push(Term::Symbol(point("w")));
+        let mut rhs = product_name(&names(&chain[k..]));
+        rhs.push(Term::Symbol(point("v")));
+        out.push(EquationSet { name: ChainEquation { lhs, rhs }, equations });
     }
     out
 }
@@ -154,7 +114,7 @@ pub(crate) fn point_sets(chain: &[Factor], v: &[TrigPoly; 3], w: &[TrigPoly; 3])
 pub(crate) fn matrix_sets(
     chain: &[Factor],
     target: &Transform,
-    target_name: (&str, &str),
+    target_name: Name,
     rotation_only: bool,
 ) -> Vec<EquationSet> {
     let l = chain.len();
@@ -177,33 +137,29 @@ pub(crate) fn matrix_sets(
                         &mut equations,
                         left.r[r][c].clone(),
                         right.r[r][c].clone(),
-                        format!("({},{})", r + 1, c + 1),
+                        Entry::Matrix(r + 1, c + 1),
                         true,
                     );
                 }
             }
             if !rotation_only {
                 for i in 0..3 {
-                    push(&mut equations, left.p[i].clone(), right.p[i].clone(), format!("({},4)", i + 1), false);
+                    push(&mut equations, left.p[i].clone(), right.p[i].clone(), Entry::Matrix(i + 1, 4), false);
                 }
                 norms(&mut equations, &left.p, &right.p);
             }
-            let text_parts = [
-                if k > 0 { inverse_name(&chain[..k], false) } else { String::new() },
-                target_name.0.to_string(),
-                if j > 0 { inverse_name(&chain[l - j..], false) } else { String::new() },
-            ];
-            let latex_parts = [
-                if k > 0 { inverse_name(&chain[..k], true) } else { String::new() },
-                target_name.1.to_string(),
-                if j > 0 { inverse_name(&chain[l - j..], true) } else { String::new() },
-            ];
+            let mut lhs = inverse_of(&names(&chain[..k]));
+            lhs.push(Term::Symbol(target_name));
+            lhs.extend(inverse_of(&names(&chain[l - j..])));
             out.push(EquationSet {
-                text: format!("{} = {}", side(&text_parts, false), names(&chain[k..l - j], false)),
-                latex: format!("{} = {}", side(&latex_parts, true), names(&chain[k..l - j], true)),
+                name: ChainEquation { lhs, rhs: product_name(&names(&chain[k..l - j])) },
                 equations,
             });
         }
     }
     out
+}
+
+fn point(name: &str) -> Name {
+    Name::new(name).expect("valid name")
 }

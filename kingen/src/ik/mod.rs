@@ -36,7 +36,7 @@
 //! table) are named in the message, not silently taken as parallel or skew. The class line ([`Ik::class_note`])
 //! says which structure was found and why each other class does not apply.
 //!
-//! The result is a list of [`Step`]s (printed as text or LaTeX, [`Ik::to_text`], [`Ik::to_latex`]) and one
+//! The result is a list of [`Step`]s (printed as text or LaTeX by [`crate::emit::ik_derivation`]) and one
 //! straight-line [`Program`] over the inputs `r11 .. r33, px, py, pz` (the pose) and the robot's parameters,
 //! with outputs `q{b}_{j}` (branch `b` from 0, joint `j` from 1) and `valid{b}` (1 or 0) for every branch.
 //!
@@ -63,18 +63,23 @@ mod arm;
 mod classify;
 mod derivation;
 mod equation;
+mod notation;
 mod parallel;
 mod pattern;
 mod pieper;
 mod planar;
 mod program;
+mod solution;
 mod solver;
+mod source;
 
 pub use classify::{
     axis_relations, classify, classify_free, others, skew_pairs, Class, NotSolvable, Relation, INTERSECT_TOLERANCE,
     NEAR_TOLERANCE, PARALLEL_TOLERANCE,
 };
-pub use derivation::{to_latex, to_text, Note, Piece, Step};
+pub use derivation::{Note, Piece, Step};
+pub use notation::{ChainEquation, Entry, FactorName, Link, Term};
+pub use source::Source;
 
 use crate::kinematics::{forward_kinematics, Transform};
 use crate::robot::Robot;
@@ -90,7 +95,7 @@ pub struct Ik {
     /// Its kinematic class.
     pub class: Class,
     /// The class in words, with how it is solved.
-    pub class_note: String,
+    pub class_note: Note,
     /// The robot's parameter symbols (inputs of the program after the pose).
     pub parameters: Vec<Name>,
     /// The derivation.
@@ -174,13 +179,13 @@ pub(crate) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Option<Tra
 /// The robot's fixed base as the first factor of a chain (`Base`), when it has one.
 pub(crate) fn base_factor(robot: &Robot) -> Result<Option<equation::Factor>, IkError> {
     let base = fixed(&robot.base, "base")?;
-    Ok(base.map(|t| equation::Factor { text: "Base".into(), latex: "T_{\\mathrm{base}}".into(), t }))
+    Ok(base.map(|t| equation::Factor { name: FactorName::link(Link::Base), t }))
 }
 
 /// The robot's fixed tool as the last factor of a chain (`Tool`), when it has one.
 pub(crate) fn tool_factor(robot: &Robot) -> Result<Option<equation::Factor>, IkError> {
     let tool = fixed(&robot.tool, "tool")?;
-    Ok(tool.map(|t| equation::Factor { text: "Tool".into(), latex: "T_{\\mathrm{tool}}".into(), t }))
+    Ok(tool.map(|t| equation::Factor { name: FactorName::link(Link::Tool), t }))
 }
 
 /// Derives the inverse kinematics of `robot`.
@@ -273,13 +278,15 @@ pub fn derive_free(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
     inputs.extend(parameters.iter().copied());
     inputs.extend(free_name);
     let (program, branches) = program::build(&steps, &joints, inputs, &check);
-    let held = free_name.map(|q| format!(" (with {q} held fixed, a parameter of the derivation)")).unwrap_or_default();
+    let mut class_note = class.note();
+    if let Some(q) = free_name {
+        class_note =
+            class_note.words(" (with ").math(Expr::Sym(q)).words(" held fixed, a parameter of the derivation)");
+    }
     let others = others(robot, &fk, free, class);
-    let class_note = if others.is_empty() {
-        format!("{}{held}", class.describe())
-    } else {
-        format!("{}{held}. Not the other classes: {others}", class.describe())
-    };
+    if !others.is_empty() {
+        class_note = class_note.words(&format!(". Not the other classes: {others}"));
+    }
     Ok(Ik {
         robot: robot.name.clone(),
         class,
@@ -351,7 +358,7 @@ fn derive_chain(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
         }
     };
     let mut ik = derive_free(&fit.robot, free)?;
-    ik.class_note = format!("{} (derived on the chain's DH table, as `kingen dh` prints it)", ik.class_note);
+    ik.class_note = ik.class_note.words(" (derived on the chain's DH table, as `kingen dh` prints it)");
     Ok(ik)
 }
 
@@ -408,17 +415,5 @@ impl Ik {
         Ok((0..self.branches)
             .map(|b| Solution { q: out[b * per..b * per + self.dof].to_vec(), valid: out[b * per + self.dof] > 0.5 })
             .collect())
-    }
-
-    /// The derivation in the text notation.
-    #[must_use]
-    pub fn to_text(&self) -> String {
-        to_text(self)
-    }
-
-    /// The derivation in LaTeX.
-    #[must_use]
-    pub fn to_latex(&self) -> String {
-        to_latex(self)
     }
 }

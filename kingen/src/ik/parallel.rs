@@ -32,8 +32,10 @@
 
 use super::derivation::Step;
 use super::equation::{apply, matrix_sets, point_sets, EquationSet, Factor};
-use super::pieper::{cross, dot, factor, remember, show, sub, unknowns, V};
+use super::notation::{product, ChainEquation, Term};
+use super::pieper::{coordinates, cross, dot, explain_branch, factor, point_names, remember, sub, unknowns, V};
 use super::solver::{solve, Context};
+use super::source::Source;
 use super::{base_factor, pose_transform, tool_factor, IkError};
 use crate::kinematics::{Fk, Transform};
 use crate::robot::Robot;
@@ -81,66 +83,19 @@ fn free_of(mut sets: Vec<EquationSet>, names: &BTreeSet<Name>) -> Vec<EquationSe
     sets
 }
 
-/// The names of a product of factors, in text and in LaTeX.
-fn names(fs: &[Factor]) -> (String, String) {
-    let text: Vec<&str> = fs.iter().map(|f| f.text.as_str()).collect();
-    let latex: Vec<&str> = fs.iter().map(|f| f.latex.as_str()).collect();
-    (text.join("*"), latex.join(" "))
-}
-
 /// The steps of an arm with axes 2, 3, 4 parallel and axes 5, 6 meeting.
 pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<Step>, IkError> {
     let (u, v) = wrist_point(robot, fk, ctx)?;
     let pose = pose_transform();
-    let w_names: Vec<Name> = ["wx", "wy", "wz"].iter().map(|s| Name::new(s).expect("valid")).collect();
+    let w_names = point_names();
     let w_value = apply(&pose, &u);
     remember(ctx, &w_names, &w_value);
     let mut steps = vec![Step::define(
         "the point where axes 5 and 6 meet",
-        (
-            format!(
-                "Axes 2, 3, 4 are parallel and axes 5 and 6 meet, at u = {} in the tool frame (and at v = {} in \
-                 frame 5); its position w = p + R*u depends on q1..q5 only",
-                show(&u, false),
-                show(&v, false)
-            ),
-            format!(
-                "Axes 2, 3, 4 are parallel and axes 5 and 6 meet, at $u = {}$ in the tool frame (and at $v = {}$ in \
-                 frame 5); its position $w = p + R u$ depends on $q_1, \\dots, q_5$ only",
-                show(&u, true),
-                show(&v, true)
-            ),
-        ),
+        Source::MeetingPoint { u: coordinates(&u), v: coordinates(&v) },
         w_names.iter().zip(&w_value).map(|(n, e)| (*n, present(e))).collect(),
     )];
-
-    // q1: the offset of w along the parallel axes, in the entries of inv(A1)*w = A2*..*A5*v free of q2..q5
-    let mut chain = Vec::new();
-    chain.extend(base_factor(robot)?);
-    for i in 0..5 {
-        chain.push(factor(robot, i)?);
-    }
-    let w: V = std::array::from_fn(|i| TrigPoly::sym(w_names[i]));
-    let later: BTreeSet<Name> = (2..=6).map(Name::joint).collect();
-    let sets = free_of(point_sets(&chain, &v, &w), &later);
-    let mut shoulder = solve(&sets, &unknowns(robot, 0..1), ctx).map_err(|_| {
-        IkError::Derive(format!(
-            "{}: no entry of the point where axes 5 and 6 meet gives q1 alone (its offset along the parallel axes \
-             is not a constant)",
-            robot.name
-        ))
-    })?;
-    for step in shoulder.iter_mut().filter(|s| s.sign.is_some()) {
-        if let Some(note) = step.branch_note.take() {
-            step.branch_note = Some(note.words(
-                "; for this arm: the shoulder left or right (where the root is 0, w is as close to axis 1 as \
-                 the offset along the parallel axes lets it be, and the two coincide)",
-            ));
-        }
-    }
-    steps.extend(shoulder);
-
-    // q6, q5: the rotation's row along the parallel axes, in the entries free of q2, q3, q4
+    steps.extend(shoulder(robot, &v, ctx)?);
     let mut chain: Vec<Factor> = Vec::new();
     chain.extend(base_factor(robot)?);
     let first = chain.len();
@@ -148,8 +103,42 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
         chain.push(factor(robot, i)?);
     }
     chain.extend(tool_factor(robot)?);
+    steps.extend(wrist(robot, &chain, &pose, ctx)?);
+    steps.extend(planar_arm(robot, &chain, first, &pose, ctx)?);
+    Ok(steps)
+}
+
+/// q1: the offset of `w` along the parallel axes, in the entries of `inv(A1)*w = A2*..*A5*v` free of q2..q5.
+fn shoulder(robot: &Robot, v: &V, ctx: &Context) -> Result<Vec<Step>, IkError> {
+    let mut chain = Vec::new();
+    chain.extend(base_factor(robot)?);
+    for i in 0..5 {
+        chain.push(factor(robot, i)?);
+    }
+    let w: V = point_names().map(TrigPoly::sym);
+    let later: BTreeSet<Name> = (2..=6).map(Name::joint).collect();
+    let sets = free_of(point_sets(&chain, v, &w), &later);
+    let mut shoulder = solve(&sets, &unknowns(robot, 0..1), ctx).map_err(|_| {
+        IkError::Derive(format!(
+            "{}: no entry of the point where axes 5 and 6 meet gives q1 alone (its offset along the parallel axes \
+             is not a constant)",
+            robot.name
+        ))
+    })?;
+    for step in &mut shoulder {
+        explain_branch(
+            step,
+            "; for this arm: the shoulder left or right (where the root is 0, w is as close to axis 1 as the \
+             offset along the parallel axes lets it be, and the two coincide)",
+        );
+    }
+    Ok(shoulder)
+}
+
+/// q6, q5: the rotation's row along the parallel axes, in the entries of `chain = pose` free of q2, q3, q4.
+fn wrist(robot: &Robot, chain: &[Factor], pose: &Transform, ctx: &Context) -> Result<Vec<Step>, IkError> {
     let planar: BTreeSet<Name> = (2..=4).map(Name::joint).collect();
-    let sets = free_of(matrix_sets(&chain, &pose, ("T", "T"), false), &planar);
+    let sets = free_of(matrix_sets(chain, pose, Name::new("T").expect("valid name"), false), &planar);
     let mut wrist = solve(&sets, &unknowns(robot, 4..6), ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
         IkError::Derive(format!(
@@ -158,19 +147,28 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
             names.join(", ")
         ))
     })?;
-    for step in wrist.iter_mut().filter(|s| s.sign.is_some()) {
-        if let Some(note) = step.branch_note.take() {
-            step.branch_note = Some(note.words("; for this arm: the wrist flipped or not (q5 and -q5)"));
-        }
+    for step in &mut wrist {
+        explain_branch(step, "; for this arm: the wrist flipped or not (q5 and -q5)");
     }
-    steps.extend(wrist);
+    Ok(wrist)
+}
 
-    // the planar 3R arm: M = inv(Base*A1)*T*inv(A5*A6*Tool) = A2*A3*A4
+/// The planar 3R arm: `M = inv(Base*A1)*T*inv(A5*A6*Tool) = A2*A3*A4` (`chain[first]` is `A1`), its moving
+/// entries defined in one step, then solved for q2, q3, q4.
+fn planar_arm(
+    robot: &Robot,
+    chain: &[Factor],
+    first: usize,
+    pose: &Transform,
+    ctx: &mut Context,
+) -> Result<Vec<Step>, IkError> {
+    let planar: BTreeSet<Name> = (2..=4).map(Name::joint).collect();
     let mut m = chain[..first + 1].iter().fold(pose.clone(), |acc, f| f.t.inverse().then(&acc));
     for f in chain[first + 4..].iter().rev() {
         m = m.then(&f.t.inverse());
     }
-    let planar_arm = chain[first + 1..first + 4].iter().fold(Transform::identity(), |acc, f| acc.then(&f.t));
+    let arm = &chain[first + 1..first + 4];
+    let planar_arm = arm.iter().fold(Transform::identity(), |acc, f| acc.then(&f.t));
     let moves = |p: &TrigPoly| p.names().iter().any(|n| planar.contains(n));
     let mut target = planar_arm.clone();
     let mut entries = Vec::new();
@@ -180,8 +178,7 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
             if !moves(arm) {
                 continue;
             }
-            let name = if j < 3 { format!("m{}{}", i + 1, j + 1) } else { format!("m{}4", i + 1) };
-            let name = Name::new(&name).expect("valid name");
+            let name = Name::new(&format!("m{}{}", i + 1, j + 1)).expect("valid name");
             let value = if j < 3 { &m.r[i][j] } else { &m.p[i] };
             remember(ctx, &[name], std::slice::from_ref(value));
             entries.push((name, present(value)));
@@ -192,29 +189,17 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
             }
         }
     }
-    let (left, right) = (names(&chain[..first + 1]), names(&chain[first + 4..]));
-    steps.push(Step::define(
-        "the planar arm of joints 2, 3, 4",
-        (
-            format!(
-                "With q1, q5, q6 known, M = inv({})*T*inv({}) = {} is the motion of a planar 3R arm; the entries \
-                 that move",
-                left.0,
-                right.0,
-                names(&chain[first + 1..first + 4]).0
-            ),
-            format!(
-                "With $q_1, q_5, q_6$ known, $M = ({})^{{-1}} T ({})^{{-1}} = {}$ is the motion of a planar 3R arm; \
-                 the entries that move",
-                left.1,
-                right.1,
-                names(&chain[first + 1..first + 4]).1
-            ),
-        ),
-        entries,
-    ));
-    let sets = matrix_sets(&chain[first + 1..first + 4], &target, ("M", "M"), false);
-    let mut arm = solve(&sets, &unknowns(robot, 1..4), ctx).map_err(|left| {
+    let names = |fs: &[Factor]| fs.iter().map(|f| f.name.clone()).collect::<Vec<_>>();
+    // the known factors inverted as products, even a single `A1`: `(A_1)^{-1}`
+    let lhs = vec![
+        Term::InverseOf(names(&chain[..first + 1])),
+        Term::Symbol(Name::new("T").expect("valid name")),
+        Term::InverseOf(names(&chain[first + 4..])),
+    ];
+    let motion = ChainEquation { lhs, rhs: product(&names(arm)) };
+    let mut steps = vec![Step::define("the planar arm of joints 2, 3, 4", Source::PlanarArm { motion }, entries)];
+    let sets = matrix_sets(arm, &target, Name::new("M").expect("valid name"), false);
+    let mut solved = solve(&sets, &unknowns(robot, 1..4), ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
         IkError::Derive(format!(
             "{}: the planar arm of joints 2, 3, 4 does not give {} by the algebraic steps",
@@ -222,11 +207,9 @@ pub(crate) fn derive(robot: &Robot, fk: &Fk, ctx: &mut Context) -> Result<Vec<St
             names.join(", ")
         ))
     })?;
-    for step in arm.iter_mut().filter(|s| s.sign.is_some()) {
-        if let Some(note) = step.branch_note.take() {
-            step.branch_note = Some(note.words("; for this arm: the elbow up or down"));
-        }
+    for step in &mut solved {
+        explain_branch(step, "; for this arm: the elbow up or down");
     }
-    steps.extend(arm);
+    steps.extend(solved);
     Ok(steps)
 }

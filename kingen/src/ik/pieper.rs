@@ -10,12 +10,13 @@ use super::arm::Arm;
 use super::classify::{position_failure, Relation};
 use super::derivation::Step;
 use super::equation::{apply, matrix_sets, point_sets, Factor};
+use super::notation::{FactorName, Link};
 use super::solver::{solve, Context, Unknown};
+use super::source::Source;
 use super::IkError;
-use crate::emit::{latex, text};
 use crate::kinematics::{link_transform, JointAxis, Transform};
 use crate::robot::Robot;
-use crate::sym::{present, Name, TrigPoly, Q};
+use crate::sym::{present, Expr, Name, TrigPoly, Q};
 
 pub(super) type V = [TrigPoly; 3];
 
@@ -29,10 +30,14 @@ pub(super) fn cross(a: &V, b: &V) -> V {
     [&(&a[1] * &b[2]) - &(&a[2] * &b[1]), &(&a[2] * &b[0]) - &(&a[0] * &b[2]), &(&a[0] * &b[1]) - &(&a[1] * &b[0])]
 }
 
-pub(super) fn show(v: &V, latex_form: bool) -> String {
-    let parts: Vec<String> =
-        v.iter().map(|x| if latex_form { latex(&present(x)) } else { text(&present(x)) }).collect();
-    format!("({})", parts.join(", "))
+/// The coordinates of a point, presented.
+pub(super) fn coordinates(v: &V) -> [Expr; 3] {
+    std::array::from_fn(|i| present(&v[i]))
+}
+
+/// The names `wx`, `wy`, `wz` of a point's coordinates, with their closed forms defined in the step.
+pub(super) fn point_names() -> [Name; 3] {
+    ["wx", "wy", "wz"].map(|s| Name::new(s).expect("valid name"))
 }
 
 /// The wrist centre of `arm` (where the axes of its joints 4, 5, 6 meet, axes in base coordinates) in the tool
@@ -94,8 +99,7 @@ pub(super) fn unknowns(robot: &Robot, range: std::ops::Range<usize>) -> Vec<Unkn
 
 pub(super) fn factor(robot: &Robot, i: usize) -> Result<Factor, IkError> {
     Ok(Factor {
-        text: format!("A{}", i + 1),
-        latex: format!("A_{{{}}}", i + 1),
+        name: FactorName::link(Link::Joint(i + 1)),
         t: link_transform(robot, i).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?,
     })
 }
@@ -118,60 +122,48 @@ pub(crate) fn derive(
     relations: &[Relation],
     ctx: &mut Context,
 ) -> Result<Vec<Step>, IkError> {
-    let pose = &arm.target;
-    let w_names: Vec<Name> = ["wx", "wy", "wz"].iter().map(|s| Name::new(s).expect("valid")).collect();
-    let w_value = apply(pose, &u);
-    remember(ctx, &w_names, &w_value);
-    let (first, axes) = (arm.names(0..3), arm.numbers(3..6));
-    let first_latex: Vec<String> = arm.unknowns[0..3].iter().map(|u| format!("q_{}", u.index)).collect();
-    let chain_text: Vec<&str> = arm.base.iter().chain(&arm.factors).chain(&arm.tool).map(|f| f.text.as_str()).collect();
-    let chain_latex: Vec<&str> =
-        arm.base.iter().chain(&arm.factors).chain(&arm.tool).map(|f| f.latex.as_str()).collect();
-    let source = if arm.reversed {
-        (
-            format!(
-                "Axes {axes} meet in one point, at u = {} in the base frame (and at v = {} in frame 3). Read \
-                 backwards, inv(T) = {} is an arm whose last three axes meet there: its wrist centre, at w = \
-                 inv(T)*u = R^T*(u - p) in the tool frame, depends on {first} only",
-                show(&u, false),
-                show(&v, false),
-                chain_text.join("*")
-            ),
-            format!(
-                "Axes {axes} meet in one point, at $u = {}$ in the base frame (and at $v = {}$ in frame 3). Read \
-                 backwards, $T^{{-1}} = {}$ is an arm whose last three axes meet there: its wrist centre, at $w = \
-                 T^{{-1}} u = R^T (u - p)$ in the tool frame, depends on ${}$ only",
-                show(&u, true),
-                show(&v, true),
-                chain_latex.join(" "),
-                first_latex.join(", ")
-            ),
-        )
-    } else {
-        (
-            format!(
-                "It lies at u = {} in the tool frame (and at v = {} in frame 3), so w = p + R*u",
-                show(&u, false),
-                show(&v, false)
-            ),
-            format!(
-                "It lies at $u = {}$ in the tool frame (and at $v = {}$ in frame 3), so $w = p + R u$",
-                show(&u, true),
-                show(&v, true)
-            ),
-        )
-    };
-    let title =
-        if arm.reversed { "the point where the first three axes meet, seen from the tool" } else { "the wrist centre" };
-    let mut steps =
-        vec![Step::define(title, source, w_names.iter().zip(&w_value).map(|(n, e)| (*n, present(e))).collect())];
-
-    // the position of the wrist centre: the first three unknowns
+    let mut steps = vec![centre(arm, &u, &v, ctx)];
     let mut chain = Vec::new();
     chain.extend(arm.base.clone());
     chain.extend(arm.factors[..3].iter().cloned());
-    let w: V = std::array::from_fn(|i| TrigPoly::sym(w_names[i]));
-    let sets = point_sets(&chain, &v, &w);
+    steps.extend(position(name, arm, &chain, &v, relations, ctx)?);
+    let (rotation, m) = wrist_rotation(arm, &chain, ctx);
+    steps.push(rotation);
+    steps.extend(orientation(name, arm, &m, ctx)?);
+    Ok(steps)
+}
+
+/// The step defining the wrist centre `w` from the pose (the point the position equations are of).
+fn centre(arm: &Arm, u: &V, v: &V, ctx: &mut Context) -> Step {
+    let w_names = point_names();
+    let w_value = apply(&arm.target, u);
+    remember(ctx, &w_names, &w_value);
+    let (title, source) = if arm.reversed {
+        let source = Source::BaseCentre {
+            axes: arm.numbers(3..6),
+            u: coordinates(u),
+            v: coordinates(v),
+            chain: arm.base.iter().chain(&arm.factors).chain(&arm.tool).map(|f| f.name.clone()).collect(),
+            first: arm.unknowns[0..3].iter().map(|u| u.index).collect(),
+        };
+        ("the point where the first three axes meet, seen from the tool", source)
+    } else {
+        ("the wrist centre", Source::WristCentre { u: coordinates(u), v: coordinates(v) })
+    };
+    Step::define(title, source, w_names.iter().zip(&w_value).map(|(n, e)| (*n, present(e))).collect())
+}
+
+/// The first three unknowns, from the position of the wrist centre: `chain v = w`.
+fn position(
+    name: &str,
+    arm: &Arm,
+    chain: &[Factor],
+    v: &V,
+    relations: &[Relation],
+    ctx: &Context,
+) -> Result<Vec<Step>, IkError> {
+    let w: V = point_names().map(TrigPoly::sym);
+    let sets = point_sets(chain, v, &w);
     let mut position = solve(&sets, &arm.unknowns[0..3], ctx).map_err(|left| {
         let names: Vec<Name> = left.iter().map(|u| u.name).collect();
         let numbers: Vec<usize> = arm.unknowns.iter().map(|u| u.index).collect();
@@ -185,75 +177,71 @@ pub(crate) fn derive(
             (false, _, true) => "the elbow up or down",
             (false, _, false) => "the arm reaching forward or back over the shoulder",
         };
-        if let Some(note) = step.branch_note.take() {
-            step.branch_note = Some(note.words(&format!("; for this arm: {meaning}")));
-        }
+        explain_branch(step, &format!("; for this arm: {meaning}"));
     }
-    steps.extend(position);
+    Ok(position)
+}
 
-    // the orientation of the wrist: the last three unknowns
+/// The step defining `M = R_03^T R`, the rotation the wrist makes once the first three joints are known (`chain`
+/// the factors up to frame 3), and `M` as a transform of its entries' names.
+fn wrist_rotation(arm: &Arm, chain: &[Factor], ctx: &mut Context) -> (Step, Transform) {
     let r03 = arm.frame(3).r;
     let m_names: Vec<Name> =
         (1..=3).flat_map(|i| (1..=3).map(move |j| Name::new(&format!("m{i}{j}")).expect("valid"))).collect();
     let mut entries = Vec::with_capacity(9);
     for i in 0..3 {
         for j in 0..3 {
-            let e = (0..3).fold(TrigPoly::zero(), |acc, k| &acc + &(&r03[k][i] * &pose.r[k][j]));
+            let e = (0..3).fold(TrigPoly::zero(), |acc, k| &acc + &(&r03[k][i] * &arm.target.r[k][j]));
             remember(ctx, &m_names[3 * i + j..=3 * i + j], std::slice::from_ref(&e));
             entries.push((m_names[3 * i + j], present(&e)));
         }
     }
-    let what = if arm.reversed { format!("axes {axes} make") } else { "the wrist makes".to_string() };
-    let (rot, rot_latex) = if arm.reversed { ("R^T", "R^T") } else { ("R", "R") };
     // which product R_03 is, when it is not plainly A1*A2*A3 (read backwards, or a free joint merged in)
-    let plain = !arm.reversed && chain.iter().all(|f| !f.text.contains(['*', '(']));
-    let of = |latex: bool| -> String {
-        if plain {
-            return String::new();
-        }
-        let c: Vec<&str> = chain.iter().map(|f| if latex { f.latex.as_str() } else { f.text.as_str() }).collect();
-        if latex {
-            format!(" ($R_{{03}}$ the rotation of ${}$)", c.join(" "))
-        } else {
-            format!(" (R_03 the rotation of {})", c.join("*"))
-        }
+    let plain = !arm.reversed && chain.iter().all(|f| f.name.is_plain());
+    let source = Source::WristRotation {
+        known: arm.unknowns[0..3].iter().map(|u| u.index).collect(),
+        axes: arm.numbers(3..6),
+        reversed: arm.reversed,
+        r03: (!plain).then(|| chain.iter().map(|f| f.name.clone()).collect()),
     };
-    steps.push(Step::define(
-        if arm.reversed { "the rotation of the first three joints" } else { "the wrist's rotation" },
-        (
-            format!("With {first} known, M = R_03^T {rot} is the rotation {what}{}", of(false)),
-            format!(
-                "With ${}$ known, $M = R_{{03}}^T {rot_latex}$ is the rotation {what}{}",
-                first_latex.join(", "),
-                of(true)
-            ),
-        ),
-        entries,
-    ));
-    let mut chain: Vec<Factor> = arm.factors[3..6].to_vec();
-    chain.extend(arm.tool.clone());
+    let title = if arm.reversed { "the rotation of the first three joints" } else { "the wrist's rotation" };
     let target = Transform {
         r: std::array::from_fn(|i| std::array::from_fn(|j| TrigPoly::sym(m_names[3 * i + j]))),
         p: std::array::from_fn(|_| TrigPoly::zero()),
     };
-    let sets = matrix_sets(&chain, &target, ("M", "M"), true);
+    (Step::define(title, source, entries), target)
+}
+
+/// The last three unknowns, from the wrist's rotation: `F4 F5 F6 Tool = M`.
+fn orientation(name: &str, arm: &Arm, m: &Transform, ctx: &Context) -> Result<Vec<Step>, IkError> {
+    let mut chain: Vec<Factor> = arm.factors[3..6].to_vec();
+    chain.extend(arm.tool.clone());
+    let sets = matrix_sets(&chain, m, Name::new("M").expect("valid name"), true);
     let mut wrist = solve(&sets, &arm.unknowns[3..6], ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
+        let axes: Vec<String> = arm.numbers(3..6).iter().map(ToString::to_string).collect();
         IkError::Derive(format!(
-            "{name}: the rotation of joints {axes} does not give {} by the algebraic steps",
+            "{name}: the rotation of joints {} does not give {} by the algebraic steps",
+            axes.join(", "),
             names.join(", ")
         ))
     })?;
-    for step in wrist.iter_mut().filter(|s| s.sign.is_some()) {
+    let words = if arm.reversed {
+        "; the two are the shoulder's axes flipped or not"
+    } else {
+        "; the two are the wrist flipped or not"
+    };
+    for step in &mut wrist {
+        explain_branch(step, words);
+    }
+    Ok(wrist)
+}
+
+/// Adds what the two branches of a branching step mean for the arm to its note.
+pub(super) fn explain_branch(step: &mut Step, words: &str) {
+    if step.sign.is_some() {
         if let Some(note) = step.branch_note.take() {
-            let words = if arm.reversed {
-                "; the two are the shoulder's axes flipped or not"
-            } else {
-                "; the two are the wrist flipped or not"
-            };
             step.branch_note = Some(note.words(words));
         }
     }
-    steps.extend(wrist);
-    Ok(steps)
 }

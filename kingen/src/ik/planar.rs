@@ -11,9 +11,10 @@
 
 use super::derivation::Step;
 use super::equation::{matrix_sets, Factor};
-use super::solver::{solve, Context, Unknown};
+use super::pieper::{factor, unknowns};
+use super::solver::{solve, Context};
 use super::{base_factor, pose_names, pose_transform, tool_factor, IkError};
-use crate::kinematics::{link_transform, Fk, Transform};
+use crate::kinematics::{Fk, Transform};
 use crate::robot::Robot;
 use crate::sym::{present, Expr, Name};
 
@@ -25,29 +26,20 @@ pub(crate) fn derive(
     revolute: usize,
     ctx: &Context,
 ) -> Result<(Vec<Step>, PoseCheck), IkError> {
-    let derive_err = |e: crate::kinematics::DeriveError| IkError::Derive(format!("{}: {e}", robot.name));
     let mut chain: Vec<Factor> = Vec::new();
     chain.extend(base_factor(robot)?);
     for i in 0..robot.dof() {
-        let t = link_transform(robot, i).map_err(derive_err)?;
-        chain.push(Factor { text: format!("A{}", i + 1), latex: format!("A_{{{}}}", i + 1), t });
+        chain.push(factor(robot, i)?);
     }
     chain.extend(tool_factor(robot)?);
     let target = pose_transform();
-    let name = ("T".to_string(), "T".to_string());
-    let mut sets = matrix_sets(&chain, &target, (&name.0, &name.1), false);
+    let mut sets = matrix_sets(&chain, &target, Name::new("T").expect("valid name"), false);
     if revolute < 3 {
         for s in &mut sets {
             s.equations.retain(|e| !e.rotation);
         }
     }
-    let unknowns: Vec<Unknown> = robot
-        .joint_kinds()
-        .into_iter()
-        .enumerate()
-        .map(|(i, kind)| Unknown { name: Name::joint(i + 1), kind, index: i + 1 })
-        .collect();
-    let steps = solve(&sets, &unknowns, ctx).map_err(|left| {
+    let steps = solve(&sets, &unknowns(robot, 0..robot.dof()), ctx).map_err(|left| {
         let names: Vec<String> = left.iter().map(|u| u.name.to_string()).collect();
         IkError::Derive(format!("{}: the algebraic steps do not reach {}", robot.name, names.join(", ")))
     })?;

@@ -17,13 +17,14 @@
 //! fewer earlier joints used, then to
 //! smaller formulas, then to the lower joint.
 
-use super::derivation::{Eval, Note, Step};
-use super::equation::{Equation, EquationSet};
+use super::derivation::Step;
+use super::equation::EquationSet;
 use super::pattern::{
     div_monomial, free_of, monomial_poly, names_among, shared_factor, size, split_cos_sin, split_powers,
 };
+use super::solution::make_step;
 use crate::robot::JointKind;
-use crate::sym::{present, Angle, Expr, Func, Name, TrigPoly, Q};
+use crate::sym::{Name, TrigPoly, Q};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// A joint variable the sub-problem solves for.
@@ -60,7 +61,8 @@ impl Context {
             None => true,
         })
     }
-    fn fresh(&self, base: &str, j: usize) -> Name {
+    /// `{base}_{j}`, or `{base}{base}_{j}` when that is taken.
+    pub(super) fn fresh(&self, base: &str, j: usize) -> Name {
         let plain = Name::new(&format!("{base}_{j}")).expect("valid name");
         if self.taken.contains(&plain) {
             Name::new(&format!("{base}{base}_{j}")).expect("valid name")
@@ -85,7 +87,8 @@ fn det_rank(d: &TrigPoly, ctx: &Context) -> Option<u8> {
     }
 }
 
-enum Kind {
+/// A pattern of the table above, with its coefficients.
+pub(super) enum Kind {
     /// `A c + B s = D`.
     CosSin { a: TrigPoly, b: TrigPoly, d: TrigPoly },
     /// `s = y / det`, `c = x / det` (`det` `None` once a number has been divided out).
@@ -121,12 +124,16 @@ impl Kind {
 type Key = (u8, usize, bool, bool, usize, usize, usize);
 type KeyOf<'a> = dyn Fn(u8, &[usize], &Kind, &Unknown) -> Key + 'a;
 
-struct Candidate {
+/// An unknown some equations of one set give by one pattern.
+pub(super) struct Candidate {
     key: Key,
-    unknown: Unknown,
+    /// The unknown it solves.
+    pub unknown: Unknown,
     set: usize,
-    eqs: Vec<usize>,
-    kind: Kind,
+    /// The equations it uses, indices into the set's.
+    pub eqs: Vec<usize>,
+    /// The pattern, with its coefficients.
+    pub kind: Kind,
 }
 
 /// `A1 c + B1 s + C1 = 0`, `A2 c + B2 s + C2 = 0` -> `(y, x, det)` with `s = y / det`, `c = x / det`.
@@ -437,306 +444,4 @@ fn shared(
         }
     }
     out
-}
-
-/// Tolerance of a radicand, relative to the size of its terms: roundoff at the workspace boundary is not a miss.
-pub(crate) fn radicand_tolerance() -> Expr {
-    Expr::Num(Q::new(1, 1_000_000_000_000))
-}
-
-/// Below this `|(x, y)|^2` the angle of a shared-factor pair is undetermined and set to 0.
-fn singular_tolerance() -> Expr {
-    Expr::Num(Q::new(1, 1_000_000_000_000).pow(2))
-}
-
-pub(crate) fn sq(e: &Expr) -> Expr {
-    match e {
-        Expr::Num(q) => Expr::Num(q.clone() * q.clone()),
-        Expr::Neg(x) => sq(x),
-        e => Expr::pow(e.clone(), 2),
-    }
-}
-
-fn mul(fs: Vec<Expr>) -> Expr {
-    Expr::mul(fs)
-}
-
-fn trivial(e: &Expr) -> bool {
-    match e {
-        Expr::Num(_) | Expr::Sym(_) | Expr::Cos(_) | Expr::Sin(_) => true,
-        Expr::Neg(x) => trivial(x),
-        Expr::Mul(fs) => fs.len() <= 3 && fs.iter().all(trivial),
-        _ => false,
-    }
-}
-
-/// The abbreviation `name` for `e`, unless `e` is short enough to write in place.
-fn abbreviate(name: Name, e: Expr, given: &mut Vec<(Name, Expr)>) -> Expr {
-    if trivial(&e) {
-        e
-    } else {
-        given.push((name, e));
-        Expr::Sym(name)
-    }
-}
-
-/// The arguments of `atan2` for a Cramer solution: the numerators `Y_j`, `X_j` (named unless trivial), each
-/// times the determinant `D_j` when its sign is not known.
-fn cramer_arguments(
-    y: &TrigPoly,
-    x: &TrigPoly,
-    det: Option<&TrigPoly>,
-    ctx: &Context,
-    j: usize,
-    given: &mut Vec<(Name, Expr)>,
-) -> (Expr, Expr) {
-    let ye = abbreviate(ctx.fresh("Y", j), present(y), given);
-    let xe = abbreviate(ctx.fresh("X", j), present(x), given);
-    match det {
-        None => (ye, xe),
-        Some(d) => {
-            let de = abbreviate(ctx.fresh("D", j), present(d), given);
-            (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
-        }
-    }
-}
-
-fn ge(a: Expr, b: Expr) -> Expr {
-    Expr::call(Func::Ge, vec![a, b])
-}
-
-fn clamped_sqrt(x: Expr) -> Expr {
-    Expr::call(Func::Sqrt, vec![Expr::call(Func::Max, vec![Expr::int(0), x])])
-}
-
-fn atan2(y: Expr, x: Expr) -> Expr {
-    Expr::call(Func::Atan2, vec![y, x])
-}
-
-fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
-    let u = c.unknown;
-    let j = u.index;
-    let eqs: Vec<&Equation> = c.eqs.iter().map(|&i| &set.equations[i]).collect();
-    let entries: Vec<&str> = eqs.iter().map(|e| e.entry.as_str()).collect();
-    let which = |latex: bool| {
-        if entries.iter().all(|e| !e.starts_with('|')) {
-            return if entries.len() == 1 {
-                format!("entry {}", entries[0])
-            } else {
-                format!("entries {}", entries.join(" and "))
-            };
-        }
-        let shown: Vec<String> = entries
-            .iter()
-            .map(|e| match (e.starts_with('|'), latex) {
-                (true, false) => format!("the squared length {e}"),
-                (true, true) => format!("the squared length ${e}$"),
-                _ => format!("entry {e}"),
-            })
-            .collect();
-        shown.join(" and ")
-    };
-    let source = (format!("{} of {}", which(false), set.text), format!("{} of ${}$", which(true), set.latex));
-    let equations: Vec<(Expr, Expr)> = eqs.iter().map(|e| (present(&e.lhs), present(&e.rhs))).collect();
-    let sigma = Name::new(&format!("sigma{j}")).expect("valid name");
-    let cos = Expr::Cos(Angle::single(u.name));
-    let sin = Expr::Sin(Angle::single(u.name));
-    let mut given = Vec::new();
-    let mut lets: Vec<(Name, Expr)> = Vec::new();
-    let mut conditions = Vec::new();
-    let mut sign = None;
-    let mut pattern = None;
-    let mut sum = None;
-    let mut norm = None;
-    let (formula, note) = match &c.kind {
-        Kind::CosSin { a, b, d } => {
-            let (mut a, mut b, mut d) = (a.clone(), b.clone(), d.clone());
-            // one coefficient zero, the other a number: divide it out (c = d / a reads better)
-            for k in [a.as_constant(), b.as_constant()].into_iter().flatten() {
-                if (a.is_zero() || b.is_zero()) && !k.is_zero() {
-                    let s = Q::one() / k.abs();
-                    (a, b, d) = (a.scale(&s), b.scale(&s), d.scale(&s));
-                }
-            }
-            // one coefficient zero, the other a product of parameters: divide by it (c2 = D / (2 L1 L2))
-            let monomial_param = |p: &TrigPoly| p.poly().len() == 1 && p.names().iter().all(|n| ctx.params.contains(n));
-            let (ae, be, de) = if b.is_zero() && monomial_param(&a) && a.as_constant().is_none() {
-                (
-                    Expr::int(1),
-                    Expr::int(0),
-                    abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&a)), &mut given),
-                )
-            } else if a.is_zero() && monomial_param(&b) && b.as_constant().is_none() {
-                (
-                    Expr::int(0),
-                    Expr::int(1),
-                    abbreviate(ctx.fresh("D", j), Expr::div(present(&d), present(&b)), &mut given),
-                )
-            } else {
-                (
-                    abbreviate(ctx.fresh("A", j), present(&a), &mut given),
-                    abbreviate(ctx.fresh("B", j), present(&b), &mut given),
-                    abbreviate(ctx.fresh("D", j), present(&d), &mut given),
-                )
-            };
-            pattern = Some((
-                Expr::add(vec![mul(vec![ae.clone(), cos.clone()]), mul(vec![be.clone(), sin.clone()])]),
-                de.clone(),
-            ));
-            let a2b2 = Expr::add(vec![sq(&ae), sq(&be)]);
-            let radicand = match a2b2.clone() {
-                // `1 - D^2` as a textbook writes it (the sum constructor would put the number last)
-                Expr::Num(k) => Expr::Add(vec![Expr::Num(k), Expr::neg(sq(&de))]),
-                sum => Expr::add(vec![sum, Expr::neg(sq(&de))]),
-            };
-            let r = ctx.fresh("R", j);
-            given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
-            let (re, s) = (Expr::Sym(r), Expr::Sym(sigma));
-            let y = Expr::add(vec![mul(vec![be.clone(), de.clone()]), mul(vec![s.clone(), ae.clone(), re.clone()])]);
-            let x = Expr::sub(mul(vec![ae.clone(), de.clone()]), mul(vec![s.clone(), be.clone(), re.clone()]));
-            let formula = atan2(y, x);
-            // |(x, y)|^2 = (a^2 + b^2) (d^2 + R^2) = (a^2 + b^2)^2 where R is real
-            norm = Some(a2b2.clone());
-            lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
-            lets.push((r, clamped_sqrt(radicand.clone())));
-            conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), a2b2]))));
-            sign = Some(sigma);
-            let note = Note::default()
-                .math(Expr::Sym(sigma))
-                .words(" = +1 or -1 picks one of the two roots of ")
-                .equals(pattern.as_ref().expect("set").0.clone(), de.clone())
-                .words("; a solution needs ")
-                .at_least(radicand.clone(), Expr::int(0));
-            (formula, Some(note))
-        }
-        Kind::Pair { y, x, det } => {
-            let (ye, xe) = cramer_arguments(y, x, det.as_ref(), ctx, j, &mut given);
-            lets.extend(given.iter().cloned());
-            let note = det.as_ref().map(|d| {
-                Note::default()
-                    .words("a linear system in ")
-                    .math(cos.clone())
-                    .words(", ")
-                    .math(sin.clone())
-                    .words(" solved by Cramer's rule; both arguments of atan2 carry its determinant ")
-                    .math(present(d))
-                    .words(", whose sign the quadrant needs")
-            });
-            (atan2(ye, xe), note)
-        }
-        Kind::Shared { factor, y, x, det } => {
-            let (ye, xe) = cramer_arguments(y, x, det.as_ref(), ctx, j, &mut given);
-            lets.extend(given.iter().cloned());
-            let s = Expr::Sym(sigma);
-            let formula = atan2(mul(vec![s.clone(), ye.clone()]), mul(vec![s.clone(), xe.clone()]));
-            let guard = ge(singular_tolerance(), Expr::add(vec![sq(&ye), sq(&xe)]));
-            // the guard inside the sign, so that the two signs' arguments are exact negatives: the program takes
-            // the second angle from the first (plus or minus pi) instead of another atan2
-            lets.push((u.name, atan2(mul(vec![s.clone(), ye]), mul(vec![s, Expr::add(vec![xe, guard])]))));
-            sign = Some(sigma);
-            let f = present(factor);
-            let note = Note::default()
-                .words("both equations carry the factor ")
-                .math(f.clone())
-                .words(" of later unknowns: ")
-                .math(Expr::Sym(sigma))
-                .words(" = +1 or -1 is the sign of ")
-                .math(f.clone())
-                .words("; where ")
-                .equals(f, Expr::int(0))
-                .words(" the angle is undetermined and the program sets ")
-                .equals(Expr::Sym(u.name), Expr::int(0))
-                .words(" for the sign +1 and ")
-                .math(Expr::Sym(crate::sym::pi_name()))
-                .words(" for -1 (the later joints take the whole rotation)");
-            (formula, Some(note))
-        }
-        Kind::Sum { terms, angle, unknown, y, x } => {
-            let ye = abbreviate(ctx.fresh("Y", j), present(y), &mut given);
-            let xe = abbreviate(ctx.fresh("X", j), present(x), &mut given);
-            lets.extend(given.iter().cloned());
-            // the binding is the angle `unknown q + K`; the program subtracts K and takes the unknown's sign
-            // (`Eval::sum`)
-            lets.push((u.name, atan2(ye.clone(), xe.clone())));
-            sum = Some((Angle::from_terms(terms.clone()), *unknown));
-            let a = if *unknown < 0 { Expr::neg(atan2(ye, xe)) } else { atan2(ye, xe) };
-            let k_terms = terms.iter().map(|(n, k)| mul(vec![Expr::int(-k * unknown), Expr::Sym(*n)]));
-            let formula = if *unknown < 0 {
-                // K - atan2: the joints first, as a textbook writes `q4 = q1 + q2 - atan2(..)`
-                Expr::add(k_terms.chain(std::iter::once(a)).collect())
-            } else {
-                Expr::add(std::iter::once(a).chain(k_terms).collect())
-            };
-            let whole = present(&(&TrigPoly::sym(u.name).scale(&Q::from(*unknown)) + angle));
-            let note = Note::default()
-                .words("the two entries are the cosine and sine of ")
-                .math(whole)
-                .words(", so the sum comes at once; the program brings ")
-                .math(Expr::Sym(u.name))
-                .words(" back into the range of atan2 by whole turns");
-            (formula, Some(note))
-        }
-        Kind::Linear { num, den } => {
-            let formula = match den {
-                None => present(num),
-                Some(d) => Expr::div(present(num), present(d)),
-            };
-            (formula, None)
-        }
-        Kind::Quadratic { a, b, c: c0 } => {
-            let s = Expr::Sym(sigma);
-            let r = ctx.fresh("R", j);
-            let (radicand, formula, scale) = if b.is_zero() && a.as_constant().is_some() {
-                let k = a.as_constant().expect("number");
-                let rad = (-c0.clone()).scale(&(Q::one() / k));
-                let re = abbreviate(ctx.fresh("D", j), present(&rad), &mut given);
-                pattern = Some((Expr::pow(Expr::Sym(u.name), 2), re.clone()));
-                (re.clone(), mul(vec![s.clone(), Expr::Sym(r)]), Expr::call(Func::Abs, vec![re]))
-            } else {
-                let ae = abbreviate(ctx.fresh("A", j), present(a), &mut given);
-                let be = abbreviate(ctx.fresh("B", j), present(b), &mut given);
-                let ce = abbreviate(ctx.fresh("C", j), present(c0), &mut given);
-                pattern = Some((
-                    Expr::add(vec![
-                        mul(vec![ae.clone(), Expr::pow(Expr::Sym(u.name), 2)]),
-                        mul(vec![be.clone(), Expr::Sym(u.name)]),
-                        ce.clone(),
-                    ]),
-                    Expr::int(0),
-                ));
-                let four_ac = mul(vec![Expr::int(4), ae.clone(), ce.clone()]);
-                let rad = Expr::sub(sq(&be), four_ac.clone());
-                let formula = Expr::div(
-                    Expr::add(vec![Expr::neg(be.clone()), mul(vec![s.clone(), Expr::Sym(r)])]),
-                    mul(vec![Expr::int(2), ae]),
-                );
-                (rad, formula, Expr::add(vec![sq(&be), Expr::call(Func::Abs, vec![four_ac])]))
-            };
-            given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
-            lets.extend(given.iter().filter(|(n, _)| *n != r).cloned());
-            lets.push((r, clamped_sqrt(radicand.clone())));
-            conditions.push(ge(radicand.clone(), Expr::neg(mul(vec![radicand_tolerance(), scale]))));
-            sign = Some(sigma);
-            let note = Note::default()
-                .math(Expr::Sym(sigma))
-                .words(" = +1 or -1 picks one of the two roots; a solution needs ")
-                .at_least(radicand.clone(), Expr::int(0));
-            (formula, Some(note))
-        }
-    };
-    if lets.last().is_none_or(|(n, _)| *n != u.name) {
-        lets.push((u.name, formula.clone()));
-    }
-    Step {
-        title: format!("{}", u.name),
-        unknown: vec![u.name],
-        source,
-        equations,
-        pattern,
-        given,
-        formula: vec![(u.name, formula)],
-        branch_note: note,
-        sign,
-        eval: Eval { lets, conditions, sum, norm },
-    }
 }
