@@ -27,7 +27,7 @@ pub fn text(ik: &Ik) -> String {
     let _ = writeln!(out, "{}", branches_note(ik, Notation::Text));
     for (i, s) in ik.steps.iter().enumerate() {
         let _ = writeln!(out, "\nStep {}: {}", i + 1, s.title);
-        let source = source_text(&s.source);
+        let source = source(&s.source, Notation::Text);
         if s.equations.is_empty() {
             let _ = writeln!(out, "  {source}:");
         } else {
@@ -80,7 +80,7 @@ pub fn latex_body(ik: &Ik, align: &dyn Fn(&[Equation]) -> String) -> String {
     let _ = writeln!(out, "{}\n", branches_note(ik, Notation::Latex));
     for (i, s) in ik.steps.iter().enumerate() {
         let _ = writeln!(out, "\\paragraph{{Step {}: {}.}}", i + 1, note_latex(&s.title));
-        let source = source_latex(&s.source);
+        let source = source(&s.source, Notation::Latex);
         if s.equations.is_empty() {
             let _ = writeln!(out, "{source}:");
         } else {
@@ -147,10 +147,7 @@ fn branches_note(ik: &Ik, notation: Notation) -> String {
 
 /// A name in running text: `sigma1`, `$\sigma_{1}$`.
 fn inline_name(n: Name, notation: Notation) -> String {
-    match notation {
-        Notation::Text => n.to_string(),
-        Notation::Latex => format!("${}$", sym::latex_name(n.as_str())),
-    }
+    inline(&symbol(n.as_str(), notation), notation)
 }
 
 /// The step's pattern equation, unless it is the one equation shown above it (`wy*c1 - wx*s1 = d2` twice).
@@ -194,100 +191,99 @@ pub fn note_latex(note: &Note) -> String {
         .collect()
 }
 
-fn source_text(source: &Source) -> String {
-    let joints = |js: &[usize]| js.iter().map(|j| format!("q{j}")).collect::<Vec<_>>().join(", ");
+/// Where a step's equations come from, in running text: formulas in `$..$` in LaTeX.
+fn source(source: &Source, n: Notation) -> String {
     match source {
         Source::Entries { entries, equation } => {
-            format!("{} of {}", which(entries, Notation::Text), chain_equation(equation, Notation::Text))
+            format!("{} of {}", which(entries, n), inline(&chain_equation(equation, n), n))
         }
         Source::WristCentre { u, v } => format!(
-            "It lies at u = {} in the tool frame (and at v = {} in frame 3), so w = p + R*u",
-            point(u, Notation::Text),
-            point(v, Notation::Text)
+            "It lies at {} in the tool frame (and at {} in frame 3), so {}",
+            inline(&format!("u = {}", point(u, n)), n),
+            inline(&format!("v = {}", point(v, n)), n),
+            inline(&format!("w = p + {}", product(&["R", "u"], n)), n)
         ),
-        Source::BaseCentre { axes, u, v, chain, first } => format!(
-            "Axes {} meet in one point, at u = {} in the base frame (and at v = {} in frame 3). Read backwards, \
-             inv(T) = {} is an arm whose last three axes meet there: its wrist centre, at w = inv(T)*u = R^T*(u - p) \
-             in the tool frame, depends on {} only",
-            numbers(axes),
-            point(u, Notation::Text),
-            point(v, Notation::Text),
-            factors(chain, Notation::Text),
-            joints(first)
-        ),
-        Source::WristRotation { known, axes, reversed, r03 } => {
-            let of = r03.as_ref().map(|c| format!(" (R_03 the rotation of {})", factors(c, Notation::Text)));
+        Source::BaseCentre { axes, u, v, chain, first } => {
+            let t_inverse = inverse_of_pose(n);
             format!(
-                "With {} known, M = R_03^T {} is the rotation {}{}",
-                joints(known),
-                if *reversed { "R^T" } else { "R" },
-                wrist_makes(axes, *reversed),
+                "Axes {} meet in one point, at {} in the base frame (and at {} in frame 3). Read backwards, {} is an \
+                 arm whose last three axes meet there: its wrist centre, at {} in the tool frame, depends on {} only",
+                numbers(axes),
+                inline(&format!("u = {}", point(u, n)), n),
+                inline(&format!("v = {}", point(v, n)), n),
+                inline(&format!("{t_inverse} = {}", factors(chain, n)), n),
+                inline(&format!("w = {} = {}", product(&[&t_inverse, "u"], n), product(&["R^T", "(u - p)"], n)), n),
+                inline(&joints(first, n), n)
+            )
+        }
+        Source::WristRotation { known, axes, reversed, r03_chain } => {
+            let r03 = symbol("R_03", n);
+            let rotation = if *reversed { "R^T" } else { "R" };
+            let what = if *reversed { format!("axes {} make", numbers(axes)) } else { "the wrist makes".to_string() };
+            let of = r03_chain
+                .as_ref()
+                .map(|c| format!(" ({} the rotation of {})", inline(&r03, n), inline(&factors(c, n), n)));
+            format!(
+                "With {} known, {} is the rotation {what}{}",
+                inline(&joints(known, n), n),
+                inline(&format!("M = {r03}^T {rotation}"), n),
                 of.unwrap_or_default()
             )
         }
         Source::MeetingPoint { u, v } => format!(
-            "Axes 2, 3, 4 are parallel and axes 5 and 6 meet, at u = {} in the tool frame (and at v = {} in frame 5); \
-             its position w = p + R*u depends on q1..q5 only",
-            point(u, Notation::Text),
-            point(v, Notation::Text)
+            "Axes 2, 3, 4 are parallel and axes 5 and 6 meet, at {} in the tool frame (and at {} in frame 5); its \
+             position {} depends on {} only",
+            inline(&format!("u = {}", point(u, n)), n),
+            inline(&format!("v = {}", point(v, n)), n),
+            inline(&format!("w = p + {}", product(&["R", "u"], n)), n),
+            match n {
+                Notation::Text => "q1..q5",
+                Notation::Latex => "$q_1, \\dots, q_5$",
+            }
         ),
         Source::PlanarArm { motion } => format!(
-            "With q1, q5, q6 known, M = {} is the motion of a planar 3R arm; the entries that move",
-            chain_equation(motion, Notation::Text)
+            "With {} known, {} is the motion of a planar 3R arm; the entries that move",
+            inline(&joints(&[1, 5, 6], n), n),
+            inline(&format!("M = {}", chain_equation(motion, n)), n)
         ),
     }
 }
 
-fn source_latex(source: &Source) -> String {
-    let joints = |js: &[usize]| js.iter().map(|j| format!("q_{j}")).collect::<Vec<_>>().join(", ");
-    match source {
-        Source::Entries { entries, equation } => {
-            format!("{} of ${}$", which(entries, Notation::Latex), chain_equation(equation, Notation::Latex))
-        }
-        Source::WristCentre { u, v } => format!(
-            "It lies at $u = {}$ in the tool frame (and at $v = {}$ in frame 3), so $w = p + R u$",
-            point(u, Notation::Latex),
-            point(v, Notation::Latex)
-        ),
-        Source::BaseCentre { axes, u, v, chain, first } => format!(
-            "Axes {} meet in one point, at $u = {}$ in the base frame (and at $v = {}$ in frame 3). Read \
-             backwards, $T^{{-1}} = {}$ is an arm whose last three axes meet there: its wrist centre, at $w = \
-             T^{{-1}} u = R^T (u - p)$ in the tool frame, depends on ${}$ only",
-            numbers(axes),
-            point(u, Notation::Latex),
-            point(v, Notation::Latex),
-            factors(chain, Notation::Latex),
-            joints(first)
-        ),
-        Source::WristRotation { known, axes, reversed, r03 } => {
-            let of = r03.as_ref().map(|c| format!(" ($R_{{03}}$ the rotation of ${}$)", factors(c, Notation::Latex)));
-            format!(
-                "With ${}$ known, $M = R_{{03}}^T {}$ is the rotation {}{}",
-                joints(known),
-                if *reversed { "R^T" } else { "R" },
-                wrist_makes(axes, *reversed),
-                of.unwrap_or_default()
-            )
-        }
-        Source::MeetingPoint { u, v } => format!(
-            "Axes 2, 3, 4 are parallel and axes 5 and 6 meet, at $u = {}$ in the tool frame (and at $v = {}$ in \
-             frame 5); its position $w = p + R u$ depends on $q_1, \\dots, q_5$ only",
-            point(u, Notation::Latex),
-            point(v, Notation::Latex)
-        ),
-        Source::PlanarArm { motion } => format!(
-            "With $q_1, q_5, q_6$ known, $M = {}$ is the motion of a planar 3R arm; the entries that move",
-            chain_equation(motion, Notation::Latex)
-        ),
+/// A formula in running text: as it is in the text notation, in `$..$` in LaTeX.
+fn inline(formula: &str, n: Notation) -> String {
+    match n {
+        Notation::Text => formula.to_string(),
+        Notation::Latex => format!("${formula}$"),
     }
 }
 
-/// What makes the rotation `M`: `the wrist makes`, or read backwards `axes 1, 2, 3 make`.
-fn wrist_makes(axes: &[usize], reversed: bool) -> String {
-    if reversed {
-        format!("axes {} make", numbers(axes))
-    } else {
-        "the wrist makes".to_string()
+/// The joints `q6, q5, q4` (in LaTeX `q_6, q_5, q_4`).
+fn joints(js: &[usize], n: Notation) -> String {
+    let one = |j: &usize| match n {
+        Notation::Text => format!("q{j}"),
+        Notation::Latex => format!("q_{j}"),
+    };
+    js.iter().map(one).collect::<Vec<_>>().join(", ")
+}
+
+/// `inv(T)`, `T^{-1}`.
+fn inverse_of_pose(n: Notation) -> String {
+    match n {
+        Notation::Text => "inv(T)".to_string(),
+        Notation::Latex => "T^{-1}".to_string(),
+    }
+}
+
+/// Factors already printed, as a product.
+fn product(parts: &[&str], n: Notation) -> String {
+    joined(parts.iter().map(ToString::to_string), n)
+}
+
+/// A symbol's name: `R_03`, `R_{03}`.
+fn symbol(s: &str, n: Notation) -> String {
+    match n {
+        Notation::Text => s.to_string(),
+        Notation::Latex => sym::latex_name(s),
     }
 }
 
@@ -321,9 +317,8 @@ fn which(entries: &[Entry], notation: Notation) -> String {
     let parts: Vec<String> = entries
         .iter()
         .zip(&shown)
-        .map(|(e, s)| match (e, notation) {
-            (Entry::SquaredLength(_), Notation::Text) => format!("the squared length {s}"),
-            (Entry::SquaredLength(_), Notation::Latex) => format!("the squared length ${s}$"),
+        .map(|(e, s)| match e {
+            Entry::SquaredLength(_) => format!("the squared length {}", inline(s, notation)),
             _ => format!("entry {s}"),
         })
         .collect();
@@ -365,8 +360,7 @@ fn term(t: &Term, notation: Notation) -> String {
         (Term::Factor(f), _) => factor(f, notation),
         (Term::InverseOf(fs), Notation::Text) => format!("inv({})", factors(fs, notation)),
         (Term::InverseOf(fs), Notation::Latex) => format!("({})^{{-1}}", factors(fs, notation)),
-        (Term::Symbol(n), Notation::Text) => n.to_string(),
-        (Term::Symbol(n), Notation::Latex) => sym::latex_name(n.as_str()),
+        (Term::Symbol(n), _) => symbol(n.as_str(), notation),
     }
 }
 

@@ -202,7 +202,7 @@ fn wrist_rotation(arm: &Arm, chain: &[Factor], ctx: &mut Context) -> (Step, Tran
         known: arm.unknowns[0..3].iter().map(|u| u.index).collect(),
         axes: arm.numbers(3..6),
         reversed: arm.reversed,
-        r03: (!plain).then(|| chain.iter().map(|f| f.name.clone()).collect()),
+        r03_chain: (!plain).then(|| chain.iter().map(|f| f.name.clone()).collect()),
     };
     let title = if arm.reversed { "the rotation of the first three joints" } else { "the wrist's rotation" };
     let target = Transform {

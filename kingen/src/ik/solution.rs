@@ -8,88 +8,16 @@ use super::solver::{Candidate, Context, Kind};
 use super::source::Source;
 use crate::sym::{present, Angle, Expr, Func, Name, TrigPoly, Q};
 
-/// Tolerance of a radicand, relative to the size of its terms: roundoff at the workspace boundary is not a miss.
-pub(crate) fn radicand_tolerance() -> Expr {
-    Expr::Num(Q::new(1, 1_000_000_000_000))
-}
-
-/// Below this `|(x, y)|^2` the angle of a shared-factor pair is undetermined and set to 0.
-fn singular_tolerance() -> Expr {
-    Expr::Num(Q::new(1, 1_000_000_000_000).pow(2))
-}
-
-pub(crate) fn sq(e: &Expr) -> Expr {
-    match e {
-        Expr::Num(q) => Expr::Num(q.clone() * q.clone()),
-        Expr::Neg(x) => sq(x),
-        e => Expr::pow(e.clone(), 2),
-    }
-}
-
-fn mul(fs: Vec<Expr>) -> Expr {
-    Expr::mul(fs)
-}
-
-fn trivial(e: &Expr) -> bool {
-    match e {
-        Expr::Num(_) | Expr::Sym(_) | Expr::Cos(_) | Expr::Sin(_) => true,
-        Expr::Neg(x) => trivial(x),
-        Expr::Mul(fs) => fs.len() <= 3 && fs.iter().all(trivial),
-        _ => false,
-    }
-}
-
-/// The abbreviation `name` for `e`, unless `e` is short enough to write in place.
-fn abbreviate(name: Name, e: Expr, given: &mut Vec<(Name, Expr)>) -> Expr {
-    if trivial(&e) {
-        e
-    } else {
-        given.push((name, e));
-        Expr::Sym(name)
-    }
-}
-
-/// The arguments of `atan2` for a Cramer solution: the numerators `Y_j`, `X_j` (named unless trivial), each
-/// times the determinant `D_j` when its sign is not known.
-fn cramer_arguments(
-    y: &TrigPoly,
-    x: &TrigPoly,
-    det: Option<&TrigPoly>,
-    u: &Unknown<'_>,
-    given: &mut Vec<(Name, Expr)>,
-) -> (Expr, Expr) {
-    let ye = abbreviate(u.fresh("Y"), present(y), given);
-    let xe = abbreviate(u.fresh("X"), present(x), given);
-    match det {
-        None => (ye, xe),
-        Some(d) => {
-            let de = abbreviate(u.fresh("D"), present(d), given);
-            (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
-        }
-    }
-}
-
-fn ge(a: Expr, b: Expr) -> Expr {
-    Expr::call(Func::Ge, vec![a, b])
-}
-
-fn clamped_sqrt(x: Expr) -> Expr {
-    Expr::call(Func::Sqrt, vec![Expr::call(Func::Max, vec![Expr::int(0), x])])
-}
-
-fn atan2(y: Expr, x: Expr) -> Expr {
-    Expr::call(Func::Atan2, vec![y, x])
-}
-
 /// The unknown a step solves, with the names its formula may take.
-struct Unknown<'a> {
+struct Solving<'a> {
+    /// The joint variable.
     name: Name,
     /// The joint number, the index of its abbreviations (`A_1`, `R_1`) and sign (`sigma1`).
     index: usize,
     ctx: &'a Context,
 }
 
-impl Unknown<'_> {
+impl Solving<'_> {
     fn fresh(&self, base: &str) -> Name {
         self.ctx.fresh(base, self.index)
     }
@@ -101,6 +29,22 @@ impl Unknown<'_> {
     }
     fn sin(&self) -> Expr {
         Expr::Sin(Angle::single(self.name))
+    }
+    /// A formula with the root `r = sqrt(radicand)`, two branches by its sign `sigma`: the program clamps the
+    /// root, and the branch needs the radicand non-negative (to within the tolerance, relative to `scale`).
+    fn with_root(&self, formula: Expr, mut given: Vec<(Name, Expr)>, r: Name, radicand: Expr, scale: Expr) -> Solution {
+        let mut lets = given.clone();
+        given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
+        lets.push((r, clamped_sqrt(radicand.clone())));
+        let conditions = vec![ge(radicand, Expr::neg(mul(vec![radicand_tolerance(), scale])))];
+        Solution {
+            formula,
+            branch_note: None,
+            pattern: None,
+            given,
+            sign: Some(self.sigma()),
+            eval: Eval { lets, conditions, ..Eval::default() },
+        }
     }
 }
 
@@ -124,7 +68,7 @@ impl Solution {
 
 /// The step solving `c`'s unknown from its equations of `set`.
 pub(super) fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step {
-    let u = Unknown { name: c.unknown.name, index: c.unknown.index, ctx };
+    let u = Solving { name: c.unknown.name, index: c.unknown.index, ctx };
     let eqs: Vec<_> = c.eqs.iter().map(|&i| &set.equations[i]).collect();
     let source = Source::Entries { entries: eqs.iter().map(|e| e.entry.clone()).collect(), equation: set.name.clone() };
     let mut solution = match &c.kind {
@@ -159,7 +103,7 @@ pub(super) fn make_step(c: &Candidate, set: &EquationSet, ctx: &Context) -> Step
 }
 
 /// `A c + B s = D`: `q = atan2(B D + sigma A R, A D - sigma B R)`, `R = sqrt(A^2 + B^2 - D^2)`.
-fn cos_sin(a: &TrigPoly, b: &TrigPoly, d: &TrigPoly, u: &Unknown<'_>) -> Solution {
+fn cos_sin(a: &TrigPoly, b: &TrigPoly, d: &TrigPoly, u: &Solving<'_>) -> Solution {
     let (mut a, mut b, mut d) = (a.clone(), b.clone(), d.clone());
     // one coefficient zero, the other a number: divide it out (c = d / a reads better)
     for k in [a.as_constant(), b.as_constant()].into_iter().flatten() {
@@ -207,27 +151,8 @@ fn cos_sin(a: &TrigPoly, b: &TrigPoly, d: &TrigPoly, u: &Unknown<'_>) -> Solutio
     solution
 }
 
-impl Unknown<'_> {
-    /// A formula with the root `r = sqrt(radicand)`, two branches by its sign `sigma`: the program clamps the
-    /// root, and the branch needs the radicand non-negative (to within the tolerance, relative to `scale`).
-    fn with_root(&self, formula: Expr, mut given: Vec<(Name, Expr)>, r: Name, radicand: Expr, scale: Expr) -> Solution {
-        let mut lets = given.clone();
-        given.push((r, Expr::call(Func::Sqrt, vec![radicand.clone()])));
-        lets.push((r, clamped_sqrt(radicand.clone())));
-        let conditions = vec![ge(radicand, Expr::neg(mul(vec![radicand_tolerance(), scale])))];
-        Solution {
-            formula,
-            branch_note: None,
-            pattern: None,
-            given,
-            sign: Some(self.sigma()),
-            eval: Eval { lets, conditions, ..Eval::default() },
-        }
-    }
-}
-
 /// `s = Y / D`, `c = X / D` (Cramer): `q = atan2(D Y, D X)`, the determinant dropped where its sign is known.
-fn pair(y: &TrigPoly, x: &TrigPoly, det: Option<&TrigPoly>, u: &Unknown<'_>) -> Solution {
+fn pair(y: &TrigPoly, x: &TrigPoly, det: Option<&TrigPoly>, u: &Solving<'_>) -> Solution {
     let mut given = Vec::new();
     let (ye, xe) = cramer_arguments(y, x, det, u, &mut given);
     let note = det.map(|d| {
@@ -245,7 +170,7 @@ fn pair(y: &TrigPoly, x: &TrigPoly, det: Option<&TrigPoly>, u: &Unknown<'_>) -> 
 
 /// `F s = Y / D`, `F c = X / D` with `F` a product of later unknowns: `q = atan2(sigma Y, sigma X)`, `sigma` the
 /// sign of `F`, and `q = 0` (or `pi`) where `F = 0` leaves it undetermined.
-fn shared(factor: &TrigPoly, y: &TrigPoly, x: &TrigPoly, det: Option<&TrigPoly>, u: &Unknown<'_>) -> Solution {
+fn shared(factor: &TrigPoly, y: &TrigPoly, x: &TrigPoly, det: Option<&TrigPoly>, u: &Solving<'_>) -> Solution {
     let mut given = Vec::new();
     let (ye, xe) = cramer_arguments(y, x, det, u, &mut given);
     let mut lets = given.clone();
@@ -283,7 +208,7 @@ fn shared(factor: &TrigPoly, y: &TrigPoly, x: &TrigPoly, det: Option<&TrigPoly>,
 
 /// `cos(unknown q + K) = X`, `sin(unknown q + K) = Y` for a sum `K` of solved joints: the sum at once,
 /// `q = atan2(Y, X) - K` (or `K - atan2(Y, X)`).
-fn sum(terms: &[(Name, i64)], angle: &TrigPoly, unknown: i64, y: &TrigPoly, x: &TrigPoly, u: &Unknown<'_>) -> Solution {
+fn sum(terms: &[(Name, i64)], angle: &TrigPoly, unknown: i64, y: &TrigPoly, x: &TrigPoly, u: &Solving<'_>) -> Solution {
     let mut given = Vec::new();
     let ye = abbreviate(u.fresh("Y"), present(y), &mut given);
     let xe = abbreviate(u.fresh("X"), present(x), &mut given);
@@ -318,7 +243,7 @@ fn sum(terms: &[(Name, i64)], angle: &TrigPoly, unknown: i64, y: &TrigPoly, x: &
 }
 
 /// `a u^2 + b u + c = 0` (a slide): `u = (-b + sigma sqrt(b^2 - 4 a c)) / (2 a)`, or `u = sigma sqrt(D)`.
-fn quadratic(a: &TrigPoly, b: &TrigPoly, c: &TrigPoly, u: &Unknown<'_>) -> Solution {
+fn quadratic(a: &TrigPoly, b: &TrigPoly, c: &TrigPoly, u: &Solving<'_>) -> Solution {
     let mut given = Vec::new();
     let s = Expr::Sym(u.sigma());
     let q = Expr::Sym(u.name);
@@ -347,4 +272,77 @@ fn quadratic(a: &TrigPoly, b: &TrigPoly, c: &TrigPoly, u: &Unknown<'_>) -> Solut
     solution.pattern = Some(pattern);
     solution.branch_note = Some(note);
     solution
+}
+
+/// Tolerance of a radicand, relative to the size of its terms: roundoff at the workspace boundary is not a miss.
+fn radicand_tolerance() -> Expr {
+    Expr::Num(Q::new(1, 1_000_000_000_000))
+}
+
+/// Below this `|(x, y)|^2` the angle of a shared-factor pair is undetermined and set to 0.
+fn singular_tolerance() -> Expr {
+    Expr::Num(Q::new(1, 1_000_000_000_000).pow(2))
+}
+
+fn sq(e: &Expr) -> Expr {
+    match e {
+        Expr::Num(q) => Expr::Num(q.clone() * q.clone()),
+        Expr::Neg(x) => sq(x),
+        e => Expr::pow(e.clone(), 2),
+    }
+}
+
+fn mul(fs: Vec<Expr>) -> Expr {
+    Expr::mul(fs)
+}
+
+fn trivial(e: &Expr) -> bool {
+    match e {
+        Expr::Num(_) | Expr::Sym(_) | Expr::Cos(_) | Expr::Sin(_) => true,
+        Expr::Neg(x) => trivial(x),
+        Expr::Mul(fs) => fs.len() <= 3 && fs.iter().all(trivial),
+        _ => false,
+    }
+}
+
+/// The abbreviation `name` for `e`, unless `e` is short enough to write in place.
+fn abbreviate(name: Name, e: Expr, given: &mut Vec<(Name, Expr)>) -> Expr {
+    if trivial(&e) {
+        e
+    } else {
+        given.push((name, e));
+        Expr::Sym(name)
+    }
+}
+
+/// The arguments of `atan2` for a Cramer solution: the numerators `Y_j`, `X_j` (named unless trivial), each
+/// times the determinant `D_j` when its sign is not known.
+fn cramer_arguments(
+    y: &TrigPoly,
+    x: &TrigPoly,
+    det: Option<&TrigPoly>,
+    u: &Solving<'_>,
+    given: &mut Vec<(Name, Expr)>,
+) -> (Expr, Expr) {
+    let ye = abbreviate(u.fresh("Y"), present(y), given);
+    let xe = abbreviate(u.fresh("X"), present(x), given);
+    match det {
+        None => (ye, xe),
+        Some(d) => {
+            let de = abbreviate(u.fresh("D"), present(d), given);
+            (mul(vec![de.clone(), ye]), mul(vec![de, xe]))
+        }
+    }
+}
+
+fn ge(a: Expr, b: Expr) -> Expr {
+    Expr::call(Func::Ge, vec![a, b])
+}
+
+fn clamped_sqrt(x: Expr) -> Expr {
+    Expr::call(Func::Sqrt, vec![Expr::call(Func::Max, vec![Expr::int(0), x])])
+}
+
+fn atan2(y: Expr, x: Expr) -> Expr {
+    Expr::call(Func::Atan2, vec![y, x])
 }

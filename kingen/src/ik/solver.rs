@@ -122,7 +122,6 @@ impl Kind {
 /// The ranking of a candidate, smallest first: pattern rank, joints in the determinant, uses the orientation,
 /// `a c + b s` with both terms, earlier joints used, formula size, joint number.
 type Key = (u8, usize, bool, bool, usize, usize, usize);
-type KeyOf<'a> = dyn Fn(u8, &[usize], &Kind, &Unknown) -> Key + 'a;
 
 /// An unknown some equations of one set give by one pattern.
 pub(super) struct Candidate {
@@ -264,7 +263,9 @@ pub(crate) fn solve(sets: &[EquationSet], unknowns: &[Unknown], ctx: &Context) -
         let solved: BTreeSet<Name> = ctx.joints.iter().filter(|n| !open.contains(n)).copied().collect();
         let mut best: Option<Candidate> = None;
         for (si, set) in sets.iter().enumerate() {
-            for c in candidates(si, set, &unsolved, &open, &solved, ctx) {
+            let unknowns_of = set.equations.iter().map(|e| names_among(&e.zero, &open)).collect();
+            let search = Search { si, set, unknowns_of, open: &open, solved: &solved, ctx };
+            for c in search.candidates(&unsolved) {
                 if best.as_ref().is_none_or(|b| c.key < b.key) {
                     best = Some(c);
                 }
@@ -277,171 +278,174 @@ pub(crate) fn solve(sets: &[EquationSet], unknowns: &[Unknown], ctx: &Context) -
     Ok(steps)
 }
 
-fn candidates(
+/// One equation set as the search reads it, with the unknowns still open.
+struct Search<'a> {
+    /// The set's index.
     si: usize,
-    set: &EquationSet,
-    unsolved: &[Unknown],
-    open: &BTreeSet<Name>,
-    solved: &BTreeSet<Name>,
-    ctx: &Context,
-) -> Vec<Candidate> {
-    let mut out = Vec::new();
-    let unknowns_of: Vec<BTreeSet<Name>> = set.equations.iter().map(|e| names_among(&e.zero, open)).collect();
-    let rotation = |eqs: &[usize]| eqs.iter().all(|&i| set.equations[i].rotation);
-    let key = |rank: u8, eqs: &[usize], kind: &Kind, u: &Unknown| {
-        let polys = kind.polys();
-        let deps: BTreeSet<Name> = polys.iter().flat_map(|p| names_among(p, solved)).collect();
-        // `c = d` (or `s = d`) reads simpler than `a c + b s = d`: the elbow before the shoulder
-        let two_terms = matches!(kind, Kind::CosSin { a, b, .. } if !a.is_zero() && !b.is_zero());
-        // a determinant in fewer joints vanishes in fewer places (`-c1 (..)` would make q1 = 90 degrees singular)
-        let det_joints = match kind {
-            Kind::Pair { det: Some(d), .. } | Kind::Shared { det: Some(d), .. } => names_among(d, &ctx.joints).len(),
-            _ => 0,
-        };
-        (rank, det_joints, rotation(eqs), two_terms, deps.len(), polys.iter().map(|p| size(p)).sum(), u.index)
-    };
-    for u in unsolved {
-        let alone: Vec<usize> = (0..set.equations.len())
-            .filter(|&i| unknowns_of[i].len() == 1 && unknowns_of[i].contains(&u.name))
-            .collect();
-        match u.kind {
-            JointKind::Revolute => {
-                let split: Vec<(usize, [TrigPoly; 3])> = alone
-                    .iter()
-                    .filter_map(|&i| split_cos_sin(&set.equations[i].zero, u.name).map(|s| (i, s)))
-                    .filter(|(_, s)| ctx.generic_nonzero(&[&s[0], &s[1]]))
-                    .collect();
-                for (i, [a, b, c]) in &split {
-                    // written with the unknown's side positive: `c1 wy - s1 wx = d2`, not `-c1 wy + s1 wx = -d2`
-                    let e = &set.equations[*i];
-                    let flip = e.lhs.names().contains(&u.name) && !e.rhs.names().contains(&u.name);
-                    let (a, b, d) =
-                        if flip { (-a.clone(), -b.clone(), c.clone()) } else { (a.clone(), b.clone(), -c.clone()) };
-                    let kind = Kind::CosSin { a, b, d };
-                    out.push(Candidate { key: key(4, &[*i], &kind, u), unknown: *u, set: si, eqs: vec![*i], kind });
-                }
-                for (k, (i, e1)) in split.iter().enumerate() {
-                    for (j, e2) in &split[k + 1..] {
-                        for (ec, es, ic, is) in [(e1, e2, *i, *j), (e2, e1, *j, *i)] {
-                            for sum in angle_sum(ec, es, solved) {
-                                let back = Q::from(-sum.sign);
-                                let (y, x) = (es[2].scale(&back), ec[2].scale(&back));
-                                // the entries as the FK gives them: `atan2(r21, r11)`, not `-atan2(r12, r11)` or
-                                // `atan2(-r12, r11)`
-                                let penalty = 2 * (usize::from(mostly_negative(&y)) + usize::from(mostly_negative(&x)))
-                                    + usize::from(sum.unknown < 0);
-                                let kind = Kind::Sum { terms: sum.terms, angle: sum.angle, unknown: sum.unknown, y, x };
-                                let mut key = key(0, &[ic, is], &kind, u);
-                                key.5 += penalty;
-                                out.push(Candidate { key, unknown: *u, set: si, eqs: vec![ic, is], kind });
-                            }
-                        }
-                        let (y, x, det) = cramer(e1, e2);
-                        if let Some((rank, y, x, det)) = fold_det(y, x, det, rotation_like(e1, e2), ctx) {
-                            let kind = Kind::Pair { y, x, det };
-                            out.push(Candidate {
-                                key: key(rank, &[*i, *j], &kind, u),
-                                unknown: *u,
-                                set: si,
-                                eqs: vec![*i, *j],
-                                kind,
-                            });
-                        }
-                    }
-                }
-                out.extend(shared(si, set, u, &unknowns_of, open, ctx, &key));
-            }
-            JointKind::Prismatic => {
-                for &i in &alone {
-                    let Some(k) = split_powers(&set.equations[i].zero, u.name) else {
-                        continue;
-                    };
-                    match k.len() {
-                        2 => {
-                            let Some(rank) = det_rank(&k[1], ctx).filter(|r| *r < 2) else {
-                                continue;
-                            };
-                            let (num, den) = match k[1].as_constant() {
-                                Some(c) => ((-k[0].clone()).scale(&(Q::one() / c)), None),
-                                None => (-k[0].clone(), Some(k[1].clone())),
-                            };
-                            let kind = Kind::Linear { num, den };
-                            out.push(Candidate {
-                                key: key(rank, &[i], &kind, u),
-                                unknown: *u,
-                                set: si,
-                                eqs: vec![i],
-                                kind,
-                            });
-                        }
-                        3 => {
-                            if det_rank(&k[2], ctx).is_none_or(|r| r == 2) {
-                                continue;
-                            }
-                            let kind = Kind::Quadratic { a: k[2].clone(), b: k[1].clone(), c: k[0].clone() };
-                            out.push(Candidate {
-                                key: key(5, &[i], &kind, u),
-                                unknown: *u,
-                                set: si,
-                                eqs: vec![i],
-                                kind,
-                            });
-                        }
-                        _ => {}
-                    }
-                }
-            }
-        }
-    }
-    out
+    set: &'a EquationSet,
+    /// The open unknowns in each equation.
+    unknowns_of: Vec<BTreeSet<Name>>,
+    open: &'a BTreeSet<Name>,
+    solved: &'a BTreeSet<Name>,
+    ctx: &'a Context,
 }
 
-/// Pairs `F (A c + B s) + C = 0` sharing the factor `F`, a monomial in other unknowns.
-fn shared(
-    si: usize,
-    set: &EquationSet,
-    u: &Unknown,
-    unknowns_of: &[BTreeSet<Name>],
-    open: &BTreeSet<Name>,
-    ctx: &Context,
-    key: &KeyOf<'_>,
-) -> Vec<Candidate> {
-    let others: BTreeSet<Name> = open.iter().filter(|n| **n != u.name).copied().collect();
-    let mut found: Vec<(usize, TrigPoly, [TrigPoly; 3])> = Vec::new();
-    for (i, e) in set.equations.iter().enumerate() {
-        if unknowns_of[i].len() < 2 || !unknowns_of[i].contains(&u.name) {
-            continue;
-        }
-        let Some([a, b, c]) = split_cos_sin(&e.zero, u.name) else {
-            continue;
+impl Search<'_> {
+    /// A candidate with its ranking ([`Key`]).
+    fn candidate(&self, rank: u8, eqs: Vec<usize>, kind: Kind, u: &Unknown) -> Candidate {
+        let polys = kind.polys();
+        let deps: BTreeSet<Name> = polys.iter().flat_map(|p| names_among(p, self.solved)).collect();
+        // `c = d` (or `s = d`) reads simpler than `a c + b s = d`: the elbow before the shoulder
+        let two_terms = matches!(&kind, Kind::CosSin { a, b, .. } if !a.is_zero() && !b.is_zero());
+        // a determinant in fewer joints vanishes in fewer places (`-c1 (..)` would make q1 = 90 degrees singular)
+        let det_joints = match &kind {
+            Kind::Pair { det: Some(d), .. } | Kind::Shared { det: Some(d), .. } => {
+                names_among(d, &self.ctx.joints).len()
+            }
+            _ => 0,
         };
-        if !free_of(&c, &others) {
-            continue;
-        }
-        let Some(f) = shared_factor(&[&a, &b], &others) else {
-            continue;
-        };
-        if f.is_one() {
-            continue;
-        }
-        let (a, b) = (div_monomial(&a, &f), div_monomial(&b, &f));
-        if !free_of(&a, &others) || !free_of(&b, &others) {
-            continue;
-        }
-        found.push((i, monomial_poly(&f), [a, b, c]));
+        let rotation = eqs.iter().all(|&i| self.set.equations[i].rotation);
+        let size = polys.iter().map(|p| size(p)).sum();
+        let key = (rank, det_joints, rotation, two_terms, deps.len(), size, u.index);
+        Candidate { key, unknown: *u, set: self.si, eqs, kind }
     }
-    let mut out = Vec::new();
-    for (k, (i, f1, e1)) in found.iter().enumerate() {
-        for (j, f2, e2) in &found[k + 1..] {
-            if f1 != f2 {
+
+    /// Every candidate of the set, for every open unknown.
+    fn candidates(&self, unsolved: &[Unknown]) -> Vec<Candidate> {
+        let mut out = Vec::new();
+        for u in unsolved {
+            let alone: Vec<usize> = (0..self.set.equations.len())
+                .filter(|&i| self.unknowns_of[i].len() == 1 && self.unknowns_of[i].contains(&u.name))
+                .collect();
+            match u.kind {
+                JointKind::Revolute => {
+                    out.extend(self.turning(u, &alone));
+                    out.extend(self.shared(u));
+                }
+                JointKind::Prismatic => out.extend(self.sliding(u, &alone)),
+            }
+        }
+        out
+    }
+
+    /// A turning joint from the equations `alone` in it: `a c + b s = d`, an angle sum, a linear system.
+    fn turning(&self, u: &Unknown, alone: &[usize]) -> Vec<Candidate> {
+        let mut out = Vec::new();
+        let split: Vec<(usize, [TrigPoly; 3])> = alone
+            .iter()
+            .filter_map(|&i| split_cos_sin(&self.set.equations[i].zero, u.name).map(|s| (i, s)))
+            .filter(|(_, s)| self.ctx.generic_nonzero(&[&s[0], &s[1]]))
+            .collect();
+        for (i, [a, b, c]) in &split {
+            // written with the unknown's side positive: `c1 wy - s1 wx = d2`, not `-c1 wy + s1 wx = -d2`
+            let e = &self.set.equations[*i];
+            let flip = e.lhs.names().contains(&u.name) && !e.rhs.names().contains(&u.name);
+            let (a, b, d) = if flip { (-a.clone(), -b.clone(), c.clone()) } else { (a.clone(), b.clone(), -c.clone()) };
+            out.push(self.candidate(4, vec![*i], Kind::CosSin { a, b, d }, u));
+        }
+        for (k, (i, e1)) in split.iter().enumerate() {
+            for (j, e2) in &split[k + 1..] {
+                for (ec, es, ic, is) in [(e1, e2, *i, *j), (e2, e1, *j, *i)] {
+                    out.extend(self.sums(u, (ec, ic), (es, is)));
+                }
+                let (y, x, det) = cramer(e1, e2);
+                if let Some((rank, y, x, det)) = fold_det(y, x, det, rotation_like(e1, e2), self.ctx) {
+                    out.push(self.candidate(rank, vec![*i, *j], Kind::Pair { y, x, det }, u));
+                }
+            }
+        }
+        out
+    }
+
+    /// The angle sums that the cosine's equation `ec` and the sine's `es` give.
+    fn sums(
+        &self,
+        u: &Unknown,
+        (ec, ic): (&[TrigPoly; 3], usize),
+        (es, is): (&[TrigPoly; 3], usize),
+    ) -> Vec<Candidate> {
+        let mut out = Vec::new();
+        for sum in angle_sum(ec, es, self.solved) {
+            let back = Q::from(-sum.sign);
+            let (y, x) = (es[2].scale(&back), ec[2].scale(&back));
+            // the entries as the FK gives them: `atan2(r21, r11)`, not `-atan2(r12, r11)` or `atan2(-r12, r11)`
+            let penalty = 2 * (usize::from(mostly_negative(&y)) + usize::from(mostly_negative(&x)))
+                + usize::from(sum.unknown < 0);
+            let kind = Kind::Sum { terms: sum.terms, angle: sum.angle, unknown: sum.unknown, y, x };
+            let mut c = self.candidate(0, vec![ic, is], kind, u);
+            c.key.5 += penalty;
+            out.push(c);
+        }
+        out
+    }
+
+    /// A slide from the equations `alone` in it: linear or quadratic.
+    fn sliding(&self, u: &Unknown, alone: &[usize]) -> Vec<Candidate> {
+        let mut out = Vec::new();
+        for &i in alone {
+            let Some(k) = split_powers(&self.set.equations[i].zero, u.name) else {
+                continue;
+            };
+            match k.len() {
+                2 => {
+                    let Some(rank) = det_rank(&k[1], self.ctx).filter(|r| *r < 2) else {
+                        continue;
+                    };
+                    let (num, den) = match k[1].as_constant() {
+                        Some(c) => ((-k[0].clone()).scale(&(Q::one() / c)), None),
+                        None => (-k[0].clone(), Some(k[1].clone())),
+                    };
+                    out.push(self.candidate(rank, vec![i], Kind::Linear { num, den }, u));
+                }
+                3 if det_rank(&k[2], self.ctx).is_some_and(|r| r < 2) => {
+                    let kind = Kind::Quadratic { a: k[2].clone(), b: k[1].clone(), c: k[0].clone() };
+                    out.push(self.candidate(5, vec![i], kind, u));
+                }
+                _ => {}
+            }
+        }
+        out
+    }
+
+    /// Pairs `F (A c + B s) + C = 0` sharing the factor `F`, a monomial in other unknowns.
+    fn shared(&self, u: &Unknown) -> Vec<Candidate> {
+        let others: BTreeSet<Name> = self.open.iter().filter(|n| **n != u.name).copied().collect();
+        let mut found: Vec<(usize, TrigPoly, [TrigPoly; 3])> = Vec::new();
+        for (i, e) in self.set.equations.iter().enumerate() {
+            if self.unknowns_of[i].len() < 2 || !self.unknowns_of[i].contains(&u.name) {
                 continue;
             }
-            let (y, x, det) = cramer(e1, e2);
-            if let Some((_, y, x, det)) = fold_det(y, x, det, rotation_like(e1, e2), ctx) {
-                let kind = Kind::Shared { factor: f1.clone(), y, x, det };
-                out.push(Candidate { key: key(3, &[*i, *j], &kind, u), unknown: *u, set: si, eqs: vec![*i, *j], kind });
+            let Some([a, b, c]) = split_cos_sin(&e.zero, u.name) else {
+                continue;
+            };
+            if !free_of(&c, &others) {
+                continue;
+            }
+            let Some(f) = shared_factor(&[&a, &b], &others) else {
+                continue;
+            };
+            if f.is_one() {
+                continue;
+            }
+            let (a, b) = (div_monomial(&a, &f), div_monomial(&b, &f));
+            if !free_of(&a, &others) || !free_of(&b, &others) {
+                continue;
+            }
+            found.push((i, monomial_poly(&f), [a, b, c]));
+        }
+        let mut out = Vec::new();
+        for (k, (i, f1, e1)) in found.iter().enumerate() {
+            for (j, f2, e2) in &found[k + 1..] {
+                if f1 != f2 {
+                    continue;
+                }
+                let (y, x, det) = cramer(e1, e2);
+                if let Some((_, y, x, det)) = fold_det(y, x, det, rotation_like(e1, e2), self.ctx) {
+                    let kind = Kind::Shared { factor: f1.clone(), y, x, det };
+                    out.push(self.candidate(3, vec![*i, *j], kind, u));
+                }
             }
         }
+        out
     }
-    out
 }

@@ -48,7 +48,7 @@ pub enum Source {
         reversed: bool,
         /// The product whose rotation `R_03` is, when it is not plainly `A1*A2*A3` (read backwards, or a free
         /// joint merged in).
-        r03: Option<Vec<FactorName>>,
+        r03_chain: Option<Vec<FactorName>>,
     },
     /// Axes 2, 3, 4 parallel and axes 5 and 6 meeting, at `u` in the tool frame and `v` in frame 5: `w = p + R u`
     /// depends on q1..q5 only.
