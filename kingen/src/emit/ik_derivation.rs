@@ -19,12 +19,7 @@ pub fn text(ik: &Ik) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "Inverse kinematics of {}", ik.robot);
     let _ = writeln!(out, "Class: {}", ik.class_note);
-    let _ = writeln!(
-        out,
-        "Inputs: the pose [r11 r12 r13 px; r21 r22 r23 py; r31 r32 r33 pz; 0 0 0 1]{}.",
-        params_note(ik, Notation::Text)
-    );
-    let _ = writeln!(out, "{}", branches_note(ik, Notation::Text));
+    let _ = writeln!(out, "{}\n{}", inputs(ik, Notation::Text), branches_note(ik, Notation::Text));
     for (i, s) in ik.steps.iter().enumerate() {
         let _ = writeln!(out, "\nStep {}: {}", i + 1, s.title);
         let source = source(&s.source, Notation::Text);
@@ -72,12 +67,7 @@ pub fn latex_body(ik: &Ik, align: &dyn Fn(&[Equation]) -> String) -> String {
     let mut out = String::new();
     let name = |n: &Name| sym::latex_name(n.as_str());
     let _ = writeln!(out, "Class: {}\n", note_latex(&ik.class_note));
-    let _ = writeln!(
-        out,
-        "Inputs: the pose $T = \\begin{{bmatrix}} r_{{11}} & r_{{12}} & r_{{13}} & p_{{x}} \\\\ r_{{21}} & r_{{22}} & r_{{23}} & p_{{y}} \\\\ r_{{31}} & r_{{32}} & r_{{33}} & p_{{z}} \\\\ 0 & 0 & 0 & 1 \\end{{bmatrix}}${}.\n",
-        params_note(ik, Notation::Latex)
-    );
-    let _ = writeln!(out, "{}\n", branches_note(ik, Notation::Latex));
+    let _ = writeln!(out, "{}\n\n{}\n", inputs(ik, Notation::Latex), branches_note(ik, Notation::Latex));
     for (i, s) in ik.steps.iter().enumerate() {
         let _ = writeln!(out, "\\paragraph{{Step {}: {}.}}", i + 1, note_latex(&s.title));
         let source = source(&s.source, Notation::Latex);
@@ -123,12 +113,18 @@ fn plain_align(rows: &[Equation]) -> String {
     out
 }
 
-fn params_note(ik: &Ik, notation: Notation) -> String {
-    if ik.parameters.is_empty() {
-        return String::new();
-    }
+/// What the program reads: the pose and the robot's parameters.
+fn inputs(ik: &Ik, notation: Notation) -> String {
+    let pose = match notation {
+        Notation::Text => "[r11 r12 r13 px; r21 r22 r23 py; r31 r32 r33 pz; 0 0 0 1]",
+        Notation::Latex => {
+            "$T = \\begin{bmatrix} r_{11} & r_{12} & r_{13} & p_{x} \\\\ r_{21} & r_{22} & r_{23} & p_{y} \\\\ r_{31} & \
+             r_{32} & r_{33} & p_{z} \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}$"
+        }
+    };
     let list: Vec<String> = ik.parameters.iter().map(|p| inline_name(*p, notation)).collect();
-    format!(" and the parameters {}", list.join(", "))
+    let parameters = if list.is_empty() { String::new() } else { format!(" and the parameters {}", list.join(", ")) };
+    format!("Inputs: the pose {pose}{parameters}.")
 }
 
 fn branches_note(ik: &Ik, notation: Notation) -> String {
