@@ -4,6 +4,7 @@ pub mod base_parameters;
 mod batch;
 pub mod c;
 pub mod dh_table;
+pub mod ik_derivation;
 pub mod infix;
 pub mod matlab;
 pub mod module;
