@@ -7,7 +7,37 @@
 //! std).
 //!
 //! Functions: [`matrix`], [`angles`]. Each body is straight-line code: no branches, loops, allocation or panics.
-#![allow(unused_parens, non_snake_case, clippy::all, clippy::pedantic, clippy::nursery)]
+#![allow(
+    non_snake_case,
+    clippy::similar_names,
+    clippy::many_single_char_names,
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::eq_op,
+    clippy::too_many_lines,
+    clippy::suboptimal_flops,
+    clippy::imprecise_flops,
+    clippy::suspicious_operation_groupings,
+    clippy::too_long_first_doc_paragraph,
+    clippy::doc_markdown,
+    clippy::doc_link_code,
+    clippy::inline_always,
+    clippy::items_after_statements,
+    clippy::cast_lossless,
+    clippy::cast_precision_loss,
+    clippy::cast_possible_wrap,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::manual_is_multiple_of,
+    clippy::use_self,
+    clippy::must_use_candidate,
+    clippy::return_self_not_must_use,
+    clippy::missing_const_for_fn,
+    clippy::redundant_closure,
+    clippy::redundant_closure_for_method_calls,
+    clippy::needless_for_each
+)]
 /// The rotation matrix of euler-zyz for `angles = [alpha, beta, gamma]`: `R = Rz(alpha)*Ry(beta)*Rz(gamma)` (the
 /// rotations are applied in the order alpha, beta, gamma), row-major.
 ///

@@ -6,7 +6,37 @@
 //! std).
 //!
 //! Functions: [`matrix`], [`quaternion`]. Each body is straight-line code: no branches, loops, allocation or panics.
-#![allow(unused_parens, non_snake_case, clippy::all, clippy::pedantic, clippy::nursery)]
+#![allow(
+    non_snake_case,
+    clippy::similar_names,
+    clippy::many_single_char_names,
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::eq_op,
+    clippy::too_many_lines,
+    clippy::suboptimal_flops,
+    clippy::imprecise_flops,
+    clippy::suspicious_operation_groupings,
+    clippy::too_long_first_doc_paragraph,
+    clippy::doc_markdown,
+    clippy::doc_link_code,
+    clippy::inline_always,
+    clippy::items_after_statements,
+    clippy::cast_lossless,
+    clippy::cast_precision_loss,
+    clippy::cast_possible_wrap,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::manual_is_multiple_of,
+    clippy::use_self,
+    clippy::must_use_candidate,
+    clippy::return_self_not_must_use,
+    clippy::missing_const_for_fn,
+    clippy::redundant_closure,
+    clippy::redundant_closure_for_method_calls,
+    clippy::needless_for_each
+)]
 /// The rotation matrix of the unit quaternion `q = [qw, qx, qy, qz]` (`v -> q v q*`), row-major; `q` must have unit
 /// length (it is not normalised).
 ///
@@ -84,32 +114,38 @@ pub fn matrix(q: &[f64; 4]) -> [[f64; 3]; 3] {
 #[must_use]
 pub fn quaternion(r: &[[f64; 3]; 3]) -> [f64; 4] {
     let [[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]] = *r;
-    let t2 = r11 - r22 - r33 + 1.0;
-    let t3 = r11 + r22 + r33 + 1.0;
-    let t4 = (((t2) >= (t3)) as u8 as f64);
-    let t6 = r22 - r11 - r33 + 1.0;
-    let t7 = (((t6) >= (t3)) as u8 as f64);
-    let t8 = r33 - r11 - r22 + 1.0;
-    let t9 = (((t8) >= (t3)) as u8 as f64);
-    let t10 = f64::min(f64::min(-t4 + 1.0, -t7 + 1.0), -t9 + 1.0);
-    let t11 = (((t6) >= (t2)) as u8 as f64);
-    let t12 = (((t8) >= (t2)) as u8 as f64);
-    let t13 = f64::min(f64::min(t4, -t11 + 1.0), -t12 + 1.0);
-    let t14 = (((t8) >= (t6)) as u8 as f64);
-    let t15 = f64::min(f64::min(t7, t11), -t14 + 1.0);
-    let t16 = f64::min(f64::min(t9, t12), t14);
-    let t17 = (t10 * t3 + t13 * t2 + t15 * t6 + t16 * t8).sqrt() / 2.0;
-    let t18 = r32 - r23;
-    let t19 = r13 - r31;
-    let t20 = r21 - r12;
-    let t21 = 1.0 / (4.0 * t17);
-    let t22 = r12 + r21;
-    let t23 = r13 + r31;
-    let t24 = r23 + r32;
+    let t0 = r11 - r22 - r33 + 1.0;
+    let t1 = r11 + r22 + r33 + 1.0;
+    let t2 = one_if(t0 >= t1);
+    let t3 = r22 - r11 - r33 + 1.0;
+    let t4 = one_if(t3 >= t1);
+    let t5 = r33 - r11 - r22 + 1.0;
+    let t6 = one_if(t5 >= t1);
+    let t7 = f64::min(f64::min(-t2 + 1.0, -t4 + 1.0), -t6 + 1.0);
+    let t8 = one_if(t3 >= t0);
+    let t9 = one_if(t5 >= t0);
+    let t10 = f64::min(f64::min(t2, -t8 + 1.0), -t9 + 1.0);
+    let t11 = one_if(t5 >= t3);
+    let t12 = f64::min(f64::min(t4, t8), -t11 + 1.0);
+    let t13 = f64::min(f64::min(t6, t9), t11);
+    let t14 = (t7 * t1 + t10 * t0 + t12 * t3 + t13 * t5).sqrt() / 2.0;
+    let t15 = r32 - r23;
+    let t16 = r13 - r31;
+    let t17 = r21 - r12;
+    let t18 = 1.0 / (4.0 * t14);
+    let t19 = r12 + r21;
+    let t20 = r13 + r31;
+    let t21 = r23 + r32;
     [
-        t10 * t17 + (t13 * t18 + t15 * t19 + t16 * t20) * t21,
-        t13 * t17 + (t10 * t18 + t15 * t22 + t16 * t23) * t21,
-        t15 * t17 + (t10 * t19 + t13 * t22 + t16 * t24) * t21,
-        t16 * t17 + (t10 * t20 + t13 * t23 + t15 * t24) * t21,
+        t7 * t14 + (t10 * t15 + t12 * t16 + t13 * t17) * t18,
+        t10 * t14 + (t7 * t15 + t12 * t19 + t13 * t20) * t18,
+        t12 * t14 + (t7 * t16 + t10 * t19 + t13 * t21) * t18,
+        t13 * t14 + (t7 * t17 + t10 * t20 + t12 * t21) * t18,
     ]
+}
+/// 1 where `holds`, else 0: a comparison as a number, which the kernels multiply by instead of
+/// branching.
+#[inline(always)]
+fn one_if(holds: bool) -> f64 {
+    f64::from(u8::from(holds))
 }

@@ -7,7 +7,37 @@
 //!
 //! Functions: [`matrix`], [`rotation_vector`]. Each body is straight-line code: no branches, loops, allocation or
 //! panics.
-#![allow(unused_parens, non_snake_case, clippy::all, clippy::pedantic, clippy::nursery)]
+#![allow(
+    non_snake_case,
+    clippy::similar_names,
+    clippy::many_single_char_names,
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::eq_op,
+    clippy::too_many_lines,
+    clippy::suboptimal_flops,
+    clippy::imprecise_flops,
+    clippy::suspicious_operation_groupings,
+    clippy::too_long_first_doc_paragraph,
+    clippy::doc_markdown,
+    clippy::doc_link_code,
+    clippy::inline_always,
+    clippy::items_after_statements,
+    clippy::cast_lossless,
+    clippy::cast_precision_loss,
+    clippy::cast_possible_wrap,
+    clippy::cast_possible_truncation,
+    clippy::cast_sign_loss,
+    clippy::manual_is_multiple_of,
+    clippy::use_self,
+    clippy::must_use_candidate,
+    clippy::return_self_not_must_use,
+    clippy::missing_const_for_fn,
+    clippy::redundant_closure,
+    clippy::redundant_closure_for_method_calls,
+    clippy::needless_for_each
+)]
 /// The rotation matrix of the rotation vector `v = theta k = [rx, ry, rz]` (Rodrigues:
 /// `R = cos(theta) I + sin(theta) [k]x + (1 - cos(theta)) k k^T` with `theta = |v|`, `k = v/theta`; `k = 0` at `v = 0`,
 /// where `R = I`), row-major.
@@ -31,7 +61,7 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
     let [rx, ry, rz] = *v;
     let t0 = rx * rx + ry * ry + rz * rz;
     let t1 = t0.sqrt();
-    let t2 = t1 + (((0.0) >= (t0)) as u8 as f64);
+    let t2 = t1 + one_if(t0 <= 0.0);
     let t3 = rx / t2;
     let (t10, t4) = sincos(t1);
     let t5 = -t4 + 1.0;
@@ -104,7 +134,7 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
 #[must_use]
 pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let [[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]] = *r;
-    let t0 = (((r11 + r22 + r33) >= (1.0)) as u8 as f64);
+    let t0 = one_if(r11 + r22 + r33 >= 1.0);
     let t1 = r32 - r23;
     let t2 = r13 - r31;
     let t3 = r21 - r12;
@@ -112,35 +142,41 @@ pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let t5 = r11 + r22 + r33 - 1.0;
     let t6 = atan2(t4.sqrt(), t5);
     let (t7, _) = sincos(t6);
-    let t8 = 2.0 * t7 + t0 * (((0.0) >= (t4)) as u8 as f64);
+    let t8 = 2.0 * t7 + t0 * one_if(t4 <= 0.0);
     let t9 = t0 * t6;
-    let t10 = (((r22) >= (r11)) as u8 as f64);
-    let t11 = (((r33) >= (r11)) as u8 as f64);
+    let t10 = one_if(r22 >= r11);
+    let t11 = one_if(r33 >= r11);
     let t12 = f64::min(-t10 + 1.0, -t11 + 1.0);
-    let t15 = (((r33) >= (r22)) as u8 as f64);
-    let t16 = f64::min(t10, -t15 + 1.0);
-    let t18 = f64::min(t11, t15);
-    let t19 = t0 - r11 - r22 - r33 + 3.0;
-    let t20 = f64::max(
+    let t13 = one_if(r33 >= r22);
+    let t14 = f64::min(t10, -t13 + 1.0);
+    let t15 = f64::min(t11, t13);
+    let t16 = t0 - r11 - r22 - r33 + 3.0;
+    let t17 = f64::max(
             0.0,
-            (t12 * (r11 - r22 - r33 + 1.0) + t16 * (r22 - r33 - r11 + 1.0)
-                + t18 * (r33 - r11 - r22 + 1.0)) / t19,
+            (t12 * (r11 - r22 - r33 + 1.0) + t14 * (r22 - r33 - r11 + 1.0)
+                + t15 * (r33 - r11 - r22 + 1.0)) / t16,
         )
         .sqrt();
-    let t21 = r21 + r12;
-    let t22 = r31 + r13;
-    let t23 = 1.0 / (t19 * t20 + t0);
-    let t24 = t12 * t20 + (t16 * t21 + t18 * t22) * t23;
-    let t25 = r32 + r23;
-    let t26 = t16 * t20 + (t12 * t21 + t18 * t25) * t23;
-    let t27 = t18 * t20 + (t12 * t22 + t16 * t25) * t23;
-    let t28 = (-t0 + 1.0) * atan2(t24 * t1 + t26 * t2 + t27 * t3, t5);
-    [t9 * (t1 / t8) + t28 * t24, t9 * (t2 / t8) + t28 * t26, t9 * (t3 / t8) + t28 * t27]
+    let t18 = r21 + r12;
+    let t19 = r31 + r13;
+    let t20 = 1.0 / (t16 * t17 + t0);
+    let t21 = t12 * t17 + (t14 * t18 + t15 * t19) * t20;
+    let t22 = r32 + r23;
+    let t23 = t14 * t17 + (t12 * t18 + t15 * t22) * t20;
+    let t24 = t15 * t17 + (t12 * t19 + t14 * t22) * t20;
+    let t25 = (-t0 + 1.0) * atan2(t21 * t1 + t23 * t2 + t24 * t3, t5);
+    [t9 * (t1 / t8) + t25 * t21, t9 * (t2 / t8) + t25 * t23, t9 * (t3 / t8) + t25 * t24]
 }
 ///`(sin x, cos x)` through kingen's branch-free sincos.
 #[inline(always)]
 fn sincos(x: f64) -> (f64, f64) {
     fastmath::sincos_f64(x)
+}
+/// 1 where `holds`, else 0: a comparison as a number, which the kernels multiply by instead of
+/// branching.
+#[inline(always)]
+fn one_if(holds: bool) -> f64 {
+    f64::from(u8::from(holds))
 }
 /// `atan2(y, x)` through kingen's branch-free atan2.
 #[inline(always)]
