@@ -119,9 +119,12 @@
 
 pub mod build;
 // the command line's plumbing (each command as a function returning its text), public for the `kingen` binary and
-// the workspace's tests; users reach the same tasks through the modules below
+// the workspace's tests, and only with the `cli` feature (the proc-macro builds without it); users reach the same
+// tasks through the modules below
+#[cfg(feature = "cli")]
 #[doc(hidden)]
 pub mod cli;
+#[cfg(feature = "cli")]
 #[doc(hidden)]
 pub mod cli_emit;
 pub mod dynamics;

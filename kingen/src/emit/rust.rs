@@ -137,7 +137,8 @@ pub fn module_body(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Res
 /// and `clippy::nursery` on every built-in arm and rotation. The names are the table's and the lecture's (`T`,
 /// `R11`, `s1`, `c1`); the constants are derived to the digit (`0.4318`, `1.5707963267948966`); the kernels are
 /// long straight-line sums as the program writes them (fused only with the `fma` option, a derived `x - x` kept);
-/// the documentation lists the closed forms; the helpers are written for speed, in every backend.
+/// the documentation lists the closed forms; the helpers are written for speed, in every backend. In the macro's
+/// expansion the tokens have no lines, so an array's `a - b` may look like a missing comma.
 fn allowed_lints() -> TokenStream {
     quote! {
         #![allow(
@@ -148,6 +149,7 @@ fn allowed_lints() -> TokenStream {
             clippy::excessive_precision,
             clippy::unreadable_literal,
             clippy::eq_op,
+            clippy::possible_missing_comma,
             clippy::too_many_lines,
             clippy::suboptimal_flops,
             clippy::imprecise_flops,

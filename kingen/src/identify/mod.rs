@@ -7,7 +7,10 @@
 //! - [`excite`]: a Fourier trajectory that lowers the condition number of the stacked base regressor.
 
 mod base;
+// the `kingen identify` command's printing
+#[cfg(feature = "cli")]
 mod closed_forms;
+#[cfg(feature = "cli")]
 mod command;
 mod excitation;
 mod fraction;
@@ -15,7 +18,9 @@ mod identified_robot;
 mod least_squares;
 
 pub use base::{base_parameters, elimination_order, BaseParameter, BaseParameters};
+#[cfg(feature = "cli")]
 pub use closed_forms::{print_regressor, RegressorColumns};
+#[cfg(feature = "cli")]
 pub use command::{identify_command, print_base_parameters, print_estimate, print_excitation, IdentifyOptions};
 pub use excitation::{condition_number, excite, ExcitationOptions, Trajectory};
 pub use fraction::Fraction;

@@ -480,13 +480,13 @@ fn standard_frames<S: Num>(
     }
     // frame n: the tool frame when it is a valid DH frame, else the valid frame nearest it
     let prev = frames[n - 1].clone();
-    let valid = dot(&tx, &prev.z).small(tol) && dot(&sub(to, &prev.o), &cross(&prev.z, &tx)).small(len_tol);
+    let valid = dot(tx, &prev.z).small(tol) && dot(&sub(to, &prev.o), &cross(&prev.z, tx)).small(len_tol);
     if valid {
         frames.push(Frame { o: to.clone(), x: tx.clone(), z: tz.clone() });
     } else {
-        let ty = cross(&tz, &tx);
-        let x = unit(&perp(&tx, &prev.z), tol).or_else(|| unit(&perp(&ty, &prev.z), tol))?;
-        let zz = unit(&perp(&tz, &x), tol).unwrap_or_else(|| prev.z.clone());
+        let ty = cross(tz, tx);
+        let x = unit(&perp(tx, &prev.z), tol).or_else(|| unit(&perp(&ty, &prev.z), tol))?;
+        let zz = unit(&perp(tz, &x), tol).unwrap_or_else(|| prev.z.clone());
         let d = sub(to, &prev.o);
         let o = add(&add(&prev.o, &scale(&prev.z, &dot(&d, &prev.z))), &scale(&x, &dot(&d, &x)));
         frames.push(Frame { o, x, z: zz });
@@ -538,12 +538,12 @@ fn modified_frames<S: Num>(
     }
     let (pn, un, _) = &axes[n - 1];
     let on_axis = small_v(&cross(&sub(to, pn), un), len_tol);
-    let valid = small_v(&sub(&tz, un), tol) && on_axis;
+    let valid = small_v(&sub(tz, un), tol) && on_axis;
     if valid {
         frames.push(Frame { o: to.clone(), x: tx.clone(), z: tz.clone() });
     } else {
-        let ty = cross(&tz, &tx);
-        let x = unit(&perp(&tx, un), tol).or_else(|| unit(&perp(&ty, un), tol))?;
+        let ty = cross(tz, tx);
+        let x = unit(&perp(tx, un), tol).or_else(|| unit(&perp(&ty, un), tol))?;
         let o = add(pn, &scale(un, &dot(&sub(to, pn), un)));
         frames.push(Frame { o, x, z: un.clone() });
     }

@@ -14,6 +14,7 @@
     clippy::excessive_precision,
     clippy::unreadable_literal,
     clippy::eq_op,
+    clippy::possible_missing_comma,
     clippy::too_many_lines,
     clippy::suboptimal_flops,
     clippy::imprecise_flops,
