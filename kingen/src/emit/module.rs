@@ -1094,7 +1094,6 @@ fn scale(e: &Expr, c: &Q) -> Expr {
 /// for documentation only: the numbers become display-only names.
 #[must_use]
 pub fn decimal_display(e: &Expr) -> Expr {
-    let map = |x: &Expr| decimal_display(x);
     match e {
         Expr::Num(q) if !q.is_integer() => match decimal(&q.abs()) {
             Some(text) if text.len() < crate::sym::name::MAX_NAME_LEN => {
@@ -1107,13 +1106,7 @@ pub fn decimal_display(e: &Expr) -> Expr {
             }
             _ => e.clone(),
         },
-        Expr::Add(xs) => Expr::Add(xs.iter().map(map).collect()),
-        Expr::Mul(xs) => Expr::Mul(xs.iter().map(map).collect()),
-        Expr::Call(f, xs) => Expr::Call(*f, xs.iter().map(map).collect()),
-        Expr::Neg(x) => Expr::Neg(Box::new(map(x))),
-        Expr::Pow(x, k) => Expr::Pow(Box::new(map(x)), *k),
-        Expr::Div(a, b) => Expr::Div(Box::new(map(a)), Box::new(map(b))),
-        leaf => leaf.clone(),
+        _ => e.map_children(&decimal_display),
     }
 }
 

@@ -1288,16 +1288,7 @@ impl<'a> Emitter<'a> {
         if self.value(e).is_some() {
             return Expr::int(1);
         }
-        let f = |x: &Expr| self.folded(x);
-        match e {
-            Expr::Add(xs) => Expr::Add(xs.iter().map(f).collect()),
-            Expr::Mul(xs) => Expr::Mul(xs.iter().map(f).collect()),
-            Expr::Call(g, xs) => Expr::Call(*g, xs.iter().map(f).collect()),
-            Expr::Neg(x) => Expr::Neg(Box::new(f(x))),
-            Expr::Pow(x, k) => Expr::Pow(Box::new(f(x)), *k),
-            Expr::Div(a, b) => Expr::Div(Box::new(f(a)), Box::new(f(b))),
-            leaf => leaf.clone(),
-        }
+        e.map_children(&|x| self.folded(x))
     }
 
     fn number(&self, v: f64) -> Result<(TokenStream, Prec), String> {

@@ -17,12 +17,10 @@ pub(crate) fn regroup(e: &Expr) -> Expr {
     match e {
         Expr::Add(_) => combination(e),
         Expr::Mul(fs) if scaled_sum(fs).is_some() => combination(e),
-        Expr::Mul(fs) => Expr::Mul(fs.iter().map(regroup).collect()),
+        // negations and powers through their smart constructors (`-(-x)` is `x`), the rest as it stands
         Expr::Neg(x) => Expr::neg(regroup(x)),
-        Expr::Call(f, xs) => Expr::Call(*f, xs.iter().map(regroup).collect()),
         Expr::Pow(x, k) => Expr::pow(regroup(x), *k),
-        Expr::Div(a, b) => Expr::Div(Box::new(regroup(a)), Box::new(regroup(b))),
-        leaf => leaf.clone(),
+        _ => e.map_children(&regroup),
     }
 }
 
