@@ -1022,7 +1022,7 @@ fn quantities(what: Option<&str>, method: Method, drives: bool) -> Result<Vec<cr
 
 fn ops_line(p: &Program) -> String {
     let c = p.op_count();
-    format!("{} mul, {} add, {} neg, {} trig ({} bindings)", c.muls, c.adds, c.negs, c.trig, p.lets.len())
+    format!("{c} ({} bindings)", p.lets.len())
 }
 
 fn latex_entry(name: &str) -> String {

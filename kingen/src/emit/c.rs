@@ -331,7 +331,7 @@ fn function(k: &Kernel, prefix: &str, syntax: &CSyntax, params: &[Name]) -> Resu
     }
     let summary = k.summary.split("\n\n").next().unwrap_or("").replace('`', "");
     let c = prog.op_count();
-    let doc = format!("{summary}\nCost: {} mul, {} add; straight-line code.", c.muls, c.adds);
+    let doc = format!("{summary}\nCost: {c}; straight-line code.");
     Ok(format!("{}static inline void {prefix}_{}({}) {{\n{body}}}\n", comment(&doc, ""), k.name, signature.join(", ")))
 }
 

@@ -282,7 +282,7 @@ fn function(robot: &Robot, k: &Kernel, name: &str, params: &[Name]) -> Result<St
         );
     }
     let c = prog.op_count();
-    let _ = write!(help, ".\nStraight-line code: {} multiplications, {} additions.", c.muls, c.adds);
+    let _ = write!(help, ".\nStraight-line code: {c}.");
     text.push_str(&comment(&help));
 
     // the arguments as columns of samples: one element per row

@@ -1130,26 +1130,7 @@ fn function_doc(k: &Kernel, sincos_calls: usize, count: &OpCount) -> String {
             doc.push_str("\nThe other elements are constant.\n");
         }
     }
-    let mut cost = vec![format!("{sincos_calls} sincos"), format!("{} mul", count.muls), format!("{} add", count.adds)];
-    if count.divs > 0 {
-        cost.push(format!("{} div", count.divs));
-    }
-    if count.negs > 0 {
-        cost.push(format!("{} neg", count.negs));
-    }
-    if count.trig > 0 {
-        cost.push(format!("{} other trig", count.trig));
-    }
-    if count.sqrts > 0 {
-        cost.push(format!("{} sqrt", count.sqrts));
-    }
-    if count.atan2s > 0 {
-        cost.push(format!("{} atan2", count.atan2s));
-    }
-    if count.other > 0 {
-        cost.push(format!("{} abs/min/max/compare", count.other));
-    }
-    doc.push_str(&format!("\nCost: {}; straight-line code.", cost.join(", ")));
+    doc.push_str(&format!("\nCost: {sincos_calls} sincos, {count}; straight-line code."));
     doc
 }
 

@@ -106,12 +106,24 @@ impl AddAssign for OpCount {
     }
 }
 
+/// `47 mul, 24 add, 12 neg`: multiplications and additions always, the other kinds where there are any, in the
+/// one form every printed cost uses.
 impl fmt::Display for OpCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} mul, {} add, {} div, {} neg, {} trig, {} sqrt, {} atan2, {} other",
-            self.muls, self.adds, self.divs, self.negs, self.trig, self.sqrts, self.atan2s, self.other
-        )
+        write!(f, "{} mul, {} add", self.muls, self.adds)?;
+        let others = [
+            (self.divs, "div"),
+            (self.negs, "neg"),
+            (self.trig, "trig"),
+            (self.sqrts, "sqrt"),
+            (self.atan2s, "atan2"),
+            (self.other, "abs/min/max/compare"),
+        ];
+        for (n, what) in others {
+            if n > 0 {
+                write!(f, ", {n} {what}")?;
+            }
+        }
+        Ok(())
     }
 }
