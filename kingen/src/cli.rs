@@ -289,17 +289,6 @@ fn print_shown(
     Ok(out)
 }
 
-/// `J11 -> J_{11}`, `J1_10 -> J_{1,10}`, `tau2 -> \tau_{2}`, `adj12 -> \operatorname{adj}_{12}`.
-fn latex_entry_name(n: &str) -> String {
-    let (head, digits) = n.split_at(n.trim_end_matches(|c: char| c.is_ascii_digit() || c == '_').len());
-    let digits = digits.replace('_', ",");
-    match head {
-        "tau" => format!("\\tau_{{{digits}}}"),
-        "adj" => format!("(\\operatorname{{adj}} J)_{{{digits}}}"),
-        h => format!("{h}_{{{digits}}}"),
-    }
-}
-
 /// `kingen jacobian ROBOT [--format ..] [--frame base|tool] [--inverse]`: the geometric Jacobian `J11 .. J6n`
 /// (rows `vx vy vz wx wy wz`, the velocity of the tool origin then the angular velocity), or with `--inverse`
 /// the closed-form inverse of its square part as `adj / det`.
@@ -316,7 +305,7 @@ pub fn jacobian(name: &str, format: Format, frame: JacobianFrame, inverse: bool)
     }
     let j = derived_jacobian(&r, frame)?;
     let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
-    print_named(&entries, format, &latex_entry_name, None)
+    print_named(&entries, format, &crate::emit::latex_entry_name, None)
 }
 
 fn jacobian_inverse(r: &Robot, format: Format, frame: JacobianFrame) -> CliResult {
@@ -535,7 +524,7 @@ pub fn statics(name: &str, format: Format, frame: JacobianFrame) -> CliResult {
     let j = derived_jacobian(&r, frame)?;
     let entries: Vec<(String, Expr)> =
         presented_torques(&j).into_iter().enumerate().map(|(i, e)| (format!("tau{}", i + 1), e)).collect();
-    let body = print_named(&entries, format, &latex_entry_name, None)?;
+    let body = print_named(&entries, format, &crate::emit::latex_entry_name, None)?;
     let header = format!(
         "tau = J^T F, F = [{}]: force and moment at the tool point, in the {}",
         WRENCH.join(", "),
@@ -1025,10 +1014,6 @@ fn ops_line(p: &Program) -> String {
     format!("{c} ({} bindings)", p.lets.len())
 }
 
-fn latex_entry(name: &str) -> String {
-    crate::emit::latex_name(name)
-}
-
 /// `kingen dynamics ROBOT [--method ..] [--format ..] [--what ..] [--stats]`: the equations of motion.
 ///
 /// # Errors
@@ -1134,7 +1119,7 @@ fn forward_of(r: &Robot, method: Method, format: Format, stats: bool) -> CliResu
     let eom = lagrange(r).map_err(|e| format!("{}: {e}", r.name))?;
     let entries = forward_dynamics_closed_form(&eom).ok_or_else(too_many)?;
     let program = stats.then(|| Program::build(closed_form_inputs(r.joint_names()), entries.clone()));
-    print_named(&entries, format, &latex_entry, program.as_ref())
+    print_named(&entries, format, &crate::emit::latex_name, program.as_ref())
 }
 
 /// A straight-line program as `t{i} = ..` lines and its outputs (text), an `aligned` block (LaTeX).
@@ -1161,7 +1146,7 @@ fn print_program(p: &Program, format: Format, stats: bool) -> CliResult {
                 .iter()
                 .enumerate()
                 .map(|(i, l)| (var(i), printer.print(l)))
-                .chain(p.outputs.iter().map(|o| (latex_entry(&o.name), printer.print(&o.expr))))
+                .chain(p.outputs.iter().map(|o| (crate::emit::latex_name(&o.name), printer.print(&o.expr))))
                 .collect();
             out.push_str("\\begin{aligned}\n");
             for (i, (n, e)) in rows.iter().enumerate() {
@@ -1240,7 +1225,7 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
                 });
                 Program::build(inputs, forms.collect())
             });
-            print_shown(&entries, format, &latex_entry, program.as_ref())
+            print_shown(&entries, format, &crate::emit::latex_name, program.as_ref())
         }
         Method::NewtonEuler => {
             let ne = newton_euler(&r, &what).map_err(|e| format!("{}: {e}", r.name))?;

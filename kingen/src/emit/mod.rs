@@ -18,3 +18,15 @@ pub mod draw;
 pub mod latex_layout;
 pub mod notes;
 pub mod rotation;
+
+/// A matrix or vector entry's name in LaTeX, its indices as a subscript: `M12 -> M_{12}`, `J1_10 -> J_{1,10}`,
+/// `tau2 -> \tau_{2}`, `adj12 -> (\operatorname{adj} J)_{12}`.
+pub fn latex_entry_name(n: &str) -> String {
+    let (head, digits) = n.split_at(n.trim_end_matches(|c: char| c.is_ascii_digit() || c == '_').len());
+    let digits = digits.replace('_', ",");
+    match head {
+        "tau" => format!("\\tau_{{{digits}}}"),
+        "adj" => format!("(\\operatorname{{adj}} J)_{{{digits}}}"),
+        h => format!("{h}_{{{digits}}}"),
+    }
+}

@@ -956,7 +956,7 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
         let equations: Vec<Equation> = entries
             .iter()
             .filter(|(name, _)| quantity != Quantity::Mass || mass_upper(name))
-            .map(|(name, p)| Equation::new(latex_entry(name), latex(&present_by_rates(p))))
+            .map(|(name, p)| Equation::new(super::latex_entry_name(name), latex(&present_by_rates(p))))
             .collect();
         let _ = writeln!(out, "\n{what}:");
         out.push_str(&align(&page, &equations));
@@ -971,7 +971,7 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
                 let form = present_by_rates(p);
                 let form =
                     eom.coulomb_in(Quantity::Friction, i).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
-                Equation::new(latex_entry(name), latex(&form))
+                Equation::new(super::latex_entry_name(name), latex(&form))
             })
             .collect();
         out.push_str(concat!(
@@ -1037,12 +1037,6 @@ fn base_parameters_section(robot: &Robot) -> Option<String> {
 fn mass_upper(name: &str) -> bool {
     let digits: Vec<u32> = name.chars().filter_map(|c| c.to_digit(10)).collect();
     digits.len() != 2 || digits[0] <= digits[1]
-}
-
-/// `M12 -> M_{12}`, `C1 -> C_{1}`, `G2 -> G_{2}`.
-fn latex_entry(name: &str) -> String {
-    let head = name.trim_end_matches(|c: char| c.is_ascii_digit() || c == '_');
-    format!("{head}_{{{}}}", name[head.len()..].replace('_', ","))
 }
 
 #[cfg(test)]

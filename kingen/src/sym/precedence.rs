@@ -1,6 +1,6 @@
 //! The one precedence table every printer shares, and the one rule for parentheses.
 
-use super::Expr;
+use super::{Expr, Q};
 
 /// Binding strength: a child binding more loosely than its context needs parentheses.
 pub const SUM: u8 = 1;
@@ -20,7 +20,7 @@ pub fn of(e: &Expr) -> u8 {
         Expr::Add(_) => SUM,
         Expr::Neg(_) => NEG,
         Expr::Num(q) if q.is_negative() => NEG,
-        Expr::Num(q) if !q.is_integer() && super::print::decimal(q).is_none() => PRODUCT,
+        Expr::Num(q) if !q.is_integer() && decimal(q).is_none() => PRODUCT,
         Expr::Mul(_) | Expr::Div(..) => PRODUCT,
         Expr::Pow(..) => POWER,
         _ => ATOM,
@@ -35,4 +35,14 @@ pub fn parenthesize(e: &Expr, context: u8, text: String, open: &str, close: &str
     } else {
         text
     }
+}
+
+/// A terminating fraction with a denominator beyond 8 as the decimal it is (`2159/5000 -> 0.4318`), exactly:
+/// measured lengths read as written, while `1/2` or `3/4` stay fractions.
+pub(crate) fn decimal(q: &Q) -> Option<String> {
+    let (_, d) = q.parts();
+    if d <= num_bigint::BigInt::from(8) {
+        return None;
+    }
+    q.decimal_text()
 }

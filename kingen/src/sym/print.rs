@@ -3,7 +3,7 @@
 //! One printer serves both notations: the structure (signs, parentheses, precedence) is shared and only the
 //! leaves and operators differ, so the two can never disagree about what an expression is.
 
-use super::precedence::{parenthesize, ATOM, POWER, PRODUCT, SUM};
+use super::precedence::{decimal, parenthesize, ATOM, POWER, PRODUCT, SUM};
 use super::{Angle, Expr, Func, Name, DET_M, Q};
 
 /// Which notation to print in.
@@ -259,16 +259,6 @@ impl Printer<'_> {
             format!("{long}({arg})")
         }
     }
-}
-
-/// A terminating fraction with a denominator beyond 8 as the decimal it is (`2159/5000 -> 0.4318`), exactly:
-/// measured lengths read as written, while `1/2` or `3/4` stay fractions.
-pub(crate) fn decimal(q: &Q) -> Option<String> {
-    let (_, d) = q.parts();
-    if d <= num_bigint::BigInt::from(8) {
-        return None;
-    }
-    q.decimal_text()
 }
 
 /// Splits a leading minus off a term: `-x -> (true, x)`, `-3 -> (true, 3)`.
