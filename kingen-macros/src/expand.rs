@@ -2,11 +2,13 @@
 //! beside the errors, so that one typo does not cascade into "cannot find `fk`" everywhere it is used.
 
 use crate::ast::RobotInput;
+use crate::row_spans::tokens_of;
 use crate::stub::stub_module;
 use crate::validate::{validate, Spec, Stub};
-use kingen::emit::module::kernels_with;
+use kingen::emit::module::{kernels_with, KernelError};
 use kingen::emit::rust::{module_body, module_doc};
-use proc_macro2::{Span, TokenStream};
+use kingen::kinematics::RowField;
+use proc_macro2::TokenStream;
 use quote::quote;
 
 /// The tokens `robot!` expands to.
@@ -28,15 +30,34 @@ fn failed(input: &RobotInput, err: syn::Error, stub: &Stub) -> TokenStream {
     quote!(#err #stub)
 }
 
+/// A failed derivation: the message, and the row's field it is about where the library names one.
+struct Failure {
+    message: String,
+    at: Option<RowField>,
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Failure {
+        Failure { message, at: None }
+    }
+}
+
+impl From<KernelError> for Failure {
+    fn from(e: KernelError) -> Failure {
+        Failure { at: e.at().cloned(), message: e.to_string() }
+    }
+}
+
 /// The module's documentation and items with `functions`, derived under the budget (the library's default unless
 /// `budget:` says): an arm whose closed forms explode is a compile error, not a compiler that eats the machine.
-fn derive(spec: &Spec, functions: &[&str]) -> Result<(String, TokenStream), String> {
+fn derive(spec: &Spec, functions: &[&str]) -> Result<(String, TokenStream), Failure> {
     kingen::sym::budget::within(spec.budget, || generate(spec, functions)).unwrap_or_else(|e| {
-        Err(format!("{e}; fewer symbolic parameters (`params`), fewer `functions` or a larger `budget: 4` may help"))
+        Err(format!("{e}; fewer symbolic parameters (`params`), fewer `functions` or a larger `budget: 4` may help")
+            .into())
     })
 }
 
-fn generate(spec: &Spec, functions: &[&str]) -> Result<(String, TokenStream), String> {
+fn generate(spec: &Spec, functions: &[&str]) -> Result<(String, TokenStream), Failure> {
     let ks = kernels_with(&spec.robot, functions, spec.ik_free)?;
     let doc = module_doc(&spec.robot, &ks, &spec.options);
     let mut body = module_body(&spec.robot, &ks, &spec.options)?;
@@ -50,26 +71,22 @@ fn generate(spec: &Spec, functions: &[&str]) -> Result<(String, TokenStream), St
     Ok((doc, body))
 }
 
-/// The derivation error `msg` at the token to blame. The first function whose derivation fails alone is named,
-/// at its row when the error is about one, else at its name in `functions: [..]` (at the module's name without
-/// that option); when none fails alone, `msg` at the module's name.
-fn blame(input: &RobotInput, spec: &Spec, msg: String) -> syn::Error {
+/// The derivation error `failure` at the tokens to blame. The first function whose derivation fails alone is
+/// named, at the row's field the error is about (or the row) when it is about one, else at its name in
+/// `functions: [..]` (at the module's name without that option); when none fails alone, the message at the
+/// module's name.
+fn blame(input: &RobotInput, spec: &Spec, failure: Failure) -> syn::Error {
     // derived again one function at a time: only on this error path, so that success costs nothing more
     let failing = spec.functions.iter().find_map(|&f| derive(spec, &[f]).err().map(|why| (f, why)));
     let Some((name, why)) = failing else {
-        return syn::Error::new(input.ident.span(), msg);
+        return syn::Error::new(input.ident.span(), failure.message);
     };
-    let span = row_of(spec, &why)
-        .or_else(|| spec.function_spans.iter().find(|(f, _)| *f == name).map(|(_, span)| *span))
-        .unwrap_or_else(|| input.ident.span());
-    syn::Error::new(span, format!("`{name}`: {why}"))
-}
-
-/// The inline row a derivation error is about: the library names it first, `NAME: joint 3, mass: ...`.
-fn row_of(spec: &Spec, why: &str) -> Option<Span> {
-    let rest = why.strip_prefix(&format!("{}: joint ", spec.robot.name))?;
-    let (joint, _) = rest.split_once(", ")?;
-    spec.row_spans.get(joint.parse::<usize>().ok()?.checked_sub(1)?).copied()
+    let msg = format!("`{name}`: {}", why.message);
+    if let Some(tokens) = why.at.as_ref().and_then(|at| tokens_of(&spec.rows, at)) {
+        return syn::Error::new_spanned(tokens, msg);
+    }
+    let span = spec.function_spans.iter().find(|(f, _)| *f == name).map_or_else(|| input.ident.span(), |(_, s)| *s);
+    syn::Error::new(span, msg)
 }
 
 fn module(input: &RobotInput, doc: &str, body: TokenStream) -> TokenStream {

@@ -89,6 +89,7 @@
 
 mod ast;
 mod expand;
+mod row_spans;
 mod stub;
 mod validate;
 

@@ -3,6 +3,7 @@
 //! row and option shows in one build.
 
 use crate::ast::{list, Field, JointRow, ParamsBlock, RawOption, RobotInput, RowBody};
+use crate::row_spans::RowSpans;
 use kingen::emit::module::{
     available_for, available_functions, bind, function, ik_applies, unknown_function, RustOptions, Scalar, Trig,
 };
@@ -13,7 +14,6 @@ use proc_macro2::{Span, TokenStream};
 use quote::ToTokens;
 use std::fmt::Display;
 use std::path::PathBuf;
-use syn::spanned::Spanned;
 
 /// Everything the expansion needs.
 pub struct Spec {
@@ -24,7 +24,7 @@ pub struct Spec {
     /// Where each function of `functions: [..]` is named; empty without the option (every function that applies).
     pub function_spans: Vec<(&'static str, Span)>,
     /// The rows of an inline table, to blame for a derivation error about one of them (empty for a robot file).
-    pub row_spans: Vec<Span>,
+    pub rows: Vec<RowSpans>,
     /// The joint `ik` holds fixed (0-based): `ik(free: q7)`.
     pub ik_free: Option<usize>,
     /// The emitter's options.
@@ -183,9 +183,9 @@ struct State {
     rigid: bool,
 }
 
-/// A row as converted, with the span to blame for derivation errors.
+/// A row as converted, with the tokens to blame for derivation errors.
 struct Row {
-    span: Span,
+    spans: RowSpans,
     joint: Option<Joint>,
 }
 
@@ -218,7 +218,7 @@ pub fn validate(input: &RobotInput) -> Result<Spec, (syn::Error, Stub)> {
             robot,
             functions,
             function_spans: st.functions.unwrap_or_default(),
-            row_spans: st.rows.iter().flatten().map(|r| r.span).collect(),
+            rows: st.rows.into_iter().flatten().map(|r| r.spans).collect(),
             ik_free: free,
             options: st.options,
             file: path.flatten(),
@@ -507,12 +507,12 @@ fn check_derivable(bound: &Robot, st: &State, input: &RobotInput, errs: &mut Err
     }
     for i in 0..bound.dof() {
         if let Err(e) = kingen::kinematics::link_transform(bound, i) {
-            let span = match (&st.rows, &st.file) {
-                (Some(rows), _) => rows[i].span,
-                (_, Some(f)) => f.span(),
-                _ => input.ident.span(),
-            };
-            errs.at(span, format!("this row cannot be derived: {e}"));
+            let msg = format!("this row cannot be derived: {e}");
+            match (&st.rows, &st.file) {
+                (Some(rows), _) => errs.on(rows[i].spans.tokens_of(e.at.as_ref().map_or("", |a| &a.field)), msg),
+                (_, Some(f)) => errs.on(f, msg),
+                _ => errs.at(input.ident.span(), msg),
+            }
         }
     }
 }
@@ -550,9 +550,10 @@ struct Cells {
 
 /// One DH row.
 fn row(tokens: TokenStream, errs: &mut Errors) -> Row {
-    let span = tokens.span();
-    let joint = errs.ok(syn::parse2::<JointRow>(tokens)).and_then(|r| joint(&r, errs));
-    Row { span, joint }
+    match errs.ok(syn::parse2::<JointRow>(tokens.clone())) {
+        Some(r) => Row { joint: joint(&r, errs), spans: RowSpans::of(tokens, &r) },
+        None => Row { joint: None, spans: RowSpans::whole(tokens) },
+    }
 }
 
 /// The joint a row describes; `None` when something in it is wrong (every problem reported).

@@ -134,7 +134,7 @@ impl Ldl {
             terms.extend((0..j).map(|k| Expr::neg(product(&l[j][k], &w[j][k]))));
             let d = bind(lets, Expr::add(terms));
             if d.is_zero() {
-                return Err(DeriveError(format!(
+                return Err(DeriveError::new(format!(
                     "{}: joint {} moves no inertia once the joints before it are held, so M is singular and there \
                      is no forward dynamics",
                     robot.name,

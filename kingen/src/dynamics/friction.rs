@@ -27,7 +27,7 @@ pub(crate) struct JointDrive {
 pub(crate) fn joint_drive(robot: &Robot, i: usize) -> Result<JointDrive, DeriveError> {
     let Some(d) = robot.drive(i) else { return Ok(JointDrive::default()) };
     let n = i + 1;
-    let poly = |e: &Expr, what: &str| e.to_trig().map_err(|m| DeriveError(format!("joint {n}, {what}: {m}")));
+    let poly = |e: &Expr, what: &str| e.to_trig().map_err(|m| DeriveError::at(n, what, m));
     let coulomb = d.joint_coulomb();
     let coulomb = (!coulomb.iter().all(Expr::is_zero)).then_some(coulomb);
     Ok(JointDrive {

@@ -39,8 +39,9 @@ pub(crate) struct Model {
     pub fk: Fk,
 }
 
-fn poly(e: &Expr, what: &str) -> Result<TrigPoly, DeriveError> {
-    e.to_trig().map_err(|m| DeriveError(format!("{what}: {m}")))
+/// `field` of joint `n`'s inertial data as a polynomial.
+fn poly(e: &Expr, n: usize, field: &str) -> Result<TrigPoly, DeriveError> {
+    e.to_trig().map_err(|m| DeriveError::at(n, field, m))
 }
 
 /// The rotation and translation of `to` seen from `from` (`from^-1 to`); exact, so the product cancels down to
@@ -68,14 +69,14 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
         let (mass, com, inertia) = match robot.inertial(i) {
             None => (TrigPoly::zero(), vec3::zero(), std::array::from_fn(|_| vec3::zero())),
             Some(data) => {
-                let mass = poly(&data.mass, &format!("joint {n}, mass"))?;
+                let mass = poly(&data.mass, n, "mass")?;
                 let mut com = vec3::zero();
                 for (k, c) in data.com.iter().enumerate() {
-                    com[k] = poly(c, &format!("joint {n}, com[{}]", k + 1))?;
+                    com[k] = poly(c, n, &format!("com[{}]", k + 1))?;
                 }
                 let mut t: [TrigPoly; 6] = Default::default();
                 for (k, c) in data.inertia.iter().enumerate() {
-                    t[k] = poly(c, &format!("joint {n}, inertia[{}]", k + 1))?;
+                    t[k] = poly(c, n, &format!("inertia[{}]", k + 1))?;
                 }
                 // [Ixx, Iyy, Izz, Ixy, Iyz, Ixz]
                 let [xx, yy, zz, xy, yz, xz] = t;
@@ -88,7 +89,7 @@ pub(crate) fn model(robot: &Robot) -> Result<Model, DeriveError> {
     }
     let mut gravity = vec3::zero();
     for (k, g) in robot.gravity.iter().enumerate() {
-        gravity[k] = poly(g, &format!("gravity[{}]", k + 1))?;
+        gravity[k] = g.to_trig().map_err(|m| DeriveError::new(format!("gravity[{}]: {m}", k + 1)))?;
     }
     Ok(Model { bodies, gravity, fk })
 }

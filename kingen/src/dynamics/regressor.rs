@@ -118,7 +118,7 @@ pub fn torques_of_standard_parameters(
     let model = model(robot)?;
     let n = robot.dof();
     if params.len() != n {
-        return Err(DeriveError(format!("{} bodies' parameters for {n} joints", params.len())));
+        return Err(DeriveError::new(format!("{} bodies' parameters for {n} joints", params.len())));
     }
     let mut rec = Recorder::default();
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();

@@ -8,7 +8,7 @@
 //! ([`crate::emit::rust`]), the LaTeX listing ([`latex`]) and the tests only ever see kernels.
 
 use crate::dynamics::{has_inertia, newton_euler, present_by_rates, Quantity};
-use crate::kinematics::{forward_kinematics, jacobian, DeriveError, Fk, JacobianFrame, Transform};
+use crate::kinematics::{forward_kinematics, jacobian, DeriveError, Fk, JacobianFrame, RowField, Transform};
 use crate::robot::{Drive, Elementary, Inertial, Joint, Robot};
 use crate::sym::{present, Expr, Name, Program, TrigPoly, Q};
 use std::cell::OnceCell;
@@ -176,7 +176,7 @@ pub struct Kernel {
 }
 
 /// Derives a kernel from the derivations of one arm.
-pub type DeriveKernel = fn(&Derived<'_>) -> Result<Kernel, DeriveError>;
+pub type DeriveKernel = fn(&Derived<'_>) -> Result<Kernel, KernelFailure>;
 
 /// A function that can be asked for: its name and how it is derived, or why it cannot be yet.
 #[derive(Clone, Copy, Debug)]
@@ -422,11 +422,79 @@ impl<'a> Derived<'a> {
     }
 }
 
+/// Why the kernels asked for could not be generated.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum KernelError {
+    /// A name not in [`FUNCTIONS`].
+    UnknownFunction(String),
+    /// The function does not exist for this robot (or not yet at all), and why.
+    NotApplicable {
+        /// The function's name.
+        function: String,
+        /// Why not.
+        why: String,
+    },
+    /// The derivation failed.
+    Derive {
+        /// The robot's name, which the message starts with.
+        robot: String,
+        /// What failed, and in which row where it is about one.
+        error: DeriveError,
+    },
+    /// `ik`'s derivation failed: the arm is in no closed-form class, or a class's step failed (the message names
+    /// the robot).
+    Ik(String),
+}
+
+/// Why one kernel's derivation failed; [`kernels_with`] names the robot where the error does not.
+#[derive(Debug)]
+pub enum KernelFailure {
+    /// A failed derivation.
+    Derive(DeriveError),
+    /// `ik`'s derivation failed (its message names the robot).
+    Ik(crate::ik::IkError),
+}
+
+impl From<DeriveError> for KernelFailure {
+    fn from(e: DeriveError) -> KernelFailure {
+        KernelFailure::Derive(e)
+    }
+}
+
+impl From<crate::ik::IkError> for KernelFailure {
+    fn from(e: crate::ik::IkError) -> KernelFailure {
+        KernelFailure::Ik(e)
+    }
+}
+
+impl KernelError {
+    /// The joint's row and field the failure is about, where there is one.
+    #[must_use]
+    pub fn at(&self) -> Option<&RowField> {
+        match self {
+            KernelError::Derive { error, .. } => error.at.as_ref(),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Display for KernelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            KernelError::UnknownFunction(name) => f.write_str(&unknown_function(name)),
+            KernelError::NotApplicable { function, why } => write!(f, "`{function}`: {why}"),
+            KernelError::Derive { robot, error } => write!(f, "{robot}: {error}"),
+            KernelError::Ik(why) => f.write_str(why),
+        }
+    }
+}
+impl std::error::Error for KernelError {}
+
 /// Derives the kernels named in `names` (in the order of [`FUNCTIONS`], each once).
 ///
 /// # Errors
 /// An unknown name, a function whose derivation does not exist yet, or a failed derivation.
-pub fn kernels(robot: &Robot, names: &[&str]) -> Result<Vec<Kernel>, String> {
+pub fn kernels(robot: &Robot, names: &[&str]) -> Result<Vec<Kernel>, KernelError> {
     kernels_with(robot, names, None)
 }
 
@@ -435,13 +503,14 @@ pub fn kernels(robot: &Robot, names: &[&str]) -> Result<Vec<Kernel>, String> {
 ///
 /// # Errors
 /// As [`kernels`].
-pub fn kernels_with(robot: &Robot, names: &[&str], ik_free: Option<usize>) -> Result<Vec<Kernel>, String> {
+pub fn kernels_with(robot: &Robot, names: &[&str], ik_free: Option<usize>) -> Result<Vec<Kernel>, KernelError> {
     for n in names {
+        let not_applicable = |why: String| KernelError::NotApplicable { function: (*n).to_string(), why };
         match function(n) {
-            None => return Err(unknown_function(n)),
-            Some(FunctionInfo { derive: Err(why), .. }) => return Err(format!("`{n}`: {why}")),
-            Some(f) if f.name == "ik" => ik_applies(robot, ik_free).map_err(|why| format!("`{n}`: {why}"))?,
-            Some(f) => (f.applies)(robot).map_err(|why| format!("`{n}`: {why}"))?,
+            None => return Err(KernelError::UnknownFunction((*n).to_string())),
+            Some(FunctionInfo { derive: Err(why), .. }) => return Err(not_applicable((*why).to_string())),
+            Some(f) if f.name == "ik" => ik_applies(robot, ik_free).map_err(not_applicable)?,
+            Some(f) => (f.applies)(robot).map_err(not_applicable)?,
         }
     }
     let mut derived = Derived::new(robot);
@@ -451,7 +520,10 @@ pub fn kernels_with(robot: &Robot, names: &[&str], ik_free: Option<usize>) -> Re
         .filter(|f| names.contains(&f.name))
         .map(|f| {
             let derive = f.derive.expect("checked above");
-            derive(&derived).map_err(|e| format!("{}: {e}", robot.name))
+            derive(&derived).map_err(|e| match e {
+                KernelFailure::Derive(error) => KernelError::Derive { robot: robot.name.clone(), error },
+                KernelFailure::Ik(why) => KernelError::Ik(why.to_string()),
+            })
         })
         .collect()
 }
@@ -622,15 +694,15 @@ fn jacobian_outputs(robot: &Robot, fk: &Fk) -> KinematicOutputs {
     }
 }
 
-fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn fk_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     kinematic_kernel(d, "fk", fk_outputs)
 }
 
-fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn fk_all_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     kinematic_kernel(d, "fk_all", fk_all_outputs)
 }
 
-fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn jacobian_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     kinematic_kernel(d, "jacobian", jacobian_outputs)
 }
 
@@ -661,7 +733,7 @@ fn kinematic_kernel(
     d: &Derived<'_>,
     name: &str,
     of: fn(&Robot, &Fk) -> KinematicOutputs,
-) -> Result<Kernel, DeriveError> {
+) -> Result<Kernel, KernelFailure> {
     let args = || vec![KernelArg::joints("q", "q", d.robot.dof())];
     let closed = |fk: &Fk| {
         let o = of(d.robot, fk);
@@ -687,10 +759,10 @@ fn closed_or_recorded(
     d: &Derived<'_>,
     closed: impl FnOnce(&Fk) -> Kernel,
     recorded: impl FnOnce(&mut crate::dynamics::Recorder, &Fk) -> RecordedOutputs,
-) -> Result<Kernel, DeriveError> {
+) -> Result<Kernel, KernelFailure> {
     if !d.fk_too_large.get() {
         match crate::sym::budget::within(CLOSED_FORM, || d.fk().map(closed)) {
-            Ok(kernel) => return kernel,
+            Ok(kernel) => return kernel.map_err(Into::into),
             Err(_) => d.fk_too_large.set(d.fk.get().is_none()),
         }
     }
@@ -736,9 +808,9 @@ fn dynamics_kernel(
     name: &str,
     summary: String,
     args: Vec<KernelArg>,
-) -> Result<Kernel, DeriveError> {
+) -> Result<Kernel, KernelFailure> {
     let robot = d.robot;
-    inertial(robot).map_err(DeriveError)?;
+    inertial(robot).map_err(DeriveError::new)?;
     let n = robot.dof();
     let ne = newton_euler(robot, &[quantity])?;
     // The program takes the joint values it uses; the kernel's inputs are the full argument arrays.
@@ -786,7 +858,7 @@ fn dynamics_kernel(
     Ok(Kernel { name: name.into(), summary, args, shape, entries, printed_by, program, flags: 0 })
 }
 
-fn mass_matrix_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn mass_matrix_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let n = d.robot.dof();
     let summary = format!(
         "The joint-space mass matrix `M(q)`, {n} x {n}, symmetric: `tau = M(q) qdd + C(q, qd) qd + G(q)`; column `j` \
@@ -795,7 +867,7 @@ fn mass_matrix_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     dynamics_kernel(d, Quantity::Mass, "mass_matrix", summary, rate_args(d.robot.dof(), 1))
 }
 
-fn friction_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn friction_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let summary =
         "The drives' friction torques `F(qd)`: viscous `G^2 B qd` plus Coulomb `|G| Tc+` when `qd > 0`, `|G| \
                    Tc-` when `qd < 0` (the Robotics Toolbox's conventions), branch-free."
@@ -803,19 +875,19 @@ fn friction_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     dynamics_kernel(d, Quantity::Friction, "friction", summary, vec![KernelArg::joints("qd", "qd", d.robot.dof())])
 }
 
-fn gravity_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn gravity_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let summary = "The gravity torques `G(q)`: the joint torques that hold the arm at rest.".to_string();
     dynamics_kernel(d, Quantity::Gravity, "gravity", summary, rate_args(d.robot.dof(), 1))
 }
 
-fn coriolis_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn coriolis_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let summary = "The Coriolis and centrifugal torques, the vector `C(q, qd) qd` (Newton–Euler with `qdd = 0` and no \
                    gravity)."
         .to_string();
     dynamics_kernel(d, Quantity::Coriolis, "coriolis", summary, rate_args(d.robot.dof(), 2))
 }
 
-fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let summary = "Inverse dynamics: the joint torques `tau = M(q) qdd + C(q, qd) qd + G(q)`, by the recursive \
                    Newton–Euler algorithm unrolled into straight-line code."
         .to_string();
@@ -823,7 +895,7 @@ fn inverse_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
 }
 
 /// `Jdot qd = d/dt (J qd)` at constant `qd`: `sum_k d(J qd)/dq_k qd_k`, exactly, from the Jacobian's closed form.
-fn jacobian_dot_qd_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn jacobian_dot_qd_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let n = d.robot.dof();
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(crate::dynamics::qd(i))).collect();
     let names = ["vx", "vy", "vz", "wx", "wy", "wz"];
@@ -898,9 +970,9 @@ fn derivative_array(mut program: Program, n: usize, parts: usize) -> Program {
     program
 }
 
-fn forward_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn forward_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let robot = d.robot;
-    invertible_mass(robot).map_err(DeriveError)?;
+    invertible_mass(robot).map_err(DeriveError::new)?;
     let n = robot.dof();
     let program = crate::dynamics::forward_dynamics_program(robot)?;
     let summary = "Forward dynamics: the joint accelerations `qdd = M(q)^-1 (tau - C(q, qd) qd - G(q))`, by the \
@@ -910,9 +982,9 @@ fn forward_dynamics_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     Ok(program_kernel("forward_dynamics", summary, forward_args(n), vec![n], program))
 }
 
-fn mass_matrix_inverse_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn mass_matrix_inverse_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let robot = d.robot;
-    invertible_mass(robot).map_err(DeriveError)?;
+    invertible_mass(robot).map_err(DeriveError::new)?;
     let n = robot.dof();
     let program = crate::dynamics::mass_matrix_inverse_program(robot)?;
     let summary = format!(
@@ -922,9 +994,9 @@ fn mass_matrix_inverse_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     Ok(program_kernel("mass_matrix_inverse", summary, rate_args(n, 1), vec![n, n], program))
 }
 
-fn forward_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn forward_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let robot = d.robot;
-    invertible_mass(robot).map_err(DeriveError)?;
+    invertible_mass(robot).map_err(DeriveError::new)?;
     let n = robot.dof();
     let program = derivative_array(crate::dynamics::forward_dynamics_derivatives_program(robot)?, n, 3);
     let summary = "The derivatives of the forward dynamics: `[0][i][j] = d qdd_i / d q_j`, `[1][i][j] = d qdd_i / d \
@@ -934,7 +1006,7 @@ fn forward_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, Derive
     Ok(program_kernel("forward_dynamics_derivatives", summary, forward_args(n), vec![3, n, n], program))
 }
 
-fn regressor_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn regressor_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let n = d.robot.dof();
     let regressor = crate::dynamics::regressor(d.robot)?;
     let columns = regressor.parameters().len();
@@ -946,9 +1018,9 @@ fn regressor_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     Ok(program_kernel("regressor", summary, rate_args(n, 3), vec![n, columns], regressor.program(None)))
 }
 
-fn base_regressor_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn base_regressor_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let n = d.robot.dof();
-    let id = crate::identify::identify(d.robot).map_err(DeriveError)?;
+    let id = crate::identify::identify(d.robot).map_err(DeriveError::new)?;
     let columns = id.base.columns();
     let names: Vec<&str> = id.base.base.iter().map(|b| b.name.as_str()).collect();
     let summary = format!(
@@ -962,9 +1034,9 @@ fn base_regressor_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
     Ok(program_kernel("base_regressor", summary, rate_args(n, 3), vec![n, columns.len()], program))
 }
 
-fn inverse_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn inverse_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let robot = d.robot;
-    inertial(robot).map_err(DeriveError)?;
+    inertial(robot).map_err(DeriveError::new)?;
     let n = robot.dof();
     let program = derivative_array(crate::dynamics::inverse_dynamics_derivatives_program(robot)?, n, 2);
     let summary = "The derivatives of the inverse dynamics: `[0][i][j] = d tau_i / d q_j`, `[1][i][j] = d tau_i / \
@@ -976,10 +1048,10 @@ fn inverse_dynamics_derivatives_kernel(d: &Derived<'_>) -> Result<Kernel, Derive
 
 /// Closed-form IK: the pose as a 4x4 matrix (its last row unused), every branch's joint values, then one validity
 /// flag per branch.
-fn ik_kernel(d: &Derived<'_>) -> Result<Kernel, DeriveError> {
+fn ik_kernel(d: &Derived<'_>) -> Result<Kernel, KernelFailure> {
     let robot = d.robot;
-    ik_applies(robot, d.ik_free).map_err(DeriveError)?;
-    let ik = crate::ik::derive_free(robot, d.ik_free).map_err(|e| DeriveError(e.to_string()))?;
+    ik_applies(robot, d.ik_free).map_err(DeriveError::new)?;
+    let ik = crate::ik::derive_free(robot, d.ik_free)?;
     let pose = crate::ik::pose_names();
     // pose_names is r11..r33 then px py pz; the argument is the row-major 4x4 matrix.
     let mut elements = Vec::with_capacity(16);
@@ -1206,6 +1278,30 @@ mod tests {
     use crate::robot::builtin;
 
     #[test]
+    fn a_failed_derivation_names_the_row_and_field_it_is_about() {
+        let arm = |rows: &str| crate::robot::parse_robot(&format!("name = \"arm\"\n{rows}"), "arm.toml").unwrap();
+        let twist =
+            arm("[[joint]]\ntype = \"revolute\"\na = \"0.5\"\n[[joint]]\ntype = \"revolute\"\nalpha = \"1/l\"\n");
+        let e = kernels(&twist, &["fk"]).unwrap_err();
+        assert_eq!(e.at(), Some(&RowField { joint: 2, field: "alpha".into() }), "{e}");
+        assert!(e.to_string().starts_with("arm: joint 2, alpha: "), "{e}");
+        let com = arm("[[joint]]\ntype = \"revolute\"\nmass = \"1\"\ncom = [\"0\", \"1/m\", \"0\"]\n");
+        let e = kernels(&com, &["mass_matrix"]).unwrap_err();
+        assert_eq!(e.at(), Some(&RowField { joint: 1, field: "com[2]".into() }), "{e}");
+        // ik's own errors name the robot once: a spherical wrist after three skew axes
+        let rows = [("0.15", "0.4", "0.3"), ("0.45", "1.2", "0"), ("0.25", "-0.6", "0.05"), ("0", "-pi/2", "0.35")];
+        let mut table: String = rows
+            .iter()
+            .map(|(a, alpha, d)| {
+                format!("[[joint]]\ntype = \"revolute\"\na = \"{a}\"\nalpha = \"{alpha}\"\nd = \"{d}\"\n")
+            })
+            .collect();
+        table.push_str("[[joint]]\ntype = \"revolute\"\nalpha = \"pi/2\"\n[[joint]]\ntype = \"revolute\"\n");
+        let e = kernels(&arm(&table), &["ik"]).unwrap_err();
+        assert!(e.to_string().starts_with("arm: the wrist centre"), "{e}");
+    }
+
+    #[test]
     fn fractions_are_pushed_into_sums_exactly() {
         let p = |s: &str| crate::sym::parse(s).unwrap();
         let num = |a, b| Expr::Num(Q::new(a, b));
@@ -1242,10 +1338,10 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), FUNCTIONS.len());
         let r = builtin("planar2r").unwrap();
-        assert!(kernels(&r, &["mass_matrix"]).unwrap_err().contains("no inertial data"));
+        assert!(kernels(&r, &["mass_matrix"]).unwrap_err().to_string().contains("no inertial data"));
         assert_eq!(kernels(&r, &["ik"]).unwrap()[0].flags, 2);
         assert_eq!(available_for(&r), ["fk", "fk_all", "jacobian", "jacobian_dot_qd", "ik"]);
-        assert!(kernels(&r, &["fkk"]).unwrap_err().contains("unknown function `fkk`"));
+        assert!(kernels(&r, &["fkk"]).unwrap_err().to_string().contains("unknown function `fkk`"));
     }
 
     #[test]

@@ -32,7 +32,7 @@ pub(super) fn chain_fk(
     let mut frames = Vec::new();
     let mut joints = Vec::new();
     for (k, e) in chain.iter().enumerate() {
-        let what = |m: String| DeriveError(format!("chain motion {} `{e}`: {m}", k + 1));
+        let what = |m: String| DeriveError::new(format!("chain motion {} `{e}`: {m}", k + 1));
         let before = t.clone();
         let axis: [TrigPoly; 3] = std::array::from_fn(|i| before.r[i][e.axis.index()].clone());
         let motion = match e.joint() {

@@ -847,11 +847,11 @@ fn fixed_product(
     runs: &[Run],
     after: &Option<[[Expr; 4]; 4]>,
 ) -> Result<Option<[[Expr; 4]; 4]>, DhFitError> {
-    let mut t = super::fk::fixed(before, "base").map_err(|e| DhFitError(e.0))?;
+    let mut t = super::fk::fixed(before, "base").map_err(|e| DhFitError(e.to_string()))?;
     for m in runs.iter().flat_map(|r| &r.motions) {
         t = t.then(&elementary_transform(m).map_err(|e| DhFitError(format!("`{m}`: {e}")))?);
     }
-    t = t.then(&super::fk::fixed(after, "tool").map_err(|e| DhFitError(e.0))?);
+    t = t.then(&super::fk::fixed(after, "tool").map_err(|e| DhFitError(e.to_string()))?);
     if t == Transform::identity() {
         return Ok(None);
     }

@@ -29,21 +29,50 @@ pub struct JointAxis {
 
 /// A derivation failed because a parameter is outside what it can handle.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct DeriveError(pub String);
+pub struct DeriveError {
+    /// The joint's row and the field in it the failure is about, where it is about one (the macro points there).
+    pub at: Option<RowField>,
+    /// What went wrong.
+    pub message: String,
+}
+
+/// A field of a joint's row: `joint 3, mass`, `joint 2, com[1]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RowField {
+    /// The joint, 1-based.
+    pub joint: usize,
+    /// The field as the robot file names it, with a 1-based index into a list field: `alpha`, `inertia[4]`.
+    pub field: String,
+}
+
+impl DeriveError {
+    /// A failure not tied to one row.
+    pub fn new(message: impl Into<String>) -> DeriveError {
+        DeriveError { at: None, message: message.into() }
+    }
+
+    /// A failure in `field` of joint `joint`'s row (1-based).
+    pub fn at(joint: usize, field: impl Into<String>, message: impl Into<String>) -> DeriveError {
+        DeriveError { at: Some(RowField { joint, field: field.into() }), message: message.into() }
+    }
+}
 
 impl std::fmt::Display for DeriveError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+        match &self.at {
+            Some(RowField { joint, field }) => write!(f, "joint {joint}, {field}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
     }
 }
 impl std::error::Error for DeriveError {}
 
 fn poly(e: &Expr, what: &str, joint: usize) -> Result<TrigPoly, DeriveError> {
-    e.to_trig().map_err(|m| DeriveError(format!("joint {joint}, {what}: {m}")))
+    e.to_trig().map_err(|m| DeriveError::at(joint, what, m))
 }
 
 fn cos_sin(e: &TrigPoly, what: &str, joint: usize) -> Result<(TrigPoly, TrigPoly), DeriveError> {
-    TrigPoly::cos_sin_of(e).map_err(|m| DeriveError(format!("joint {joint}, {what}: {m}")))
+    TrigPoly::cos_sin_of(e).map_err(|m| DeriveError::at(joint, what, m))
 }
 
 /// `^{i-1}A_i` of joint `i` (0-based index), in the robot's convention.
@@ -58,7 +87,7 @@ pub fn link_transform(robot: &Robot, index: usize) -> Result<Transform, DeriveEr
 /// [`Angles::Cumulative`]).
 fn link_transform_of(robot: &Robot, index: usize, q: &TrigPoly) -> Result<Transform, DeriveError> {
     let Some(j) = robot.joints.get(index) else {
-        return Err(DeriveError(format!("{} has no DH row {}", robot.name, index + 1)));
+        return Err(DeriveError::new(format!("{} has no DH row {}", robot.name, index + 1)));
     };
     let n = index + 1;
     let offset = poly(&j.offset, "offset", n)?;
@@ -90,7 +119,7 @@ pub(super) fn fixed(m: &Option<[[Expr; 4]; 4]>, what: &str) -> Result<Transform,
     let mut rows: [[TrigPoly; 4]; 3] = Default::default();
     for (i, row) in rows.iter_mut().enumerate() {
         for (j, cell) in row.iter_mut().enumerate() {
-            *cell = m[i][j].to_trig().map_err(|e| DeriveError(format!("{what} [{}][{}]: {e}", i + 1, j + 1)))?;
+            *cell = m[i][j].to_trig().map_err(|e| DeriveError::new(format!("{what} [{}][{}]: {e}", i + 1, j + 1)))?;
         }
     }
     Ok(Transform::from_rows(&rows))

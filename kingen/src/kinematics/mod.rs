@@ -20,7 +20,7 @@ pub use extract::{
 };
 pub use fk::{
     forward_kinematics, forward_kinematics_bound, forward_kinematics_in, link_transform, Angles, DeriveError, Fk,
-    JointAxis,
+    JointAxis, RowField,
 };
 pub use jacobian::{
     jacobian, jacobian_at, position_jacobian_by_differentiation, rotate_into, Jacobian, JacobianFrame, Vec3, ROW_NAMES,

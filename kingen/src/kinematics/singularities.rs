@@ -635,11 +635,14 @@ pub const MAX_INVERSE: usize = 4;
 pub fn inverse_jacobian(fk: &Fk) -> Result<InverseJacobian, DeriveError> {
     let (measure, square) = measure(fk);
     let Some(m) = square else {
-        return Err(DeriveError(format!("the Jacobian ({} joints) has no square part to invert", fk.joints.len())));
+        return Err(DeriveError::new(format!(
+            "the Jacobian ({} joints) has no square part to invert",
+            fk.joints.len()
+        )));
     };
     let n = m.len();
     if n > MAX_INVERSE {
-        return Err(DeriveError(format!(
+        return Err(DeriveError::new(format!(
             "the closed-form inverse is derived for Jacobians up to {MAX_INVERSE} x {MAX_INVERSE}; this one is {n} x {n} (invert it numerically)"
         )));
     }
