@@ -99,24 +99,71 @@ impl Quantity {
     }
 }
 
-/// The name of an entry: `M{i}{j}` (0-based indices, printed 1-based; `M{i}_{j}` past nine joints), `C{i}`,
-/// `G{i}`, `tau{i}`.
+/// One entry of a quantity of the equations of motion, by its indices (0-based): `M12` is
+/// `Entry { quantity: Mass, row: 0, col: Some(1) }`. Names and LaTeX are made from it, never read back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Entry {
+    /// The quantity.
+    pub quantity: Quantity,
+    /// The row (the joint, for a vector).
+    pub row: usize,
+    /// The column of a matrix entry (of `M`).
+    pub col: Option<usize>,
+}
+
+impl Entry {
+    /// Entry `k` of `quantity`'s entries in row-major order (`M` has `dof * dof`, the vectors `dof`).
+    #[must_use]
+    pub fn nth(quantity: Quantity, k: usize, dof: usize) -> Entry {
+        match quantity {
+            Quantity::Mass => Entry { quantity, row: k / dof, col: Some(k % dof) },
+            _ => Entry { quantity, row: k, col: None },
+        }
+    }
+
+    /// On or above the diagonal (every vector entry is): the entries a symmetric `M` is shown by.
+    #[must_use]
+    pub fn upper(self) -> bool {
+        self.col.is_none_or(|c| self.row <= c)
+    }
+
+    /// The letter and the 1-based indices: `("M", "12")`, `("M", "1_10")` past nine joints, `("tau", "3")`.
+    fn parts(self, dof: usize) -> (&'static str, String) {
+        let head = match self.quantity {
+            Quantity::Mass => "M",
+            Quantity::Coriolis => "C",
+            Quantity::Gravity => "G",
+            Quantity::Friction => "F",
+            Quantity::Torque => "tau",
+        };
+        let index = match self.col {
+            Some(c) if dof > 9 => format!("{}_{}", self.row + 1, c + 1),
+            Some(c) => format!("{}{}", self.row + 1, c + 1),
+            None => format!("{}", self.row + 1),
+        };
+        (head, index)
+    }
+
+    /// The name: `M{i}{j}` (`M{i}_{j}` past nine joints), `C{i}`, `G{i}`, `F{i}`, `tau{i}`, 1-based.
+    #[must_use]
+    pub fn name(self, dof: usize) -> String {
+        let (head, index) = self.parts(dof);
+        format!("{head}{index}")
+    }
+
+    /// The name in LaTeX: `M_{12}`, `M_{1,10}`, `\tau_{3}`.
+    #[must_use]
+    pub fn latex(self, dof: usize) -> String {
+        let (head, index) = self.parts(dof);
+        let head = if head == "tau" { "\\tau" } else { head };
+        format!("{head}_{{{}}}", index.replace('_', ","))
+    }
+}
+
+/// The name of an entry (0-based indices, `j` the column of `M`): [`Entry::name`].
 #[must_use]
 pub fn entry_name(quantity: Quantity, i: usize, j: Option<usize>, dof: usize) -> String {
-    match quantity {
-        Quantity::Mass => {
-            let j = j.unwrap_or(0);
-            if dof > 9 {
-                format!("M{}_{}", i + 1, j + 1)
-            } else {
-                format!("M{}{}", i + 1, j + 1)
-            }
-        }
-        Quantity::Coriolis => format!("C{}", i + 1),
-        Quantity::Gravity => format!("G{}", i + 1),
-        Quantity::Friction => format!("F{}", i + 1),
-        Quantity::Torque => format!("tau{}", i + 1),
-    }
+    Entry { quantity, row: i, col: j.or((quantity == Quantity::Mass).then_some(0)) }.name(dof)
 }
 
 /// True when some link of the robot has inertial data.
@@ -165,30 +212,43 @@ impl Lagrange {
     #[must_use]
     pub fn entries(&self, what: &[Quantity]) -> Vec<(String, crate::sym::TrigPoly)> {
         let n = self.mass.len();
+        self.keyed_entries(what).into_iter().map(|(e, p)| (e.name(n), p)).collect()
+    }
+
+    /// [`Lagrange::entries`] by their [`Entry`] keys.
+    #[must_use]
+    pub fn keyed_entries(&self, what: &[Quantity]) -> Vec<(Entry, crate::sym::TrigPoly)> {
+        let n = self.mass.len();
         let mut out = Vec::new();
-        for q in what {
-            match q {
-                Quantity::Mass => {
-                    for i in 0..n {
-                        for j in 0..n {
-                            out.push((entry_name(*q, i, Some(j), n), self.mass[i][j].clone()));
-                        }
-                    }
-                }
-                Quantity::Coriolis => {
-                    out.extend(self.coriolis.iter().enumerate().map(|(i, p)| (entry_name(*q, i, None, n), p.clone())));
-                }
-                Quantity::Gravity => {
-                    out.extend(self.gravity.iter().enumerate().map(|(i, p)| (entry_name(*q, i, None, n), p.clone())));
-                }
-                Quantity::Friction => {
-                    out.extend(self.viscous.iter().enumerate().map(|(i, p)| (entry_name(*q, i, None, n), p.clone())));
-                }
-                Quantity::Torque => {
-                    out.extend(self.torque().into_iter().enumerate().map(|(i, p)| (entry_name(*q, i, None, n), p)));
-                }
-            }
+        for &quantity in what {
+            let values: Vec<crate::sym::TrigPoly> = match quantity {
+                Quantity::Mass => self.mass.iter().flatten().cloned().collect(),
+                Quantity::Coriolis => self.coriolis.clone(),
+                Quantity::Gravity => self.gravity.clone(),
+                Quantity::Friction => self.viscous.clone(),
+                Quantity::Torque => self.torque(),
+            };
+            out.extend(values.into_iter().enumerate().map(|(k, p)| (Entry::nth(quantity, k, n), p)));
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Entry, Quantity};
+
+    #[test]
+    fn entries_are_named_from_their_indices_past_nine_joints_too() {
+        let m = |k, dof| Entry::nth(Quantity::Mass, k, dof);
+        assert_eq!((m(5, 6).name(6), m(5, 6).latex(6)), ("M16".to_string(), "M_{16}".to_string()));
+        // joint 1 with joint 10, and joint 10 with joint 1: only the first is above the diagonal
+        assert_eq!(
+            (m(9, 10).name(10), m(9, 10).latex(10), m(9, 10).upper()),
+            ("M1_10".into(), "M_{1,10}".into(), true)
+        );
+        assert_eq!((m(90, 10).name(10), m(90, 10).upper()), ("M10_1".into(), false));
+        let tau = Entry::nth(Quantity::Torque, 10, 11);
+        assert_eq!((tau.name(11), tau.latex(11), tau.upper()), ("tau11".into(), "\\tau_{11}".into(), true));
     }
 }

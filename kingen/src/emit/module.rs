@@ -781,13 +781,6 @@ fn rate_args(dof: usize, count: usize) -> Vec<KernelArg> {
         .collect()
 }
 
-/// The LaTeX name of a dynamics entry: `M_{11}`, `C_{1}`, `G_{1}`, `\tau_{1}`.
-fn dynamics_latex(name: &str) -> String {
-    let (head, index) = name.split_at(name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len()));
-    let head = if head == "tau" { "\\tau" } else { head };
-    format!("{head}_{{{}}}", index.replace('_', ","))
-}
-
 /// How the command line names this arm: a built-in robot by its name, anything else (a robot file, a URDF, a
 /// macro's table) as `ROBOT`.
 fn robot_argument(robot: &Robot) -> String {
@@ -845,8 +838,8 @@ fn dynamics_kernel(
         .into_iter()
         .enumerate()
         .filter(|(k, (_, f))| ne.coulomb_of(*k).is_some() || f.as_ref().is_none_or(|f| !matches!(f, Expr::Num(_))))
-        .map(|(_, (name, f))| {
-            let latex = dynamics_latex(&name);
+        .map(|(k, (name, f))| {
+            let latex = crate::dynamics::Entry::nth(quantity, k, n).latex(n);
             match f {
                 Some(f) => Entry::new(name, latex, f),
                 None => Entry::abandoned(name, latex),

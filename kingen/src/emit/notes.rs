@@ -941,6 +941,7 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
         return None;
     }
     let eom = lagrange(robot).ok()?;
+    let n = robot.dof();
     let page = PAGE();
     let mut out = String::new();
     out.push_str(concat!(
@@ -952,11 +953,11 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
         (Quantity::Coriolis, "The centrifugal and Coriolis terms, the vector \\(C(q, \\dot q)\\,\\dot q\\)"),
         (Quantity::Gravity, "The gravity terms"),
     ] {
-        let entries = eom.entries(&[quantity]);
-        let equations: Vec<Equation> = entries
+        let equations: Vec<Equation> = eom
+            .keyed_entries(&[quantity])
             .iter()
-            .filter(|(name, _)| quantity != Quantity::Mass || mass_upper(name))
-            .map(|(name, p)| Equation::new(super::latex_entry_name(name), latex(&present_by_rates(p))))
+            .filter(|(entry, _)| entry.upper())
+            .map(|(entry, p)| Equation::new(entry.latex(n), latex(&present_by_rates(p))))
             .collect();
         let _ = writeln!(out, "\n{what}:");
         out.push_str(&align(&page, &equations));
@@ -964,14 +965,13 @@ fn dynamics_section(robot: &Robot) -> Option<String> {
     if robot.has_drives() {
         // viscous plus Coulomb, the latter a step in the rate's sign (Iverson brackets)
         let equations: Vec<Equation> = eom
-            .entries(&[Quantity::Friction])
+            .keyed_entries(&[Quantity::Friction])
             .iter()
-            .enumerate()
-            .map(|(i, (name, p))| {
+            .map(|(entry, p)| {
                 let form = present_by_rates(p);
-                let form =
-                    eom.coulomb_in(Quantity::Friction, i).map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
-                Equation::new(super::latex_entry_name(name), latex(&form))
+                let coulomb = eom.coulomb_in(Quantity::Friction, entry.row);
+                let form = coulomb.map_or(form.clone(), |c| Expr::add(vec![form, c.clone()]));
+                Equation::new(entry.latex(n), latex(&form))
             })
             .collect();
         out.push_str(concat!(
@@ -1031,12 +1031,6 @@ fn base_parameters_section(robot: &Robot) -> Option<String> {
         let _ = writeln!(out, "\nNo effect on the torques: {}.", none.join(", "));
     }
     Some(out)
-}
-
-/// `M12` is kept, `M21` (equal to it) is not.
-fn mass_upper(name: &str) -> bool {
-    let digits: Vec<u32> = name.chars().filter_map(|c| c.to_digit(10)).collect();
-    digits.len() != 2 || digits[0] <= digits[1]
 }
 
 #[cfg(test)]
