@@ -60,7 +60,7 @@ fn kingen_rust_prints_what_the_macro_generates() {
     let printed = kingen::cli::rust("rrp", &kingen::cli::RustArgs { batch: true, ..Default::default() }).unwrap();
     assert_eq!(printed, rrp::SOURCE);
     let args = kingen::cli::RustArgs {
-        scalar: Some("f32"),
+        scalar: kingen::emit::module::Scalar::F32,
         batch: true,
         set: Some("a2=0.4318,a3=0.0203,d2=0.15005,d4=0.4318,d6=0.05625"),
         ..Default::default()

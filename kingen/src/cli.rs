@@ -1140,7 +1140,8 @@ fn print_program(p: &Program, format: Format, stats: bool) -> CliResult {
         }
         Format::Latex => {
             let var = |i: usize| format!("t_{{{i}}}");
-            let printer = Printer { notation: Notation::Latex, var_name: &var };
+            let printer =
+                Printer { notation: Notation::Latex, decimals: crate::sym::Decimals::Measured, var_name: &var };
             let rows: Vec<(String, String)> = p
                 .lets
                 .iter()
@@ -1318,10 +1319,10 @@ pub fn add_dynamics_json_numeric(
 pub struct RustArgs<'a> {
     /// Functions to generate, comma-separated; `None` for every available one.
     pub what: Option<&'a str>,
-    /// `f64` (default) or `f32`.
-    pub scalar: Option<&'a str>,
-    /// `fast` (default), `std` or `libm`.
-    pub trig: Option<&'a str>,
+    /// The scalar type.
+    pub scalar: crate::emit::module::Scalar,
+    /// Where sine, cosine and arctangent come from.
+    pub trig: crate::emit::module::Trig,
     /// Generate code for `no_std` (math through `libm`).
     pub no_std: bool,
     /// Also generate the batch variants (`fk_batch::<L>`, `fk_many`, ...).
@@ -1338,21 +1339,10 @@ pub struct RustArgs<'a> {
 }
 
 impl RustArgs<'_> {
-    /// The emitter's options from `--scalar`, `--trig`, `--no-std`.
-    fn options(&self) -> Result<crate::emit::module::RustOptions, String> {
-        use crate::emit::module::{RustOptions, Scalar, Trig};
-        let scalar = match self.scalar.unwrap_or("f64") {
-            "f64" => Scalar::F64,
-            "f32" => Scalar::F32,
-            other => return Err(format!("--scalar: expected f64 or f32, found `{other}`")),
-        };
-        let trig = match self.trig.unwrap_or("fast") {
-            "fast" => Trig::Fast,
-            "std" => Trig::Std,
-            "libm" => Trig::Libm,
-            other => return Err(format!("--trig: expected fast, std or libm, found `{other}`")),
-        };
-        Ok(RustOptions { scalar, trig, no_std: self.no_std, source_consts: false, batch: self.batch, fma: self.fma })
+    /// The emitter's options from `--scalar`, `--trig`, `--no-std`, `--batch`, `--fma`.
+    fn options(&self) -> crate::emit::module::RustOptions {
+        let (scalar, trig, no_std, batch, fma) = (self.scalar, self.trig, self.no_std, self.batch, self.fma);
+        crate::emit::module::RustOptions { scalar, trig, no_std, source_consts: false, batch, fma }
     }
 
     /// The generated file, printed, or written to `-o FILE` (then a line saying so).
@@ -1374,7 +1364,7 @@ impl RustArgs<'_> {
 pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
     let r = crate::cli_emit::bound_robot(name, args.set)?;
     let ks = crate::cli_emit::chosen_kernels(&r, args.what, args.free)?;
-    let file = crate::emit::rust::module_file(&r, &ks, &args.options()?)?;
+    let file = crate::emit::rust::module_file(&r, &ks, &args.options())?;
     args.deliver(file)
 }
 
@@ -1407,7 +1397,7 @@ pub fn rotation_rust(name: &str, args: &RustArgs<'_>) -> CliResult {
     let named = crate::kinematics::NamedRotation::from_name(name)
         .ok_or_else(|| format!("unknown rotation `{name}`; `kingen rotation --list` shows the names"))?;
     let file =
-        crate::emit::rotation::rotation_file(named, name, &args.options()?).map_err(|e| format!("{name}: {e}"))?;
+        crate::emit::rotation::rotation_file(named, name, &args.options()).map_err(|e| format!("{name}: {e}"))?;
     args.deliver(file)
 }
 

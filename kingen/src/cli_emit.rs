@@ -20,8 +20,8 @@ pub struct EmitArgs<'a> {
     pub prefix: Option<&'a str>,
     /// C: compute in `float` instead of `double`.
     pub float: bool,
-    /// C: `fast` (kingen's sincos and atan2, default) or `std` (`<math.h>`).
-    pub trig: Option<&'a str>,
+    /// C: [`Trig::Fast`] (kingen's sincos and atan2, default) or [`Trig::Std`] (`<math.h>`).
+    pub trig: Trig,
     /// A seven-joint arm's joint `ik` holds at a value given at run time (`q7`), as the macro's `ik(free: q7)`.
     pub free: Option<&'a str>,
 }
@@ -86,10 +86,9 @@ fn deliver(output: Option<&str>, file: String) -> CliResult {
 /// # Errors
 /// An unknown robot or function, a bad option or `--set` value, an unwritable file.
 pub fn c(name: &str, args: &EmitArgs<'_>) -> CliResult {
-    let trig = match args.trig.unwrap_or("fast") {
-        "fast" => Trig::Fast,
-        "std" => Trig::Std,
-        other => return Err(format!("--trig: expected fast or std, found `{other}`")),
+    let trig = match args.trig {
+        Trig::Libm => return Err("--trig: expected fast or std; C takes its functions from <math.h>".into()),
+        t => t,
     };
     let r = bound_robot(name, args.set)?;
     let ks = chosen_kernels(&r, args.what, args.free)?;

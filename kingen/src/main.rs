@@ -2,6 +2,7 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use kingen::cli;
+use kingen::emit::module::{Scalar, Trig};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -53,6 +54,15 @@ impl Generate {
             ..kingen::cli_emit::EmitArgs::default()
         }
     }
+}
+
+/// Where C takes sine, cosine and arctangent from (it has no libm choice: `<math.h>` is `std`).
+#[derive(Clone, Copy, ValueEnum)]
+enum CTrig {
+    /// kingen's branch-free sincos and atan2, copied into the header.
+    Fast,
+    /// <math.h>'s sin, cos and atan2.
+    Std,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -145,12 +155,12 @@ enum Command {
         list: bool,
         #[arg(long, value_enum, default_value = "text")]
         format: Format,
-        /// With --format rust: scalar type, f64 or f32.
-        #[arg(long)]
-        scalar: Option<String>,
-        /// With --format rust: sine, cosine and arctangent: fast (kingen's, copied in), std or libm.
-        #[arg(long)]
-        trig: Option<String>,
+        /// With --format rust: the scalar type.
+        #[arg(long, value_enum, default_value = "f64")]
+        scalar: Scalar,
+        /// With --format rust: where sine, cosine and arctangent come from.
+        #[arg(long, value_enum, default_value = "fast")]
+        trig: Trig,
         /// With --format rust: generate code for no_std (math through libm).
         #[arg(long)]
         no_std: bool,
@@ -249,12 +259,12 @@ enum Command {
     Rust {
         #[command(flatten)]
         generate: Generate,
-        /// Scalar type: f64 or f32.
-        #[arg(long)]
-        scalar: Option<String>,
-        /// Sine, cosine and arctangent: fast (kingen's, copied in), std or libm.
-        #[arg(long)]
-        trig: Option<String>,
+        /// The scalar type.
+        #[arg(long, value_enum, default_value = "f64")]
+        scalar: Scalar,
+        /// Where sine, cosine and arctangent come from.
+        #[arg(long, value_enum, default_value = "fast")]
+        trig: Trig,
         /// Generate code for no_std (math through libm).
         #[arg(long)]
         no_std: bool,
@@ -279,9 +289,9 @@ enum Command {
         /// Compute in float instead of double.
         #[arg(long)]
         float: bool,
-        /// Sine, cosine and arctangent: fast (kingen's, copied in) or std (<math.h>).
-        #[arg(long)]
-        trig: Option<String>,
+        /// Where sine, cosine and arctangent come from.
+        #[arg(long, value_enum, default_value = "fast")]
+        trig: CTrig,
         /// Write the header to FILE instead of printing it.
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
@@ -424,13 +434,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Rotation { name: Some(name), list: false, format: Format::Rust, scalar, trig, no_std, output } => {
             cli::rotation_rust(
                 &name,
-                &cli::RustArgs {
-                    scalar: scalar.as_deref(),
-                    trig: trig.as_deref(),
-                    no_std,
-                    output: output.as_deref(),
-                    ..cli::RustArgs::default()
-                },
+                &cli::RustArgs { scalar, trig, no_std, output: output.as_deref(), ..cli::RustArgs::default() },
             )
         }
         Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)?),
@@ -446,8 +450,8 @@ fn run(command: Command) -> Result<(String, u8), String> {
             &generate.robot,
             &cli::RustArgs {
                 what: generate.what.as_deref(),
-                scalar: scalar.as_deref(),
-                trig: trig.as_deref(),
+                scalar,
+                trig,
                 no_std,
                 batch,
                 fma,
@@ -460,7 +464,10 @@ fn run(command: Command) -> Result<(String, u8), String> {
             &generate.robot,
             &kingen::cli_emit::EmitArgs {
                 float,
-                trig: trig.as_deref(),
+                trig: match trig {
+                    CTrig::Fast => Trig::Fast,
+                    CTrig::Std => Trig::Std,
+                },
                 ..generate.emit_args(output.as_deref(), prefix.as_deref())
             },
         ),

@@ -187,7 +187,7 @@ fn the_command_writes_a_header_and_refuses_bad_options() {
     assert!(out.contains("static inline void planar2r_fk(const double q[2], double out[4][4])"), "{out}");
     assert!(!out.contains("planar2r_params"), "{out}");
     let err = |args: EmitArgs<'_>| c("planar2r", &args).unwrap_err();
-    assert!(err(EmitArgs { trig: Some("libm"), ..EmitArgs::default() }).contains("expected fast or std"));
+    assert!(err(EmitArgs { trig: Trig::Libm, ..EmitArgs::default() }).contains("expected fast or std"));
     assert!(err(EmitArgs { prefix: Some("my-arm"), ..EmitArgs::default() }).contains("my_arm"));
     assert!(err(EmitArgs { what: Some("mass_matrix"), ..EmitArgs::default() }).contains("no inertial data"));
     assert!(err(EmitArgs { set: Some("zz=1"), ..EmitArgs::default() }).contains("no parameter `zz`"));
@@ -196,7 +196,7 @@ fn the_command_writes_a_header_and_refuses_bad_options() {
     assert!(free.contains("static inline void panda_ik(const double pose[4][4], double q7, double out["), "{free}");
     let (code, _, stderr) = kingen_tests::run_kingen(&["c", "puma560", "--trig", "libm"]);
     assert_eq!(code, Some(2), "{stderr}");
-    assert!(stderr.contains("expected fast or std"), "{stderr}");
+    assert!(stderr.contains("invalid value 'libm'") && stderr.contains("[possible values: fast, std]"), "{stderr}");
 }
 
 /// `--format c` on the derivation commands prints what `kingen c --what ..` prints: the functions of what the

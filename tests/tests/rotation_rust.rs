@@ -352,8 +352,11 @@ fn from_the_command_line() {
     let (code, out, _) = run(&["rotation", "rpy", "--format", "rust", "--scalar", "f32", "--no-std"]);
     assert_eq!(code, Some(0));
     assert!(out.contains("pub fn angles(r: &[[f32; 3]; 3]) -> [f32; 3]") && out.contains("::libm::sqrtf"), "{out}");
+    // the argument parser knows the choices
+    let (code, _, err) = run(&["rotation", "rpy", "--format", "rust", "--scalar", "f16"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("invalid value 'f16' for '--scalar <SCALAR>'") && err.contains("f64, f32"), "{err}");
     for (args, says) in [
-        (&["rotation", "rpy", "--format", "rust", "--scalar", "f16"][..], "--scalar"),
         (&["rotation", "rpy", "--format", "rust", "--trig", "std", "--no-std"][..], "no_std"),
         (&["rotation", "rz", "--format", "rust"][..], "no generated form"),
     ] {

@@ -1,6 +1,7 @@
 //! `kingen rust` and `kingen fk --format rust`: the module the macro would generate, as a file, and the errors.
 
 use kingen::cli::{self, Format, RustArgs};
+use kingen::emit::module::{Scalar, Trig};
 
 #[test]
 fn prints_a_generated_module_with_every_function() {
@@ -54,7 +55,7 @@ fn fk_format_rust_is_the_fk_function() {
 #[test]
 fn options_and_output_file() {
     let f32 =
-        cli::rust("rrp", &RustArgs { scalar: Some("f32"), trig: Some("libm"), no_std: true, ..RustArgs::default() })
+        cli::rust("rrp", &RustArgs { scalar: Scalar::F32, trig: Trig::Libm, no_std: true, ..RustArgs::default() })
             .unwrap();
     assert!(f32.contains("::libm::sincosf(x)") && f32.contains("-> [[f32; 4]; 4]"), "{f32}");
     let path = std::env::temp_dir().join(format!("kingen-rust-{}.rs", std::process::id()));
@@ -69,8 +70,10 @@ fn errors_say_what_was_expected() {
     let err = |args: RustArgs<'_>| cli::rust("puma560", &args).unwrap_err();
     assert!(err(RustArgs { what: Some("mass_matrix"), ..RustArgs::default() }).contains("no inertial data"));
     assert!(err(RustArgs { what: Some("fkk"), ..RustArgs::default() }).contains("unknown function `fkk`"));
-    assert!(err(RustArgs { scalar: Some("f16"), ..RustArgs::default() }).contains("expected f64 or f32"));
-    assert!(err(RustArgs { trig: Some("std"), no_std: true, ..RustArgs::default() }).contains("no_std"));
+    assert!(err(RustArgs { trig: Trig::Std, no_std: true, ..RustArgs::default() }).contains("no_std"));
+    let (code, _, stderr) = kingen_tests::run_kingen(&["rust", "puma560", "--scalar", "f16"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains("invalid value 'f16'") && stderr.contains("[possible values: f64, f32]"), "{stderr}");
     let e = err(RustArgs { set: Some("a9=1"), ..RustArgs::default() });
     assert!(e.contains("no parameter `a9`") && e.contains("a2, a3, d2, d4, d6"), "{e}");
 }

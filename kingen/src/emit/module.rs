@@ -16,11 +16,14 @@ use std::fmt::Write;
 
 /// The scalar type the generated code computes in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Scalar {
     /// `f64`.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "double precision"))]
     F64,
     /// `f32`.
+    #[cfg_attr(feature = "cli", value(help = "single precision"))]
     F32,
 }
 
@@ -37,14 +40,18 @@ impl Scalar {
 
 /// Where the generated code takes sine, cosine and arctangent from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Trig {
     /// kingen's branch-free sincos and atan2 ([`crate::fastmath`]), emitted into the module: no dependency,
     /// `no_std`.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "kingen's branch-free sincos and atan2, copied into the module"))]
     Fast,
     /// `std`'s `sin_cos` and `atan2` (needs `std`).
+    #[cfg_attr(feature = "cli", value(help = "std's sin_cos and atan2"))]
     Std,
     /// `libm::sincos` and `libm::atan2` (the using crate depends on `libm`).
+    #[cfg_attr(feature = "cli", value(help = "libm's sincos and atan2 (the crate depends on libm)"))]
     Libm,
 }
 
@@ -120,7 +127,7 @@ impl Entry {
     #[must_use]
     pub fn new(name: String, latex: String, expr: Expr) -> Entry {
         let ops = crate::sym::OpCount::of(&expr).arithmetic();
-        let short = super::text(&decimal_display(&expr)).chars().count() <= SHOWN_CHARS;
+        let short = crate::sym::text_in_decimals(&expr).chars().count() <= SHOWN_CHARS;
         Entry { name, latex, expr: short.then_some(expr), ops: Some(ops) }
     }
 
@@ -1155,31 +1162,6 @@ fn scale(e: &Expr, c: &Q) -> Expr {
     }
 }
 
-/// `e` with every number that has a short exact decimal form shown in it (`0.4318` rather than `2159/5000`),
-/// for documentation only: the numbers become display-only names.
-#[must_use]
-pub fn decimal_display(e: &Expr) -> Expr {
-    match e {
-        Expr::Num(q) if !q.is_integer() => match decimal(&q.abs()) {
-            Some(text) if text.len() < crate::sym::name::MAX_NAME_LEN => {
-                let shown = Expr::Sym(Name::raw(&format!("#{text}")));
-                if q.is_negative() {
-                    Expr::Neg(Box::new(shown))
-                } else {
-                    shown
-                }
-            }
-            _ => e.clone(),
-        },
-        _ => e.map_children(&decimal_display),
-    }
-}
-
-/// The exact decimal expansion of a positive rational whose denominator is `2^a 5^b`.
-fn decimal(q: &Q) -> Option<String> {
-    q.decimal_text()
-}
-
 /// The closed forms of every kernel as LaTeX: one `aligned` block per function, for lecture notes.
 #[must_use]
 pub fn latex(robot: &Robot, kernels: &[Kernel]) -> String {
@@ -1192,7 +1174,7 @@ pub fn latex(robot: &Robot, kernels: &[Kernel]) -> String {
         out.push_str("\\begin{aligned}\n");
         for (i, (e, expr)) in shown.iter().enumerate() {
             let end = if i + 1 < shown.len() { " \\\\" } else { "" };
-            let _ = writeln!(out, "  {} &= {}{end}", e.latex, super::latex(&decimal_display(expr)));
+            let _ = writeln!(out, "  {} &= {}{end}", e.latex, crate::sym::latex_in_decimals(expr));
         }
         out.push_str("\\end{aligned}\n");
         for e in k.entries.iter().filter(|e| e.expr.is_none()) {
@@ -1305,15 +1287,7 @@ mod tests {
         ]);
         let d = distribute_fractions(&e);
         assert_eq!(d.to_trig().unwrap(), e.to_trig().unwrap());
-        assert_eq!(crate::emit::text(&decimal_display(&d)), "c1*(0.4318*c2 + 0.0203*c23) - 1.5*(a + b) + a + 0.5*b");
-    }
-
-    #[test]
-    fn decimals_are_exact() {
-        assert_eq!(decimal(&Q::new(2159, 5000)).as_deref(), Some("0.4318"));
-        assert_eq!(decimal(&Q::new(3, 2)).as_deref(), Some("1.5"));
-        assert_eq!(decimal(&Q::new(1, 3)), None);
-        assert_eq!(decimal(&Q::new(1, 400)).as_deref(), Some("0.0025"));
+        assert_eq!(crate::sym::text_in_decimals(&d), "c1*(0.4318*c2 + 0.0203*c23) - 1.5*(a + b) + a + 0.5*b");
     }
 
     #[test]
@@ -1353,7 +1327,7 @@ mod tests {
                 let presented = distribute_fractions(&present_by_rates(p));
                 // the drives' Coulomb friction is written after the polynomial
                 let presented = ne.coulomb_of(*at).map_or(presented.clone(), |c| Expr::add(vec![presented, c.clone()]));
-                let long = crate::emit::text(&decimal_display(&presented)).chars().count() > SHOWN_CHARS;
+                let long = crate::sym::text_in_decimals(&presented).chars().count() > SHOWN_CHARS;
                 match &e.expr {
                     Some(x) => {
                         assert!(!long, "{name} is longer than {SHOWN_CHARS} characters and shown");

@@ -8,7 +8,7 @@
 //! sine and cosine come from one `sincos` call; angle sums (`c23 = c2*c3 - s2*s3`) are bindings, not calls;
 //! constant subexpressions (such as `cos` of a constant offset) are folded to literals at generation time.
 
-use super::module::{decimal_display, Entry, Kernel, KernelArg, RustOptions, Scalar, Trig, SHOWN_CHARS};
+use super::module::{Entry, Kernel, KernelArg, RustOptions, Scalar, Trig, SHOWN_CHARS};
 use super::text;
 use crate::robot::{Convention, Elementary, JointKind, Robot};
 use crate::sym::{Expr, Func, Name, OpCount, Program, Q};
@@ -1097,7 +1097,7 @@ fn function_doc(k: &Kernel, sincos_calls: usize, count: &OpCount) -> String {
         if !shown.is_empty() {
             doc.push_str("```text\n");
             for (e, expr) in &shown {
-                doc.push_str(&format!("{} = {}\n", e.name, text(&decimal_display(expr))));
+                doc.push_str(&format!("{} = {}\n", e.name, crate::sym::text_in_decimals(expr)));
             }
             doc.push_str("```\n");
         }

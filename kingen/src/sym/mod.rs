@@ -32,7 +32,7 @@ pub use ops::OpCount;
 pub use parse::{parse, ParseError};
 pub use poly::{Mono, Poly};
 pub use present::{compact, factor, present, to_display, DAtom, DPoly};
-pub use print::{latex, latex_name, text, Notation, Printer};
+pub use print::{latex, latex_in_decimals, latex_name, text, text_in_decimals, Decimals, Notation, Printer};
 pub use program::{Output, Program};
 pub use rational::Q;
 pub use trig::{pi_name, Atom, TrigPoly};

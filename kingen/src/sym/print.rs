@@ -3,6 +3,7 @@
 //! One printer serves both notations: the structure (signs, parentheses, precedence) is shared and only the
 //! leaves and operators differ, so the two can never disagree about what an expression is.
 
+use super::name::MAX_NAME_LEN;
 use super::precedence::{decimal, parenthesize, ATOM, POWER, PRODUCT, SUM};
 use super::{Angle, Expr, Func, Name, DET_M, Q};
 
@@ -15,10 +16,23 @@ pub enum Notation {
     Latex,
 }
 
-/// A printer: a notation and the names of program variables.
+/// Which fractions print as decimals.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Decimals {
+    /// Measured values (a denominator beyond 8: `0.4318`); `1/2`, `2/5` stay fractions.
+    #[default]
+    Measured,
+    /// Every terminating fraction with a short decimal form (`0.5`, `0.4`): documentation beside generated code,
+    /// where the code has the decimal too.
+    Short,
+}
+
+/// A printer: a notation, how numbers print and the names of program variables.
 pub struct Printer<'a> {
     /// The notation.
     pub notation: Notation,
+    /// Which fractions print as decimals.
+    pub decimals: Decimals,
     /// The printed name of program variable `i`.
     pub var_name: &'a dyn Fn(usize) -> String,
 }
@@ -30,7 +44,7 @@ fn default_var_name(i: usize) -> String {
 /// `e` in the text notation.
 #[must_use]
 pub fn text(e: &Expr) -> String {
-    Printer { notation: Notation::Text, var_name: &default_var_name }.print(e)
+    Printer { notation: Notation::Text, decimals: Decimals::Measured, var_name: &default_var_name }.print(e)
 }
 
 /// The text notation, the parser's inverse: `format!("{e}")` is [`text`].
@@ -43,7 +57,19 @@ impl std::fmt::Display for Expr {
 /// `e` in LaTeX.
 #[must_use]
 pub fn latex(e: &Expr) -> String {
-    Printer { notation: Notation::Latex, var_name: &default_var_name }.print(e)
+    Printer { notation: Notation::Latex, decimals: Decimals::Measured, var_name: &default_var_name }.print(e)
+}
+
+/// [`text`] with every short terminating fraction as a decimal ([`Decimals::Short`]): `0.4*c2`, not `(2/5)*c2`.
+#[must_use]
+pub fn text_in_decimals(e: &Expr) -> String {
+    Printer { notation: Notation::Text, decimals: Decimals::Short, var_name: &default_var_name }.print(e)
+}
+
+/// [`latex`] with every short terminating fraction as a decimal ([`Decimals::Short`]).
+#[must_use]
+pub fn latex_in_decimals(e: &Expr) -> String {
+    Printer { notation: Notation::Latex, decimals: Decimals::Short, var_name: &default_var_name }.print(e)
 }
 
 /// A constant's text (`0.3`, `1/3`, `5*pi/12`, `0.3+pi/4`) in LaTeX: `\frac{5\pi}{12}`, `0.3 + \frac{\pi}{4}`.
@@ -126,12 +152,12 @@ impl Printer<'_> {
                 let mut out = String::new();
                 for (i, t) in ts.iter().enumerate() {
                     let (neg, body) = split_sign(t);
-                    let body_text = parenthesize(&body, SUM + 1, self.print(&body), "(", ")");
+                    let body_text = self.paren(&body, SUM + 1);
                     match (i, neg) {
                         (0, false) => out.push_str(&body_text),
                         (0, true) => {
                             out.push('-');
-                            out.push_str(&parenthesize(&body, PRODUCT, self.print(&body), "(", ")"));
+                            out.push_str(&self.paren(&body, PRODUCT));
                         }
                         (_, false) => {
                             out.push_str(" + ");
@@ -150,7 +176,7 @@ impl Printer<'_> {
                     .iter()
                     .map(|f| {
                         let ctx = if matches!(f, Expr::Num(q) if !q.is_integer()) { ATOM } else { PRODUCT };
-                        parenthesize(f, ctx, self.print(f), "(", ")")
+                        self.paren(f, ctx)
                     })
                     .collect();
                 if latex {
@@ -167,9 +193,9 @@ impl Printer<'_> {
                     parts.join("*")
                 }
             }
-            Expr::Neg(x) => format!("-{}", parenthesize(x, PRODUCT, self.print(x), "(", ")")),
+            Expr::Neg(x) => format!("-{}", self.paren(x, PRODUCT)),
             Expr::Pow(b, k) => {
-                let base = parenthesize(b, ATOM, self.print(b), "(", ")");
+                let base = self.paren(b, ATOM);
                 match (latex, *k < 0) {
                     (true, _) => format!("{base}^{{{k}}}"),
                     (false, false) => format!("{base}^{k}"),
@@ -180,11 +206,7 @@ impl Printer<'_> {
                 if latex {
                     format!("\\frac{{{}}}{{{}}}", self.print(a), self.print(b))
                 } else {
-                    format!(
-                        "{}/{}",
-                        parenthesize(a, PRODUCT, self.print(a), "(", ")"),
-                        parenthesize(b, POWER, self.print(b), "(", ")")
-                    )
+                    format!("{}/{}", self.paren(a, PRODUCT), self.paren(b, POWER))
                 }
             }
             Expr::Call(f, args) => {
@@ -205,8 +227,26 @@ impl Printer<'_> {
         }
     }
 
+    /// `e` printed, in parentheses when it binds more loosely than `context` (a short decimal is an atom).
+    fn paren(&self, e: &Expr, context: u8) -> String {
+        let text = self.print(e);
+        match e {
+            Expr::Num(q) if !q.is_negative() && self.short_decimal(q).is_some() => text,
+            _ => parenthesize(e, context, text, "(", ")"),
+        }
+    }
+
+    /// A non-integer's decimal form under [`Decimals::Short`], when it is short.
+    fn short_decimal(&self, q: &Q) -> Option<String> {
+        if self.decimals != Decimals::Short || q.is_integer() {
+            return None;
+        }
+        q.abs().decimal_text().filter(|t| t.len() < MAX_NAME_LEN)?;
+        q.decimal_text()
+    }
+
     fn number(&self, q: &Q) -> String {
-        if let Some(d) = decimal(q) {
+        if let Some(d) = self.short_decimal(q).or_else(|| decimal(q)) {
             return d;
         }
         if self.notation == Notation::Latex && !q.is_integer() {
@@ -285,6 +325,22 @@ mod tests {
         assert_eq!(decimal(&Q::new(1, 2)), None);
         assert_eq!(decimal(&Q::new(1, 3)), None);
         assert_eq!(decimal(&Q::new(123, 10)).as_deref(), Some("12.3"));
+    }
+
+    #[test]
+    fn short_decimals_are_exact_and_atoms() {
+        let n = |a, b| Expr::Num(Q::new(a, b));
+        for (q, shown) in [(n(2159, 5000), "0.4318"), (n(3, 2), "1.5"), (n(1, 3), "1/3"), (n(1, 400), "0.0025")] {
+            assert_eq!(text_in_decimals(&q), shown);
+        }
+        let (x, y) = (Expr::sym("x"), Expr::sym("y"));
+        let e =
+            Expr::Add(vec![Expr::Mul(vec![n(2, 5), x]), Expr::neg(Expr::Mul(vec![n(3, 4), Expr::pow(y, 2)])), n(1, 4)]);
+        assert_eq!(text(&e), "(2/5)*x - (3/4)*y^2 + 1/4");
+        assert_eq!(text_in_decimals(&e), "0.4*x - 0.75*y^2 + 0.25");
+        assert_eq!(latex_in_decimals(&e), "0.4 x - 0.75 y^{2} + 0.25");
+        let negative = Expr::mul(vec![n(-2, 5), Expr::sym("x")]);
+        assert_eq!((text(&negative).as_str(), text_in_decimals(&negative).as_str()), ("-(2/5)*x", "-0.4*x"));
     }
 
     #[test]
