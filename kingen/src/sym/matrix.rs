@@ -287,6 +287,7 @@ fn power(base: &Value, k: i64) -> Result<Value, String> {
 /// The functions of the scalar notation, handed whole to [`parse`].
 const SCALAR_FUNCTIONS: [&str; 5] = ["cos", "sin", "sqrt", "atan2", "abs"];
 
+/// What the matrix parser needs of a token: its kind (a scalar's text is handed whole to [`parse`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Tok {
     Num,
@@ -294,34 +295,16 @@ enum Tok {
     Op(char),
 }
 
+/// The tokens of `s` by [`super::parse::lex`], with `[` and `]`, as `(start, end, kind)`.
 fn lex(s: &str) -> Result<Vec<(usize, usize, Tok)>, ParseError> {
-    let b = s.as_bytes();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < b.len() {
-        let c = b[i] as char;
-        let start = i;
-        if c.is_whitespace() {
-            i += 1;
-            continue;
-        }
-        if c.is_ascii_digit() || (c == '.' && b.get(i + 1).is_some_and(u8::is_ascii_digit)) {
-            i = super::parse::number_end(b, i);
-            out.push((start, i, Tok::Num));
-        } else if c.is_ascii_alphabetic() || c == '_' {
-            while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
-                i += 1;
-            }
-            out.push((start, i, Tok::Ident));
-        } else if "+-*/^(),[]".contains(c) {
-            i += 1;
-            out.push((start, i, Tok::Op(c)));
-        } else {
-            let ch = s[i..].chars().next().unwrap_or('?');
-            return Err(ParseError { offset: i, message: format!("unexpected character `{ch}`") });
-        }
-    }
-    Ok(out)
+    use super::parse::{lex, Tok as Scalar, SCALAR_OPERATORS};
+    let operators = format!("{SCALAR_OPERATORS}[]");
+    let kind = |t: Scalar| match t {
+        Scalar::Num(_) | Scalar::Degrees(_) => Tok::Num,
+        Scalar::Ident(_) => Tok::Ident,
+        Scalar::Op(c) => Tok::Op(c),
+    };
+    Ok(lex(s, &operators)?.into_iter().map(|t| (t.start, t.end, kind(t.tok))).collect())
 }
 
 /// The named matrix functions a caller gives [`parse_value`]: `Some(result)` for a name it knows, `None` otherwise.
@@ -636,6 +619,8 @@ mod tests {
         let t = "[[c1, -s1, 0, a], [s1, c1, 0, b], [0, 0, 1, d], [0, 0, 0, 1]]";
         assert!(equal(&format!("{t} inv({t})"), "[[1,0,0],[0,1,0],[0,0,1]]"), "3x3 meets 4x4 as [R 0; 0 1]");
         assert!(!equal("[[1, 2], [3, 4]]", "[[1, 2], [3, 5]]"));
+        // one lexer with the scalar notation: `90deg` is a number of degrees here too, not 90 times `deg`
+        assert!(equal("[[90deg, 2 * 45deg]]", "[[pi/2, pi/2]]"));
     }
 
     #[test]

@@ -24,8 +24,9 @@ impl fmt::Display for ParseError {
 }
 impl std::error::Error for ParseError {}
 
+/// A token of the text notation.
 #[derive(Clone, Debug, PartialEq)]
-enum Tok {
+pub(crate) enum Tok {
     Num(Q),
     /// A number of degrees, `90deg`.
     Degrees(Q),
@@ -33,9 +34,18 @@ enum Tok {
     Op(char),
 }
 
-/// The end of the number literal starting at `i` (digits and dots, then an optional exponent `e[+-]digits`);
-/// shared by every lexer of the text notation so they read numbers alike.
-pub(crate) fn number_end(b: &[u8], mut i: usize) -> usize {
+/// A token and the bytes `start..end` it was read from.
+pub(crate) struct Token {
+    pub start: usize,
+    pub end: usize,
+    pub tok: Tok,
+}
+
+/// The operators of the scalar notation; the matrix notation adds `[` and `]`.
+pub(crate) const SCALAR_OPERATORS: &str = "+-*/^(),";
+
+/// The end of the number literal starting at `i` (digits and dots, then an optional exponent `e[+-]digits`).
+fn number_end(b: &[u8], mut i: usize) -> usize {
     while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
         i += 1;
     }
@@ -54,16 +64,19 @@ pub(crate) fn number_end(b: &[u8], mut i: usize) -> usize {
     i
 }
 
-fn lex(s: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
+/// The tokens of `s`, with `operators` the single characters the grammar has: the one lexer of the text
+/// notation, so that every parser reads numbers, degrees and names alike.
+pub(crate) fn lex(s: &str, operators: &str) -> Result<Vec<Token>, ParseError> {
     let b = s.as_bytes();
     let mut out = Vec::new();
     let mut i = 0;
     while i < b.len() {
         let c = b[i] as char;
-        if c.is_whitespace() {
+        let start = i;
+        let tok = if c.is_whitespace() {
             i += 1;
+            continue;
         } else if c.is_ascii_digit() || (c == '.' && b.get(i + 1).is_some_and(u8::is_ascii_digit)) {
-            let start = i;
             i = number_end(b, i);
             let text = &s[start..i];
             let q = Q::parse_decimal(text)
@@ -72,23 +85,23 @@ fn lex(s: &str) -> Result<Vec<(usize, Tok)>, ParseError> {
             let unit_end = i + 3;
             if s[i..].starts_with("deg") && !b.get(unit_end).is_some_and(|c| c.is_ascii_alphanumeric() || *c == b'_') {
                 i = unit_end;
-                out.push((start, Tok::Degrees(q)));
+                Tok::Degrees(q)
             } else {
-                out.push((start, Tok::Num(q)));
+                Tok::Num(q)
             }
         } else if c.is_ascii_alphabetic() || c == '_' {
-            let start = i;
             while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
                 i += 1;
             }
-            out.push((start, Tok::Ident(s[start..i].to_string())));
-        } else if "+-*/^(),".contains(c) {
-            out.push((i, Tok::Op(c)));
+            Tok::Ident(s[start..i].to_string())
+        } else if operators.contains(c) {
             i += 1;
+            Tok::Op(c)
         } else {
             let ch = s[i..].chars().next().unwrap_or('?');
             return Err(ParseError { offset: i, message: format!("unexpected character `{ch}`") });
-        }
+        };
+        out.push(Token { start, end: i, tok });
     }
     Ok(out)
 }
@@ -318,7 +331,7 @@ fn as_angle(e: &Expr) -> Option<Angle> {
 /// assert_eq!(lecture, compact);
 /// ```
 pub fn parse(s: &str) -> Result<Expr, ParseError> {
-    let toks = lex(s)?;
+    let toks = lex(s, SCALAR_OPERATORS)?.into_iter().map(|t| (t.start, t.tok)).collect();
     let mut p = Parser { toks, pos: 0, end: s.len(), depth: 0 };
     if p.toks.is_empty() {
         return p.err("empty expression");
