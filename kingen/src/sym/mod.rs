@@ -11,6 +11,7 @@ pub mod budget;
 mod derivative;
 mod divide;
 mod expr;
+mod like_terms;
 mod matrix;
 pub(crate) mod name;
 mod ops;

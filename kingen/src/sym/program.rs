@@ -7,7 +7,7 @@
 //! angle and angle sums by the addition theorems, (3) numbers every subtree so that a subtree met twice is computed
 //! once (common-subexpression elimination; signs taken out of products, and a sum whose negative is bound reused
 //! negated), (4) shares the common pairs of factors of longer products (`share.rs`), then (5) inlines the bindings
-//! used only once and drops the unused ones.
+//! used only once, combines like terms (`like_terms.rs`) and drops the unused bindings.
 
 use super::regroup::regroup;
 use super::{share, Angle, Expr, Func, Name, OpCount};
@@ -262,8 +262,42 @@ impl Program {
             numbered.into_iter().map(|(name, e)| Output { name, expr: e.map_vars(&|j| resolved[j].clone()) }).collect();
         let mut p = Program { inputs, lets, outputs };
         p.cancel_paired_negations();
+        p.combine_like_terms();
         p.drop_unused();
         p
+    }
+
+    /// Like terms combined in every sum (`x - x` gone, `a x + b x` one product), and a binding that becomes a
+    /// constant put into its users (see [`super::like_terms`]).
+    fn combine_like_terms(&mut self) {
+        use super::like_terms::{combine, Bindings};
+        let negations: Vec<Option<Expr>> = self
+            .lets
+            .iter()
+            .map(|l| match l {
+                Expr::Neg(x) if matches!(**x, Expr::Var(_) | Expr::Sym(_)) => Some((**x).clone()),
+                _ => None,
+            })
+            .collect();
+        let negation = |i: usize| negations[i].clone();
+        let mut constants: Vec<Option<super::Q>> = Vec::with_capacity(self.lets.len());
+        for k in 0..self.lets.len() {
+            let constant = |i: usize| constants[i].clone();
+            if let Some(e) = combine(&self.lets[k], &Bindings { constant: &constant, negation: &negation }) {
+                self.lets[k] = e;
+            }
+            constants.push(match &self.lets[k] {
+                Expr::Num(q) => Some(q.clone()),
+                _ => None,
+            });
+        }
+        let constant = |i: usize| constants[i].clone();
+        let bindings = Bindings { constant: &constant, negation: &negation };
+        for o in &mut self.outputs {
+            if let Some(e) = combine(&o.expr, &bindings) {
+                o.expr = e;
+            }
+        }
     }
 
     /// `(-a) * (-b) -> a * b` and `(-a)^2 -> a^2` where `-a`, `-b` are bindings of negated names: the signs
