@@ -274,6 +274,48 @@ fn carrying_rotations<'a>(bodies: &'a [Body], links: &[LinkInertia]) -> Vec<Cow<
         .collect()
 }
 
+/// Joint `i`'s motion in the forward recursion: its kind, its axis in its frame, its rate and acceleration.
+pub(super) struct JointMotion<'a> {
+    pub kind: JointKind,
+    pub axis: &'a V3,
+    pub qd: &'a TrigPoly,
+    pub qdd: &'a TrigPoly,
+}
+
+impl JointMotion<'_> {
+    /// The angular velocity, angular acceleration and the acceleration of the reference point of the body the
+    /// joint moves, in its frame, from the body before's (`omega`, `omega_dot`) and the acceleration `at_b` of the
+    /// reference point as a point of that body, both in the frame before; `rot` turns the frame before into the
+    /// body's.
+    pub(super) fn propagate(
+        &self,
+        rec: &mut Recorder,
+        rot: &M3,
+        omega: &V3,
+        omega_dot: &V3,
+        at_b: &V3,
+    ) -> (V3, V3, V3) {
+        let (a, qd, qdd) = (self.axis, self.qd, self.qdd);
+        let carried = rec.bind3(vec3::mul_t(rot, omega));
+        let carried_dot = vec3::mul_t(rot, omega_dot);
+        let at_b = vec3::mul_t(rot, at_b);
+        match self.kind {
+            JointKind::Revolute => {
+                let omega = rec.bind3(vec3::add(&carried, &vec3::times(qd, a)));
+                let spin = vec3::times(qd, &vec3::cross(&carried, a));
+                let omega_dot = rec.bind3(vec3::add(&vec3::add(&carried_dot, &spin), &vec3::times(qdd, a)));
+                (omega, omega_dot, rec.bind3(at_b))
+            }
+            JointKind::Prismatic => {
+                let omega_dot = rec.bind3(carried_dot);
+                let coriolis = vec3::scale(&Q::from(2), &vec3::times(qd, &vec3::cross(&carried, a)));
+                let accel = rec.bind3(vec3::add(&vec3::add(&at_b, &coriolis), &vec3::times(qdd, a)));
+                (carried, omega_dot, accel)
+            }
+        }
+    }
+}
+
 /// One Newton–Euler pass: the joint torques for the given rates, accelerations and gravity. Each body's
 /// Newton–Euler equations are taken about its reference point `B_i` with its parameters `links[i]` (mass `m`,
 /// first moment `h`, inertia `J` about `B_i`; Khalil and Kleinfinger's form, which needs no acceleration of the
@@ -301,23 +343,8 @@ fn torques(
         // acceleration of B_i as a point of body i-1, in frame i-1
         let at_b = rec.bind3(vec3::add(&accel, &vec3::mul(&turning, &span[i])));
         let a = &body.axis;
-        let carried = rec.bind3(vec3::mul_t(&rot[i], &omega));
-        let carried_dot = vec3::mul_t(&rot[i], &omega_dot);
-        let at_b = vec3::mul_t(&rot[i], &at_b);
-        match body.kind {
-            JointKind::Revolute => {
-                omega = rec.bind3(vec3::add(&carried, &vec3::times(&qd[i], a)));
-                let spin = vec3::times(&qd[i], &vec3::cross(&carried, a));
-                omega_dot = rec.bind3(vec3::add(&vec3::add(&carried_dot, &spin), &vec3::times(&qdd[i], a)));
-                accel = rec.bind3(at_b);
-            }
-            JointKind::Prismatic => {
-                omega = carried;
-                omega_dot = rec.bind3(carried_dot);
-                let coriolis = vec3::scale(&Q::from(2), &vec3::times(&qd[i], &vec3::cross(&omega, a)));
-                accel = rec.bind3(vec3::add(&vec3::add(&at_b, &coriolis), &vec3::times(&qdd[i], a)));
-            }
-        }
+        let joint = JointMotion { kind: body.kind, axis: a, qd: &qd[i], qdd: &qdd[i] };
+        (omega, omega_dot, accel) = joint.propagate(rec, &rot[i], &omega, &omega_dot, &at_b);
         turning = rec.bind_matrix(turning_matrix(&omega, &omega_dot));
         let h = &link.moment;
         let force = vec3::add(&vec3::times(&link.mass, &accel), &vec3::mul(&turning, h));

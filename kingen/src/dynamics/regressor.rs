@@ -12,6 +12,7 @@
 
 use super::drive_parameters::{drive_columns, drive_parameter_names, with_rate_steps};
 use super::model::{model, Model};
+use super::newton_euler::JointMotion;
 use super::recorder::Recorder;
 use super::standard_parameters::{parameter_names, StandardParameters, PER_BODY};
 use super::vec3::{self, M3, V3};
@@ -175,23 +176,8 @@ fn torques(
         let at_b = rec
             .bind3(vec3::add(&vec3::add(&accel, &vec3::cross(&omega_dot, &span)), &vec3::cross(&omega, &omega_span)));
         let a = &body.axis;
-        let carried = rec.bind3(vec3::mul_t(&body.rot, &omega));
-        let carried_dot = vec3::mul_t(&body.rot, &omega_dot);
-        let at_b = vec3::mul_t(&body.rot, &at_b);
-        match body.kind {
-            JointKind::Revolute => {
-                omega = rec.bind3(vec3::add(&carried, &vec3::times(&qd[i], a)));
-                let spin = vec3::times(&qd[i], &vec3::cross(&carried, a));
-                omega_dot = rec.bind3(vec3::add(&vec3::add(&carried_dot, &spin), &vec3::times(&qdd[i], a)));
-                accel = rec.bind3(at_b);
-            }
-            JointKind::Prismatic => {
-                omega = carried;
-                omega_dot = rec.bind3(carried_dot);
-                let coriolis = vec3::scale(&Q::from(2), &vec3::times(&qd[i], &vec3::cross(&omega, a)));
-                accel = rec.bind3(vec3::add(&vec3::add(&at_b, &coriolis), &vec3::times(&qdd[i], a)));
-            }
-        }
+        let joint = JointMotion { kind: body.kind, axis: a, qd: &qd[i], qdd: &qdd[i] };
+        (omega, omega_dot, accel) = joint.propagate(rec, &body.rot, &omega, &omega_dot, &at_b);
         let (ms, inertia) = about_point(&params[i], &body.point);
         let m = &params[i][9];
         // F = m a_B + omega_dot x MS + omega x (omega x MS);  N_B = I omega_dot + omega x I omega + MS x a_B

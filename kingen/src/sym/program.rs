@@ -267,18 +267,20 @@ impl Program {
         p
     }
 
+    /// `Some(x)` for each binding `-x` of a name or a binding (the emitters write it inline as a negation).
+    fn bound_negations(&self) -> Vec<Option<Expr>> {
+        let negation = |l: &Expr| match l {
+            Expr::Neg(x) if matches!(**x, Expr::Var(_) | Expr::Sym(_)) => Some((**x).clone()),
+            _ => None,
+        };
+        self.lets.iter().map(negation).collect()
+    }
+
     /// Like terms combined in every sum (`x - x` gone, `a x + b x` one product), and a binding that becomes a
     /// constant put into its users (see [`super::like_terms`]).
     fn combine_like_terms(&mut self) {
         use super::like_terms::{combine, Bindings};
-        let negations: Vec<Option<Expr>> = self
-            .lets
-            .iter()
-            .map(|l| match l {
-                Expr::Neg(x) if matches!(**x, Expr::Var(_) | Expr::Sym(_)) => Some((**x).clone()),
-                _ => None,
-            })
-            .collect();
+        let negations = self.bound_negations();
         let negation = |i: usize| negations[i].clone();
         let mut constants: Vec<Option<super::Q>> = Vec::with_capacity(self.lets.len());
         for k in 0..self.lets.len() {
@@ -303,14 +305,7 @@ impl Program {
     /// `(-a) * (-b) -> a * b` and `(-a)^2 -> a^2` where `-a`, `-b` are bindings of negated names: the signs
     /// cancel, and the negations need not be evaluated there (exact: a negation only flips the sign bit).
     fn cancel_paired_negations(&mut self) {
-        let negated: Vec<Option<Expr>> = self
-            .lets
-            .iter()
-            .map(|l| match l {
-                Expr::Neg(x) if matches!(**x, Expr::Var(_) | Expr::Sym(_)) => Some((**x).clone()),
-                _ => None,
-            })
-            .collect();
+        let negated = self.bound_negations();
         let operand = |e: &Expr| match e {
             Expr::Var(i) => negated[*i].clone(),
             _ => None,
