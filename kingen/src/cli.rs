@@ -625,59 +625,13 @@ pub fn rotation(name: Option<&str>, list: bool, format: Format) -> CliResult {
     let named = NamedRotation::from_name(name)
         .ok_or_else(|| format!("unknown rotation `{name}`; `kingen rotation --list` shows the names"))?;
     let d = Derivation::of(named, name);
-    let entries: Vec<Vec<Expr>> = d.matrix.iter().map(|row| row.iter().map(present).collect()).collect();
+    use crate::emit::rotation_derivation as render;
     match format {
-        Format::Text => {
-            let _ = writeln!(out, "# {name}: {}", d.title);
-            if let Some(def) = &d.definition {
-                let _ = writeln!(out, "{def}");
-            }
-            for (i, row) in entries.iter().enumerate() {
-                for (j, e) in row.iter().enumerate() {
-                    let _ = writeln!(out, "r{}{} = {}", i + 1, j + 1, text(e));
-                }
-            }
-            for b in &d.blocks {
-                let _ = writeln!(out, "# {}", b.heading);
-                for (n, e) in &b.formulas {
-                    let _ = writeln!(out, "{n} = {}", text(e));
-                }
-            }
-        }
-        Format::Latex => {
-            let _ = writeln!(out, "% {name}: {}", d.title);
-            let rows: Vec<String> =
-                entries.iter().map(|r| r.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
-            let _ = writeln!(out, "R = \\begin{{bmatrix}}\n  {}\n\\end{{bmatrix}}", rows.join(" \\\\\n  "));
-            for b in &d.blocks {
-                let _ = writeln!(out, "% {}\n\\begin{{aligned}}", b.heading);
-                for (i, (n, e)) in b.formulas.iter().enumerate() {
-                    let end = if i + 1 < b.formulas.len() { " \\\\" } else { "" };
-                    let _ = writeln!(out, "  {} &= {}{end}", crate::emit::latex_name(n.as_str()), latex(e));
-                }
-                out.push_str("\\end{aligned}\n");
-            }
-        }
-        Format::Json => {
-            let cases: Vec<serde_json::Value> = d
-                .blocks
-                .iter()
-                .map(|b| {
-                    let f: Vec<serde_json::Value> = b
-                        .formulas
-                        .iter()
-                        .map(|(n, e)| serde_json::json!({ "name": n.as_str(), "expr": text(e) }))
-                        .collect();
-                    serde_json::json!({ "when": b.heading, "formulas": f })
-                })
-                .collect();
-            let matrix: Vec<Vec<String>> = entries.iter().map(|r| r.iter().map(text).collect()).collect();
-            let json = serde_json::json!({ "name": name, "title": d.title, "matrix": matrix, "extraction": cases });
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
-        }
-        Format::Rust => return rotation_rust(name, &RustArgs::default()),
+        Format::Text => Ok(render::text(&d)),
+        Format::Latex => Ok(render::latex(&d)),
+        Format::Json => Ok(render::json(&d)),
+        Format::Rust => rotation_rust(name, &RustArgs::default()),
     }
-    Ok(out)
 }
 
 /// What `kingen check` found.

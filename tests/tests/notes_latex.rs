@@ -162,3 +162,22 @@ fn the_command_writes_the_file() {
 fn tex_has_chain_section(tex: &str) -> bool {
     tex.contains("\\section{The chain of elementary motions}") && !tex.contains("Denavit--Hartenberg parameters")
 }
+
+/// `kingen rotation NAME --format latex` is a fragment for a document's body: every convention's, put in one
+/// document, compiles (the cases' conditions are lines of text, their formulas display math).
+#[test]
+fn every_rotation_s_latex_fragment_compiles() {
+    if !pdflatex_available() {
+        assert!(std::env::var_os("CI").is_none(), "CI is set but pdflatex is not on the PATH");
+        return;
+    }
+    let mut doc = String::from("\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n");
+    for (name, _) in kingen::kinematics::NamedRotation::list() {
+        doc.push_str(&kingen::cli::rotation(Some(&name), false, kingen::cli::Format::Latex).unwrap());
+    }
+    doc.push_str("\\end{document}\n");
+    let dir = std::env::temp_dir().join(format!("kingen-rotations-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    compile(&dir, "rotations", &doc);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -3,9 +3,9 @@
 //! makes which branch.
 
 use super::latex_layout::Equation;
-use crate::ik::{ChainEquation, Entry, FactorName, Ik, Link, Note, Piece, Source, Step, Term};
+use crate::ik::{ChainEquation, Entry, FactorName, Ik, Link, Source, Step, Term};
 use crate::sym::{self, Expr, Name, Notation};
-use std::fmt::{self, Write};
+use std::fmt::Write;
 
 /// The derivation in the text notation.
 ///
@@ -66,10 +66,10 @@ pub fn latex(ik: &Ik) -> String {
 pub fn latex_body(ik: &Ik, align: &dyn Fn(&[Equation]) -> String) -> String {
     let mut out = String::new();
     let name = |n: &Name| sym::latex_name(n.as_str());
-    let _ = writeln!(out, "Class: {}\n", note_latex(&ik.class_note));
+    let _ = writeln!(out, "Class: {}\n", ik.class_note.latex());
     let _ = writeln!(out, "{}\n\n{}\n", inputs(ik, Notation::Latex), branches_note(ik, Notation::Latex));
     for (i, s) in ik.steps.iter().enumerate() {
-        let _ = writeln!(out, "\\paragraph{{Step {}: {}.}}", i + 1, note_latex(&s.title));
+        let _ = writeln!(out, "\\paragraph{{Step {}: {}.}}", i + 1, s.title.latex());
         let source = source(&s.source, Notation::Latex);
         if s.equations.is_empty() {
             let _ = writeln!(out, "{source}:");
@@ -95,7 +95,7 @@ pub fn latex_body(ik: &Ik, align: &dyn Fn(&[Equation]) -> String) -> String {
         let rows: Vec<Equation> = s.formula.iter().map(|(n, e)| Equation::new(name(n), sym::latex(e))).collect();
         out.push_str(&align(&rows));
         if let Some(note) = &s.branch_note {
-            let _ = writeln!(out, "Note: {}.", note_latex(note));
+            let _ = writeln!(out, "Note: {}.", note.latex());
         }
         out.push('\n');
     }
@@ -152,39 +152,6 @@ fn new_pattern(s: &Step) -> Option<&(Expr, Expr)> {
     let repeated =
         matches!(s.equations.as_slice(), [(el, er)] if sym::text(el) == sym::text(l) && sym::text(er) == sym::text(r));
     (!repeated).then_some(s.pattern.as_ref()?)
-}
-
-/// A note in the text notation.
-impl fmt::Display for Note {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for p in &self.0 {
-            match p {
-                Piece::Words(w) => f.write_str(w)?,
-                Piece::Math(e) => f.write_str(&sym::text(e))?,
-                Piece::Relation(l, ge, r) => {
-                    write!(f, "{} {} {}", sym::text(l), if *ge { ">=" } else { "=" }, sym::text(r))?;
-                }
-                Piece::Transposed(m) => write!(f, "{m}^T")?,
-            }
-        }
-        Ok(())
-    }
-}
-
-/// A note in LaTeX: words escaped, formulas in `$..$`.
-#[must_use]
-pub fn note_latex(note: &Note) -> String {
-    note.0
-        .iter()
-        .map(|p| match p {
-            Piece::Words(w) => w.replace('_', "\\_"),
-            Piece::Math(e) => format!("${}$", sym::latex(e)),
-            Piece::Relation(l, ge, r) => {
-                format!("${} {} {}$", sym::latex(l), if *ge { "\\ge" } else { "=" }, sym::latex(r))
-            }
-            Piece::Transposed(m) => format!("${}^{{T}}$", sym::latex_name(m.as_str())),
-        })
-        .collect()
 }
 
 /// Where a step's equations come from, in running text: formulas in `$..$` in LaTeX.

@@ -18,6 +18,7 @@ pub mod draw;
 pub mod latex_layout;
 pub mod notes;
 pub mod rotation;
+pub mod rotation_derivation;
 
 /// A matrix or vector entry's name in LaTeX, its indices as a subscript: `M12 -> M_{12}`, `J1_10 -> J_{1,10}`,
 /// `tau2 -> \tau_{2}`, `adj12 -> (\operatorname{adj} J)_{12}`.

@@ -4,6 +4,7 @@
 
 use super::source::Source;
 use crate::sym::{Angle, Expr, Name};
+pub use crate::sym::{Note, Piece};
 
 /// One step of a derivation.
 #[derive(Clone, Debug)]
@@ -28,62 +29,6 @@ pub struct Step {
     pub sign: Option<Name>,
     /// How the program computes the step.
     pub(crate) eval: Eval,
-}
-
-/// A remark mixing words and formulas, printable in both notations.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Note(pub Vec<Piece>);
-
-/// A part of a [`Note`].
-#[derive(Clone, Debug, PartialEq)]
-pub enum Piece {
-    /// Plain words.
-    Words(String),
-    /// A formula.
-    Math(Expr),
-    /// `lhs = rhs` (`false`) or `lhs >= rhs` (`true`).
-    Relation(Expr, bool, Expr),
-    /// A matrix transposed: `R_03^T`.
-    Transposed(Name),
-}
-
-impl Note {
-    /// Appends words.
-    #[must_use]
-    pub fn words(mut self, w: &str) -> Note {
-        self.0.push(Piece::Words(w.to_string()));
-        self
-    }
-    /// Appends a formula.
-    #[must_use]
-    pub fn math(mut self, e: Expr) -> Note {
-        self.0.push(Piece::Math(e));
-        self
-    }
-    /// Appends `lhs = rhs`.
-    #[must_use]
-    pub fn equals(mut self, lhs: Expr, rhs: Expr) -> Note {
-        self.0.push(Piece::Relation(lhs, false, rhs));
-        self
-    }
-    /// Appends `lhs >= rhs`.
-    #[must_use]
-    pub fn at_least(mut self, lhs: Expr, rhs: Expr) -> Note {
-        self.0.push(Piece::Relation(lhs, true, rhs));
-        self
-    }
-    /// Appends a matrix transposed.
-    #[must_use]
-    pub fn transposed(mut self, m: Name) -> Note {
-        self.0.push(Piece::Transposed(m));
-        self
-    }
-    /// Appends the words and formulas of `other`.
-    #[must_use]
-    pub fn then(mut self, other: Note) -> Note {
-        self.0.extend(other.0);
-        self
-    }
 }
 
 /// What the program computes for a step: bindings in order (the formula with every root clamped, `sqrt(max(0,

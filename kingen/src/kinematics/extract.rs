@@ -12,7 +12,7 @@ use super::rotation::{
     mul, product, product_names, quaternion_matrix_homogeneous, quaternion_symbols, rotation, transpose,
     AngleConvention, NamedRotation, Rot3,
 };
-use crate::sym::{present, Expr, Func, Name, TrigPoly, Q};
+use crate::sym::{present, Angle, Expr, Func, Name, Note, Rel, TrigPoly, Q};
 use std::collections::BTreeMap;
 
 /// A formula `name = expr`; later formulas of a list may use the names of earlier ones.
@@ -464,8 +464,8 @@ impl Default for RotationVectorExtraction {
 /// A titled group of formulas in a derivation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Block {
-    /// When these formulas hold.
-    pub heading: String,
+    /// When these formulas hold: words and formulas, for each notation to print its way.
+    pub heading: Note,
     /// The formulas, in evaluation order.
     pub formulas: Vec<Formula>,
 }
@@ -485,42 +485,51 @@ pub struct Derivation {
     pub blocks: Vec<Block>,
 }
 
-fn entry_text(at: (usize, usize)) -> String {
-    entry_name(at.0, at.1).to_string()
-}
-
 fn angle_blocks(e: &AngleExtraction) -> Vec<Block> {
     let ((p, q), sigma) = e.pivot;
-    let pivot = entry_text((p, q));
-    let sign = if sigma < 0 { "-" } else { "" };
-    let mut blocks = Vec::new();
-    let (factor, range) = if e.convention.is_proper() {
-        ("sin(beta)", "beta in [0, pi]")
+    let sym = |n: &str| Expr::Sym(name(n));
+    let beta = Angle::single(name("beta"));
+    let (factor, what, range) = if e.convention.is_proper() {
+        (Expr::Sin(beta.clone()), Expr::Cos(beta), "beta in [0, pi]")
     } else {
-        ("cos(beta)", "beta in [-pi/2, pi/2]")
+        (Expr::Cos(beta.clone()), Expr::Sin(beta), "beta in [-pi/2, pi/2]")
     };
-    let what = if e.convention.is_proper() { "cos(beta)" } else { "sin(beta)" };
-    blocks.push(Block {
-        heading: format!("angles from R ({pivot} = {sign}{what}), when {factor} != 0, taking {factor} > 0 ({range})"),
+    let what = if sigma < 0 { Expr::neg(what) } else { what };
+    let zero = Expr::int(0);
+    let mut blocks = vec![Block {
+        heading: Note::default()
+            .words("angles from ")
+            .math(sym("R"))
+            .words(" (")
+            .equals(Expr::Sym(entry_name(p, q)), what)
+            .words("), when ")
+            .relation(factor.clone(), Rel::Ne, zero.clone())
+            .words(", taking ")
+            .relation(factor, Rel::Gt, zero.clone())
+            .words(&format!(" ({range})")),
         formulas: e.regular.clone(),
-    });
+    }];
     for case in &e.singular {
+        let ((i, j), value) = case.entry;
         blocks.push(Block {
-            heading: format!(
-                "singular (gimbal lock): {} = {} (beta = {}); only {} is determined, alpha = 0 is chosen",
-                entry_text(case.entry.0),
-                case.entry.1,
-                crate::sym::text(&case.beta),
-                crate::sym::text(&case.determined)
-            ),
+            heading: Note::default()
+                .words("singular (gimbal lock): ")
+                .equals(Expr::Sym(entry_name(i, j)), Expr::int(value))
+                .words(" (")
+                .equals(sym("beta"), case.beta.clone())
+                .words("); only ")
+                .math(case.determined.clone())
+                .words(" is determined, ")
+                .equals(sym("alpha"), zero.clone())
+                .words(" is chosen"),
             formulas: case.formulas.clone(),
         });
     }
     let first = e.convention.factors()[0].0.letter();
     blocks.push(Block {
-        heading: format!(
+        heading: Note::default().words(&format!(
             "numerically robust, for every R including gimbal lock: gamma from R{first}(alpha)^T R (exact to rounding)"
-        ),
+        )),
         formulas: e.robust.clone(),
     });
     blocks
@@ -540,24 +549,42 @@ impl Derivation {
                 let (s, c) = find_pair(&matrix, &TrigPoly::one(), theta).expect("R_axis(theta) holds ±sin, cos(theta)");
                 let f = angle_formula(s, c, &|at| r(at.0, at.1));
                 let title = format!("the elementary rotation about {} by theta", axis.letter().to_ascii_uppercase());
-                (title, None, vec![Block { heading: "theta from R".into(), formulas: vec![f] }])
+                (title, None, vec![Block { heading: Note::default().words("theta from R"), formulas: vec![f] }])
             }
             NamedRotation::AxisAngle => {
                 let x = RotationVectorExtraction::new();
+                let sym = |n: &str| Expr::Sym(name(n));
+                let sine = Expr::Sin(Angle::single(name("theta")));
+                let trace = Expr::add(vec![sym("r11"), sym("r22"), sym("r33")]);
                 let mut blocks = vec![Block {
-                    heading: "rotation vector r = theta k from R, when sin(theta) != 0 (theta in [0, pi]; accurate while r11 + r22 + r33 >= 1)".into(),
+                    heading: Note::default()
+                        .words("rotation vector r = theta k from R, when ")
+                        .relation(sine.clone(), Rel::Ne, Expr::int(0))
+                        .words(" (theta in [0, pi]; accurate while ")
+                        .at_least(trace.clone(), Expr::int(1))
+                        .words(")"),
                     formulas: x.regular.clone(),
                 }];
                 blocks.push(Block {
-                    heading: "singular: theta = 0 (r11 + r22 + r33 = 3): r = 0, the axis is undetermined".into(),
+                    heading: Note::default()
+                        .words("singular: ")
+                        .equals(sym("theta"), Expr::int(0))
+                        .words(" (")
+                        .equals(trace.clone(), Expr::int(3))
+                        .words("): r = 0, the axis is undetermined"),
                     formulas: ["rx", "ry", "rz"].map(|n| (name(n), Expr::int(0))).to_vec(),
                 });
                 for (i, f) in x.near_half_turn.iter().enumerate() {
-                    let d = entry_text((i, i));
                     blocks.push(Block {
-                        heading: format!(
-                            "singular: near and at a half turn (sin(theta) = 0 at theta = pi; use when r11 + r22 + r33 < 1), {d} the largest diagonal entry; exact for every theta != 0"
-                        ),
+                        heading: Note::default()
+                            .words("singular: near and at a half turn (")
+                            .equals(sine.clone(), Expr::int(0))
+                            .words(" at theta = pi; use when ")
+                            .relation(trace.clone(), Rel::Lt, Expr::int(1))
+                            .words("), ")
+                            .math(Expr::Sym(entry_name(i, i)))
+                            .words(" the largest diagonal entry; exact for every ")
+                            .relation(sym("theta"), Rel::Ne, Expr::int(0)),
                         formulas: f.clone(),
                     });
                 }
@@ -571,17 +598,24 @@ impl Derivation {
                     .iter()
                     .enumerate()
                     .map(|(i, b)| {
-                        let note = if i == 0 {
-                            "the usual one; singular at 1 + r11 + r22 + r33 = 0 (a half turn), "
+                        let usual = if i == 0 {
+                            Note::default()
+                                .words("the usual one; singular at ")
+                                .equals(b.radicand.clone(), Expr::int(0))
+                                .words(" (a half turn), ")
                         } else {
-                            ""
+                            Note::default()
                         };
+                        let four_squared = Expr::mul(vec![Expr::int(4), Expr::pow(Expr::Sym(b.component), 2)]);
                         Block {
-                            heading: format!(
-                                "quaternion from R, {note}used when {} (= 4 {}^2) is the largest of the four radicands (it is then at least 1)",
-                                crate::sym::text(&b.radicand),
-                                b.component
-                            ),
+                            heading: Note::default()
+                                .words("quaternion from R, ")
+                                .then(usual)
+                                .words("used when ")
+                                .math(b.radicand.clone())
+                                .words(" (= ")
+                                .math(four_squared)
+                                .words(") is the largest of the four radicands (it is then at least 1)"),
                             formulas: b.formulas.clone(),
                         }
                     })
