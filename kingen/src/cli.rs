@@ -1,6 +1,8 @@
 //! What each command of the `kingen` program does, as plain functions returning the text to print, so they are
 //! tested without spawning a process. The binary only parses arguments.
 
+pub use crate::emit::listing::MAX_PRESENTED_TERMS;
+use crate::emit::listing::{Listing, Shown};
 use crate::emit::{latex, text};
 use crate::kinematics::{forward_kinematics, forward_kinematics_in, Angles};
 use crate::robot::{load_with, JointKind, LoadOptions, Robot, BUILTIN};
@@ -190,9 +192,17 @@ fn frame_words(frame: JacobianFrame) -> &'static str {
     }
 }
 
-/// Named expressions one per line (`text`), as an amsmath `aligned` block (`latex`, names through `latex_name`),
-/// or a JSON object of texts; with `ops`, the operation count of that program after them (a comment, or the
-/// key `ops`).
+/// The listing format of `format`; `rust` is `why_not_rust`.
+fn listing(format: Format, why_not_rust: &str) -> Result<Listing, String> {
+    match format {
+        Format::Text => Ok(Listing::Text),
+        Format::Latex => Ok(Listing::Latex),
+        Format::Json => Ok(Listing::Json),
+        Format::Rust => Err(why_not_rust.to_string()),
+    }
+}
+
+/// Named expressions in `format`, names through `latex_name` in LaTeX, with `ops` the program's operation count.
 fn print_named(
     entries: &[(String, Expr)],
     format: Format,
@@ -203,21 +213,6 @@ fn print_named(
     print_shown(&shown, format, latex_name, ops)
 }
 
-/// An entry as printed: its presented form, or only its size when it is too large to be worth reading.
-enum Shown {
-    Form(Expr),
-    /// The number of terms of the expanded form.
-    TooLarge(usize),
-}
-
-/// The most terms of an expanded closed form `kingen dynamics` presents by default (the PUMA 560's largest has
-/// 313; a Panda's Coriolis terms have up to 8,497, which print as 200 kB lines and take seconds to factor).
-pub const MAX_PRESENTED_TERMS: usize = 400;
-
-fn too_large_note(n: &str, terms: usize) -> String {
-    format!("{n}: {terms} terms, too large to be worth reading (--full prints it; `kingen rust` and `kingen eval` compute it)")
-}
-
 /// [`print_named`] with entries that may be too large to print.
 fn print_shown(
     entries: &[(String, Shown)],
@@ -225,68 +220,13 @@ fn print_shown(
     latex_name: &dyn Fn(&str) -> String,
     ops: Option<&Program>,
 ) -> CliResult {
-    let mut out = String::new();
-    match format {
-        Format::Text => {
-            for (n, e) in entries {
-                let _ = match e {
-                    Shown::Form(e) => writeln!(out, "{n} = {}", text(e)),
-                    Shown::TooLarge(terms) => writeln!(out, "# {}", too_large_note(n, *terms)),
-                };
-            }
-            if let Some(p) = ops {
-                let _ = writeln!(out, "# ops: {}", ops_line(p));
-            }
-        }
-        Format::Latex => {
-            out.push_str("\\begin{aligned}\n");
-            let forms: Vec<(&String, &Expr)> =
-                entries.iter().filter_map(|(n, e)| if let Shown::Form(e) = e { Some((n, e)) } else { None }).collect();
-            let mut printed = 0;
-            for (n, e) in entries {
-                match e {
-                    Shown::Form(e) => {
-                        printed += 1;
-                        let end = if printed < forms.len() { " \\\\" } else { "" };
-                        let _ = writeln!(out, "  {} &= {}{end}", latex_name(n), latex(e));
-                    }
-                    Shown::TooLarge(terms) => {
-                        let _ = writeln!(out, "  % {}", too_large_note(n, *terms));
-                    }
-                }
-            }
-            out.push_str("\\end{aligned}\n");
-            if let Some(p) = ops {
-                let _ = writeln!(out, "% ops: {}", ops_line(p));
-            }
-        }
-        Format::Json => {
-            let mut map: serde_json::Map<String, serde_json::Value> = serde_json::Map::new();
-            let mut sizes: serde_json::Map<String, serde_json::Value> = serde_json::Map::new();
-            for (n, e) in entries {
-                match e {
-                    Shown::Form(e) => {
-                        map.insert(n.clone(), serde_json::Value::String(text(e)));
-                    }
-                    Shown::TooLarge(terms) => {
-                        map.insert(n.clone(), serde_json::Value::Null);
-                        sizes.insert(n.clone(), serde_json::json!(terms));
-                    }
-                }
-            }
-            if !sizes.is_empty() {
-                map.insert("too_large_terms".into(), serde_json::Value::Object(sizes));
-            }
-            if let Some(p) = ops {
-                map.insert("ops".into(), ops_json(p));
-            }
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
-        }
-        Format::Rust => {
-            return Err("--format rust: generated code is for the base-frame Jacobian, the tool pose, the dynamics and the IK; see `kingen rust`".into())
-        }
-    }
-    Ok(out)
+    let why = "--format rust: generated code is for the base-frame Jacobian, the tool pose, the dynamics and the IK; see `kingen rust`";
+    Ok(crate::emit::listing::named(entries, listing(format, why)?, latex_name, ops))
+}
+
+/// A straight-line program in `format`.
+fn print_program(p: &Program, format: Format, stats: bool) -> CliResult {
+    Ok(crate::emit::listing::program(p, listing(format, "--format rust: see `kingen rust`")?, stats))
 }
 
 /// `kingen jacobian ROBOT [--format ..] [--frame base|tool] [--inverse]`: the geometric Jacobian `J11 .. J6n`
@@ -963,11 +903,6 @@ fn quantities(what: Option<&str>, method: Method, drives: bool) -> Result<Vec<cr
     Ok(out)
 }
 
-fn ops_line(p: &Program) -> String {
-    let c = p.op_count();
-    format!("{c} ({} bindings)", p.lets.len())
-}
-
 /// `kingen dynamics ROBOT [--method ..] [--format ..] [--what ..] [--stats]`: the equations of motion.
 ///
 /// # Errors
@@ -1076,62 +1011,6 @@ fn forward_of(r: &Robot, method: Method, format: Format, stats: bool) -> CliResu
     print_named(&entries, format, &crate::emit::latex_name, program.as_ref())
 }
 
-/// A straight-line program as `t{i} = ..` lines and its outputs (text), an `aligned` block (LaTeX).
-fn print_program(p: &Program, format: Format, stats: bool) -> CliResult {
-    use crate::emit::{Notation, Printer};
-    let mut out = String::new();
-    match format {
-        Format::Text => {
-            for (i, l) in p.lets.iter().enumerate() {
-                let _ = writeln!(out, "t{i} = {}", text(l));
-            }
-            for o in &p.outputs {
-                let _ = writeln!(out, "{} = {}", o.name, text(&o.expr));
-            }
-            if stats {
-                let _ = writeln!(out, "# ops: {}", ops_line(p));
-            }
-        }
-        Format::Latex => {
-            let var = |i: usize| format!("t_{{{i}}}");
-            let printer =
-                Printer { notation: Notation::Latex, decimals: crate::sym::Decimals::Measured, var_name: &var };
-            let rows: Vec<(String, String)> = p
-                .lets
-                .iter()
-                .enumerate()
-                .map(|(i, l)| (var(i), printer.print(l)))
-                .chain(p.outputs.iter().map(|o| (crate::emit::latex_name(&o.name), printer.print(&o.expr))))
-                .collect();
-            out.push_str("\\begin{aligned}\n");
-            for (i, (n, e)) in rows.iter().enumerate() {
-                let end = if i + 1 < rows.len() { " \\\\" } else { "" };
-                let _ = writeln!(out, "  {n} &= {e}{end}");
-            }
-            out.push_str("\\end{aligned}\n");
-            if stats {
-                let _ = writeln!(out, "% ops: {}", ops_line(p));
-            }
-        }
-        Format::Json => {
-            let mut outputs = serde_json::Map::new();
-            for o in &p.outputs {
-                outputs.insert(o.name.clone(), serde_json::Value::String(text(&o.expr)));
-            }
-            let mut map = serde_json::Map::new();
-            map.insert("inputs".into(), p.inputs.iter().map(|n| n.to_string()).collect());
-            map.insert("lets".into(), p.lets.iter().map(text).collect());
-            map.insert("outputs".into(), serde_json::Value::Object(outputs));
-            if stats {
-                map.insert("ops".into(), ops_json(p));
-            }
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
-        }
-        Format::Rust => return Err("--format rust: see `kingen rust`".into()),
-    }
-    Ok(out)
-}
-
 fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, stats: bool, full: bool) -> CliResult {
     use crate::dynamics::{lagrange, newton_euler, present_by_rates};
     if what.map(str::trim) == Some("forward") {
@@ -1187,11 +1066,6 @@ fn dynamics_of(r: Robot, method: Method, format: Format, what: Option<&str>, sta
             print_program(&ne.program(), format, stats)
         }
     }
-}
-
-fn ops_json(p: &Program) -> serde_json::Value {
-    let c = p.op_count();
-    serde_json::json!({ "mul": c.muls, "add": c.adds, "neg": c.negs, "trig": c.trig, "bindings": p.lets.len() })
 }
 
 /// The joint rates or accelerations of `--qd` / `--qdd`: zeros when not given.

@@ -16,6 +16,7 @@ pub mod sympy;
 pub use crate::sym::{latex, latex_name, text, Notation, Printer};
 pub mod draw;
 pub mod latex_layout;
+pub mod listing;
 pub mod notes;
 pub mod rotation;
 pub mod rotation_derivation;
