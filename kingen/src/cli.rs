@@ -711,7 +711,7 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
             IkError::NotSolvable(n) => {
                 format!("{n}. With --pose the numeric (damped least squares) solution is given instead")
             }
-            IkError::Derive(m) => m,
+            e => e.to_string(),
         })?;
         return match format {
             Format::Text => Ok(crate::emit::ik_derivation::text(&ik)),
@@ -788,7 +788,7 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
             }
             Ok(format!("{}\n", serde_json::json!({ "method": "numeric", "note": why.to_string(), "solutions": list })))
         }
-        Err(IkError::Derive(m)) => Err(m),
+        Err(e) => Err(e.to_string()),
     }
 }
 

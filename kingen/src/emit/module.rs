@@ -470,7 +470,11 @@ impl From<DeriveError> for KernelFailure {
 
 impl From<crate::ik::IkError> for KernelFailure {
     fn from(e: crate::ik::IkError) -> KernelFailure {
-        KernelFailure::Ik(e)
+        match e {
+            // the row's field stays known (kernels_with names the robot)
+            crate::ik::IkError::Kinematics { error, .. } => KernelFailure::Derive(error),
+            e => KernelFailure::Ik(e),
+        }
     }
 }
 
@@ -1260,6 +1264,12 @@ mod tests {
         let e = kernels(&twist, &["fk"]).unwrap_err();
         assert_eq!(e.at(), Some(&RowField { joint: 2, field: "alpha".into() }), "{e}");
         assert!(e.to_string().starts_with("arm: joint 2, alpha: "), "{e}");
+        // ik's forward kinematics fails there too, and says where
+        let e = crate::ik::derive(&twist).unwrap_err();
+        assert!(
+            matches!(&e, crate::ik::IkError::Kinematics { error, .. } if error.at.as_ref().is_some_and(|a| a.joint == 2)),
+            "{e}"
+        );
         let com = arm("[[joint]]\ntype = \"revolute\"\nmass = \"1\"\ncom = [\"0\", \"1/m\", \"0\"]\n");
         let e = kernels(&com, &["mass_matrix"]).unwrap_err();
         assert_eq!(e.at(), Some(&RowField { joint: 1, field: "com[2]".into() }), "{e}");

@@ -128,8 +128,15 @@ pub struct Solution {
 pub enum IkError {
     /// The arm is outside every class (the numeric fallback applies).
     NotSolvable(NotSolvable),
-    /// The forward kinematics could not be derived, or a class's assumption failed in the algebra.
+    /// A class's assumption failed in the algebra (the message names the robot).
     Derive(String),
+    /// The forward kinematics could not be derived: a row's field is outside the algebra.
+    Kinematics {
+        /// The robot's name.
+        robot: String,
+        /// What failed, and in which row.
+        error: crate::kinematics::DeriveError,
+    },
 }
 
 impl fmt::Display for IkError {
@@ -137,6 +144,7 @@ impl fmt::Display for IkError {
         match self {
             IkError::NotSolvable(n) => n.fmt(f),
             IkError::Derive(m) => f.write_str(m),
+            IkError::Kinematics { robot, error } => write!(f, "{robot}: {error}"),
         }
     }
 }
@@ -222,7 +230,7 @@ pub fn derive_free(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
     if robot.chain.is_some() {
         return derive_chain(robot, free);
     }
-    let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
+    let fk = forward_kinematics(robot).map_err(|error| IkError::Kinematics { robot: robot.name.clone(), error })?;
     if free.is_none() && robot.dof() == 7 {
         let (works, rejected) = tried_choices(robot, &fk);
         return Err(IkError::NotSolvable(NotSolvable {
@@ -344,7 +352,8 @@ fn derive_chain(robot: &Robot, free: Option<usize>) -> Result<Ik, IkError> {
         Ok(fit) => fit,
         Err(e) => {
             // no table: the class still says whether a closed form exists, and the numeric path applies
-            let fk = forward_kinematics(robot).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?;
+            let fk =
+                forward_kinematics(robot).map_err(|error| IkError::Kinematics { robot: robot.name.clone(), error })?;
             let class = classify_free(robot, &fk, free).map_err(IkError::NotSolvable)?;
             return Err(IkError::NotSolvable(NotSolvable {
                 robot: robot.name.clone(),

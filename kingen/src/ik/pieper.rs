@@ -100,7 +100,7 @@ pub(super) fn unknowns(robot: &Robot, range: std::ops::Range<usize>) -> Vec<Unkn
 pub(super) fn factor(robot: &Robot, i: usize) -> Result<Factor, IkError> {
     Ok(Factor {
         name: FactorName::link(Link::Joint(i + 1)),
-        t: link_transform(robot, i).map_err(|e| IkError::Derive(format!("{}: {e}", robot.name)))?,
+        t: link_transform(robot, i).map_err(|error| IkError::Kinematics { robot: robot.name.clone(), error })?,
     })
 }
 
