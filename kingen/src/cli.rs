@@ -955,18 +955,19 @@ pub fn dynamics_functions(r: &Robot, what: Option<&str>) -> Result<String, Strin
     if !crate::dynamics::has_inertia(r) {
         return Err(format!("{} has no inertial data (mass, com, inertia), so it has no dynamics", r.name));
     }
-    let all = if r.has_drives() { "mass,coriolis,gravity,friction,torque" } else { "mass,coriolis,gravity,torque" };
-    let functions: Vec<&str> = quantities(Some(what.unwrap_or(all)), Method::Lagrange, r.has_drives())?
-        .into_iter()
-        .map(|q| match q {
-            crate::dynamics::Quantity::Mass => "mass_matrix",
-            crate::dynamics::Quantity::Coriolis => "coriolis",
-            crate::dynamics::Quantity::Gravity => "gravity",
-            crate::dynamics::Quantity::Friction => "friction",
-            crate::dynamics::Quantity::Torque => "inverse_dynamics",
-        })
-        .collect();
-    Ok(functions.join(","))
+    use crate::dynamics::Quantity;
+    let chosen = match what {
+        Some(_) => quantities(what, Method::Lagrange, r.has_drives())?,
+        None => {
+            let mut all = Quantity::ALL.to_vec();
+            if r.has_drives() {
+                all.push(Quantity::Friction);
+            }
+            all.sort();
+            all
+        }
+    };
+    Ok(chosen.into_iter().map(Quantity::function).collect::<Vec<_>>().join(","))
 }
 
 /// `kingen dynamics ROBOT --symbolic-inertia ..`: as [`dynamics`] with every inertial parameter a symbol

@@ -86,6 +86,19 @@ impl Quantity {
         }
     }
 
+    /// The generated function that computes it: `mass_matrix`, `coriolis`, `gravity`, `friction`,
+    /// `inverse_dynamics`.
+    #[must_use]
+    pub fn function(self) -> &'static str {
+        match self {
+            Quantity::Mass => "mass_matrix",
+            Quantity::Coriolis => "coriolis",
+            Quantity::Gravity => "gravity",
+            Quantity::Friction => "friction",
+            Quantity::Torque => "inverse_dynamics",
+        }
+    }
+
     /// The word [`Quantity::parse`] reads (and the key `kingen eval` prints).
     #[must_use]
     pub fn word(self) -> &'static str {
