@@ -157,10 +157,23 @@ impl Q {
     /// The nearest `f64`.
     #[must_use]
     pub fn to_f64(&self) -> f64 {
-        match &self.0 {
-            Repr::Small(r) => *r.numer() as f64 / *r.denom() as f64,
-            Repr::Big(b) => b.numer().to_f64().unwrap_or(f64::NAN) / b.denom().to_f64().unwrap_or(f64::NAN),
+        // exact operands give one rounding, in the division; larger ones go through a decimal of 40 digits, which
+        // the standard parser rounds correctly (`1/10^24` is `1e-24`, not `1.0000000000000001e-24`)
+        const EXACT: i64 = 1 << 53;
+        if let Repr::Small(r) = &self.0 {
+            if r.numer().abs() <= EXACT && *r.denom() <= EXACT {
+                return *r.numer() as f64 / *r.denom() as f64;
+            }
         }
+        let (n, d) = self.parts();
+        if n.is_zero() {
+            return 0.0;
+        }
+        let digits = |x: &BigInt| i64::try_from(x.magnitude().to_string().len()).unwrap_or(i64::MAX);
+        let shift = 40 - (digits(&n) - digits(&d));
+        let ten = |k: i64| num_traits::pow(BigInt::from(10), usize::try_from(k).unwrap_or(0));
+        let scaled = if shift >= 0 { n * ten(shift) / d } else { n / (d * ten(-shift)) };
+        format!("{scaled}e{}", -shift).parse().unwrap_or(f64::NAN)
     }
     /// The exact value of a finite `f64`.
     #[must_use]
@@ -318,6 +331,24 @@ impl fmt::Debug for Q {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn conversion_to_f64_is_correctly_rounded() {
+        assert_eq!(Q::new(1, 1_000_000_000_000).pow(2).to_f64(), 1e-24);
+        assert_eq!(Q::new(-7, 3).to_f64(), -7.0 / 3.0);
+        assert_eq!(Q::zero().to_f64(), 0.0);
+        // every finite double is a rational with a large denominator: it must come back exactly
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..2000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let v = f64::from_bits(x);
+            if v.is_finite() {
+                assert_eq!(Q::from_f64(v).unwrap().to_f64(), v, "{v:e}");
+            }
+        }
+    }
 
     #[test]
     fn decimals_are_exact() {
