@@ -1105,14 +1105,20 @@ pub fn add_dynamics_json(
     let n = r.dof();
     let mass: Vec<Vec<f64>> = (0..n).map(|i| out[i * n..(i + 1) * n].to_vec()).collect();
     let vector = |k: usize| out[n * n + k * n..n * n + (k + 1) * n].to_vec();
-    if let Some(map) = json.as_object_mut() {
-        map.insert("mass".into(), serde_json::json!(mass));
-        map.insert("coriolis".into(), serde_json::json!(vector(0)));
-        map.insert("gravity".into(), serde_json::json!(vector(1)));
-        map.insert("friction".into(), serde_json::json!(vector(2)));
-        map.insert("torque".into(), serde_json::json!(vector(3)));
-    }
+    insert_dynamics(json, &mass, [vector(0), vector(1), vector(2), vector(3)]);
     Ok(())
+}
+
+/// `M` (row by row) and the vectors `C(q, qd) qd`, `G`, `F`, `tau` under their [`crate::dynamics::Quantity::word`].
+fn insert_dynamics(json: &mut serde_json::Value, mass: &[Vec<f64>], vectors: [Vec<f64>; 4]) {
+    use crate::dynamics::Quantity;
+    if let Some(map) = json.as_object_mut() {
+        map.insert(Quantity::Mass.word().into(), serde_json::json!(mass));
+        let vector_quantities = [Quantity::Coriolis, Quantity::Gravity, Quantity::Friction, Quantity::Torque];
+        for (q, v) in vector_quantities.into_iter().zip(vectors) {
+            map.insert(q.word().into(), serde_json::json!(v));
+        }
+    }
 }
 
 /// The same keys as [`add_dynamics_json`] from the numeric reference path (RNEA and CRBA), for `--numeric`.
@@ -1133,13 +1139,13 @@ pub fn add_dynamics_json_numeric(
     let m = mass_matrix(&num, &q);
     let mass: Vec<Vec<f64>> = (0..r.dof()).map(|i| (0..r.dof()).map(|j| m[(i, j)]).collect()).collect();
     let v = |d: nalgebra::DVector<f64>| d.iter().copied().collect::<Vec<f64>>();
-    if let Some(map) = json.as_object_mut() {
-        map.insert("mass".into(), serde_json::json!(mass));
-        map.insert("coriolis".into(), serde_json::json!(v(coriolis_torques(&num, &q, &qd))));
-        map.insert("gravity".into(), serde_json::json!(v(gravity_torques(&num, &q))));
-        map.insert("friction".into(), serde_json::json!(v(friction_torques(&num, &qd))));
-        map.insert("torque".into(), serde_json::json!(v(rnea(&num, &q, &qd, &qdd))));
-    }
+    let vectors = [
+        v(coriolis_torques(&num, &q, &qd)),
+        v(gravity_torques(&num, &q)),
+        v(friction_torques(&num, &qd)),
+        v(rnea(&num, &q, &qd, &qdd)),
+    ];
+    insert_dynamics(json, &mass, vectors);
     Ok(())
 }
 

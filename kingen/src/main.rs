@@ -56,6 +56,20 @@ impl Generate {
     }
 }
 
+/// The Rust code's options that `kingen rust` and `kingen rotation --format rust` share.
+#[derive(clap::Args)]
+struct RustCode {
+    /// The scalar type.
+    #[arg(long, value_enum, default_value = "f64")]
+    scalar: Scalar,
+    /// Where sine, cosine and arctangent come from.
+    #[arg(long, value_enum, default_value = "fast")]
+    trig: Trig,
+    /// Generate code for no_std (math through libm).
+    #[arg(long)]
+    no_std: bool,
+}
+
 /// Where C takes sine, cosine and arctangent from (it has no libm choice: `<math.h>` is `std`).
 #[derive(Clone, Copy, ValueEnum)]
 enum CTrig {
@@ -155,15 +169,9 @@ enum Command {
         list: bool,
         #[arg(long, value_enum, default_value = "text")]
         format: Format,
-        /// With --format rust: the scalar type.
-        #[arg(long, value_enum, default_value = "f64")]
-        scalar: Scalar,
-        /// With --format rust: where sine, cosine and arctangent come from.
-        #[arg(long, value_enum, default_value = "fast")]
-        trig: Trig,
-        /// With --format rust: generate code for no_std (math through libm).
-        #[arg(long)]
-        no_std: bool,
+        // with --format rust: the code's scalar type, trig and no_std
+        #[command(flatten)]
+        code: RustCode,
         /// With --format rust: write the module to FILE instead of printing it.
         #[arg(short, long, value_name = "FILE")]
         output: Option<String>,
@@ -259,15 +267,8 @@ enum Command {
     Rust {
         #[command(flatten)]
         generate: Generate,
-        /// The scalar type.
-        #[arg(long, value_enum, default_value = "f64")]
-        scalar: Scalar,
-        /// Where sine, cosine and arctangent come from.
-        #[arg(long, value_enum, default_value = "fast")]
-        trig: Trig,
-        /// Generate code for no_std (math through libm).
-        #[arg(long)]
-        no_std: bool,
+        #[command(flatten)]
+        code: RustCode,
         /// Also generate batch variants over L configurations at once (fk_batch::<L>, fk_many, ...).
         #[arg(long)]
         batch: bool,
@@ -431,12 +432,16 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Jacobian { robot, format, frame, inverse } => jacobian(&robot, format, jacobian_frame(frame), inverse),
         Command::Singularities { robot, format } => cli::singularities(&robot, cli_format(format)?),
         Command::Statics { robot, format, frame } => cli::statics(&robot, cli_format(format)?, jacobian_frame(frame)),
-        Command::Rotation { name: Some(name), list: false, format: Format::Rust, scalar, trig, no_std, output } => {
-            cli::rotation_rust(
-                &name,
-                &cli::RustArgs { scalar, trig, no_std, output: output.as_deref(), ..cli::RustArgs::default() },
-            )
-        }
+        Command::Rotation {
+            name: Some(name),
+            list: false,
+            format: Format::Rust,
+            code: RustCode { scalar, trig, no_std },
+            output,
+        } => cli::rotation_rust(
+            &name,
+            &cli::RustArgs { scalar, trig, no_std, output: output.as_deref(), ..cli::RustArgs::default() },
+        ),
         Command::Rotation { name, list, format, .. } => cli::rotation(name.as_deref(), list, cli_format(format)?),
         Command::Check { first, second } => {
             return cli::check(&first, &second)
@@ -446,7 +451,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
         Command::Ik { robot, format, pose, set, free } => {
             ik(&robot, format, pose.as_deref(), set.as_deref(), free.as_deref())
         }
-        Command::Rust { generate, scalar, trig, no_std, batch, fma, output } => cli::rust(
+        Command::Rust { generate, code: RustCode { scalar, trig, no_std }, batch, fma, output } => cli::rust(
             &generate.robot,
             &cli::RustArgs {
                 what: generate.what.as_deref(),

@@ -24,6 +24,24 @@ fn names(base: &BaseParameters, columns: &[usize]) -> Vec<String> {
     columns.iter().map(|k| base.parameters[*k].as_str().to_string()).collect()
 }
 
+/// Rows as an amsmath `align*` block.
+fn align_star(rows: impl Iterator<Item = String>) -> String {
+    format!("\\begin{{align*}}\n{}\n\\end{{align*}}\n", rows.collect::<Vec<_>>().join(" \\\\\n"))
+}
+
+/// Each base parameter's name and combination, with its estimated value where there is one, for JSON.
+fn base_list(base: &BaseParameters, values: Option<&[f64]>) -> Vec<serde_json::Value> {
+    (0..base.base.len())
+        .map(|i| {
+            let mut item = serde_json::json!({ "name": base.base[i].name, "combination": text_combination(base, i) });
+            if let Some(v) = values {
+                item["value"] = serde_json::json!(v[i]);
+            }
+            item
+        })
+        .collect()
+}
+
 /// The base parameters of an identification, printed.
 ///
 /// # Errors
@@ -47,22 +65,12 @@ pub fn print_base_parameters(robot: &str, id: &Identification, format: Format) -
             }
         }
         Format::Latex => {
-            out.push_str("\\begin{align*}\n");
-            let rows: Vec<String> = (0..base.base.len())
-                .map(|i| format!("{} &= {}", latex_parameter(&base.base[i].name), latex_combination(base, i)))
-                .collect();
-            out.push_str(&rows.join(" \\\\\n"));
-            out.push_str("\n\\end{align*}\n");
+            let rows = (0..base.base.len())
+                .map(|i| format!("{} &= {}", latex_parameter(&base.base[i].name), latex_combination(base, i)));
+            out.push_str(&align_star(rows));
         }
         Format::Json => {
-            let list: Vec<serde_json::Value> = (0..base.base.len())
-                .map(|i| {
-                    serde_json::json!({
-                        "name": base.base[i].name,
-                        "combination": text_combination(base, i),
-                    })
-                })
-                .collect();
+            let list = base_list(base, None);
             let json = serde_json::json!({
                 "robot": robot,
                 "standard_parameters": names(base, &(0..base.parameters.len()).collect::<Vec<_>>()),
@@ -176,26 +184,15 @@ pub fn print_estimate(
             }
         }
         Format::Latex => {
-            out.push_str("\\begin{align*}\n");
-            let rows: Vec<String> = base
+            let rows = base
                 .base
                 .iter()
                 .zip(&e.values)
-                .map(|(b, v)| format!("{} &= {}", latex_parameter(&b.name), latex_number(*v)))
-                .collect();
-            out.push_str(&rows.join(" \\\\\n"));
-            out.push_str("\n\\end{align*}\n");
+                .map(|(b, v)| format!("{} &= {}", latex_parameter(&b.name), latex_number(*v)));
+            out.push_str(&align_star(rows));
         }
         Format::Json => {
-            let list: Vec<serde_json::Value> = (0..base.base.len())
-                .map(|i| {
-                    serde_json::json!({
-                        "name": base.base[i].name,
-                        "combination": text_combination(base, i),
-                        "value": e.values[i],
-                    })
-                })
-                .collect();
+            let list = base_list(base, Some(&e.values));
             let json = serde_json::json!({
                 "robot": robot,
                 "samples": samples.len(),
