@@ -489,10 +489,12 @@ fn angle_blocks(e: &AngleExtraction) -> Vec<Block> {
     let ((p, q), sigma) = e.pivot;
     let sym = |n: &str| Expr::Sym(name(n));
     let beta = Angle::single(name("beta"));
-    let (factor, what, range) = if e.convention.is_proper() {
-        (Expr::Sin(beta.clone()), Expr::Cos(beta), "beta in [0, pi]")
+    let pi = sym("pi");
+    let half_pi = Expr::Div(Box::new(pi.clone()), Box::new(Expr::int(2)));
+    let (factor, what, (lo, hi)) = if e.convention.is_proper() {
+        (Expr::Sin(beta.clone()), Expr::Cos(beta), (Expr::int(0), pi))
     } else {
-        (Expr::Cos(beta.clone()), Expr::Sin(beta), "beta in [-pi/2, pi/2]")
+        (Expr::Cos(beta.clone()), Expr::Sin(beta), (Expr::neg(half_pi.clone()), half_pi))
     };
     let what = if sigma < 0 { Expr::neg(what) } else { what };
     let zero = Expr::int(0);
@@ -506,7 +508,9 @@ fn angle_blocks(e: &AngleExtraction) -> Vec<Block> {
             .relation(factor.clone(), Rel::Ne, zero.clone())
             .words(", taking ")
             .relation(factor, Rel::Gt, zero.clone())
-            .words(&format!(" ({range})")),
+            .words(" (")
+            .within(sym("beta"), lo, hi)
+            .words(")"),
         formulas: e.regular.clone(),
     }];
     for case in &e.singular {
@@ -560,7 +564,9 @@ impl Derivation {
                     heading: Note::default()
                         .words("rotation vector r = theta k from R, when ")
                         .relation(sine.clone(), Rel::Ne, Expr::int(0))
-                        .words(" (theta in [0, pi]; accurate while ")
+                        .words(" (")
+                        .within(sym("theta"), Expr::int(0), sym("pi"))
+                        .words("; accurate while ")
                         .at_least(trace.clone(), Expr::int(1))
                         .words(")"),
                     formulas: x.regular.clone(),
@@ -579,7 +585,9 @@ impl Derivation {
                         heading: Note::default()
                             .words("singular: near and at a half turn (")
                             .equals(sine.clone(), Expr::int(0))
-                            .words(" at theta = pi; use when ")
+                            .words(" at ")
+                            .equals(sym("theta"), sym("pi"))
+                            .words("; use when ")
                             .relation(trace.clone(), Rel::Lt, Expr::int(1))
                             .words("), ")
                             .math(Expr::Sym(entry_name(i, i)))

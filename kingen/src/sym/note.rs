@@ -55,6 +55,8 @@ pub enum Piece {
     Relation(Expr, Rel, Expr),
     /// A matrix transposed: `R_03^T`.
     Transposed(Name),
+    /// `x in [lo, hi]`.
+    Interval(Expr, Expr, Expr),
 }
 
 impl Note {
@@ -86,6 +88,12 @@ impl Note {
     pub fn at_least(self, lhs: Expr, rhs: Expr) -> Note {
         self.relation(lhs, Rel::Ge, rhs)
     }
+    /// Appends `x in [lo, hi]`.
+    #[must_use]
+    pub fn within(mut self, x: Expr, lo: Expr, hi: Expr) -> Note {
+        self.0.push(Piece::Interval(x, lo, hi));
+        self
+    }
     /// Appends a matrix transposed.
     #[must_use]
     pub fn transposed(mut self, m: Name) -> Note {
@@ -109,6 +117,7 @@ impl Note {
                 Piece::Math(e) => format!("${}$", latex(e)),
                 Piece::Relation(l, rel, r) => format!("${} {} {}$", latex(l), rel.latex(), latex(r)),
                 Piece::Transposed(m) => format!("${}^{{T}}$", latex_name(m.as_str())),
+                Piece::Interval(x, lo, hi) => format!("${} \\in [{}, {}]$", latex(x), latex(lo), latex(hi)),
             })
             .collect()
     }
@@ -123,6 +132,7 @@ impl fmt::Display for Note {
                 Piece::Math(e) => f.write_str(&text(e))?,
                 Piece::Relation(l, rel, r) => write!(f, "{} {} {}", text(l), rel.text(), text(r))?,
                 Piece::Transposed(m) => write!(f, "{m}^T")?,
+                Piece::Interval(x, lo, hi) => write!(f, "{} in [{}, {}]", text(x), text(lo), text(hi))?,
             }
         }
         Ok(())
