@@ -157,23 +157,14 @@ impl Q {
     /// The nearest `f64`.
     #[must_use]
     pub fn to_f64(&self) -> f64 {
-        // exact operands give one rounding, in the division; larger ones go through a decimal of 40 digits, which
-        // the standard parser rounds correctly (`1/10^24` is `1e-24`, not `1.0000000000000001e-24`)
+        // exact operands give one rounding, in the division; num-rational rounds larger ones correctly
+        // (`1/10^24` is `1e-24`, not `1.0000000000000001e-24`)
         const EXACT: i64 = 1 << 53;
-        if let Repr::Small(r) = &self.0 {
-            if r.numer().abs() <= EXACT && *r.denom() <= EXACT {
-                return *r.numer() as f64 / *r.denom() as f64;
-            }
+        match &self.0 {
+            Repr::Small(r) if r.numer().abs() <= EXACT && *r.denom() <= EXACT => *r.numer() as f64 / *r.denom() as f64,
+            Repr::Small(r) => r.to_f64().unwrap_or(f64::NAN),
+            Repr::Big(b) => b.to_f64().unwrap_or(f64::NAN),
         }
-        let (n, d) = self.parts();
-        if n.is_zero() {
-            return 0.0;
-        }
-        let digits = |x: &BigInt| i64::try_from(x.magnitude().to_string().len()).unwrap_or(i64::MAX);
-        let shift = 40 - (digits(&n) - digits(&d));
-        let ten = |k: i64| num_traits::pow(BigInt::from(10), usize::try_from(k).unwrap_or(0));
-        let scaled = if shift >= 0 { n * ten(shift) / d } else { n / (d * ten(-shift)) };
-        format!("{scaled}e{}", -shift).parse().unwrap_or(f64::NAN)
     }
     /// The exact value of a finite `f64`.
     #[must_use]
