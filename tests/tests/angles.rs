@@ -168,7 +168,7 @@ fn every_command_takes_an_exported_table() {
         assert!((x.as_f64().unwrap() - y.as_f64().unwrap()).abs() < 1e-12);
     }
     let (_, text, _) = run_kingen(&["fk", l]);
-    assert!(text.contains("cos(1.2345678901234567 + q2)"), "printed as written: {text}");
+    assert!(text.contains("cos(q2 + 1.2345678901234567)"), "printed as written, the offset last: {text}");
     std::fs::remove_dir_all(&dir).ok();
 }
 

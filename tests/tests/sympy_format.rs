@@ -8,7 +8,7 @@ mod emitted;
 use emitted::{close, doubles, flat_inputs, parameter_values, samples, Sample, SAMPLES};
 use kingen::cli_emit::{dynamics_sympy, fk_sympy, jacobian_sympy};
 use kingen::numeric::{self, JacobianFrame, NumRobot};
-use kingen::robot::{builtin, BUILTIN};
+use kingen::robot::BUILTIN;
 use kingen::sym::Name;
 use std::cell::OnceCell;
 use std::process::Command;
@@ -89,10 +89,10 @@ impl References<'_> {
 
 /// Runs the scripts `(what, text)` of one arm in one python3 and checks every entry; returns how many.
 fn check(robot: &str, scripts: &[(&str, String)], seed: u64) -> usize {
-    let r = builtin(robot).unwrap();
+    let r = kingen::robot::load(robot).unwrap();
     let values = parameter_values(&r, seed);
     let num = r.numeric(&|n: Name| values.iter().find(|(k, _)| *k == n).map(|(_, v)| *v)).unwrap();
-    let dir = std::env::temp_dir().join(format!("kingen-sympy-{}-{robot}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("kingen-sympy-{}-{}", std::process::id(), r.name));
     std::fs::create_dir_all(&dir).unwrap();
     let modules: Vec<String> = scripts.iter().map(|(what, _)| format!("forms_{what}")).collect();
     for ((_, text), module) in scripts.iter().zip(&modules) {
@@ -126,8 +126,12 @@ fn check(robot: &str, scripts: &[(&str, String)], seed: u64) -> usize {
     names.len()
 }
 
+/// An arm whose twists and offsets are constant angles that are not multiples of pi/2 (`0.3`, `pi/12`,
+/// `0.3 + pi/4`, a 17-digit decimal): SymPy must be given their values, not symbols named after them.
+const TWISTED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/twisted.toml");
+
 #[test]
-fn every_builtin_arm_in_sympy_equals_the_numeric_path() {
+fn every_builtin_arm_and_one_with_constant_angles_in_sympy_equals_the_numeric_path() {
     if !have_sympy() {
         return;
     }
@@ -135,7 +139,8 @@ fn every_builtin_arm_in_sympy_equals_the_numeric_path() {
         let halves: Vec<_> = [0, 1]
             .map(|h| {
                 scope.spawn(move || {
-                    for (i, (robot, _)) in BUILTIN.iter().enumerate().filter(|(i, _)| i % 2 == h) {
+                    let arms = BUILTIN.iter().map(|(name, _)| *name).chain([TWISTED]);
+                    for (i, robot) in arms.enumerate().filter(|(i, _)| i % 2 == h) {
                         let seed = 200 + i as u64;
                         let mut scripts = vec![
                             ("fk", fk_sympy(robot, None).unwrap()),

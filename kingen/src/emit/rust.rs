@@ -1162,10 +1162,10 @@ fn hidden_list(entries: &[Entry]) -> String {
 fn constant_value(e: &Expr, consts: &[Option<f64>]) -> Option<f64> {
     let mut constant = true;
     e.visit(&mut |x| match x {
-        Expr::Sym(n) => constant &= n.as_str() == "pi" || n.as_str().starts_with('#'),
+        Expr::Sym(n) => constant &= n.as_str() == "pi" || n.is_constant_angle(),
         Expr::Var(i) => constant &= consts.get(*i).copied().flatten().is_some(),
         Expr::Cos(a) | Expr::Sin(a) => {
-            constant &= a.terms().iter().all(|(n, _)| n.as_str() == "pi" || n.as_str().starts_with('#'));
+            constant &= a.terms().iter().all(|(n, _)| n.as_str() == "pi" || n.is_constant_angle());
         }
         _ => {}
     });

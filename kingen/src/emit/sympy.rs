@@ -73,19 +73,33 @@ struct SymPy {
 }
 
 impl SymPy {
-    fn angle(a: &Angle) -> String {
-        let terms: Vec<String> = a
-            .terms()
-            .iter()
-            .map(|(n, k)| {
-                let s = if n.as_str() == "pi" { "sp.pi".to_string() } else { py_variable(n.as_str()) };
-                match k {
-                    1 => s,
-                    -1 => format!("-{s}"),
-                    k => format!("{k}*{s}"),
+    /// An angle exactly: joints and parameters by name, a constant angle by its value
+    /// (`sp.Rational(3, 10) + sp.pi/4`, never a symbol named `0.3+pi/4`).
+    fn angle(&self, a: &Angle) -> String {
+        let mut terms: Vec<String> = Vec::new();
+        for (n, k) in a.terms() {
+            let k = *k;
+            if let Some((radians, pi_multiple)) = n.constant_angle_value() {
+                let signed = |q: Q, times: &str| {
+                    let sign = if q.is_negative() { "-" } else { "" };
+                    format!("{sign}{}{times}", self.rational(&q.abs()))
+                };
+                let (radians, pi_multiple) = (Q::from(k) * radians, Q::from(k) * pi_multiple);
+                if !radians.is_zero() {
+                    terms.push(signed(radians, ""));
                 }
-            })
-            .collect();
+                if !pi_multiple.is_zero() {
+                    terms.push(signed(pi_multiple, "*sp.pi"));
+                }
+                continue;
+            }
+            let s = if n.as_str() == "pi" { "sp.pi".to_string() } else { py_variable(n.as_str()) };
+            terms.push(match k {
+                1 => s,
+                -1 => format!("-{s}"),
+                k => format!("{k}*{s}"),
+            });
+        }
         terms.join(" + ").replace("+ -", "- ")
     }
 }
@@ -123,7 +137,7 @@ impl Syntax for SymPy {
         }
     }
     fn trig_atom(&self, f: Func, a: &Angle) -> Result<String, String> {
-        let call = format!("sp.{}({})", f.name(), Self::angle(a));
+        let call = format!("sp.{}({})", f.name(), self.angle(a));
         match a.joint_digits() {
             Some(d) => {
                 let name = format!("{}{d}", if f == Func::Cos { 'c' } else { 's' });
@@ -156,7 +170,7 @@ pub fn script(title: &str, entries: &[(String, Expr)], matrix: Option<(&str, usi
                 _ => Vec::new(),
             };
             for n in names {
-                if n.as_str() != "pi" && !symbols.contains(&n) {
+                if n.as_str() != "pi" && !n.is_constant_angle() && !symbols.contains(&n) {
                     symbols.push(n);
                 }
             }

@@ -41,10 +41,8 @@ impl Robot {
             m.iter().flatten().for_each(&mut add);
         }
         let joints: BTreeSet<Name> = self.joint_names().into_iter().collect();
-        let mut out: Vec<Name> = names
-            .into_iter()
-            .filter(|n| !joints.contains(n) && n.as_str() != "pi" && !n.as_str().starts_with('#'))
-            .collect();
+        let mut out: Vec<Name> =
+            names.into_iter().filter(|n| !joints.contains(n) && n.as_str() != "pi" && !n.is_constant_angle()).collect();
         out.sort_by(Name::natural_cmp);
         out
     }

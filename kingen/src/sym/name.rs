@@ -40,7 +40,7 @@ const RUN: u8 = u8::MAX - 1;
 struct ConstantAngle {
     radians: Q,
     pi_multiple: Q,
-    /// `#` and the value as printed (`#0.3`, `#pi/12`, `#0.3+pi/4`): what the printers show without the `#`.
+    /// The value as printed (`0.3`, `pi/12`, `0.3+pi/4`).
     text: String,
 }
 
@@ -90,8 +90,7 @@ impl Ord for Name {
         if self.len != CONSTANT && other.len != CONSTANT {
             return self.len.cmp(&other.len).then_with(|| self.bytes.cmp(&other.bytes));
         }
-        let (a, b) = (self.as_str(), other.as_str());
-        a.len().cmp(&b.len()).then_with(|| a.cmp(b)).then_with(|| (self.len == CONSTANT).cmp(&(other.len == CONSTANT)))
+        self.order_key().cmp(&other.order_key())
     }
 }
 impl PartialOrd for Name {
@@ -116,7 +115,7 @@ impl Name {
         Some(Name::raw(s))
     }
 
-    /// Makes a name of any text up to `MAX_NAME_LEN` (23) bytes (display-only names such as `#0.4318`).
+    /// Makes a name of any text up to `MAX_NAME_LEN` (23) bytes (display-only names such as `q1+q2`).
     ///
     /// # Panics
     /// When the text is longer than `MAX_NAME_LEN` (23 bytes).
@@ -145,11 +144,11 @@ impl Name {
                         let (r, k) = &key;
                         let r_text = r.decimal_text().unwrap_or_else(|| r.to_string());
                         let text = match (r.is_zero(), k.is_zero()) {
-                            (_, true) => format!("#{r_text}"),
-                            (true, false) => format!("#{}", pi_text(k)),
+                            (_, true) => r_text,
+                            (true, false) => pi_text(k),
                             (false, false) => {
                                 let sign = if k.is_negative() { "" } else { "+" };
-                                format!("#{r_text}{sign}{}", pi_text(k))
+                                format!("{r_text}{sign}{}", pi_text(k))
                             }
                         };
                         let entry: &'static ConstantAngle = Box::leak(Box::new(ConstantAngle {
@@ -196,6 +195,18 @@ impl Name {
         })
     }
 
+    /// The order of a name among names that include constant angles: by the length of the text, a constant's
+    /// counted one longer (the order it had when constants were written with a leading `#`, which keeps every
+    /// canonical form and so every printed output as it was), then constants before symbols, then the text.
+    fn order_key(&self) -> (usize, bool, &str) {
+        let text = self.as_str();
+        if self.is_constant_angle() {
+            (text.len() + 1, false, text)
+        } else {
+            (text.len(), true, text)
+        }
+    }
+
     fn constant_entry(&self) -> Option<&'static ConstantAngle> {
         if self.len != CONSTANT {
             return None;
@@ -229,7 +240,8 @@ impl Name {
         Name::raw(&format!("q{i}"))
     }
 
-    /// The text of the name; a constant angle's is `#` and its value (`#0.3`, `#pi/12`).
+    /// The text of the name; a constant angle's is its value (`0.3`, `pi/12`, `0.3+pi/4`), which is not an
+    /// identifier: ask [`Name::is_constant_angle`] before reading it as one.
     #[must_use]
     pub fn as_str(&self) -> &str {
         if let Some(c) = self.constant_entry() {
@@ -322,14 +334,16 @@ mod tests {
         let long = Q::parse_decimal("1.2345678901234567").unwrap();
         let a = Name::constant_angle(long.clone(), Q::zero());
         assert_eq!(a, Name::constant_angle(long.clone(), Q::zero()), "equal values are one atom");
-        assert_eq!(a.as_str(), "#1.2345678901234567");
+        assert_eq!(a.as_str(), "1.2345678901234567");
         assert_eq!(a.constant_angle_value(), Some((long, Q::zero())));
         let b = Name::constant_angle(Q::new(3, 10), Q::new(1, 4));
-        assert_eq!(b.as_str(), "#0.3+pi/4");
+        assert_eq!(b.as_str(), "0.3+pi/4");
         assert!((b.constant_angle_f64().unwrap() - (0.3 + std::f64::consts::FRAC_PI_4)).abs() < 1e-15);
         assert_ne!(a, b);
-        // ordered by the printed value: a symbol of the same text sorts first, shorter texts before longer
-        assert_eq!(Name::raw("#0.3+pi/4").cmp(&b), Ordering::Less);
+        // ordered by the printed value, shorter texts before longer, a constant before a symbol of its length
+        assert_eq!(Name::raw("0.3+pi/4").cmp(&b), Ordering::Less);
+        assert_eq!(Name::raw("abcdefgh").cmp(&b), Ordering::Less);
+        assert_eq!(Name::raw("abcdefghi").cmp(&b), Ordering::Greater);
         assert_eq!(b.cmp(&a), Ordering::Less);
         assert!(!Name::joint(1).is_constant_angle() && a.is_constant_angle());
     }

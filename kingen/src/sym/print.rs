@@ -72,29 +72,51 @@ pub fn latex_in_decimals(e: &Expr) -> String {
     Printer { notation: Notation::Latex, decimals: Decimals::Short, var_name: &default_var_name }.print(e)
 }
 
-/// A constant's text (`0.3`, `1/3`, `5*pi/12`, `0.3+pi/4`) in LaTeX: `\frac{5\pi}{12}`, `0.3 + \frac{\pi}{4}`.
-fn constant_latex(text: &str) -> String {
-    let mut out = String::new();
-    let mut rest = text;
-    while !rest.is_empty() {
-        // the next term ends at a sign that is not the first character
-        let cut = rest.char_indices().skip(1).find(|(_, c)| *c == '+' || *c == '-').map_or(rest.len(), |(i, _)| i);
-        let (term, tail) = rest.split_at(cut);
-        let (sign, body) = match term.strip_prefix('-') {
-            Some(b) => ("-", b),
-            None => ("", term.strip_prefix('+').unwrap_or(term)),
-        };
-        if !out.is_empty() {
-            out.push_str(if sign == "-" { " - " } else { " + " });
-        } else {
-            out.push_str(sign);
-        }
-        let body = body.replace("*pi", "pi").replace("pi", "\\pi");
-        out.push_str(&match body.split_once('/') {
-            Some((n, d)) => format!("\\frac{{{n}}}{{{d}}}"),
-            None => body,
+/// The signed terms of a constant angle `radians + pi_multiple pi`, each as `(negative, magnitude)`:
+/// `0.3 - pi/12` is `[(false, "0.3"), (true, "pi/12")]` (LaTeX `\frac{\pi}{12}`).
+fn constant_terms(radians: &Q, pi_multiple: &Q, latex: bool) -> Vec<(bool, String)> {
+    let fraction = |numerator: String, d: &num_bigint::BigInt| match (*d == 1.into(), latex) {
+        (true, _) => numerator,
+        (false, true) => format!("\\frac{{{numerator}}}{{{d}}}"),
+        (false, false) => format!("{numerator}/{d}"),
+    };
+    let mut terms = Vec::new();
+    if !radians.is_zero() {
+        let magnitude = radians.abs();
+        let text = magnitude.decimal_text().unwrap_or_else(|| {
+            let (n, d) = magnitude.parts();
+            fraction(n.to_string(), &d)
         });
-        rest = tail;
+        terms.push((radians.is_negative(), text));
+    }
+    if !pi_multiple.is_zero() {
+        let magnitude = pi_multiple.abs();
+        let text = if latex {
+            let (n, d) = magnitude.parts();
+            let pi = if n == 1.into() { "\\pi".to_string() } else { format!("{n}\\pi") };
+            fraction(pi, &d)
+        } else {
+            super::name::pi_text(&magnitude)
+        };
+        terms.push((pi_multiple.is_negative(), text));
+    }
+    terms
+}
+
+/// Signed terms joined: `x - y + z`, `-x`, `0` when there are none.
+fn join_terms(terms: &[(bool, String)]) -> String {
+    let mut out = String::new();
+    for (i, (negative, t)) in terms.iter().enumerate() {
+        out.push_str(match (i, negative) {
+            (0, false) => "",
+            (0, true) => "-",
+            (_, false) => " + ",
+            (_, true) => " - ",
+        });
+        out.push_str(t);
+    }
+    if out.is_empty() {
+        out.push('0');
     }
     out
 }
@@ -107,9 +129,6 @@ const GREEK: [&str; 24] = [
 /// A symbol in LaTeX: `a2 -> a_{2}`, `lc1 -> l_{c1}`, `alpha1 -> \alpha_{1}`, `qd2 -> \dot{q}_{2}`.
 #[must_use]
 pub fn latex_name(n: &str) -> String {
-    if let Some(hash) = n.strip_prefix('#') {
-        return constant_latex(hash);
-    }
     if n == DET_M {
         return "\\det M".into();
     }
@@ -258,9 +277,15 @@ impl Printer<'_> {
     }
 
     fn name(&self, n: Name) -> String {
-        match self.notation {
-            Notation::Text => n.as_str().trim_start_matches('#').to_string(),
-            Notation::Latex => latex_name(n.as_str()),
+        let latex = self.notation == Notation::Latex;
+        match n.constant_angle_value() {
+            // a constant of two terms stands as one atom: parenthesised
+            Some((radians, pi_multiple)) => match constant_terms(&radians, &pi_multiple, latex).as_slice() {
+                [one] => join_terms(std::slice::from_ref(one)),
+                two => format!("({})", join_terms(two)),
+            },
+            None if latex => latex_name(n.as_str()),
+            None => n.as_str().to_string(),
         }
     }
 
@@ -269,30 +294,32 @@ impl Printer<'_> {
         if let Some(d) = a.joint_digits() {
             return if latex { format!("{short}_{{{d}}}") } else { format!("{short}{d}") };
         }
-        // one named angle in LaTeX: the textbooks' c_\alpha, s_{\theta_{3}} (a constant angle `#..` keeps \cos)
+        // one named angle in LaTeX: the textbooks' c_\alpha, s_{\theta_{3}} (a constant angle keeps \cos)
         if let [(n, 1)] = a.terms() {
-            if latex && !n.as_str().starts_with('#') {
+            if latex && !n.is_constant_angle() {
                 return format!("{short}_{{{}}}", self.name(*n));
             }
         }
-        let mut arg = String::new();
-        for (i, (n, k)) in a.terms().iter().enumerate() {
-            let name = self.name(*n);
-            let mag = k.unsigned_abs();
-            let coef = if mag == 1 {
-                String::new()
-            } else if latex {
-                format!("{mag} ")
-            } else {
-                format!("{mag}*")
-            };
-            match (i, *k < 0) {
-                (0, false) => arg.push_str(&format!("{coef}{name}")),
-                (0, true) => arg.push_str(&format!("-{coef}{name}")),
-                (_, false) => arg.push_str(&format!(" + {coef}{name}")),
-                (_, true) => arg.push_str(&format!(" - {coef}{name}")),
+        // the constant angles of the sum are one number, written last as its own terms, the way an offset is
+        // written: `q2 - 0.3 - pi/4`, never `q2 - 0.3+pi/4`
+        let mut terms = Vec::new();
+        let (mut radians, mut pi_multiple) = (Q::zero(), Q::zero());
+        for (n, k) in a.terms() {
+            if let Some((r, m)) = n.constant_angle_value() {
+                radians = radians + Q::from(*k) * r;
+                pi_multiple = pi_multiple + Q::from(*k) * m;
+                continue;
             }
+            let mag = k.unsigned_abs();
+            let coef = match (mag, latex) {
+                (1, _) => String::new(),
+                (_, true) => format!("{mag} "),
+                (_, false) => format!("{mag}*"),
+            };
+            terms.push((*k < 0, format!("{coef}{}", self.name(*n))));
         }
+        terms.extend(constant_terms(&radians, &pi_multiple, latex));
+        let arg = join_terms(&terms);
         if latex {
             format!("\\{long}\\left({arg}\\right)")
         } else {
@@ -315,12 +342,52 @@ mod tests {
     use super::*;
 
     #[test]
+    fn constant_angles_print_by_value_and_read_back() {
+        let c = Name::constant_angle(Q::new(3, 10), Q::new(1, 4));
+        let d = Name::constant_angle(Q::zero(), Q::new(1, 12));
+        let q2 = Name::joint(2);
+        for (terms, text_form, latex_form) in [
+            (vec![(c, 1), (q2, 1)], "cos(q2 + 0.3 + pi/4)", "\\cos\\left(q_{2} + 0.3 + \\frac{\\pi}{4}\\right)"),
+            // a negated constant of two terms distributes its sign: never `q2 - 0.3+pi/4`
+            (vec![(q2, 1), (c, -1)], "cos(q2 - 0.3 - pi/4)", "\\cos\\left(q_{2} - 0.3 - \\frac{\\pi}{4}\\right)"),
+            (
+                vec![(c, 2), (d, -1), (q2, -1)],
+                "cos(-q2 + 0.6 + 5*pi/12)",
+                "\\cos\\left(-q_{2} + 0.6 + \\frac{5\\pi}{12}\\right)",
+            ),
+            (vec![(d, 1)], "cos(pi/12)", "\\cos\\left(\\frac{\\pi}{12}\\right)"),
+        ] {
+            let e = Expr::Cos(Angle::from_terms(terms));
+            assert_eq!(text(&e), text_form);
+            assert_eq!(latex(&e), latex_form);
+            let (back, e) = (super::super::parse(&text(&e)).unwrap().to_trig().unwrap(), e.to_trig().unwrap());
+            let at = |p: &crate::sym::TrigPoly| p.eval(&|n| (n == q2).then_some(0.7)).unwrap();
+            assert!((at(&back) - at(&e)).abs() < 1e-15, "{text_form} reads back as its value");
+            // one constant reads back as the same atom; a sum of two is a third constant of the same value
+            if terms_of_constants(&e) < 2 {
+                assert_eq!(back, e, "{text_form} reads back as itself");
+            }
+        }
+        fn terms_of_constants(p: &crate::sym::TrigPoly) -> usize {
+            p.names().iter().filter(|n| n.is_constant_angle()).count()
+        }
+        let product = Expr::mul(vec![Expr::int(2), Expr::Sym(c)]);
+        assert_eq!(text(&product), "2*(0.3 + pi/4)");
+    }
+
+    #[test]
     fn terminating_fractions_print_as_decimals() {
         assert_eq!(decimal(&Q::new(2159, 5000)).as_deref(), Some("0.4318"));
-        assert_eq!(constant_latex("5*pi/12"), "\\frac{5\\pi}{12}");
-        assert_eq!(constant_latex("0.3+pi/4"), "0.3 + \\frac{\\pi}{4}");
-        assert_eq!(constant_latex("-0.3-pi"), "-0.3 - \\pi");
-        assert_eq!(constant_latex("1/3"), "\\frac{1}{3}");
+        let latex = |r: Q, k: Q| join_terms(&constant_terms(&r, &k, true));
+        let text = |r: Q, k: Q| join_terms(&constant_terms(&r, &k, false));
+        assert_eq!(latex(Q::zero(), Q::new(5, 12)), "\\frac{5\\pi}{12}");
+        assert_eq!(text(Q::zero(), Q::new(5, 12)), "5*pi/12");
+        assert_eq!(latex(Q::zero(), Q::new(-1, 12)), "-\\frac{\\pi}{12}");
+        assert_eq!(latex(Q::new(3, 10), Q::new(1, 4)), "0.3 + \\frac{\\pi}{4}");
+        assert_eq!(text(Q::new(3, 10), Q::new(1, 4)), "0.3 + pi/4");
+        assert_eq!(latex(Q::new(-3, 10), -Q::one()), "-0.3 - \\pi");
+        assert_eq!(latex(Q::new(1, 3), Q::zero()), "\\frac{1}{3}");
+        assert_eq!(text(Q::new(-1, 3), Q::new(2, 1)), "-1/3 + 2*pi");
         assert_eq!(decimal(&Q::new(-1, 31_250_000)).as_deref(), Some("-0.000000032"));
         assert_eq!(decimal(&Q::new(1, 2)), None);
         assert_eq!(decimal(&Q::new(1, 3)), None);

@@ -336,7 +336,9 @@ fn angle_sum(a: &(TrigPoly, TrigPoly), b: &(TrigPoly, TrigPoly)) -> (TrigPoly, T
 }
 
 /// `(cos c, sin c)` of the constant angle `c = radians + frac * pi` (`0 <= frac < 1/2`) through a constant-angle
-/// atom in normal form, or `None` when `c = 0`.
+/// atom in normal form, or `None` when `c = 0`. The normal form is unique in the class `{+-c + n pi/2}`: positive
+/// radians and a multiple of pi in `[0, 1/2)`, or, without radians, a multiple in `(0, 1/4]`; so equal constants,
+/// complements and negations are one atom and cancel exactly.
 fn constant_angle(radians: Q, frac: Q) -> Option<(TrigPoly, TrigPoly)> {
     if radians.is_zero() && frac.is_zero() {
         return None;
@@ -354,10 +356,16 @@ fn constant_angle(radians: Q, frac: Q) -> Option<(TrigPoly, TrigPoly)> {
         }
         return Some(atom(Q::zero(), frac));
     }
-    let negative = radians.to_f64() + frac.to_f64() * std::f64::consts::PI < 0.0;
-    if negative {
-        let (c, s) = atom(-radians, -frac);
-        return Some((c, -s));
+    if radians.is_negative() {
+        // the radians are taken positive, so that every angle of the class {+-c + n pi/2} is one atom:
+        // without a multiple of pi, c = -c' (cos c = cos c', sin c = -sin c'); with one, c = pi/2 - c'
+        // (cos c = sin c', sin c = cos c'), where c' = -radians + (1/2 - frac) pi
+        if frac.is_zero() {
+            let (c, s) = atom(-radians, frac);
+            return Some((c, -s));
+        }
+        let (c, s) = atom(-radians, Q::new(1, 2) - frac);
+        return Some((s, c));
     }
     Some(atom(radians, frac))
 }
@@ -486,6 +494,22 @@ mod tests {
         assert_eq!(s23, &(&s2 * &c3) + &(&c2 * &s3));
         let half_pi = TrigPoly::sym(pi_name()).scale(&Q::new(-1, 2));
         assert_eq!(TrigPoly::cos_sin_of(&half_pi).unwrap(), (TrigPoly::zero(), TrigPoly::int(-1)));
+    }
+
+    #[test]
+    fn a_constant_its_negative_and_its_complement_are_one_atom() {
+        let pi = TrigPoly::sym(pi_name());
+        let angle = |radians: Q, pi_multiple: Q| &TrigPoly::constant(radians) + &pi.scale(&pi_multiple);
+        let of = |a: &TrigPoly| TrigPoly::cos_sin_of(a).unwrap();
+        let (c, s) = of(&angle(Q::new(3, 10), Q::new(1, 4)));
+        // pi/4 - 0.3 = pi/2 - (0.3 + pi/4); -0.3 - pi/4 its negative; 0.3 + 3pi/4 a quarter turn on
+        assert_eq!(of(&angle(Q::new(-3, 10), Q::new(1, 4))), (s.clone(), c.clone()));
+        assert_eq!(of(&angle(Q::new(-3, 10), Q::new(-1, 4))), (c.clone(), -&s));
+        assert_eq!(of(&angle(Q::new(3, 10), Q::new(3, 4))), (-&s, c.clone()));
+        assert_eq!(c.names().len(), 1, "one atom: {c:?}");
+        // so identities between them hold exactly: cos^2(0.3 + pi/4) + cos^2(pi/4 - 0.3) = 1
+        let (c_complement, _) = of(&angle(Q::new(-3, 10), Q::new(1, 4)));
+        assert_eq!(&(&c * &c) + &(&c_complement * &c_complement), TrigPoly::one());
     }
 
     #[test]
