@@ -12,6 +12,7 @@ pub mod python;
 pub mod rank;
 pub mod rust;
 pub mod sympy;
+mod truth;
 
 pub use crate::sym::{latex, latex_name, text, Notation, Printer};
 pub mod draw;

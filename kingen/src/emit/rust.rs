@@ -641,27 +641,38 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
         })
         .collect();
     let dof = k.args.first().map_or(0, |a| a.elements.len());
-    let names = let_names(prog, &consts, &inline, dof, &mut taken);
+    let constant: Vec<bool> = consts.iter().map(Option::is_some).collect();
+    let truth =
+        if batch { vec![false; prog.lets.len()] } else { super::truth::truth_bindings(prog, &constant, k.flags) };
+    let flags = &prog.outputs[prog.outputs.len() - k.flags.min(prog.outputs.len())..];
+    // the one binding every branch's flag is, when there is one, is the kernel's `valid`
+    let valid = match flags.first().map(|o| &o.expr) {
+        Some(Expr::Var(i)) if truth[*i] && flags.iter().all(|o| o.expr == Expr::Var(*i)) => Some(*i),
+        _ => None,
+    };
+    let names = let_names(prog, &consts, &inline, dof, valid, &mut taken);
     let idents: Vec<Option<Ident>> =
         names.iter().map(|n| n.as_ref().map(|n| ident(n)).transpose()).collect::<Result<_, _>>()?;
     let mut emitter = Emitter::new(opts, &consts, idents);
     emitter.batch = batch;
     emitter.inline = inline;
+    emitter.truth = truth;
 
     let unpacked = Unpacking { args: &k.args, params, used: &used, whole, lane_t: &lane_t, batch };
     let (signature, mut body) = unpacked.signature_and_unpacking()?;
     let statements = Statements { prog, emitter: &emitter, entry_angles: &entry_angles, whole, batch }.emit()?;
     body.extend(statements.body);
     let mut count = statements.count;
-    let outputs: Vec<TokenStream> = prog
-        .outputs
-        .iter()
-        .map(|o| match (batch, emitter.value(&o.expr)) {
-            (false, _) => emitter.at(&o.expr, Prec::Sum),
-            (true, Some(_)) => emitter.at(&o.expr, Prec::Sum).map(|v| quote!([#v; L])),
-            (true, None) => emitter.at(&o.expr, Prec::Atom).map(|v| quote!(#v.0)),
-        })
-        .collect::<Result<_, _>>()?;
+    let first_flag = prog.outputs.len() - flags.len();
+    let mut outputs: Vec<TokenStream> = Vec::with_capacity(prog.outputs.len());
+    for (j, o) in prog.outputs.iter().enumerate() {
+        outputs.push(match (batch, emitter.value(&o.expr)) {
+            (false, _) if j >= first_flag => flag_value(&emitter, o, &mut body, &mut taken)?,
+            (false, _) => emitter.at(&o.expr, Prec::Sum)?,
+            (true, Some(_)) => emitter.at(&o.expr, Prec::Sum).map(|v| quote!([#v; L]))?,
+            (true, None) => emitter.at(&o.expr, Prec::Atom).map(|v| quote!(#v.0))?,
+        });
+    }
     for o in &prog.outputs {
         count += OpCount::of(&emitter.folded(&o.expr));
     }
@@ -669,13 +680,11 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
     let (ret, value) = return_value(k, &outputs, &lane_t, batch);
     let item = FunctionItem { signature: &signature, ret: &ret, body: &body, value: &value };
     let f = if batch { item.batch(k)? } else { item.scalar(k, statements.sincos_calls, &count)? };
-    let (mut atan2, mut one_if) = (false, false);
+    let mut atan2 = false;
     for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
-        e.visit(&mut |x| {
-            atan2 |= matches!(x, Expr::Call(Func::Atan2, _));
-            one_if |= matches!(x, Expr::Call(Func::Ge | Func::Gt, _));
-        });
+        e.visit(&mut |x| atan2 |= matches!(x, Expr::Call(Func::Atan2, _)));
     }
+    let one_if = emitter.one_if.get();
     Ok((
         f,
         Helpers {
@@ -841,7 +850,7 @@ impl Statements<'_> {
             }
             let name = emitter.names[i].clone().expect("non-constant bindings are named");
             let Expr::Call(Func::Sin | Func::Cos, args) = l else {
-                let value = emitter.at(l, Prec::Sum)?;
+                let value = if emitter.truth[i] { emitter.truth_value(l)? } else { emitter.at(l, Prec::Sum)? };
                 out.count += OpCount::of(&emitter.folded(l));
                 out.body.extend(quote!(let #name = #value;));
                 continue;
@@ -924,18 +933,53 @@ impl Statements<'_> {
     }
 }
 
+/// A scalar kernel's flag output as a `bool`: a truth value as it is, a compound one bound to its name first
+/// (`let valid3 = t4 & (..);`), anything else (a 1 or 0 number) compared with 0.5, no branch.
+fn flag_value(
+    emitter: &Emitter<'_>,
+    o: &crate::sym::Output,
+    body: &mut TokenStream,
+    taken: &mut BTreeSet<String>,
+) -> Result<TokenStream, String> {
+    if !super::truth::is_truth(&o.expr, &emitter.truth) {
+        let v = emitter.at(&o.expr, Prec::Sum)?;
+        return Ok(quote!((#v) >= 0.5));
+    }
+    let value = emitter.truth_value(&o.expr)?;
+    if matches!(o.expr, Expr::Var(_)) || emitter.value(&o.expr).is_some() {
+        return Ok(value);
+    }
+    let mut name = o.name.clone();
+    while taken.contains(&name) {
+        name.push('_');
+    }
+    taken.insert(name.clone());
+    let name = ident(&name)?;
+    body.extend(quote!(let #name = #value;));
+    Ok(quote!(#name))
+}
+
 /// The return type and the returned value: the array, or with flags `(array, [bool; flags])`.
 fn return_value(k: &Kernel, outputs: &[TokenStream], lane_t: &TokenStream, batch: bool) -> (TokenStream, TokenStream) {
     let (outputs, flags) = outputs.split_at(outputs.len() - k.flags.min(outputs.len()));
     if k.flags == 0 {
         return (array_type(&k.shape, lane_t), nest(&k.shape, outputs));
     }
-    // flags are 1 or 0 in the program: compared with 0.5, no branch
+    // a batch function's flags are 1 or 0 lane by lane: compared with 0.5, no branch (a scalar function's are
+    // `bool`s already, [`flag_value`])
     let flags: Vec<TokenStream> =
-        flags.iter().map(|f| if batch { quote!(#f.map(|v| v >= 0.5)) } else { quote!((#f) >= 0.5) }).collect();
+        flags.iter().map(|f| if batch { quote!(#f.map(|v| v >= 0.5)) } else { f.clone() }).collect();
     let bool_t = if batch { quote!([bool; L]) } else { quote!(bool) };
     let (values, bools) = (array_type(&k.shape, lane_t), array_type(&[k.flags], &bool_t));
-    let (a, b) = (nest(&k.shape, outputs), nest(&[k.flags], &flags));
+    let a = nest(&k.shape, outputs);
+    let same = flags.windows(2).all(|w| w[0].to_string() == w[1].to_string());
+    let b = match (same, flags.first()) {
+        (true, Some(f)) if !batch && flags.len() > 1 => {
+            let n = Literal::usize_unsuffixed(flags.len());
+            quote!([#f; #n])
+        }
+        _ => nest(&[k.flags], &flags),
+    };
     (quote!((#values, #bools)), quote!((#a, #b)))
 }
 
@@ -1190,6 +1234,7 @@ fn let_names(
     consts: &[Option<f64>],
     inline: &[Option<Expr>],
     dof: usize,
+    valid: Option<usize>,
     taken: &mut BTreeSet<String>,
 ) -> Vec<Option<String>> {
     let mut names: Vec<Option<String>> = Vec::with_capacity(prog.lets.len());
@@ -1208,6 +1253,7 @@ fn let_names(
             continue;
         }
         let guess = match l {
+            _ if valid == Some(i) => Some("valid".to_string()),
             Expr::Call(f @ (Func::Cos | Func::Sin), args) => match &args[0] {
                 Expr::Sym(n) => n.joint_index().map(|k| format!("{}{k}", if *f == Func::Cos { 'c' } else { 's' })),
                 _ => None,
@@ -1253,11 +1299,15 @@ struct Emitter<'a> {
     /// Writing a batch function: the values are `Lanes<L>`, numbers carry their type's suffix (an operator between
     /// a number and lanes is then unambiguous) and functions are `Lanes`' own, lane by lane.
     batch: bool,
+    /// Bindings written as `bool`s ([`super::truth`]).
+    truth: Vec<bool>,
+    /// Whether some comparison was written as a number (`one_if`), so the helper is needed.
+    one_if: std::cell::Cell<bool>,
 }
 
 impl<'a> Emitter<'a> {
     fn new(opts: &'a RustOptions, consts: &'a [Option<f64>], names: Vec<Option<Ident>>) -> Self {
-        Emitter { opts, consts, names, inline: Vec::new(), batch: false }
+        Emitter { opts, consts, names, inline: Vec::new(), batch: false, truth: Vec::new(), one_if: Default::default() }
     }
 
     fn value(&self, e: &Expr) -> Option<f64> {
@@ -1477,6 +1527,15 @@ impl<'a> Emitter<'a> {
 
     /// `a + b - c`, left to right.
     fn sum(&self, ts: &[Expr]) -> Result<(TokenStream, Prec), String> {
+        // `b - a`, not `-a + b`: the same number to the bit (addition commutes exactly), one sign fewer to read
+        let swapped;
+        let ts = match ts {
+            [a, b, rest @ ..] if self.split_sign(a).0 && !self.split_sign(b).0 => {
+                swapped = [b.clone(), a.clone()].into_iter().chain(rest.iter().cloned()).collect::<Vec<_>>();
+                &swapped[..]
+            }
+            _ => ts,
+        };
         let mut acc: Option<TokenStream> = None;
         for term in ts {
             let (neg, body) = self.split_sign(term);
@@ -1526,6 +1585,51 @@ impl<'a> Emitter<'a> {
     }
 
     /// A function in a batch kernel: `Lanes`' own, lane by lane.
+    /// `a >= b` (or `>`) written the way it reads: a constant on the right (`x <= 0.0`, not `0.0 >= x`), an
+    /// absolute value on the left (`(x - r11).abs() <= tol`, not `tol >= (x - r11).abs()`).
+    fn comparison(&self, f: Func, args: &[Expr]) -> Result<TokenStream, String> {
+        let (mut l, mut r) = (&args[0], &args[1]);
+        let is_abs = |e: &Expr| matches!(e, Expr::Call(Func::Abs, _));
+        let swap = (self.value(l).is_some() && self.value(r).is_none())
+            || (is_abs(r) && !is_abs(l) && self.value(r).is_none());
+        if swap {
+            std::mem::swap(&mut l, &mut r);
+        }
+        let op = match (f, swap) {
+            (Func::Ge, false) => quote!(>=),
+            (Func::Ge, true) => quote!(<=),
+            (_, false) => quote!(>),
+            (_, true) => quote!(<),
+        };
+        let (a, b) = (self.at(l, Prec::Sum)?, self.at(r, Prec::Sum)?);
+        Ok(quote!(#a #op #b))
+    }
+
+    /// A truth value ([`super::truth::is_truth`]) as a `bool`: comparisons joined by `&` (no branch).
+    fn truth_value(&self, e: &Expr) -> Result<TokenStream, String> {
+        if let Some(v) = self.value(e) {
+            return Ok(if v >= 0.5 { quote!(true) } else { quote!(false) });
+        }
+        let factor = |x: &Expr| -> Result<TokenStream, String> {
+            Ok(match x {
+                Expr::Call(f @ (Func::Ge | Func::Gt), args) => {
+                    let c = self.comparison(*f, args)?;
+                    quote!((#c))
+                }
+                other => self.truth_value(other)?,
+            })
+        };
+        match e {
+            Expr::Var(_) => Ok(self.emit(e)?.0),
+            Expr::Call(f @ (Func::Ge | Func::Gt), args) => self.comparison(*f, args),
+            Expr::Mul(fs) => {
+                let parts: Vec<TokenStream> = fs.iter().map(factor).collect::<Result<_, _>>()?;
+                Ok(quote!(#(#parts)&*))
+            }
+            other => Err(format!("`{}` is not a truth value", text(other))),
+        }
+    }
+
     fn lanes_call(&self, f: Func, args: &[Expr]) -> Result<(TokenStream, Prec), String> {
         let args: Vec<TokenStream> = args.iter().map(|a| self.lane_arg(a)).collect::<Result<_, _>>()?;
         Ok(match f {
@@ -1581,22 +1685,11 @@ impl<'a> Emitter<'a> {
                 let name = if f == Func::Max { "fmax" } else { "fmin" };
                 (self.call(name, &[a, b]), Prec::Atom)
             }
-            // 1 when the comparison holds, else 0, without a branch (`one_if`); a constant goes on the right,
-            // `x <= 0.0` rather than `0.0 >= x`
+            // 1 when the comparison holds, else 0, without a branch (`one_if`)
             Func::Ge | Func::Gt => {
-                let (mut l, mut r) = (&args[0], &args[1]);
-                let swap = self.value(l).is_some() && self.value(r).is_none();
-                if swap {
-                    std::mem::swap(&mut l, &mut r);
-                }
-                let op = match (f, swap) {
-                    (Func::Ge, false) => quote!(>=),
-                    (Func::Ge, true) => quote!(<=),
-                    (_, false) => quote!(>),
-                    (_, true) => quote!(<),
-                };
-                let (a, b) = (self.at(l, Prec::Sum)?, self.at(r, Prec::Sum)?);
-                (quote!(one_if(#a #op #b)), Prec::Atom)
+                self.one_if.set(true);
+                let c = self.comparison(f, args)?;
+                (quote!(one_if(#c)), Prec::Atom)
             }
         })
     }
@@ -1751,6 +1844,30 @@ mod tests {
         // the scalar functions are the same with and without batch
         let scalar_fk = |s: &str| s[s.find("pub fn fk(").unwrap()..s.find("pub fn ik(").unwrap()].to_string();
         assert_eq!(scalar_fk(&src), scalar_fk(&plain));
+    }
+
+    #[test]
+    fn validity_flags_are_named_bools_and_sums_start_positive() {
+        let puma = builtin("puma560").unwrap();
+        let src = module_file(&puma, &kernels(&puma, &["ik"]).unwrap(), &RustOptions::default()).unwrap();
+        let ik = &src[src.find("pub fn ik(").unwrap()..];
+        // every branch shares one condition: one `valid`, returned eight times, no 0/1 number compared with 0.5
+        assert!(ik.contains("let valid = (t6 >= -1e-12 * t12) & (t20 >= -1e-12 * t27);"), "{ik}");
+        assert!(ik.contains("[valid; 8]") && !ik.contains(">= 0.5"), "{ik}");
+        assert!(ik.contains("let t9 = t1 * t7 - t8;") && !ik.contains("= -t8 + "), "{ik}");
+        let planar = builtin("planar3r").unwrap();
+        let src = module_file(&planar, &kernels(&planar, &["ik"]).unwrap(), &RustOptions::default()).unwrap();
+        // a branch's own conditions: bound to its flag's name; a tolerance check with the error on the left
+        assert!(src.contains("let valid0 = t6 & ((t38 - r11).abs() <= t37)"), "{src}");
+        assert!(src.contains("[valid0, valid1]") && src.contains("let t41 = r13.abs() <= 1e-9 * (r13.abs() + 1.0);"));
+        // the batch functions keep 0/1 lanes
+        let batch = module_file(
+            &planar,
+            &kernels(&planar, &["ik"]).unwrap(),
+            &RustOptions { batch: true, ..RustOptions::default() },
+        )
+        .unwrap();
+        assert!(batch.contains(".map(|v| v >= 0.5)"), "{batch}");
     }
 
     #[test]

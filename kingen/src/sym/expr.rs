@@ -408,6 +408,17 @@ impl Expr {
         }
     }
 
+    /// The direct children, in order (none for a leaf).
+    #[must_use]
+    pub fn children(&self) -> Vec<&Expr> {
+        match self {
+            Expr::Add(xs) | Expr::Mul(xs) | Expr::Call(_, xs) => xs.iter().collect(),
+            Expr::Neg(x) | Expr::Pow(x, _) => vec![&**x],
+            Expr::Div(a, b) => vec![&**a, &**b],
+            Expr::Num(_) | Expr::Sym(_) | Expr::Var(_) | Expr::Cos(_) | Expr::Sin(_) => Vec::new(),
+        }
+    }
+
     /// The same node with `f` applied to each direct child, rebuilt as it is (no simplification): the one
     /// structural traversal that rewrites build on.
     #[must_use]

@@ -68,9 +68,9 @@ pub fn matrix(q: &[f64; 4]) -> [[f64; 3]; 3] {
     let t7 = qy * qz;
     let t8 = qw * qx;
     [
-        [-2.0 * (t0 + t1) + 1.0, 2.0 * (t2 - t3), 2.0 * (t4 + t5)],
-        [2.0 * (t3 + t2), -2.0 * (t6 + t1) + 1.0, 2.0 * (t7 - t8)],
-        [2.0 * (t5 - t4), 2.0 * (t8 + t7), -2.0 * (t6 + t0) + 1.0],
+        [1.0 - 2.0 * (t0 + t1), 2.0 * (t2 - t3), 2.0 * (t4 + t5)],
+        [2.0 * (t3 + t2), 1.0 - 2.0 * (t6 + t1), 2.0 * (t7 - t8)],
+        [2.0 * (t5 - t4), 2.0 * (t8 + t7), 1.0 - 2.0 * (t6 + t0)],
     ]
 }
 /// The unit quaternion `[qw, qx, qy, qz]` of the rotation matrix `r` (row-major), as `QuaternionExtraction::quaternion`
@@ -122,12 +122,12 @@ pub fn quaternion(r: &[[f64; 3]; 3]) -> [f64; 4] {
     let t4 = one_if(t3 >= t1);
     let t5 = r33 - r11 - r22 + 1.0;
     let t6 = one_if(t5 >= t1);
-    let t7 = f64::min(f64::min(-t2 + 1.0, -t4 + 1.0), -t6 + 1.0);
+    let t7 = f64::min(f64::min(1.0 - t2, 1.0 - t4), 1.0 - t6);
     let t8 = one_if(t3 >= t0);
     let t9 = one_if(t5 >= t0);
-    let t10 = f64::min(f64::min(t2, -t8 + 1.0), -t9 + 1.0);
+    let t10 = f64::min(f64::min(t2, 1.0 - t8), 1.0 - t9);
     let t11 = one_if(t5 >= t3);
-    let t12 = f64::min(f64::min(t4, t8), -t11 + 1.0);
+    let t12 = f64::min(f64::min(t4, t8), 1.0 - t11);
     let t13 = f64::min(f64::min(t6, t9), t11);
     let t14 = (t7 * t1 + t10 * t0 + t12 * t3 + t13 * t5).sqrt() / 2.0;
     let t15 = r32 - r23;

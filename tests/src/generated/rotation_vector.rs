@@ -65,7 +65,7 @@ pub fn matrix(v: &[f64; 3]) -> [[f64; 3]; 3] {
     let t2 = t1 + one_if(t0 <= 0.0);
     let t3 = rx / t2;
     let (t10, t4) = sincos(t1);
-    let t5 = -t4 + 1.0;
+    let t5 = 1.0 - t4;
     let t6 = ry / t2;
     let t7 = t5 * t6;
     let t8 = t3 * t7;
@@ -147,9 +147,9 @@ pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let t9 = t0 * t6;
     let t10 = one_if(r22 >= r11);
     let t11 = one_if(r33 >= r11);
-    let t12 = f64::min(-t10 + 1.0, -t11 + 1.0);
+    let t12 = f64::min(1.0 - t10, 1.0 - t11);
     let t13 = one_if(r33 >= r22);
-    let t14 = f64::min(t10, -t13 + 1.0);
+    let t14 = f64::min(t10, 1.0 - t13);
     let t15 = f64::min(t11, t13);
     let t16 = t0 - r11 - r22 - r33 + 3.0;
     let t17 = f64::max(
@@ -165,7 +165,7 @@ pub fn rotation_vector(r: &[[f64; 3]; 3]) -> [f64; 3] {
     let t22 = r32 + r23;
     let t23 = t14 * t17 + (t12 * t18 + t15 * t22) * t20;
     let t24 = t15 * t17 + (t12 * t19 + t14 * t22) * t20;
-    let t25 = (-t0 + 1.0) * atan2(t21 * t1 + t23 * t2 + t24 * t3, t5);
+    let t25 = (1.0 - t0) * atan2(t21 * t1 + t23 * t2 + t24 * t3, t5);
     [t9 * (t1 / t8) + t25 * t21, t9 * (t2 / t8) + t25 * t23, t9 * (t3 / t8) + t25 * t24]
 }
 ///`(sin x, cos x)` through kingen's branch-free sincos.
