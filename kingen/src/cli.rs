@@ -1,6 +1,7 @@
 //! What each command of the `kingen` program does, as plain functions returning the text to print, so they are
 //! tested without spawning a process. The binary only parses arguments.
 
+use crate::emit::evaluation::{DynamicsValues, Evaluation};
 pub use crate::emit::listing::MAX_PRESENTED_TERMS;
 use crate::emit::listing::{Listing, Shown};
 use crate::emit::{latex, text};
@@ -149,27 +150,41 @@ fn assignments(list: &str) -> Result<BTreeMap<Name, f64>, String> {
 /// # Errors
 /// A wrong number of joint values, a value that is not a number, a symbol without a value.
 pub fn eval(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, qdd: Option<&str>) -> CliResult {
+    Ok(crate::emit::evaluation::json(&evaluation(name, q, set, (qd, qdd), false)?))
+}
+
+/// What `kingen eval` prints, from the closed forms or (`numeric`) from the numeric reference path.
+fn evaluation(
+    name: &str,
+    q: &str,
+    set: Option<&str>,
+    (qd, qdd): (Option<&str>, Option<&str>),
+    numeric: bool,
+) -> Result<Evaluation, String> {
     let r = robot(name)?;
     let q = numbers(q, "--q")?;
     if q.len() != r.dof() {
         return Err(format!("--q: {} has {} joints, but {} values were given", r.name, r.dof(), q.len()));
     }
     let mut values = set.map(assignments).transpose()?.unwrap_or_default();
-    for (i, v) in q.iter().enumerate() {
-        values.insert(Name::joint(i + 1), *v);
-    }
-    let entries = fk_entries(&r, None)?;
-    let program = Program::build(r.joint_names(), entries);
-    let out = program.eval(&|n| values.get(&n).copied()).map_err(no_value)?;
-    let mut m = vec![vec![0.0; 4]; 4];
-    m[3][3] = 1.0;
-    for (k, v) in out.iter().enumerate() {
-        m[k % 3][k / 3] = *v;
-    }
-    let mut json = serde_json::json!({ "fk": m });
-    json["jacobian"] = eval_jacobian(&r, &values)?;
-    add_dynamics_json(&mut json, &r, &values, qd, qdd)?;
-    Ok(format!("{json}\n"))
+    let num = if numeric { Some(r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?) } else { None };
+    values.extend(q.iter().enumerate().map(|(i, v)| (Name::joint(i + 1), *v)));
+    let Some(num) = num else {
+        let program = Program::build(r.joint_names(), fk_entries(&r, None)?);
+        let out = program.eval(&|n| values.get(&n).copied()).map_err(no_value)?;
+        let mut fk = vec![vec![0.0; 4]; 4];
+        fk[3][3] = 1.0;
+        for (k, v) in out.iter().enumerate() {
+            fk[k % 3][k / 3] = *v;
+        }
+        let jacobian = eval_jacobian(&r, &values)?;
+        return Ok(Evaluation { fk, jacobian, dynamics: closed_form_dynamics(&r, &values, qd, qdd)?, qdd: None });
+    };
+    let t = crate::numeric::fk(&num, &q);
+    let fk: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|k| t[(i, k)]).collect()).collect();
+    let j = crate::numeric::jacobian(&num, &q, JacobianFrame::Base);
+    let jacobian: Vec<Vec<f64>> = (0..6).map(|i| (0..j.ncols()).map(|k| j[(i, k)]).collect()).collect();
+    Ok(Evaluation { fk, jacobian, dynamics: numeric_dynamics(&r, &values, qd, qdd)?, qdd: None })
 }
 
 // Jacobian, singularities, statics, and the numeric evaluation (issue 3).
@@ -312,139 +327,24 @@ fn jacobian_inverse(r: &Robot, format: Format, frame: JacobianFrame) -> CliResul
 /// # Errors
 /// An unknown robot, a malformed file, `--format rust`.
 pub fn singularities(name: &str, format: Format) -> CliResult {
+    use crate::emit::singularity_report as report;
     let r = robot(name)?;
     let fk = forward_kinematics(&r).map_err(|e| format!("{}: {e}", r.name))?;
     let s = derive_singularities(&fk);
-    if let Some(rank) = &s.rank {
-        // the rest of det(J J^T) is a sum of squares far too long to present: it is named instead
-        let meaning = |p: &TrigPoly| crate::kinematics::meaning(&fk, p);
-        return redundant_singularities(&s, rank, &meaning, format);
-    }
-    let det = s.present();
-    let conditions: Vec<Expr> = s.conditions().map(|f| f.present()).collect();
-    let meanings: Vec<Option<String>> = s.conditions().map(|f| crate::kinematics::meaning(&fk, &f.poly)).collect();
-    let note = match &s.measure {
-        Measure::Det => None,
-        m => Some(m.describe()),
-    };
-    let (label, latex_label) = match &s.measure {
-        Measure::Gram(rows) if rows.len() < r.dof() => ("det(J J^T)", "\\det(J J^T)"),
-        Measure::Gram(_) => ("det(J^T J)", "\\det(J^T J)"),
-        _ => ("det J", "\\det J"),
-    };
-    let mut out = String::new();
-    match format {
-        Format::Text => {
-            let _ = writeln!(out, "{label} = {}", text(&det));
-            if let Some(note) = &note {
-                let _ = writeln!(out, "  ({note})");
-            }
-            if s.det.is_zero() {
-                out.push_str("singular in every configuration\n");
-            } else if conditions.is_empty() {
-                out.push_str("never singular\n");
-            } else {
-                out.push_str("singular when:\n");
-                for (c, m) in conditions.iter().zip(&meanings) {
-                    let why = m.as_ref().map_or_else(String::new, |m| format!("  ({m})"));
-                    let _ = writeln!(out, "  {} = 0{why}", text(c));
-                }
-            }
-        }
-        Format::Latex => {
-            if let Some(note) = &note {
-                let _ = writeln!(out, "% {note}");
-            }
-            let _ = writeln!(out, "{latex_label} = {}", latex(&det));
-            if !conditions.is_empty() {
-                out.push_str("\\begin{aligned}\n");
-                for (i, (c, m)) in conditions.iter().zip(&meanings).enumerate() {
-                    let end = if i + 1 < conditions.len() { " \\\\" } else { "" };
-                    let why = m.as_ref().map_or_else(String::new, |m| format!(" \\quad \\text{{({m})}}"));
-                    let _ = writeln!(out, "  {} &= 0{why}{end}", latex(c));
-                }
-                out.push_str("\\end{aligned}\n");
-            }
-        }
-        Format::Json => {
-            let json = serde_json::json!({
-                "measure": s.measure.describe(),
-                "det": text(&det),
-                "factors": s.factors.iter().map(|f| serde_json::json!({
-                    "factor": text(&f.present()),
-                    "exponent": f.exponent,
-                    "condition": f.is_condition(),
-                })).collect::<Vec<_>>(),
-                "conditions": conditions.iter().map(|c| format!("{} = 0", text(c))).collect::<Vec<_>>(),
-                "meanings": meanings,
-            });
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
-        }
+    let meaning = |p: &TrigPoly| crate::kinematics::meaning(&fk, p);
+    Ok(match format {
+        Format::Text => report::text_report(&s, &meaning, r.dof()),
+        Format::Latex => report::latex_report(&s, &meaning, r.dof()),
+        Format::Json => pretty_json(&report::json_report(&s, &meaning)),
         Format::Rust => {
             return Err("--format rust: not available for singularities (a condition is not a kernel)".into())
         }
-    }
-    Ok(out)
+    })
 }
 
-/// `kingen singularities` of an arm with more than six joints: `det(J J^T)` with its common factors and the rest
-/// named `R`, then the maximal minors and the conditions ([`crate::emit::rank`]).
-fn redundant_singularities(
-    s: &crate::kinematics::Singularities,
-    rank: &crate::kinematics::RankConditions,
-    meaning: crate::emit::rank::Meaning<'_>,
-    format: Format,
-) -> CliResult {
-    let (label, latex_label) = ("det(J J^T)", "\\det(J J^T)");
-    let rest = Name::new("R").expect("R is a name");
-    let mut fs = vec![Expr::Num(s.constant.clone())];
-    let mut rest_terms = 0;
-    for f in &s.factors {
-        let e = if rank.common.iter().any(|c| c.poly == f.poly) || f.poly.poly().len() == 1 {
-            f.present()
-        } else {
-            rest_terms += f.poly.poly().len();
-            Expr::Sym(rest)
-        };
-        fs.push(Expr::pow(e, f.exponent as i32));
-    }
-    let det = Expr::mul(fs);
-    let about = format!(
-        "{}; R: the sum of the squares of the minors below with the common factors divided out, {rest_terms} terms",
-        s.measure.describe()
-    );
-    let mut out = String::new();
-    match format {
-        Format::Text => {
-            let _ = writeln!(out, "{label} = {}\n  ({about})", text(&det));
-            out.push_str(&crate::emit::rank::to_text(rank, meaning));
-        }
-        Format::Latex => {
-            let _ = writeln!(out, "% {about}\n{latex_label} = {}", latex(&det));
-            out.push_str(&crate::emit::rank::to_latex(rank, meaning));
-        }
-        Format::Rust => {
-            return Err("--format rust: not available for singularities (a condition is not a kernel)".into())
-        }
-        Format::Json => {
-            let r = crate::emit::rank::render(rank, meaning);
-            let json = serde_json::json!({
-                "measure": s.measure.describe(),
-                "det": text(&det),
-                "minors": r.minors.iter().map(|(k, m)| serde_json::json!({"without": k, "minor": text(m)}))
-                    .collect::<Vec<_>>(),
-                "named": r.named.iter().map(|(n, f)| serde_json::json!({"name": n.to_string(), "factor": text(f)}))
-                    .collect::<Vec<_>>(),
-                "conditions": r.common.iter().map(|(c, _)| vec![format!("{} = 0", text(c))])
-                    .chain(r.sets.iter().map(|(set, _)| set.iter().map(|e| format!("{} = 0", text(e))).collect()))
-                    .collect::<Vec<Vec<String>>>(),
-                "meanings": r.common.iter().map(|(_, m)| m).chain(r.sets.iter().map(|(_, m)| m)).collect::<Vec<_>>(),
-                "conditions_complete": r.enumerated,
-            });
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
-        }
-    }
-    Ok(out)
+/// A JSON value printed over several lines, and a newline.
+fn pretty_json(json: &serde_json::Value) -> String {
+    format!("{}\n", serde_json::to_string_pretty(json).expect("strings serialise"))
 }
 
 /// `kingen statics ROBOT [--format ..] [--frame base|tool]`: the joint torques `tau = J^T F` that hold the wrench
@@ -478,13 +378,12 @@ pub fn statics(name: &str, format: Format, frame: JacobianFrame) -> CliResult {
 }
 
 /// The Jacobian (base frame) of the closed form, evaluated through its straight-line program: 6 rows of n.
-fn eval_jacobian(r: &Robot, values: &BTreeMap<Name, f64>) -> Result<serde_json::Value, String> {
+fn eval_jacobian(r: &Robot, values: &BTreeMap<Name, f64>) -> Result<Vec<Vec<f64>>, String> {
     let j = derived_jacobian(r, JacobianFrame::Base)?;
     let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
     let program = Program::build(r.joint_names(), entries);
     let out = program.eval(&|n| values.get(&n).copied()).map_err(no_value)?;
-    let rows: Vec<Vec<f64>> = out.chunks(j.dof().max(1)).map(<[f64]>::to_vec).collect();
-    Ok(serde_json::json!(rows))
+    Ok(out.chunks(j.dof().max(1)).map(<[f64]>::to_vec).collect())
 }
 
 /// `kingen eval ROBOT --q .. [--set ..] --numeric`: the same quantities as [`eval`], computed by the numeric
@@ -493,22 +392,7 @@ fn eval_jacobian(r: &Robot, values: &BTreeMap<Name, f64>) -> Result<serde_json::
 /// # Errors
 /// A wrong number of joint values, a value that is not a number, a symbol without a value.
 pub fn eval_numeric(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, qdd: Option<&str>) -> CliResult {
-    let r = robot(name)?;
-    let q = numbers(q, "--q")?;
-    if q.len() != r.dof() {
-        return Err(format!("--q: {} has {} joints, but {} values were given", r.name, r.dof(), q.len()));
-    }
-    let values = set.map(assignments).transpose()?.unwrap_or_default();
-    let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
-    let t = crate::numeric::fk(&num, &q);
-    let fk: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|k| t[(i, k)]).collect()).collect();
-    let j = crate::numeric::jacobian(&num, &q, JacobianFrame::Base);
-    let jac: Vec<Vec<f64>> = (0..6).map(|i| (0..j.ncols()).map(|k| j[(i, k)]).collect()).collect();
-    let mut json = serde_json::json!({ "fk": fk, "jacobian": jac });
-    let mut with_q = values.clone();
-    with_q.extend(q.iter().enumerate().map(|(i, v)| (Name::joint(i + 1), *v)));
-    add_dynamics_json_numeric(&mut json, &r, &with_q, qd, qdd)?;
-    Ok(format!("{json}\n"))
+    Ok(crate::emit::evaluation::json(&evaluation(name, q, set, (qd, qdd), true)?))
 }
 
 /// `kingen eval ROBOT --q .. --qd .. --tau ..` (with or without `--numeric`): everything [`eval`] prints and the
@@ -522,12 +406,12 @@ pub fn eval_forward(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, ta
     if !crate::dynamics::has_inertia(&r) {
         return Err(format!("--tau: {} has no inertial data, so it has no dynamics to evaluate", r.name));
     }
-    let base = if numeric { eval_numeric(name, q, set, qd, None)? } else { eval(name, q, set, qd, None)? };
+    let mut evaluation = evaluation(name, q, set, (qd, None), numeric)?;
     let q = numbers(q, "--q")?;
     let qd = rates(qd, "--qd", &r)?;
     let tau = rates(Some(tau), "--tau", &r)?;
     let mut values = set.map(assignments).transpose()?.unwrap_or_default();
-    let qdd: Vec<f64> = if numeric {
+    evaluation.qdd = Some(if numeric {
         let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
         crate::numeric::forward_dynamics(&num, &q, &qd, &tau).iter().copied().collect()
     } else {
@@ -538,10 +422,8 @@ pub fn eval_forward(name: &str, q: &str, set: Option<&str>, qd: Option<&str>, ta
         }
         let program = crate::dynamics::forward_dynamics_program(&r).map_err(|e| format!("{}: {e}", r.name))?;
         program.eval(&|n| values.get(&n).copied()).map_err(no_value)?
-    };
-    let mut json: serde_json::Value = serde_json::from_str(&base).map_err(|e| e.to_string())?;
-    json["qdd"] = serde_json::json!(qdd);
-    Ok(format!("{json}\n"))
+    });
+    Ok(crate::emit::evaluation::json(&evaluation))
 }
 
 /// `kingen rotation NAME` (the matrix of a rotation convention, derived, and the formulas back with their
@@ -736,60 +618,33 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
         })?;
         values.insert(Name::joint(f + 1), value);
     }
-    match derived {
+    use crate::emit::pose_solutions::{json, PoseSolution, PoseSolutions};
+    let found = |q: Vec<f64>, valid: bool, error: Option<f64>| PoseSolution { q, valid, error };
+    let answer = match derived {
         Ok(ik) => {
             let solutions = ik.solve(&p, &|n| values.get(&n).copied()).map_err(no_value)?;
-            let list: Vec<serde_json::Value> =
-                solutions.iter().map(|s| serde_json::json!({ "q": s.q, "valid": s.valid })).collect();
-            Ok(format!("{}\n", serde_json::json!({ "solutions": list })))
+            PoseSolutions {
+                method: None,
+                solutions: solutions.into_iter().map(|s| found(s.q, s.valid, None)).collect(),
+            }
         }
         Err(why) if general_6r_applies(&r, free.map(|f| f.0), &why) => {
             let held = free.map(|(f, _)| (f, values[&Name::joint(f + 1)]));
             let solver = general_6r(&r, &values, held)?;
-            let list: Vec<serde_json::Value> = solver
-                .solve(&pose_matrix(&p))
-                .iter()
-                .map(|s| serde_json::json!({ "q": s.q, "valid": true, "error": s.error }))
-                .collect();
-            Ok(format!(
-                "{}\n",
-                serde_json::json!({ "method": "general 6R", "note": why.to_string(), "solutions": list })
-            ))
+            let solutions = solver.solve(&pose_matrix(&p)).into_iter().map(|s| found(s.q, true, Some(s.error)));
+            PoseSolutions { method: Some(("general 6R", why.to_string())), solutions: solutions.collect() }
         }
         Err(IkError::NotSolvable(why)) => {
             let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
-            let target = pose_matrix(&p);
-            let mut found: Vec<Vec<f64>> = Vec::new();
-            let mut list = Vec::new();
-            for seed in 0..8u32 {
-                // seeds spread over the joint space, deterministic
-                let q0: Vec<f64> =
-                    (0..r.dof()).map(|j| ((seed as f64 + 1.0) * (0.9 + 0.61 * j as f64)).sin() * 2.5).collect();
-                let out = crate::numeric::dls_ik(&num, &target, &q0, &crate::numeric::DlsOptions::default());
-                if !out.converged {
-                    continue;
-                }
-                // revolute joints in (-pi, pi], as the closed forms give them; a slide stays as it is
-                let wrapped: Vec<f64> = out
-                    .q
-                    .iter()
-                    .zip(&num.joints)
-                    .map(|(q, j)| match j.kind {
-                        JointKind::Revolute => {
-                            (q + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
-                        }
-                        JointKind::Prismatic => *q,
-                    })
-                    .collect();
-                if found.iter().all(|f| f.iter().zip(&wrapped).any(|(a, b)| (a - b).abs() > 1e-6)) {
-                    list.push(serde_json::json!({ "q": wrapped, "valid": true }));
-                    found.push(wrapped);
-                }
+            let solutions = crate::numeric::dls_ik_from_seeds(&num, &pose_matrix(&p), 8);
+            PoseSolutions {
+                method: Some(("numeric", why.to_string())),
+                solutions: solutions.into_iter().map(|q| found(q, true, None)).collect(),
             }
-            Ok(format!("{}\n", serde_json::json!({ "method": "numeric", "note": why.to_string(), "solutions": list })))
         }
-        Err(e) => Err(e.to_string()),
-    }
+        Err(e) => return Err(e.to_string()),
+    };
+    Ok(json(&answer))
 }
 
 /// Whether the general 6R method takes the arm where the closed forms do not: six revolute joints outside the
@@ -1079,21 +934,19 @@ fn rates(list: Option<&str>, what: &str, r: &Robot) -> Result<Vec<f64>, String> 
     Ok(v)
 }
 
-/// The dynamics keys of `kingen eval` from the closed forms (the Newton–Euler program): `"mass"` (n x n),
-/// `"coriolis"` (`C(q, qd) qd`), `"gravity"`, `"torque"`, added to `json`. Nothing is added for a robot without
-/// inertial data unless rates were asked for, which is then an error.
+/// The dynamics of `kingen eval` from the closed forms (the Newton–Euler program): `M`, `C(q, qd) qd`, `G`, `F`,
+/// `tau`. None for a robot without inertial data unless rates were asked for, which is then an error.
 ///
 /// # Errors
 /// Rates given for a robot without inertial data, a wrong number of rates, a symbol without a value.
-pub fn add_dynamics_json(
-    json: &mut serde_json::Value,
+pub fn closed_form_dynamics(
     r: &Robot,
     values: &BTreeMap<Name, f64>,
     qd: Option<&str>,
     qdd: Option<&str>,
-) -> Result<(), String> {
+) -> Result<Option<DynamicsValues>, String> {
     use crate::dynamics::{newton_euler, Quantity};
-    let Some((qd, qdd)) = dynamics_rates(r, qd, qdd)? else { return Ok(()) };
+    let Some((qd, qdd)) = dynamics_rates(r, qd, qdd)? else { return Ok(None) };
     let mut values = values.clone();
     for i in 0..r.dof() {
         values.insert(crate::dynamics::qd(i + 1), qd[i]);
@@ -1105,35 +958,22 @@ pub fn add_dynamics_json(
     let n = r.dof();
     let mass: Vec<Vec<f64>> = (0..n).map(|i| out[i * n..(i + 1) * n].to_vec()).collect();
     let vector = |k: usize| out[n * n + k * n..n * n + (k + 1) * n].to_vec();
-    insert_dynamics(json, &mass, [vector(0), vector(1), vector(2), vector(3)]);
-    Ok(())
+    Ok(Some(DynamicsValues { mass, vectors: [vector(0), vector(1), vector(2), vector(3)] }))
 }
 
-/// `M` (row by row) and the vectors `C(q, qd) qd`, `G`, `F`, `tau` under their [`crate::dynamics::Quantity::word`].
-fn insert_dynamics(json: &mut serde_json::Value, mass: &[Vec<f64>], vectors: [Vec<f64>; 4]) {
-    use crate::dynamics::Quantity;
-    if let Some(map) = json.as_object_mut() {
-        map.insert(Quantity::Mass.word().into(), serde_json::json!(mass));
-        let vector_quantities = [Quantity::Coriolis, Quantity::Gravity, Quantity::Friction, Quantity::Torque];
-        for (q, v) in vector_quantities.into_iter().zip(vectors) {
-            map.insert(q.word().into(), serde_json::json!(v));
-        }
-    }
-}
-
-/// The same keys as [`add_dynamics_json`] from the numeric reference path (RNEA and CRBA), for `--numeric`.
+/// The same quantities as [`closed_form_dynamics`] from the numeric reference path (RNEA and CRBA), for
+/// `--numeric`.
 ///
 /// # Errors
-/// As [`add_dynamics_json`].
-pub fn add_dynamics_json_numeric(
-    json: &mut serde_json::Value,
+/// As [`closed_form_dynamics`].
+pub fn numeric_dynamics(
     r: &Robot,
     values: &BTreeMap<Name, f64>,
     qd: Option<&str>,
     qdd: Option<&str>,
-) -> Result<(), String> {
+) -> Result<Option<DynamicsValues>, String> {
     use crate::numeric::{coriolis_torques, friction_torques, gravity_torques, mass_matrix, rnea};
-    let Some((qd, qdd)) = dynamics_rates(r, qd, qdd)? else { return Ok(()) };
+    let Some((qd, qdd)) = dynamics_rates(r, qd, qdd)? else { return Ok(None) };
     let q: Vec<f64> = (1..=r.dof()).map(|i| values.get(&Name::joint(i)).copied().unwrap_or(0.0)).collect();
     let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
     let m = mass_matrix(&num, &q);
@@ -1145,8 +985,7 @@ pub fn add_dynamics_json_numeric(
         v(friction_torques(&num, &qd)),
         v(rnea(&num, &q, &qd, &qdd)),
     ];
-    insert_dynamics(json, &mass, vectors);
-    Ok(())
+    Ok(Some(DynamicsValues { mass, vectors }))
 }
 
 /// The options of `kingen rust`.
@@ -1250,10 +1089,7 @@ pub fn dh(name: &str, convention: crate::robot::Convention, output: Option<&str>
     let mut out = match format {
         Format::Text => dh_table::text_table(&r.name, &fit, convention),
         Format::Latex => dh_table::latex_table(&r.name, &fit, convention),
-        Format::Json => {
-            let json = dh_table::json_table(&r.name, &fit, convention);
-            format!("{}\n", serde_json::to_string_pretty(&json).expect("strings serialise"))
-        }
+        Format::Json => pretty_json(&dh_table::json_table(&r.name, &fit, convention)),
         Format::Rust => {
             return Err(
                 "--format rust: a DH table is printed as text, latex or json; `-o FILE` writes it as a robot file"

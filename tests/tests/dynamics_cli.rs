@@ -92,16 +92,16 @@ fn the_numeric_dynamics_keys_match_the_closed_forms() {
     let robot = builtin("puma560-dyn").unwrap();
     let values: BTreeMap<Name, f64> = (1..=6).map(|i| (Name::joint(i), 0.1 * i as f64 - 0.2)).collect();
     let (qd, qdd) = (Some("1,-1,0.5,2,0,-0.3"), Some("0.2,0.4,-1,1,3,-2"));
-    let (mut closed, mut numeric) = (serde_json::json!({}), serde_json::json!({}));
-    cli::add_dynamics_json(&mut closed, &robot, &values, qd, qdd).unwrap();
-    cli::add_dynamics_json_numeric(&mut numeric, &robot, &values, qd, qdd).unwrap();
-    for key in ["coriolis", "gravity", "torque"] {
-        for (a, b) in vector(&closed[key]).iter().zip(vector(&numeric[key])) {
-            assert!((a - b).abs() < 1e-9, "{key}");
+    let closed = cli::closed_form_dynamics(&robot, &values, qd, qdd).unwrap().unwrap();
+    let numeric = cli::numeric_dynamics(&robot, &values, qd, qdd).unwrap().unwrap();
+    // C(q, qd) qd, G, F, tau
+    for (k, (a, b)) in closed.vectors.iter().zip(&numeric.vectors).enumerate() {
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() < 1e-9, "vector {k}: {x} vs {y}");
         }
     }
-    for (ra, rb) in closed["mass"].as_array().unwrap().iter().zip(numeric["mass"].as_array().unwrap()) {
-        for (a, b) in vector(ra).iter().zip(vector(rb)) {
+    for (ra, rb) in closed.mass.iter().zip(&numeric.mass) {
+        for (a, b) in ra.iter().zip(rb) {
             assert!((a - b).abs() < 1e-9, "mass");
         }
     }

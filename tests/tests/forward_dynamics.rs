@@ -114,6 +114,17 @@ fn eval_tau_adds_qdd_and_errors_are_clear() {
         v["qdd"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
     };
     close(&qdd(&closed), &qdd(&numeric), "eval --tau");
+    // every other number is printed as `eval` prints it, digit for digit (they were once read back from the text,
+    // which changed the last digit of some)
+    let without_qdd = |s: &str| {
+        let (head, rest) = s.split_at(s.find("\"qdd\":[").unwrap());
+        format!("{head}{}", &rest[rest.find("],").unwrap() + 2..])
+    };
+    for (with_tau, numeric) in [(&closed, false), (&numeric, true)] {
+        let plain =
+            if numeric { cli::eval_numeric } else { cli::eval }("puma560-dyn", args.0, None, Some(args.1), None);
+        assert_eq!(without_qdd(with_tau), plain.unwrap(), "eval --tau (numeric: {numeric})");
+    }
     let no_inertia = cli::eval_forward("puma560", args.0, None, None, args.2, false).unwrap_err();
     assert!(no_inertia.contains("--tau") && no_inertia.contains("no inertial data"), "{no_inertia}");
     let short = cli::eval_forward("puma560-dyn", args.0, None, None, "1,2", false).unwrap_err();

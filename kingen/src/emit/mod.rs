@@ -4,10 +4,12 @@ pub mod base_parameters;
 mod batch;
 pub mod c;
 pub mod dh_table;
+pub mod evaluation;
 pub mod ik_derivation;
 pub mod infix;
 pub mod matlab;
 pub mod module;
+pub mod pose_solutions;
 pub mod python;
 pub mod rank;
 pub mod rust;
@@ -21,6 +23,7 @@ pub mod listing;
 pub mod notes;
 pub mod rotation;
 pub mod rotation_derivation;
+pub mod singularity_report;
 
 /// A matrix or vector entry's name in LaTeX, its indices as a subscript: `M12 -> M_{12}`, `J1_10 -> J_{1,10}`,
 /// `tau2 -> \tau_{2}`, `adj12 -> (\operatorname{adj} J)_{12}`.

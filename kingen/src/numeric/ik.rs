@@ -94,6 +94,36 @@ pub fn dls_ik(robot: &NumRobot, target: &Matrix4<f64>, seed: &[f64], opts: &DlsO
     DlsResult { converged: error <= opts.tolerance, q, iterations, error }
 }
 
+/// The distinct solutions [`dls_ik`] converges to from `seeds` deterministic seeds spread over the joint space,
+/// revolute joints wrapped into `(-pi, pi]` as the closed forms give them (a slide stays as it is); two
+/// solutions are distinct when some joint differs by more than `1e-6`.
+#[must_use]
+pub fn dls_ik_from_seeds(robot: &NumRobot, target: &Matrix4<f64>, seeds: u32) -> Vec<Vec<f64>> {
+    use std::f64::consts::{PI, TAU};
+    let mut found: Vec<Vec<f64>> = Vec::new();
+    for seed in 0..seeds {
+        let q0: Vec<f64> =
+            (0..robot.joints.len()).map(|j| ((f64::from(seed) + 1.0) * (0.9 + 0.61 * j as f64)).sin() * 2.5).collect();
+        let out = dls_ik(robot, target, &q0, &DlsOptions::default());
+        if !out.converged {
+            continue;
+        }
+        let wrapped: Vec<f64> = out
+            .q
+            .iter()
+            .zip(&robot.joints)
+            .map(|(q, j)| match j.kind {
+                crate::robot::JointKind::Revolute => (q + PI).rem_euclid(TAU) - PI,
+                crate::robot::JointKind::Prismatic => *q,
+            })
+            .collect();
+        if found.iter().all(|f| f.iter().zip(&wrapped).any(|(a, b)| (a - b).abs() > 1e-6)) {
+            found.push(wrapped);
+        }
+    }
+    found
+}
+
 #[cfg(test)]
 mod tests {
     use rand::{Rng, SeedableRng};

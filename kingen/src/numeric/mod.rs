@@ -20,7 +20,7 @@ mod test_arms;
 pub use chain::{fk, fk_all, joint_axes, link_transform, JointAxis};
 pub use dynamics::{coriolis_torques, forward_dynamics, friction_torques, gravity_torques, mass_matrix, rnea};
 pub use general6r::{General6r, General6rError, General6rSolution, POSE_TOLERANCE};
-pub use ik::{dls_ik, DlsOptions, DlsResult};
+pub use ik::{dls_ik, dls_ik_from_seeds, DlsOptions, DlsResult};
 pub use jacobian::{jacobian, manipulability_det, JacobianFrame};
 pub use model::{NumDrive, NumElementary, NumJoint, NumRobot};
 pub use rotation::{angles_from_rotation, rotation_entries, rotation_from_angles, rotation_vector, unit_axis};
