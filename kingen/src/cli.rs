@@ -116,7 +116,7 @@ pub fn fk(name: &str, format: Format, frame: Option<usize>) -> CliResult {
             if frame.is_some() {
                 return Err("--format rust: generates the tool pose `fk`; for every frame use `kingen rust ROBOT --what fk_all`".into());
             }
-            return rust(name, &RustArgs { what: Some("fk"), ..RustArgs::default() });
+            return rust(name, &RustArgs { functions: Some(&["fk"]), ..RustArgs::default() });
         }
     }
     Ok(out)
@@ -256,7 +256,7 @@ pub fn jacobian(name: &str, format: Format, frame: JacobianFrame, inverse: bool)
         return jacobian_inverse(&r, format, frame);
     }
     if format == Format::Rust && frame == JacobianFrame::Base {
-        return rust(name, &RustArgs { what: Some("jacobian"), ..RustArgs::default() });
+        return rust(name, &RustArgs { functions: Some(&["jacobian"]), ..RustArgs::default() });
     }
     let j = derived_jacobian(&r, frame)?;
     let entries: Vec<(String, Expr)> = j.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
@@ -600,7 +600,7 @@ pub fn ik_free(name: &str, format: Format, pose: Option<&str>, set: Option<&str>
             Format::Latex => Ok(crate::emit::ik_derivation::latex(&ik)),
             Format::Rust => {
                 let free = free.map(|f| format!("q{}", f.0 + 1));
-                rust(name, &RustArgs { what: Some("ik"), set, free: free.as_deref(), ..RustArgs::default() })
+                rust(name, &RustArgs { functions: Some(&["ik"]), set, free: free.as_deref(), ..RustArgs::default() })
             }
             Format::Json => {
                 Err("--format json: the derivation prints as text or latex; JSON is what --pose prints".into())
@@ -795,18 +795,18 @@ pub fn dynamics_with(
     let r = dynamics_robot(name)?;
     if format == Format::Rust {
         // the generated functions: the same Newton–Euler programs, as Rust
-        let list = dynamics_functions(&r, what)?;
-        return rust(name, &RustArgs { what: Some(&list), ..RustArgs::default() });
+        let functions = dynamics_functions(&r, what)?;
+        return rust(name, &RustArgs { functions: Some(&functions), ..RustArgs::default() });
     }
     dynamics_of(r, method, format, what, stats, options.full)
 }
 
-/// The generated functions of `kingen dynamics ROBOT --what ..` in a language (`--format rust`, `c`, `matlab`),
-/// comma-separated: `mass` is `mass_matrix`, `torque` is `inverse_dynamics`; by default every one.
+/// The generated functions of `kingen dynamics ROBOT --what ..` in a language (`--format rust`, `c`, `matlab`):
+/// `mass` is `mass_matrix`, `torque` is `inverse_dynamics`; by default every one.
 ///
 /// # Errors
 /// A robot without inertial data, an unknown quantity.
-pub fn dynamics_functions(r: &Robot, what: Option<&str>) -> Result<String, String> {
+pub fn dynamics_functions(r: &Robot, what: Option<&str>) -> Result<Vec<&'static str>, String> {
     if !crate::dynamics::has_inertia(r) {
         return Err(format!("{} has no inertial data (mass, com, inertia), so it has no dynamics", r.name));
     }
@@ -822,7 +822,7 @@ pub fn dynamics_functions(r: &Robot, what: Option<&str>) -> Result<String, Strin
             all
         }
     };
-    Ok(chosen.into_iter().map(Quantity::function).collect::<Vec<_>>().join(","))
+    Ok(chosen.into_iter().map(Quantity::function).collect())
 }
 
 /// `kingen dynamics ROBOT --symbolic-inertia ..`: as [`dynamics`] with every inertial parameter a symbol
@@ -991,8 +991,10 @@ pub fn numeric_dynamics(
 /// The options of `kingen rust`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct RustArgs<'a> {
-    /// Functions to generate, comma-separated; `None` for every available one.
+    /// Functions to generate, comma-separated as the user typed them; `None` for every available one.
     pub what: Option<&'a str>,
+    /// The functions by name, for a caller that holds them as names (in place of `what`).
+    pub functions: Option<&'a [&'a str]>,
     /// The scalar type.
     pub scalar: crate::emit::module::Scalar,
     /// Where sine, cosine and arctangent come from.
@@ -1037,7 +1039,7 @@ impl RustArgs<'_> {
 /// An unknown robot or function, a function not derivable yet, a bad option or `--set` value, an unwritable file.
 pub fn rust(name: &str, args: &RustArgs<'_>) -> CliResult {
     let r = crate::cli_emit::bound_robot(name, args.set)?;
-    let ks = crate::cli_emit::chosen_kernels(&r, args.what, args.free)?;
+    let ks = crate::cli_emit::chosen_kernels(&r, args.what, args.functions, args.free)?;
     let file = crate::emit::rust::module_file(&r, &ks, &args.options())?;
     args.deliver(file)
 }

@@ -10,8 +10,10 @@ use crate::sym::Name;
 /// The options of `kingen c`, `kingen python` and `kingen matlab`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct EmitArgs<'a> {
-    /// Functions to generate, comma-separated; `None` for every available one.
+    /// Functions to generate, comma-separated as the user typed them; `None` for every available one.
     pub what: Option<&'a str>,
+    /// The functions by name, for a caller that holds them as names (in place of `what`).
+    pub functions: Option<&'a [&'a str]>,
     /// Parameter values, `a2=0.4318,d4=0.4318`; parameters left out become run-time parameters.
     pub set: Option<&'a str>,
     /// Write the file to this path instead of printing it (MATLAB: the directory of the function files).
@@ -52,7 +54,12 @@ pub fn bound_robot(name: &str, set: Option<&str>) -> Result<Robot, String> {
 ///
 /// # Errors
 /// An unknown function, one that does not apply to the arm, a malformed `--free`, a failed derivation.
-pub fn chosen_kernels(r: &Robot, what: Option<&str>, free: Option<&str>) -> Result<Vec<Kernel>, String> {
+pub fn chosen_kernels(
+    r: &Robot,
+    what: Option<&str>,
+    functions: Option<&[&str]>,
+    free: Option<&str>,
+) -> Result<Vec<Kernel>, String> {
     let free = match free {
         None => None,
         Some(q) => {
@@ -60,11 +67,12 @@ pub fn chosen_kernels(r: &Robot, what: Option<&str>, free: Option<&str>) -> Resu
             Some(i.ok_or_else(|| format!("--free {q}: expected a joint q1 .. q{}", r.dof()))? - 1)
         }
     };
-    let mut names: Vec<&str> = match what {
-        None => available_for(r),
-        Some(list) => list.split(',').map(str::trim).filter(|s| !s.is_empty()).collect(),
+    let mut names: Vec<&str> = match (functions, what) {
+        (Some(names), _) => names.to_vec(),
+        (None, None) => available_for(r),
+        (None, Some(list)) => list.split(',').map(str::trim).filter(|s| !s.is_empty()).collect(),
     };
-    if free.is_some() && what.is_none() && !names.contains(&"ik") {
+    if free.is_some() && what.is_none() && functions.is_none() && !names.contains(&"ik") {
         names.push("ik");
     }
     crate::emit::module::kernels_with(r, &names, free).map_err(|e| format!("--what: {e}"))
@@ -91,7 +99,7 @@ pub fn c(name: &str, args: &EmitArgs<'_>) -> CliResult {
         t => t,
     };
     let r = bound_robot(name, args.set)?;
-    let ks = chosen_kernels(&r, args.what, args.free)?;
+    let ks = chosen_kernels(&r, args.what, args.functions, args.free)?;
     let opts = crate::emit::c::COptions {
         prefix: args.prefix.map(String::from),
         scalar: if args.float { Scalar::F32 } else { Scalar::F64 },
@@ -106,7 +114,7 @@ pub fn c(name: &str, args: &EmitArgs<'_>) -> CliResult {
 /// An unknown robot or function, a bad `--set` value, an unwritable file.
 pub fn python(name: &str, args: &EmitArgs<'_>) -> CliResult {
     let r = bound_robot(name, args.set)?;
-    let ks = chosen_kernels(&r, args.what, args.free)?;
+    let ks = chosen_kernels(&r, args.what, args.functions, args.free)?;
     deliver(args.output, crate::emit::python::module(&r, &ks)?)
 }
 
@@ -117,7 +125,7 @@ pub fn python(name: &str, args: &EmitArgs<'_>) -> CliResult {
 /// An unknown robot or function, a bad `--set` value or prefix, an unwritable directory.
 pub fn matlab(name: &str, args: &EmitArgs<'_>) -> CliResult {
     let r = bound_robot(name, args.set)?;
-    let ks = chosen_kernels(&r, args.what, args.free)?;
+    let ks = chosen_kernels(&r, args.what, args.functions, args.free)?;
     let opts = crate::emit::matlab::MatlabOptions { prefix: args.prefix.map(String::from) };
     let files = crate::emit::matlab::files(&r, &ks, &opts)?;
     let Some(dir) = args.output else {
@@ -147,8 +155,8 @@ pub enum Language {
 ///
 /// # Errors
 /// As [`c`] and [`matlab`].
-pub fn functions_in(name: &str, what: &str, language: Language) -> CliResult {
-    let args = EmitArgs { what: Some(what), ..EmitArgs::default() };
+pub fn functions_in(name: &str, functions: &[&str], language: Language) -> CliResult {
+    let args = EmitArgs { functions: Some(functions), ..EmitArgs::default() };
     match language {
         Language::C => c(name, &args),
         Language::Matlab => matlab(name, &args),
@@ -169,7 +177,7 @@ pub fn fk_in(name: &str, frame: Option<usize>, language: Language) -> CliResult 
             language.word()
         ));
     }
-    functions_in(name, "fk", language)
+    functions_in(name, &["fk"], language)
 }
 
 /// `kingen jacobian ROBOT --format c|matlab`: the generated base-frame `jacobian`.
@@ -183,7 +191,7 @@ pub fn jacobian_in(name: &str, frame: crate::numeric::JacobianFrame, inverse: bo
             language.word()
         ));
     }
-    functions_in(name, "jacobian", language)
+    functions_in(name, &["jacobian"], language)
 }
 
 /// `kingen ik ROBOT --format c|matlab [--set ..] [--free q7]`: the generated `ik` (every branch, with its
@@ -195,7 +203,7 @@ pub fn ik_in(name: &str, pose: Option<&str>, set: Option<&str>, free: Option<&st
     if pose.is_some() {
         return Err(format!("--pose with --format {}: --pose prints the solutions as JSON", language.word()));
     }
-    let args = EmitArgs { what: Some("ik"), set, free, ..EmitArgs::default() };
+    let args = EmitArgs { functions: Some(&["ik"]), set, free, ..EmitArgs::default() };
     match language {
         Language::C => c(name, &args),
         Language::Matlab => matlab(name, &args),
@@ -209,8 +217,7 @@ pub fn ik_in(name: &str, pose: Option<&str>, set: Option<&str>, free: Option<&st
 /// A robot without inertial data, an unknown quantity, a failed derivation.
 pub fn dynamics_in(name: &str, what: Option<&str>, language: Language) -> CliResult {
     let r = crate::cli::robot(name)?;
-    let list = crate::cli::dynamics_functions(&r, what)?;
-    functions_in(name, &list, language)
+    functions_in(name, &crate::cli::dynamics_functions(&r, what)?, language)
 }
 
 impl Language {

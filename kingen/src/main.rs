@@ -455,6 +455,7 @@ fn run(command: Command) -> Result<(String, u8), String> {
             &generate.robot,
             &cli::RustArgs {
                 what: generate.what.as_deref(),
+                functions: None,
                 scalar,
                 trig,
                 no_std,
