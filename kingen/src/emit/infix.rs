@@ -166,18 +166,12 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
                 }
             }
             Expr::Add(ts) => {
-                let mut acc: Option<String> = None;
-                for term in ts {
-                    let (neg, body) = self.split_sign(term);
-                    acc = Some(match acc {
-                        None if neg => self.negated(&body)?.0,
-                        None => self.at(&body, Prec::Sum)?,
-                        Some(a) => {
-                            let b = self.at(&body, Prec::Product)?;
-                            format!("{a} {} {b}", if neg { '-' } else { '+' })
-                        }
-                    });
-                }
+                let acc = super::sum::write_sum(
+                    ts,
+                    |t| self.split_sign(t),
+                    |neg, body| if neg { Ok(self.negated(body)?.0) } else { self.at(body, Prec::Sum) },
+                    |a, neg, body| Ok(format!("{a} {} {}", if neg { '-' } else { '+' }, self.at(body, Prec::Product)?)),
+                )?;
                 match acc {
                     Some(a) => (a, Prec::Sum),
                     None => return self.number(0.0),

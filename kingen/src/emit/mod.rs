@@ -13,6 +13,7 @@ pub mod pose_solutions;
 pub mod python;
 pub mod rank;
 pub mod rust;
+mod sum;
 pub mod sympy;
 mod truth;
 

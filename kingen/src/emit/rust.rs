@@ -1527,31 +1527,15 @@ impl<'a> Emitter<'a> {
 
     /// `a + b - c`, left to right.
     fn sum(&self, ts: &[Expr]) -> Result<(TokenStream, Prec), String> {
-        // `b - a`, not `-a + b`: the same number to the bit (addition commutes exactly), one sign fewer to read
-        let swapped;
-        let ts = match ts {
-            [a, b, rest @ ..] if self.split_sign(a).0 && !self.split_sign(b).0 => {
-                swapped = [b.clone(), a.clone()].into_iter().chain(rest.iter().cloned()).collect::<Vec<_>>();
-                &swapped[..]
-            }
-            _ => ts,
-        };
-        let mut acc: Option<TokenStream> = None;
-        for term in ts {
-            let (neg, body) = self.split_sign(term);
-            acc = Some(match acc {
-                None if neg => self.negated(&body)?.0,
-                None => self.at(&body, Prec::Sum)?,
-                Some(a) => {
-                    let b = self.at(&body, Prec::Product)?;
-                    if neg {
-                        quote!(#a - #b)
-                    } else {
-                        quote!(#a + #b)
-                    }
-                }
-            });
-        }
+        let acc = super::sum::write_sum(
+            ts,
+            |t| self.split_sign(t),
+            |neg, body| if neg { Ok(self.negated(body)?.0) } else { self.at(body, Prec::Sum) },
+            |a, neg, body| {
+                let b = self.at(body, Prec::Product)?;
+                Ok(if neg { quote!(#a - #b) } else { quote!(#a + #b) })
+            },
+        )?;
         Ok((
             match acc {
                 Some(a) => a,
