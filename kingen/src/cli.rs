@@ -4,7 +4,7 @@
 use crate::emit::evaluation::{DynamicsValues, Evaluation};
 pub use crate::emit::listing::MAX_PRESENTED_TERMS;
 use crate::emit::listing::{Listing, Shown};
-use crate::emit::{latex, text};
+use crate::emit::text;
 use crate::kinematics::{forward_kinematics, forward_kinematics_in, Angles};
 use crate::robot::{load_with, JointKind, LoadOptions, Robot, BUILTIN};
 use crate::sym::{present, Expr, Name, Program, TrigPoly};
@@ -92,34 +92,15 @@ fn fk_entries(r: &Robot, frame: Option<usize>) -> Result<Vec<(String, Expr)>, St
 pub fn fk(name: &str, format: Format, frame: Option<usize>) -> CliResult {
     let r = robot(name)?;
     let entries = fk_entries(&r, frame)?;
-    let mut out = String::new();
-    match format {
-        Format::Text => {
-            for (n, e) in &entries {
-                let _ = writeln!(out, "{n} = {}", text(e));
-            }
+    match (format, frame) {
+        (Format::Rust, Some(_)) => {
+            Err("--format rust: generates the tool pose `fk`; for every frame use `kingen rust ROBOT --what fk_all`"
+                .into())
         }
-        Format::Latex => {
-            out.push_str("\\begin{aligned}\n");
-            for (i, (n, e)) in entries.iter().enumerate() {
-                let (col, axis) = n.split_once('_').expect("entry names are col_axis");
-                let end = if i + 1 < entries.len() { " \\\\" } else { "" };
-                let _ = writeln!(out, "  {col}_{axis} &= {}{end}", latex(e));
-            }
-            out.push_str("\\end{aligned}\n");
-        }
-        Format::Json => {
-            let map: BTreeMap<&str, String> = entries.iter().map(|(n, e)| (n.as_str(), text(e))).collect();
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&map).expect("strings serialise"));
-        }
-        Format::Rust => {
-            if frame.is_some() {
-                return Err("--format rust: generates the tool pose `fk`; for every frame use `kingen rust ROBOT --what fk_all`".into());
-            }
-            return rust(name, &RustArgs { functions: Some(&["fk"]), ..RustArgs::default() });
-        }
+        (Format::Rust, None) => rust(name, &RustArgs { functions: Some(&["fk"]), ..RustArgs::default() }),
+        // the entries' names `n_x` .. `p_z` are LaTeX already
+        _ => print_named(&entries, format, &str::to_string, None),
     }
-    Ok(out)
 }
 
 /// Parses `1.0,-0.5,2` into numbers.
@@ -191,7 +172,7 @@ fn evaluation(
 
 use crate::kinematics::{
     inverse_jacobian, jacobian as derive_jacobian, presented_torques, singularities as derive_singularities, Jacobian,
-    JacobianFrame, Measure, ROW_NAMES, WRENCH,
+    JacobianFrame, WRENCH,
 };
 
 /// The Jacobian to present (printed, or evaluated through its presented form), over cumulative angles.
@@ -264,61 +245,20 @@ pub fn jacobian(name: &str, format: Format, frame: JacobianFrame, inverse: bool)
 }
 
 fn jacobian_inverse(r: &Robot, format: Format, frame: JacobianFrame) -> CliResult {
+    use crate::emit::jacobian_inverse as report;
     if frame != JacobianFrame::Base {
         return Err("--inverse: the inverse is derived in the base frame; drop --frame tool".into());
     }
     let fk = forward_kinematics(r).map_err(|e| format!("{}: {e}", r.name))?;
     let inv = inverse_jacobian(&fk).map_err(|e| format!("--inverse: {}: {e}", r.name))?;
-    let det = inv.det.present();
-    let rows = match &inv.measure {
-        Measure::Rows(rows) => rows.clone(),
-        _ => (0..6).collect(),
-    };
-    let row_names: Vec<&str> = rows.iter().map(|k| ROW_NAMES[*k]).collect();
-    let n = inv.adjugate.len();
-    let adj: Vec<Vec<Expr>> = inv.adjugate.iter().map(|row| row.iter().map(present).collect()).collect();
-    let one_over = Expr::div(Expr::int(1), det.clone());
-    let mut out = String::new();
-    match format {
-        Format::Text => {
-            let _ = writeln!(
-                out,
-                "J^-1 = {} * adj, the inverse of the rows {} of J (base frame, tool point): [{}] = J^-1 [{}]",
-                text(&one_over),
-                row_names.join(", "),
-                (1..=n).map(|i| format!("qd{i}")).collect::<Vec<_>>().join(", "),
-                row_names.join(", ")
-            );
-            for (i, row) in adj.iter().enumerate() {
-                for (k, e) in row.iter().enumerate() {
-                    let _ = writeln!(out, "adj{}{} = {}", i + 1, k + 1, text(e));
-                }
-            }
-        }
-        Format::Latex => {
-            let _ = writeln!(out, "% the inverse of the rows {} of J (base frame, tool point)", row_names.join(", "));
-            let body: Vec<String> =
-                adj.iter().map(|row| row.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
-            let _ = writeln!(
-                out,
-                "J^{{-1}} = {} \\begin{{bmatrix}} {} \\end{{bmatrix}}",
-                latex(&one_over),
-                body.join(" \\\\ ")
-            );
-        }
-        Format::Json => {
-            let json = serde_json::json!({
-                "rows": row_names,
-                "det": text(&det),
-                "adjugate": adj.iter().map(|row| row.iter().map(text).collect::<Vec<_>>()).collect::<Vec<_>>(),
-            });
-            let _ = writeln!(out, "{}", serde_json::to_string_pretty(&json).expect("strings serialise"));
-        }
+    Ok(match format {
+        Format::Text => report::text_report(&inv),
+        Format::Latex => report::latex_report(&inv),
+        Format::Json => pretty_json(&report::json_report(&inv)),
         Format::Rust => {
             return Err("--format rust: the generated kernels have no Jacobian inverse (it is singular on whole sets of configurations); `kingen rust ROBOT --what jacobian` generates the Jacobian".into())
         }
-    }
-    Ok(out)
+    })
 }
 
 /// `kingen singularities ROBOT [--format text|latex|json]`: the determinant, factored, and each factor that

@@ -7,6 +7,7 @@ pub mod dh_table;
 pub mod evaluation;
 pub mod ik_derivation;
 pub mod infix;
+pub mod jacobian_inverse;
 pub mod matlab;
 pub mod module;
 pub mod pose_solutions;
