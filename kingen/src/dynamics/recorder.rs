@@ -10,13 +10,13 @@ use super::vec3::{M3, V3};
 use crate::sym::{Atom, Expr, Func, Mono, Name, OpCount, Poly, Program, TrigPoly, Q};
 use std::collections::{BTreeSet, HashMap};
 
-/// The name of temporary `k`; `$` keeps it apart from every symbol a robot file can hold.
+/// The name of temporary `k`: a kind of name of its own, apart from every symbol a robot file can hold.
 fn temp_name(k: usize) -> Name {
-    Name::raw(&format!("${k}"))
+    Name::temporary(k)
 }
 
 fn temp_index(n: Name) -> Option<usize> {
-    n.as_str().strip_prefix('$')?.parse().ok()
+    n.temporary_index()
 }
 
 /// The bindings of one derivation.

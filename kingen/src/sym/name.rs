@@ -34,6 +34,8 @@ pub struct Name {
 const CONSTANT: u8 = u8::MAX;
 /// The `len` marking a cumulative angle (whose first and last joint are in the first four bytes, its text after).
 const RUN: u8 = u8::MAX - 1;
+/// The `len` marking a derivation's temporary (its index in the first four bytes, its text `$k` after).
+const TEMPORARY: u8 = u8::MAX - 2;
 
 /// The exact value of a constant angle: `radians + pi_multiple * pi`.
 #[derive(Debug)]
@@ -87,7 +89,8 @@ impl Ord for Name {
             (None, Some(_)) => return Ordering::Less,
             (None, None) => {}
         }
-        if self.len != CONSTANT && other.len != CONSTANT {
+        let plain = |n: &Name| n.len != CONSTANT && n.len != TEMPORARY;
+        if plain(self) && plain(other) {
             return self.len.cmp(&other.len).then_with(|| self.bytes.cmp(&other.bytes));
         }
         self.order_key().cmp(&other.order_key())
@@ -186,6 +189,27 @@ impl Name {
         Name { len: RUN, bytes }
     }
 
+    /// The derivation's temporary number `k` (printed `$k`; no symbol a robot file can hold is one), ordered
+    /// as its text.
+    ///
+    /// # Panics
+    /// When `k` is 2^32 or more.
+    #[must_use]
+    pub fn temporary(k: usize) -> Name {
+        let text = format!("${k}");
+        let mut bytes = [0u8; MAX_NAME_LEN];
+        bytes[..4].copy_from_slice(&u32::try_from(k).expect("fewer than 2^32 temporaries").to_le_bytes());
+        bytes[4..4 + text.len()].copy_from_slice(text.as_bytes());
+        Name { len: TEMPORARY, bytes }
+    }
+
+    /// `Some(k)` for the temporary [`Name::temporary`]`(k)`.
+    #[must_use]
+    pub fn temporary_index(&self) -> Option<usize> {
+        (self.len == TEMPORARY)
+            .then(|| u32::from_le_bytes([self.bytes[0], self.bytes[1], self.bytes[2], self.bytes[3]]) as usize)
+    }
+
     /// `Some((first, last))` for the cumulative angle `q{first} + ... + q{last}`.
     #[must_use]
     pub fn angle_run(&self) -> Option<(usize, usize)> {
@@ -199,6 +223,7 @@ impl Name {
     /// counted one longer (the order it had when constants were written with a leading `#`, which keeps every
     /// canonical form and so every printed output as it was), then constants before symbols, then the text.
     fn order_key(&self) -> (usize, bool, &str) {
+        // (a temporary orders as its text, as any symbol)
         let text = self.as_str();
         if self.is_constant_angle() {
             (text.len() + 1, false, text)
@@ -248,7 +273,7 @@ impl Name {
             return &c.text;
         }
         // Built only from `&str` prefixes, so always valid UTF-8.
-        if self.len == RUN {
+        if self.len == RUN || self.len == TEMPORARY {
             let text = &self.bytes[4..];
             let end = text.iter().position(|b| *b == 0).unwrap_or(text.len());
             return std::str::from_utf8(&text[..end]).unwrap_or("?");
@@ -346,5 +371,21 @@ mod tests {
         assert_eq!(Name::raw("abcdefghi").cmp(&b), Ordering::Greater);
         assert_eq!(b.cmp(&a), Ordering::Less);
         assert!(!Name::joint(1).is_constant_angle() && a.is_constant_angle());
+        // temporaries: typed, and ordered as their text `$k` among the other names
+        let (t9, t10) = (Name::temporary(9), Name::temporary(10));
+        assert_eq!(
+            (t9.temporary_index(), t10.temporary_index(), Name::joint(9).temporary_index()),
+            (Some(9), Some(10), None)
+        );
+        assert_eq!((t9.as_str(), t10.as_str()), ("$9", "$10"));
+        for (x, y) in [(t9, t10), (t9, Name::joint(1)), (t10, Name::raw("a12")), (Name::raw("q"), t9), (b, t10)] {
+            let (tx, ty) = (x.as_str().to_string(), y.as_str().to_string());
+            let text_order = if x.is_constant_angle() || y.is_constant_angle() {
+                x.cmp(&y)
+            } else {
+                tx.len().cmp(&ty.len()).then(tx.cmp(&ty))
+            };
+            assert_eq!(x.cmp(&y), text_order, "{tx} vs {ty}");
+        }
     }
 }
