@@ -108,8 +108,15 @@ pub fn document(robot: &Robot, options: &NotesOptions, sections: &[Section]) -> 
     out.push_str("\\begin{document}\n\\maketitle\n");
     out.push_str(&introduction(robot));
     for section in sections {
-        let Some(body) = (section.body)(robot) else {
-            continue;
+        // a section whose derivation outgrows the budget is left out, saying so; the others are still written
+        let body = match crate::sym::budget::part(|| (section.body)(robot)) {
+            Ok(None) => continue,
+            Ok(Some(body)) => body,
+            Err(e) => format!(
+                "This section is left out: {}. A larger budget (\\texttt{{--budget 4}}: four times the default) \
+                 may derive it.\n",
+                tex_escape(&e.to_string())
+            ),
         };
         let _ = write!(out, "\n\\section{{{}}}\n{}", section.title, body);
     }
@@ -1100,6 +1107,28 @@ mod tests {
         let headings: Vec<&str> =
             doc.lines().filter_map(|l| l.strip_prefix("\\section{")).map(|l| l.trim_end_matches('}')).collect();
         assert_eq!(headings, vec![SECTIONS[0].title, SECTIONS[2].title]);
+    }
+
+    #[test]
+    fn a_section_that_outgrows_the_budget_is_left_out_and_the_rest_is_written() {
+        use crate::sym::budget::{within, Budget};
+        fn big(_: &Robot) -> Option<String> {
+            let sum = (1..=12).fold(TrigPoly::zero(), |acc, i| &acc + &TrigPoly::sym(Name::joint(i)));
+            Some(format!("{} terms\n", (&sum * &sum).poly().len()))
+        }
+        fn small(_: &Robot) -> Option<String> {
+            Some("small\n".into())
+        }
+        let robot = builtin("planar2r").unwrap();
+        let sections = [Section { title: "Big", body: big }, Section { title: "Small", body: small }];
+        let options = NotesOptions { figure: Figure::None, ..NotesOptions::default() };
+        let tight = Budget { max_terms: 50, max_work: 1_000_000 };
+        let tex = within(tight, || document(&robot, &options, &sections)).unwrap().unwrap();
+        assert!(tex.contains("\\section{Big}\nThis section is left out: the derivation outgrew its budget"), "{tex}");
+        assert!(tex.contains("\\section{Small}\nsmall"), "{tex}");
+        // with room, the section is there
+        let tex = document(&robot, &options, &sections).unwrap();
+        assert!(tex.contains("\\section{Big}\n78 terms"), "{tex}");
     }
 
     #[test]

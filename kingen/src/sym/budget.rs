@@ -84,21 +84,44 @@ thread_local! {
 /// assert!(budget::within(budget::Budget::DEFAULT, || &sum * &sum).is_ok());
 /// ```
 pub fn within<T>(budget: Budget, f: impl FnOnce() -> T) -> Result<T, BudgetExceeded> {
-    let outer = STATE.with(|s| s.replace(Some(State { budget, work: 0, largest: 0 })));
-    let result = panic::catch_unwind(AssertUnwindSafe(f));
-    let done = STATE.with(|s| s.replace(outer));
+    let (result, done) = run(budget, f);
     if std::env::var_os("KINGEN_BUDGET_REPORT").is_some() {
         // for calibrating the defaults
         let (work, largest) = done.map_or((0, 0), |s| (s.work, s.largest));
         eprintln!("budget: {work} term products, largest polynomial {largest} terms");
     }
-    match result {
+    result
+}
+
+/// Runs `f`, a part of the running derivation that may fail alone (a section of the notes): under the running
+/// budget's term limit and the work it has left, its work then counted to the running budget. A part whose
+/// polynomials outgrow the term limit is `Err` and the derivation goes on; a part that uses up the work left
+/// stops the whole derivation, as before. Outside [`within`], `f` runs unbudgeted.
+///
+/// # Errors
+/// [`BudgetExceeded`] naming what grew.
+pub fn part<T>(f: impl FnOnce() -> T) -> Result<T, BudgetExceeded> {
+    let Some(running) = STATE.with(Cell::get) else { return Ok(f()) };
+    let left =
+        Budget { max_terms: running.budget.max_terms, max_work: running.budget.max_work.saturating_sub(running.work) };
+    let (result, done) = run(left, f);
+    charge(done.map_or(0, |s| s.work), 0);
+    result
+}
+
+/// `f` under `budget`, and the state it ended with.
+fn run<T>(budget: Budget, f: impl FnOnce() -> T) -> (Result<T, BudgetExceeded>, Option<State>) {
+    let outer = STATE.with(|s| s.replace(Some(State { budget, work: 0, largest: 0 })));
+    let result = panic::catch_unwind(AssertUnwindSafe(f));
+    let done = STATE.with(|s| s.replace(outer));
+    let result = match result {
         Ok(v) => Ok(v),
         Err(payload) => match payload.downcast::<BudgetExceeded>() {
             Ok(e) => Err(*e),
             Err(other) => panic::resume_unwind(other),
         },
-    }
+    };
+    (result, done)
 }
 
 /// Charges `work` term products and a result of `size` terms to the running budget; past it, unwinds to
@@ -127,6 +150,24 @@ pub(crate) fn charge(work: u64, size: usize) {
 mod tests {
     use super::*;
     use crate::sym::{Name, TrigPoly};
+
+    #[test]
+    fn a_part_fails_alone_on_size_and_counts_its_work() {
+        let sum = (1..=8).fold(TrigPoly::zero(), |acc, i| &acc + &TrigPoly::sym(Name::joint(i)));
+        let outer = Budget { max_terms: 10, max_work: 1_000 };
+        let (inner, rest) = within(outer, || (part(|| &sum * &sum), part(|| &sum + &sum).is_ok())).unwrap();
+        assert!(inner.unwrap_err().what.contains("36 terms") && rest, "the part fails, the rest goes on");
+        // work is shared: parts that together do more than the budget stop the whole
+        let tight = Budget { max_terms: 1_000, max_work: 100 };
+        let small = (1..=6).fold(TrigPoly::zero(), |acc, i| &acc + &TrigPoly::sym(Name::joint(i)));
+        let five_parts = || {
+            for _ in 0..5 {
+                assert!(part(|| &small * &small).is_ok(), "each part alone is within the term limit");
+            }
+        };
+        assert!(within(tight, five_parts).is_err(), "together they do more work than the budget");
+        assert!(part(|| &sum * &sum).is_ok(), "unbudgeted outside `within`");
+    }
 
     #[test]
     fn an_overrun_is_an_error_and_the_budget_is_restored() {
