@@ -148,9 +148,8 @@ fn evaluation(
         return Err(format!("--q: {} has {} joints, but {} values were given", r.name, r.dof(), q.len()));
     }
     let mut values = set.map(assignments).transpose()?.unwrap_or_default();
-    let num = if numeric { Some(r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?) } else { None };
     values.extend(q.iter().enumerate().map(|(i, v)| (Name::joint(i + 1), *v)));
-    let Some(num) = num else {
+    if !numeric {
         let program = Program::build(r.joint_names(), fk_entries(&r, None)?);
         let out = program.eval(&|n| values.get(&n).copied()).map_err(no_value)?;
         let mut fk = vec![vec![0.0; 4]; 4];
@@ -160,7 +159,9 @@ fn evaluation(
         }
         let jacobian = eval_jacobian(&r, &values)?;
         return Ok(Evaluation { fk, jacobian, dynamics: closed_form_dynamics(&r, &values, qd, qdd)?, qdd: None });
-    };
+    }
+    // the numeric model reads the parameters only; the joint values are its inputs
+    let num = r.numeric(&|n| values.get(&n).copied()).map_err(no_value)?;
     let t = crate::numeric::fk(&num, &q);
     let fk: Vec<Vec<f64>> = (0..4).map(|i| (0..4).map(|k| t[(i, k)]).collect()).collect();
     let j = crate::numeric::jacobian(&num, &q, JacobianFrame::Base);

@@ -949,12 +949,7 @@ fn flag_value(
     if matches!(o.expr, Expr::Var(_)) || emitter.value(&o.expr).is_some() {
         return Ok(value);
     }
-    let mut name = o.name.clone();
-    while taken.contains(&name) {
-        name.push('_');
-    }
-    taken.insert(name.clone());
-    let name = ident(&name)?;
+    let name = ident(&fresh_name(o.name.clone(), taken))?;
     body.extend(quote!(let #name = #value;));
     Ok(quote!(#name))
 }
@@ -1275,18 +1270,23 @@ fn let_names(
         let name = match guess {
             Some(g) if !taken.contains(&g) => g,
             _ => {
-                let mut g = format!("t{temporaries}");
                 temporaries += 1;
-                while taken.contains(&g) {
-                    g.push('_');
-                }
-                g
+                format!("t{}", temporaries - 1)
             }
         };
-        taken.insert(name.clone());
+        let name = fresh_name(name, taken);
         names.push(Some(name));
     }
     names
+}
+
+/// `name`, or with `_` appended until no binding or input has it; taken from then on.
+fn fresh_name(mut name: String, taken: &mut BTreeSet<String>) -> String {
+    while taken.contains(&name) {
+        name.push('_');
+    }
+    taken.insert(name.clone());
+    name
 }
 
 /// Expressions to Rust tokens, with as few parentheses as the precedence needs.
@@ -1568,7 +1568,6 @@ impl<'a> Emitter<'a> {
         })
     }
 
-    /// A function in a batch kernel: `Lanes`' own, lane by lane.
     /// `a >= b` (or `>`) written the way it reads: a constant on the right (`x <= 0.0`, not `0.0 >= x`), an
     /// absolute value on the left (`(x - r11).abs() <= tol`, not `tol >= (x - r11).abs()`).
     fn comparison(&self, f: Func, args: &[Expr]) -> Result<TokenStream, String> {
@@ -1614,6 +1613,7 @@ impl<'a> Emitter<'a> {
         }
     }
 
+    /// A function in a batch kernel: `Lanes`' own, lane by lane.
     fn lanes_call(&self, f: Func, args: &[Expr]) -> Result<(TokenStream, Prec), String> {
         let args: Vec<TokenStream> = args.iter().map(|a| self.lane_arg(a)).collect::<Result<_, _>>()?;
         Ok(match f {

@@ -280,10 +280,14 @@ impl Printer<'_> {
         let latex = self.notation == Notation::Latex;
         match n.constant_angle_value() {
             // a constant of two terms stands as one atom: parenthesised
-            Some((radians, pi_multiple)) => match constant_terms(&radians, &pi_multiple, latex).as_slice() {
-                [one] => join_terms(std::slice::from_ref(one)),
-                two => format!("({})", join_terms(two)),
-            },
+            Some((radians, pi_multiple)) => {
+                let terms = constant_terms(&radians, &pi_multiple, latex);
+                if terms.len() > 1 {
+                    format!("({})", join_terms(&terms))
+                } else {
+                    join_terms(&terms)
+                }
+            }
             None if latex => latex_name(n.as_str()),
             None => n.as_str().to_string(),
         }
