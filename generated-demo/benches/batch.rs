@@ -5,8 +5,9 @@
 //! throughput is configurations per second.
 
 use crate::inputs::{configurations, numeric, COUNT};
-use criterion::{black_box, BenchmarkId, Criterion, Throughput};
+use criterion::{BenchmarkId, Criterion, Throughput};
 use generated_demo::{puma560, puma560_dyn};
+use std::hint::black_box;
 use std::time::Duration;
 
 /// `xs` in blocks of `L`, each block's lanes the innermost index.

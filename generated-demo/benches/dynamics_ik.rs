@@ -3,9 +3,10 @@
 //! inputs.
 
 use crate::inputs::{configurations, numeric, COUNT};
-use criterion::{black_box, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion};
 use generated_demo::{panda, puma560, puma560_dyn, puma560_std_trig, ur5};
 use kingen::numeric::{self as num, DlsOptions};
+use std::hint::black_box;
 
 /// `mass_matrix`: generated (Newton–Euler, unrolled) vs the numeric CRBA.
 pub fn mass_matrix(c: &mut Criterion) {

@@ -1,9 +1,10 @@
 //! One group per quantity: each generated function beside the numeric path on the same seeded inputs.
 
 use crate::inputs::{configurations, numeric, COUNT};
-use criterion::{black_box, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion};
 use generated_demo::{planar3r, puma560, puma560_std_trig, rrp, scara, stanford};
 use kingen::numeric::{self as num, JacobianFrame};
+use std::hint::black_box;
 
 /// Times `f` over the configurations, one per iteration.
 macro_rules! bench {

@@ -3,9 +3,10 @@
 //! regressor: kingen's numeric path has none).
 
 use crate::inputs::{configurations, numeric, COUNT};
-use criterion::{black_box, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion};
 use generated_demo::puma560_ident;
 use kingen::numeric as num;
+use std::hint::black_box;
 
 /// `base_regressor` and `regressor`: generated, and the numeric RNEA for scale.
 pub fn base_regressor(c: &mut Criterion) {

@@ -11,12 +11,13 @@
 //! table, so both solve the same arm, and the setup checks that IK-Geo's FK and answers agree with kingen's.
 
 use crate::inputs::{configurations, numeric, COUNT};
-use criterion::{black_box, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion};
 use generated_demo::ur5;
 use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra::{Matrix3, Matrix3x6, Vector3};
 use ik_geo::robot::{gen_six_dof, three_parallel_two_intersecting, two_intersecting, two_parallel, IKSolver};
 use kingen::numeric::{self as num, NumRobot};
+use std::hint::black_box;
 
 /// IK-Geo's description of `robot` (six revolute joints): `h`, `p`, and the tool's rotation at `q = 0`, which
 /// IK-Geo's poses leave out (`R_kingen = R_ikgeo * R0`); `solver` picks IK-Geo's solver for the arm's class.

@@ -785,9 +785,15 @@ impl Unpacking<'_> {
                 .collect::<Result<_, _>>()?;
             let pattern = nest(&arg.shape, &pats);
             if batch {
-                // `(*q).map(Lanes)`, `(*pose).map(|x| x.map(Lanes))`: each element's lanes as one value
-                let lanes = arg.shape[1..].iter().fold(quote!(Lanes), |inner, _| quote!(|x| x.map(#inner)));
-                body.extend(quote!(let #pattern = (*#name).map(#lanes);));
+                // each element's lanes as one value, wrapped one by one: `(*q).map(Lanes)` was a call the
+                // compiler left out of line, copying the whole input once more
+                let wrapped: Vec<Ident> = arg
+                    .elements
+                    .iter()
+                    .filter(|n| used.contains(*n))
+                    .map(|n| ident(n.as_str()))
+                    .collect::<Result<_, _>>()?;
+                body.extend(quote!(let #pattern = *#name; #(let #wrapped = Lanes(#wrapped);)*));
             } else if !(self.whole.is_some_and(|w| w.name == arg.name)
                 && arg.elements.iter().all(|n| !used.contains(n)))
             {
@@ -1815,7 +1821,8 @@ mod tests {
         let src = module_file(&r, &ks, &RustOptions { batch: true, ..RustOptions::default() }).unwrap();
         for part in [
             "pub fn fk_batch<const L: usize>(q: &[[f64; L]; 2], p: &Params) -> [[[f64; L]; 4]; 4]",
-            "let [q1, q2] = (*q).map(Lanes);",
+            "let [q1, q2] = *q;",
+            "let q1 = Lanes(q1);",
             "let (s1, c1) = Lanes::sincos(q1);",
             "let c12 = c1 * c2 - s1 * s2;",
             "pub fn ik_batch<const L: usize>(",
