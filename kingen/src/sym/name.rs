@@ -30,6 +30,8 @@ pub struct Name {
     bytes: [u8; MAX_NAME_LEN],
 }
 
+/// How many bytes of a constant angle's text its name holds, after its index and length.
+const CONSTANT_PREFIX: usize = MAX_NAME_LEN - 5;
 /// The `len` marking a constant angle.
 const CONSTANT: u8 = u8::MAX;
 /// The `len` marking a cumulative angle (whose first and last joint are in the first four bytes, its text after).
@@ -92,6 +94,14 @@ impl Ord for Name {
         let plain = |n: &Name| n.len != CONSTANT && n.len != TEMPORARY;
         if plain(self) && plain(other) {
             return self.len.cmp(&other.len).then_with(|| self.bytes.cmp(&other.bytes));
+        }
+        // the order of `order_key`, from what the names hold: a constant's text is looked up (under a lock) only
+        // when two constants of one length share their first `CONSTANT_PREFIX` bytes
+        if let (Some(a), Some(b)) = (self.held_key(), other.held_key()) {
+            let ord = a.0.cmp(&b.0).then(a.1.cmp(&b.1)).then_with(|| a.2.cmp(b.2));
+            if ord != Ordering::Equal || (a.3 && b.3) {
+                return ord;
+            }
         }
         self.order_key().cmp(&other.order_key())
     }
@@ -167,8 +177,14 @@ impl Name {
                 }
             }
         };
+        let text = &angle_table().read().unwrap_or_else(std::sync::PoisonError::into_inner).0[index as usize].text;
+        // the index, then what ordering needs without the table: the text's length (255: that or more) and its
+        // first bytes, both fixed by the index, so equal names still have equal bytes
         let mut bytes = [0u8; MAX_NAME_LEN];
         bytes[..4].copy_from_slice(&index.to_le_bytes());
+        bytes[4] = u8::try_from(text.len()).unwrap_or(u8::MAX);
+        let prefix = text.len().min(CONSTANT_PREFIX);
+        bytes[5..5 + prefix].copy_from_slice(&text.as_bytes()[..prefix]);
         Name { len: CONSTANT, bytes }
     }
 
@@ -230,6 +246,19 @@ impl Name {
         } else {
             (text.len(), true, text)
         }
+    }
+
+    /// `order_key` as far as the name's own bytes tell it, and whether that is all of it: a constant's
+    /// length and first bytes (all of it when its text is that short), a temporary's or symbol's whole text;
+    /// `None` for a constant of 255 bytes or more, whose length it does not hold.
+    fn held_key(&self) -> Option<(usize, bool, &[u8], bool)> {
+        if self.len != CONSTANT {
+            let text = self.as_str();
+            return Some((text.len(), true, text.as_bytes(), true));
+        }
+        let len = usize::from(self.bytes[4]);
+        let prefix = len.min(CONSTANT_PREFIX);
+        (len < usize::from(u8::MAX)).then(|| (len + 1, false, &self.bytes[5..5 + prefix], len <= CONSTANT_PREFIX))
     }
 
     fn constant_entry(&self) -> Option<&'static ConstantAngle> {
@@ -386,6 +415,24 @@ mod tests {
                 tx.len().cmp(&ty.len()).then(tx.cmp(&ty))
             };
             assert_eq!(x.cmp(&y), text_order, "{tx} vs {ty}");
+        }
+    }
+
+    #[test]
+    fn constants_order_from_their_bytes_as_from_their_text() {
+        // short and long texts, two that share their first 18 bytes, one of 255 bytes or more
+        let value = |text: &str| Q::parse_decimal(text).unwrap();
+        let long = format!("0.{}", "1".repeat(300));
+        let names: Vec<Name> = ["0.3", "0.25", "1.2345678901234567", "1.23456789012345678901", "1.23456789012345678902"]
+            .iter()
+            .map(|t| Name::constant_angle(value(t), Q::zero()))
+            .chain([Name::constant_angle(Q::new(3, 10), Q::new(1, 4)), Name::constant_angle(value(&long), Q::zero())])
+            .chain([Name::joint(1), Name::raw("abcdefghijklmnopqrstuvw"), Name::temporary(12)])
+            .collect();
+        for x in &names {
+            for y in &names {
+                assert_eq!(x.cmp(y), x.order_key().cmp(&y.order_key()), "{} vs {}", x.as_str(), y.as_str());
+            }
         }
     }
 }
