@@ -1,8 +1,9 @@
-//! The closed-form FK of every built-in robot equals a plain numeric product of the DH matrices (nalgebra).
+//! The closed-form FK of every built-in robot (and of `tests/data/special_angles.toml`) equals a plain numeric
+//! product of the DH matrices (nalgebra).
 
 use kingen::kinematics::forward_kinematics;
 use kingen::numeric;
-use kingen::robot::{builtin, builtin_names};
+use kingen::robot::builtin_names;
 use kingen::sym::{present, Name, Program};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -11,8 +12,10 @@ use std::collections::BTreeMap;
 #[test]
 fn closed_form_fk_equals_numeric_chain_product() {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
-    for name in builtin_names() {
-        let robot = builtin(name).unwrap();
+    // and an arm with twists and offsets at pi/4, pi/3, pi/6 and 3 pi/4, whose cosines and sines are exact
+    let special = format!("{}/data/special_angles.toml", env!("CARGO_MANIFEST_DIR"));
+    for name in builtin_names().into_iter().chain([special.as_str()]) {
+        let robot = kingen::robot::load(name).unwrap();
         let fk = forward_kinematics(&robot).unwrap();
         let entries: Vec<_> = fk.tool.named_entries().into_iter().map(|(n, p)| (n, present(&p))).collect();
         let program = Program::build(robot.joint_names(), entries);

@@ -67,6 +67,22 @@ fn the_panda_regressor_gives_the_torques_exactly() {
     check_exact(&panda());
 }
 
+/// An arm with twists and offsets at pi/4, pi/3, pi/6 and 3 pi/4: exact (`Y_b pi_b == tau` in the algebra), as
+/// many base parameters as the numeric rank, and every combination a polynomial: `cos(pi/4)^2 = 1/2`, `sin(pi/6) =
+/// 1/2` and the like leave no denominator (with `cos` and `sin` of those angles as independent atoms the
+/// elimination left fractions in them and took about two minutes).
+#[test]
+fn an_arm_with_twists_at_multiples_of_pi_over_12_has_exact_base_parameters_without_fractions() {
+    let path = format!("{}/data/special_angles.toml", env!("CARGO_MANIFEST_DIR"));
+    let robot = parse_robot(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
+    let id = check_exact(&robot);
+    assert_eq!(numeric_rank(&id, 3, &|_| None), id.base.base.len());
+    let symbols: Vec<TrigPoly> = id.base.parameters.iter().map(|n| TrigPoly::sym(*n)).collect();
+    for (b, v) in id.base.base.iter().zip(id.base.values(&symbols)) {
+        assert!(v.as_poly().is_some(), "{}: {}", b.name, v.to_expr());
+    }
+}
+
 /// Random joint positions, rates and accelerations.
 fn random_samples(n: usize, count: usize, seed: u64) -> Vec<Sample> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);

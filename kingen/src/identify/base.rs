@@ -145,6 +145,16 @@ struct Echelon {
     combination: BTreeMap<usize, Fraction>,
 }
 
+/// The entry to eliminate the later columns by: a number where there is one, else the smallest entry (the first
+/// of those). Any non-zero entry gives the same base parameters; a number or a monomial divides the later
+/// columns' entries without leaving a fraction, where the first entry, a sum of products of the constants (`cos`
+/// of a constant twist), left denominators that grew with every column (`kingen identify` on a three-joint arm
+/// with constant twists ran out of its budget).
+fn pivot_of(v: &BTreeMap<Key, Fraction>) -> Option<Key> {
+    let size = |f: &Fraction| if f.as_constant().is_some() { 0 } else { f.size() };
+    v.iter().min_by_key(|(_, f)| size(f)).map(|(k, _)| k.clone())
+}
+
 /// The base parameters of the regressor with columns `columns` (`columns[j][i]`, expanded, over single joint
 /// angles), taken in `order` (see [`elimination_order`]).
 ///
@@ -181,7 +191,7 @@ pub fn base_parameters(
             subtract_scaled(&mut v, &f, &e.vector);
             subtract_scaled(&mut combination, &f, &e.combination);
         }
-        match v.keys().next().cloned() {
+        match pivot_of(&v) {
             Some(pivot) => {
                 kept.push(j);
                 echelon.push(Echelon { pivot, vector: v, combination });

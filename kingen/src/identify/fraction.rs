@@ -1,12 +1,18 @@
 //! Exact fractions of trig polynomials in the arm's constant parameters (`L1`, `g`, `cos` of a constant twist):
 //! the field the base-parameter elimination works in, so symbolic link lengths are handled like numbers.
 //!
-//! Kept in lowest terms only as far as exact division finds them: a denominator that divides the numerator, or a
-//! number, is cleared; zero-testing is exact either way (a fraction is zero when its numerator is).
+//! Kept in lowest terms only as far as cheap steps find them: a number, `cos(pi/4)` or `cos(pi/6)` (square roots
+//! with rational squares) in a monomial denominator, a monomial and a number common to both parts, and a
+//! denominator that divides the numerator (tried on small fractions only) are cleared; zero-testing is exact
+//! either way (a fraction is zero when its numerator is).
 
-use crate::sym::{present, Expr, TrigPoly, Q};
+use crate::sym::{present, Atom, Expr, Name, TrigPoly, Q};
+
+/// The largest product of the two parts' term counts for which a fraction tries the exact division.
+const EXACT_DIVISION_LIMIT: usize = 64;
 
 /// `num / den`, `den` never zero.
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fraction {
     num: TrigPoly,
@@ -34,10 +40,54 @@ impl Fraction {
         if let Some(k) = den.as_constant() {
             return Fraction::from_poly(num.scale(&(Q::one() / k)));
         }
+        // a denominator's cos(pi/4) and cos(pi/6) are square roots with rational squares: multiplied out
+        // (1/cos(pi/4) = 2 cos(pi/4)), so that a monomial denominator clears
+        let roots: Vec<Name> = match den.poly().terms().collect::<Vec<_>>()[..] {
+            [(m, _)] => m
+                .pairs()
+                .iter()
+                .filter_map(|(a, e)| match a {
+                    Atom::Cos(n) if e % 2 == 1 && n.constant_cos_square().is_some() => Some(*n),
+                    _ => None,
+                })
+                .collect(),
+            _ => Vec::new(),
+        };
+        if !roots.is_empty() {
+            let by = roots.into_iter().fold(TrigPoly::one(), |acc, n| &acc * &TrigPoly::cos(n));
+            return Fraction::new(&num * &by, &den * &by);
+        }
+        // what divides every term of both parts is cancelled (a monomial, the denominator's numeric content), and
+        // the denominator's first coefficient made positive
+        let (_, in_num) = num.poly().content();
+        let (content, in_den) = den.poly().content();
+        let common = in_num.gcd(&in_den);
+        let negative = den.poly().terms().next().is_some_and(|(_, c)| c.is_negative());
+        let content = if negative { -content } else { content };
+        let (num, den) = if common.is_one() && content.is_one() {
+            (num, den)
+        } else {
+            (
+                TrigPoly::reduce(num.poly().div_term(&content, &common)),
+                TrigPoly::reduce(den.poly().div_term(&content, &common)),
+            )
+        };
+        // the exact division goes through half-angle polynomials, whose size is a power of the degrees: past a
+        // small size it is not tried (the fraction stays as it is, as exact), or a robot with a few constant
+        // twists spent minutes there
+        if num.poly().len() * den.poly().len() > EXACT_DIVISION_LIMIT {
+            return Fraction { num, den };
+        }
         match num.exact_div(&den) {
             Some(q) => Fraction::from_poly(q),
             None => Fraction { num, den },
         }
+    }
+
+    /// The number of terms of the numerator and the denominator: how costly it is to divide by.
+    #[must_use]
+    pub fn size(&self) -> usize {
+        self.num.poly().len() + self.den.poly().len()
     }
 
     /// True for zero.

@@ -270,6 +270,21 @@ impl Name {
         t.0.get(index).copied()
     }
 
+    /// `cos^2` of the constant angle `pi/4` (1/2) or `pi/6` (3/4): the angles whose cosine the canonical
+    /// algebra keeps as an atom with a rational square (their sines are `cos(pi/4)` and `1/2`). Read from the
+    /// name's own bytes, as it is asked in every reduction.
+    #[must_use]
+    pub fn constant_cos_square(&self) -> Option<Q> {
+        if self.len != CONSTANT {
+            return None;
+        }
+        match &self.bytes[4..9] {
+            [4, b'p', b'i', b'/', b'4'] => Some(Q::new(1, 2)),
+            [4, b'p', b'i', b'/', b'6'] => Some(Q::new(3, 4)),
+            _ => None,
+        }
+    }
+
     /// True for a constant angle.
     #[must_use]
     pub fn is_constant_angle(&self) -> bool {
@@ -423,12 +438,16 @@ mod tests {
         // short and long texts, two that share their first 18 bytes, one of 255 bytes or more
         let value = |text: &str| Q::parse_decimal(text).unwrap();
         let long = format!("0.{}", "1".repeat(300));
-        let names: Vec<Name> = ["0.3", "0.25", "1.2345678901234567", "1.23456789012345678901", "1.23456789012345678902"]
-            .iter()
-            .map(|t| Name::constant_angle(value(t), Q::zero()))
-            .chain([Name::constant_angle(Q::new(3, 10), Q::new(1, 4)), Name::constant_angle(value(&long), Q::zero())])
-            .chain([Name::joint(1), Name::raw("abcdefghijklmnopqrstuvw"), Name::temporary(12)])
-            .collect();
+        let names: Vec<Name> =
+            ["0.3", "0.25", "1.2345678901234567", "1.23456789012345678901", "1.23456789012345678902"]
+                .iter()
+                .map(|t| Name::constant_angle(value(t), Q::zero()))
+                .chain([
+                    Name::constant_angle(Q::new(3, 10), Q::new(1, 4)),
+                    Name::constant_angle(value(&long), Q::zero()),
+                ])
+                .chain([Name::joint(1), Name::raw("abcdefghijklmnopqrstuvw"), Name::temporary(12)])
+                .collect();
         for x in &names {
             for y in &names {
                 assert_eq!(x.cmp(y), x.order_key().cmp(&y.order_key()), "{} vs {}", x.as_str(), y.as_str());

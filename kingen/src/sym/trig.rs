@@ -78,15 +78,22 @@ impl TrigPoly {
     /// Brings any polynomial over [`Atom`] into canonical form.
     #[must_use]
     pub fn reduce(p: Poly<Atom>) -> Self {
-        let needs = p.terms().any(|(m, _)| m.pairs().iter().any(|(a, e)| matches!(a, Atom::Sin(_)) && *e >= 2));
+        let square = |a: &Atom| match a {
+            Atom::Sin(_) => true,
+            Atom::Cos(n) => n.constant_cos_square().is_some(),
+            Atom::Sym(_) => false,
+        };
+        let needs = p.terms().any(|(m, _)| m.pairs().iter().any(|(a, e)| *e >= 2 && square(a)));
         if !needs {
             return TrigPoly(p);
         }
         let mut out = Poly::zero();
         for (m, c) in p.terms() {
-            // s^e = s^(e mod 2) (1 - c^2)^(e div 2)
+            // s^e = s^(e mod 2) (1 - c^2)^(e div 2); cos(pi/4)^e = cos(pi/4)^(e mod 2) (1/2)^(e div 2), and so
+            // for pi/6 with 3/4
             let mut keep = Vec::new();
             let mut expand: Vec<(Name, u32)> = Vec::new();
+            let mut c = c.clone();
             for (a, e) in m.pairs() {
                 match a {
                     Atom::Sin(n) if *e >= 2 => {
@@ -95,10 +102,17 @@ impl TrigPoly {
                         }
                         expand.push((*n, e / 2));
                     }
+                    Atom::Cos(n) if *e >= 2 && n.constant_cos_square().is_some() => {
+                        if e % 2 == 1 {
+                            keep.push((*a, 1));
+                        }
+                        let k = n.constant_cos_square().expect("checked");
+                        c = c * k.pow(i32::try_from(e / 2).unwrap_or(i32::MAX));
+                    }
                     _ => keep.push((*a, *e)),
                 }
             }
-            let mut term = Poly::term(c.clone(), Mono::from_pairs(keep));
+            let mut term = Poly::term(c, Mono::from_pairs(keep));
             for (n, k) in expand {
                 let one_minus_c2 = Poly::one() - Poly::term(Q::one(), Mono::from_pairs(vec![(Atom::Cos(n), 2)]));
                 for _ in 0..k {
@@ -344,8 +358,17 @@ fn constant_angle(radians: Q, frac: Q) -> Option<(TrigPoly, TrigPoly)> {
         return None;
     }
     let atom = |r: Q, k: Q| {
-        let n = Name::constant_angle(r, k);
-        (TrigPoly::cos(n), TrigPoly::sin(n))
+        // sin(pi/4) = cos(pi/4) and sin(pi/6) = 1/2 exactly: one atom each (whose square the reduction knows),
+        // so that `cos(pi/4)^2 + sin(pi/4)^2` is 1 and the exact algebra finds what rests on those values
+        let pure = r.is_zero();
+        let n = Name::constant_angle(r, k.clone());
+        if pure && k == Q::new(1, 4) {
+            (TrigPoly::cos(n), TrigPoly::cos(n))
+        } else if pure && k == Q::new(1, 6) {
+            (TrigPoly::cos(n), TrigPoly::constant(Q::new(1, 2)))
+        } else {
+            (TrigPoly::cos(n), TrigPoly::sin(n))
+        }
     };
     if radians.is_zero() {
         let quarter = Q::new(1, 4);
@@ -476,6 +499,29 @@ mod tests {
 
     fn n(s: &str) -> Name {
         Name::new(s).unwrap()
+    }
+
+    #[test]
+    fn the_cosines_and_sines_of_pi_over_4_and_pi_over_6_are_known_exactly() {
+        let pi = TrigPoly::sym(pi_name());
+        let of = |k: i64, d: i64| TrigPoly::cos_sin_of(&pi.scale(&Q::new(k, d))).unwrap();
+        let (c4, s4) = of(1, 4);
+        assert_eq!(c4, s4, "sin(pi/4) = cos(pi/4)");
+        assert_eq!(&c4 * &c4, TrigPoly::constant(Q::new(1, 2)));
+        let (c6, s6) = of(1, 6);
+        assert_eq!(s6, TrigPoly::constant(Q::new(1, 2)));
+        assert_eq!(&c6 * &c6, TrigPoly::constant(Q::new(3, 4)));
+        let (c3, s3) = of(1, 3);
+        assert_eq!((c3, s3), (s6, c6.clone()), "pi/3 is the complement of pi/6");
+        // sin(pi/12) = sin(pi/4 - pi/6) and 2 sin(pi/12) cos(pi/12) = sin(pi/6): pi/12 keeps its own atom, with
+        // only Pythagoras known of it
+        let (c12, s12) = of(1, 12);
+        assert_eq!(&(&c12 * &c12) + &(&s12 * &s12), TrigPoly::one());
+        assert_eq!(of(3, 4), (-&c4, c4.clone()));
+        assert_eq!(&(&c4 * &c6).pow(2), &TrigPoly::constant(Q::new(3, 8)));
+        let value = |p: &TrigPoly| p.eval(&|_| None).unwrap();
+        assert!((value(&c4) - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15);
+        assert!((value(&c6) - 0.75f64.sqrt()).abs() < 1e-15);
     }
 
     #[test]
