@@ -138,10 +138,14 @@ impl Fraction {
     /// The value as an expression, each part presented in textbook form.
     #[must_use]
     pub fn to_expr(&self) -> Expr {
-        match self.as_poly() {
-            Some(p) => present(p),
-            None => Expr::div(present(&self.num), present(&self.den)),
+        if let Some(p) = self.as_poly() {
+            return present(p);
         }
+        // a numerator of negative terms only is written with its sign in front: `- 3/cos(0.3)^2`, not `(-3)/..`
+        if self.num.poly().terms().all(|(_, c)| c.is_negative()) {
+            return Expr::Neg(Box::new(Expr::div(present(&-&self.num), present(&self.den))));
+        }
+        Expr::div(present(&self.num), present(&self.den))
     }
 
     /// The value at the given symbols' values.

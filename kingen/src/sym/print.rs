@@ -194,7 +194,8 @@ impl Printer<'_> {
                 let parts: Vec<String> = fs
                     .iter()
                     .map(|f| {
-                        let ctx = if matches!(f, Expr::Num(q) if !q.is_integer()) { ATOM } else { PRODUCT };
+                        // `(2/5)*c2` in text; LaTeX's `\frac{2}{5}` stands as one factor
+                        let ctx = if !latex && matches!(f, Expr::Num(q) if !q.is_integer()) { ATOM } else { PRODUCT };
                         self.paren(f, ctx)
                     })
                     .collect();
