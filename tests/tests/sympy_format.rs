@@ -129,9 +129,12 @@ fn check(robot: &str, scripts: &[(&str, String)], seed: u64) -> usize {
 /// An arm whose twists and offsets are constant angles that are not multiples of pi/2 (`0.3`, `pi/12`,
 /// `0.3 + pi/4`, a 17-digit decimal): SymPy must be given their values, not symbols named after them.
 const TWISTED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/twisted.toml");
+/// An arm at pi/4, pi/3, pi/6 and 3 pi/4, whose cosines and sines the algebra knows exactly (`sin(pi/4)` is
+/// `cos(pi/4)`, `sin(pi/6)` is 1/2): what it writes for SymPy must keep those values.
+const SPECIAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/special_angles.toml");
 
 #[test]
-fn every_builtin_arm_and_one_with_constant_angles_in_sympy_equals_the_numeric_path() {
+fn every_builtin_arm_and_two_with_constant_angles_in_sympy_equals_the_numeric_path() {
     if !have_sympy() {
         return;
     }
@@ -139,7 +142,7 @@ fn every_builtin_arm_and_one_with_constant_angles_in_sympy_equals_the_numeric_pa
         let halves: Vec<_> = [0, 1]
             .map(|h| {
                 scope.spawn(move || {
-                    let arms = BUILTIN.iter().map(|(name, _)| *name).chain([TWISTED]);
+                    let arms = BUILTIN.iter().map(|(name, _)| *name).chain([TWISTED, SPECIAL]);
                     for (i, robot) in arms.enumerate().filter(|(i, _)| i % 2 == h) {
                         let seed = 200 + i as u64;
                         let mut scripts = vec![
