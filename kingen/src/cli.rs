@@ -432,7 +432,65 @@ pub fn check(first: &str, second: &str) -> Result<CheckOutcome, String> {
             format!("[{}]", rows.join(",\n "))
         }
     };
+    let entries = |v: &Value| -> Vec<TrigPoly> {
+        match v {
+            Value::Scalar(p) => vec![p.clone()],
+            Value::Matrix(m) => (0..m.rows())
+                .flat_map(|i| (0..m.cols()).map(move |j| (i, j)))
+                .map(|(i, j)| m.get(i, j).clone())
+                .collect(),
+        }
+    };
+    let (da, db) = (entries(&a), entries(&b));
+    // the cosines and sines of constant angles other than the multiples of pi/4 and pi/6 are atoms the algebra
+    // knows only Pythagoras of: a difference in them may be zero all the same (cos(pi/12) = cos(pi/4 - pi/6))
+    let open: std::collections::BTreeSet<Name> = da
+        .iter()
+        .chain(&db)
+        .flat_map(TrigPoly::names)
+        .filter(|n| n.is_constant_angle() && n.constant_cos_square().is_none())
+        .collect();
+    if !open.is_empty() && numerically_equal(&da, &db) {
+        let angles: Vec<&str> = open.iter().map(Name::as_str).collect();
+        return Ok(CheckOutcome {
+            equal: false,
+            text: format!(
+                "not shown equal; first - second =\n{shown}\nis not zero in the algebra, which knows of the cosines \
+                 and sines of {} no more than cos^2 + sin^2 = 1;\nit is zero to rounding at {NUMERIC_POINTS} points, so \
+                 the two are most likely equal\n",
+                angles.join(", ")
+            ),
+        });
+    }
     Ok(CheckOutcome { equal: false, text: format!("not equal; first - second =\n{shown}\n") })
+}
+
+/// How many points [`numerically_equal`] evaluates at.
+const NUMERIC_POINTS: usize = 64;
+
+/// Whether the two lists of expressions agree to rounding (`1e-10` relative) at [`NUMERIC_POINTS`] points spread
+/// over `(-3, 3)` in every symbol, the same in every run (an additive recurrence by the golden ratio).
+fn numerically_equal(a: &[TrigPoly], b: &[TrigPoly]) -> bool {
+    // the variables: constant angles and pi have their own values
+    let symbols: Vec<Name> = a
+        .iter()
+        .chain(b)
+        .flat_map(TrigPoly::names)
+        .filter(|n| !n.is_constant_angle() && n.as_str() != "pi")
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    let golden = (5f64.sqrt() - 1.0) / 2.0;
+    (1..=NUMERIC_POINTS).all(|k| {
+        let value = |n: Name| {
+            let j = symbols.iter().position(|s| *s == n)?;
+            Some(6.0 * ((k * (j + 1)) as f64 * golden + j as f64 * 0.5).fract() - 3.0)
+        };
+        a.iter().zip(b).all(|(x, y)| match (x.eval(&value), y.eval(&value)) {
+            (Ok(x), Ok(y)) => (x - y).abs() <= 1e-10 * (1.0 + x.abs() + y.abs()),
+            _ => false,
+        })
+    })
 }
 
 /// Writes `text` to `path`, or returns it to be printed when there is no path.

@@ -51,6 +51,21 @@ fn a_wrong_variant_is_rejected_with_status_1_and_the_difference() {
     );
 }
 
+/// The multiples of pi/4 and pi/6 are exact; other constant angles are atoms the algebra knows only Pythagoras
+/// of, so a true identity in them is "not shown equal" (status 1) with the numeric evidence, and a false one is
+/// "not equal" as ever.
+#[test]
+fn constant_angles_are_decided_exactly_where_the_algebra_knows_their_values() {
+    assert_eq!(run(&["check", "sin(pi/4)^2", "1/2"]), (Some(0), "equal\n".into(), String::new()));
+    assert_eq!(run(&["check", "sin(pi/3)*2", "2*cos(pi/6)"]).0, Some(0));
+    let (code, out, _) = run(&["check", "cos(pi/12)", "cos(pi/4)*cos(pi/6) + sin(pi/4)*sin(pi/6)"]);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(out.starts_with("not shown equal; first - second =\n") && out.contains("most likely equal"), "{out}");
+    let (code, out, _) = run(&["check", "cos(pi/12)", "cos(pi/4)*cos(pi/6)"]);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(out.starts_with("not equal; first - second =\n"), "{out}");
+}
+
 #[test]
 fn bad_input_is_status_2_with_a_message() {
     for (a, b, what) in [
