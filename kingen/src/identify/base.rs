@@ -146,10 +146,9 @@ struct Echelon {
 }
 
 /// The entry to eliminate the later columns by: a number where there is one, else the smallest entry (the first
-/// of those). Any non-zero entry gives the same base parameters; a number or a monomial divides the later
-/// columns' entries without leaving a fraction, where the first entry, a sum of products of the constants (`cos`
-/// of a constant twist), left denominators that grew with every column (`kingen identify` on a three-joint arm
-/// with constant twists ran out of its budget).
+/// of those). Any non-zero entry gives the same base parameters; dividing by a number leaves no fraction, and by
+/// a monomial at most a monomial denominator, where a sum of products of the constants (`cos` of a constant
+/// twist) leaves denominators that grow from column to column.
 fn pivot_of(v: &BTreeMap<Key, Fraction>) -> Option<Key> {
     let size = |f: &Fraction| if f.as_constant().is_some() { 0 } else { f.size() };
     v.iter().min_by_key(|(_, f)| size(f)).map(|(k, _)| k.clone())

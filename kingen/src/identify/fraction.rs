@@ -12,7 +12,6 @@ use crate::sym::{present, Atom, Expr, Name, TrigPoly, Q};
 const EXACT_DIVISION_LIMIT: usize = 64;
 
 /// `num / den`, `den` never zero.
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fraction {
     num: TrigPoly,
