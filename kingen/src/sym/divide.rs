@@ -12,11 +12,18 @@ use super::{Atom, Mono, Name, Poly, TrigPoly, Q};
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet};
 
-/// An atom of the substituted ring: a symbol, or the half-angle tangent of an angle.
+/// An atom of the substituted ring: a symbol, the half-angle tangent of an angle, or `cos(pi/4)` or `cos(pi/6)`
+/// as they are (numbers with rational squares, not angles: their sines are not atoms of the algebra).
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Debug)]
 enum Half {
     Sym(Name),
     Tan(Name),
+    Root(Name),
+}
+
+/// True for the cosine of a constant angle whose value the algebra knows (`cos(pi/4)`, `cos(pi/6)`).
+fn known_root(a: &Atom) -> bool {
+    matches!(a, Atom::Cos(n) if n.constant_cos_square().is_some())
 }
 
 /// The degree of `p` in the angle `n`: the largest `a + b` over its terms `c_n^a s_n^b`.
@@ -24,7 +31,7 @@ fn angle_degrees(p: &TrigPoly) -> BTreeMap<Name, u32> {
     let mut out = BTreeMap::new();
     for (m, _) in p.poly().terms() {
         let mut here: BTreeMap<Name, u32> = BTreeMap::new();
-        for (a, e) in m.pairs() {
+        for (a, e) in m.pairs().iter().filter(|(a, _)| !known_root(a)) {
             if let Atom::Cos(n) | Atom::Sin(n) = a {
                 *here.entry(*n).or_default() += e;
             }
@@ -55,6 +62,7 @@ fn to_half_angle(p: &TrigPoly, clear: &BTreeMap<Name, u32>) -> Poly<Half> {
         for (a, e) in m.pairs() {
             match a {
                 Atom::Sym(n) => syms.push((Half::Sym(*n), *e)),
+                Atom::Cos(n) if known_root(a) => syms.push((Half::Root(*n), *e)),
                 Atom::Cos(n) => trig.entry(*n).or_default().0 += e,
                 Atom::Sin(n) => trig.entry(*n).or_default().1 += e,
             }
@@ -123,6 +131,7 @@ fn from_half_angle(p: &Poly<Half>, k: &BTreeMap<Name, u32>) -> Option<TrigPoly> 
         for (a, e) in m.pairs() {
             match a {
                 Half::Sym(n) => term = &term * &TrigPoly::sym(*n).pow(*e),
+                Half::Root(n) => term = &term * &TrigPoly::cos(*n).pow(*e),
                 Half::Tan(n) => *powers.entry(*n).or_default() += e,
             }
         }
