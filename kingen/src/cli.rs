@@ -476,7 +476,7 @@ fn numerically_equal(a: &[TrigPoly], b: &[TrigPoly]) -> bool {
         .iter()
         .chain(b)
         .flat_map(TrigPoly::names)
-        .filter(|n| !n.is_constant_angle() && n.as_str() != "pi")
+        .filter(|n| !n.has_own_value())
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();

@@ -170,7 +170,7 @@ pub fn script(title: &str, entries: &[(String, Expr)], matrix: Option<(&str, usi
                 _ => Vec::new(),
             };
             for n in names {
-                if n.as_str() != "pi" && !n.is_constant_angle() && !symbols.contains(&n) {
+                if !n.has_own_value() && !symbols.contains(&n) {
                     symbols.push(n);
                 }
             }

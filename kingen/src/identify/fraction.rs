@@ -6,7 +6,7 @@
 //! denominator that divides the numerator (tried on small fractions only) are cleared; zero-testing is exact
 //! either way (a fraction is zero when its numerator is).
 
-use crate::sym::{present, Atom, Expr, Name, TrigPoly, Q};
+use crate::sym::{present, Atom, Expr, Mono, Poly, TrigPoly, Q};
 
 /// The largest product of the two parts' term counts for which a fraction tries the exact division.
 const EXACT_DIVISION_LIMIT: usize = 64;
@@ -41,19 +41,15 @@ impl Fraction {
         }
         // a denominator's cos(pi/4) and cos(pi/6) are square roots with rational squares: multiplied out
         // (1/cos(pi/4) = 2 cos(pi/4)), so that a monomial denominator clears
-        let roots: Vec<Name> = match den.poly().terms().collect::<Vec<_>>()[..] {
-            [(m, _)] => m
-                .pairs()
-                .iter()
-                .filter_map(|(a, e)| match a {
-                    Atom::Cos(n) if e % 2 == 1 && n.constant_cos_square().is_some() => Some(*n),
-                    _ => None,
-                })
-                .collect(),
+        let roots: Vec<Atom> = match den.poly().terms().collect::<Vec<_>>()[..] {
+            [(m, _)] => {
+                m.pairs().iter().filter(|(a, e)| e % 2 == 1 && a.known_square().is_some()).map(|(a, _)| *a).collect()
+            }
             _ => Vec::new(),
         };
         if !roots.is_empty() {
-            let by = roots.into_iter().fold(TrigPoly::one(), |acc, n| &acc * &TrigPoly::cos(n));
+            let by =
+                TrigPoly::reduce(Poly::term(Q::one(), Mono::from_pairs(roots.into_iter().map(|a| (a, 1)).collect())));
             return Fraction::new(&num * &by, &den * &by);
         }
         // what divides every term of both parts is cancelled (a monomial, the denominator's numeric content), and

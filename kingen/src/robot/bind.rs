@@ -41,8 +41,7 @@ impl Robot {
             m.iter().flatten().for_each(&mut add);
         }
         let joints: BTreeSet<Name> = self.joint_names().into_iter().collect();
-        let mut out: Vec<Name> =
-            names.into_iter().filter(|n| !joints.contains(n) && n.as_str() != "pi" && !n.is_constant_angle()).collect();
+        let mut out: Vec<Name> = names.into_iter().filter(|n| !joints.contains(n) && !n.has_own_value()).collect();
         out.sort_by(Name::natural_cmp);
         out
     }

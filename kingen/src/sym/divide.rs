@@ -21,17 +21,12 @@ enum Half {
     Root(Name),
 }
 
-/// True for the cosine of a constant angle whose value the algebra knows (`cos(pi/4)`, `cos(pi/6)`).
-fn known_root(a: &Atom) -> bool {
-    matches!(a, Atom::Cos(n) if n.constant_cos_square().is_some())
-}
-
 /// The degree of `p` in the angle `n`: the largest `a + b` over its terms `c_n^a s_n^b`.
 fn angle_degrees(p: &TrigPoly) -> BTreeMap<Name, u32> {
     let mut out = BTreeMap::new();
     for (m, _) in p.poly().terms() {
         let mut here: BTreeMap<Name, u32> = BTreeMap::new();
-        for (a, e) in m.pairs().iter().filter(|(a, _)| !known_root(a)) {
+        for (a, e) in m.pairs().iter().filter(|(a, _)| a.known_square().is_none()) {
             if let Atom::Cos(n) | Atom::Sin(n) = a {
                 *here.entry(*n).or_default() += e;
             }
@@ -62,7 +57,7 @@ fn to_half_angle(p: &TrigPoly, clear: &BTreeMap<Name, u32>) -> Poly<Half> {
         for (a, e) in m.pairs() {
             match a {
                 Atom::Sym(n) => syms.push((Half::Sym(*n), *e)),
-                Atom::Cos(n) if known_root(a) => syms.push((Half::Root(*n), *e)),
+                Atom::Cos(n) if a.known_square().is_some() => syms.push((Half::Root(*n), *e)),
                 Atom::Cos(n) => trig.entry(*n).or_default().0 += e,
                 Atom::Sin(n) => trig.entry(*n).or_default().1 += e,
             }

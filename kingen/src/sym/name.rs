@@ -146,13 +146,13 @@ impl Name {
     #[must_use]
     pub fn constant_angle(radians: Q, pi_multiple: Q) -> Name {
         let key = (radians, pi_multiple);
-        let found = angle_table().read().ok().and_then(|t| t.1.get(&key).copied());
-        let index = match found {
-            Some(i) => i,
+        let found = angle_table().read().ok().and_then(|t| t.1.get(&key).map(|i| (*i, t.0[*i as usize])));
+        let (index, entry) = match found {
+            Some(found) => found,
             None => {
                 let mut t = angle_table().write().unwrap_or_else(std::sync::PoisonError::into_inner);
                 match t.1.get(&key) {
-                    Some(i) => *i,
+                    Some(i) => (*i, t.0[*i as usize]),
                     None => {
                         let (r, k) = &key;
                         let r_text = r.decimal_text().unwrap_or_else(|| r.to_string());
@@ -172,12 +172,12 @@ impl Name {
                         let i = u32::try_from(t.0.len()).expect("fewer than 2^32 distinct constant angles");
                         t.0.push(entry);
                         t.1.insert(key, i);
-                        i
+                        (i, entry)
                     }
                 }
             }
         };
-        let text = &angle_table().read().unwrap_or_else(std::sync::PoisonError::into_inner).0[index as usize].text;
+        let text = &entry.text;
         // the index, then what ordering needs without the table: the text's length (255: that or more) and its
         // first bytes, both fixed by the index, so equal names still have equal bytes
         let mut bytes = [0u8; MAX_NAME_LEN];
@@ -289,6 +289,12 @@ impl Name {
     #[must_use]
     pub fn is_constant_angle(&self) -> bool {
         self.len == CONSTANT
+    }
+
+    /// True for a name with a value of its own, `pi` or a constant angle: no variable or parameter.
+    #[must_use]
+    pub fn has_own_value(&self) -> bool {
+        self.is_constant_angle() || self.as_str() == "pi"
     }
 
     /// A constant angle's exact value `(radians, pi_multiple)`.

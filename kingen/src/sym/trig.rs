@@ -30,6 +30,18 @@ pub enum Atom {
     Sin(Name),
 }
 
+impl Atom {
+    /// The square of `cos(pi/4)` (1/2) or `cos(pi/6)` (3/4): the cosines the algebra keeps as numbers with a
+    /// rational square (their sines are no atoms, see [`Name::constant_cos_square`]).
+    #[must_use]
+    pub fn known_square(&self) -> Option<Q> {
+        match self {
+            Atom::Cos(n) => n.constant_cos_square(),
+            Atom::Sym(_) | Atom::Sin(_) => None,
+        }
+    }
+}
+
 /// A trig polynomial in canonical form. `==` is exact mathematical equality.
 #[derive(Clone, PartialEq, Eq, Hash, Default)]
 pub struct TrigPoly(Poly<Atom>);
@@ -78,11 +90,7 @@ impl TrigPoly {
     /// Brings any polynomial over [`Atom`] into canonical form.
     #[must_use]
     pub fn reduce(p: Poly<Atom>) -> Self {
-        let square = |a: &Atom| match a {
-            Atom::Sin(_) => true,
-            Atom::Cos(n) => n.constant_cos_square().is_some(),
-            Atom::Sym(_) => false,
-        };
+        let square = |a: &Atom| matches!(a, Atom::Sin(_)) || a.known_square().is_some();
         let needs = p.terms().any(|(m, _)| m.pairs().iter().any(|(a, e)| *e >= 2 && square(a)));
         if !needs {
             return TrigPoly(p);
@@ -95,18 +103,18 @@ impl TrigPoly {
             let mut expand: Vec<(Name, u32)> = Vec::new();
             let mut c = c.clone();
             for (a, e) in m.pairs() {
-                match a {
-                    Atom::Sin(n) if *e >= 2 => {
+                match (a, a.known_square()) {
+                    (_, _) if *e < 2 => keep.push((*a, *e)),
+                    (Atom::Sin(n), _) => {
                         if e % 2 == 1 {
                             keep.push((*a, 1));
                         }
                         expand.push((*n, e / 2));
                     }
-                    Atom::Cos(n) if *e >= 2 && n.constant_cos_square().is_some() => {
+                    (_, Some(k)) => {
                         if e % 2 == 1 {
                             keep.push((*a, 1));
                         }
-                        let k = n.constant_cos_square().expect("checked");
                         c = c * k.pow(i32::try_from(e / 2).unwrap_or(i32::MAX));
                     }
                     _ => keep.push((*a, *e)),
