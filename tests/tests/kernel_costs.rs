@@ -40,12 +40,13 @@ fn the_puma_programs_meet_their_operation_targets() {
     assert!(jacobian <= 60, "jacobian costs {jacobian} operations");
     // issue 23's 330 was set when puma560-dyn had no drives (its inverse dynamics then cost 427): the rigid arm's
     // program. 403 about the centres of mass, 335 in Khalil and Kleinfinger's form, 322 with the wrist flange
-    // written in its frame at q6 = 0.
+    // written in its frame at q6 = 0, 315 with the negations folded and the turned pairs' squares summed.
     let [rigid] = costs(&["inverse_dynamics"], &["--rigid"])[..] else { panic!("one kernel") };
     assert!(rigid <= 330, "the rigid arm's inverse_dynamics costs {rigid} operations");
     // the drives add the rotors' inertia and the viscous and Coulomb friction: 447 before the grouping, 379 after
-    // it, 366 now; this holds what was gained
-    assert!(id <= 366, "inverse_dynamics costs {id} operations");
+    // it, 366 with the flange, 341 with the Coulomb torque chosen (`select`), the negations folded and the turned
+    // pairs' squares summed; this holds what was gained
+    assert!(id <= 341, "inverse_dynamics costs {id} operations");
 }
 
 #[test]

@@ -49,6 +49,17 @@ pub(crate) fn coulomb_torque(coulomb: &[Expr; 2], i: usize) -> Expr {
     ])
 }
 
+/// The Coulomb torque of joint `i` (0-based) as a program computes it: `Tc+` where `qd > 0`, else `Tc-` where
+/// `qd < 0`, else 0. Two choices instead of the steps' two products and sum: the value of
+/// [`coulomb_torque`] at every rate, for three operations fewer.
+pub(crate) fn coulomb_choice(coulomb: &[Expr; 2], i: usize) -> Expr {
+    let rate = Expr::Sym(qd(i + 1));
+    let [plus, minus] = coulomb.clone();
+    let choose = |flag: Expr, a: Expr, b: Expr| Expr::call(Func::Select, vec![flag, a, b]);
+    let below = choose(Expr::call(Func::Gt, vec![Expr::int(0), rate.clone()]), minus, Expr::int(0));
+    choose(Expr::call(Func::Gt, vec![rate, Expr::int(0)]), plus, below)
+}
+
 /// The friction `F_i(qd)` of every joint as expressions (zero where a joint has no drive): the `friction`
 /// kernel's outputs.
 #[must_use]
@@ -64,4 +75,28 @@ pub fn friction_torques(robot: &Robot) -> Vec<Expr> {
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::{parse, OpCount};
+
+    #[test]
+    fn the_choices_are_the_steps_at_every_rate_for_fewer_operations() {
+        let coulomb = [parse("0.3").unwrap(), parse("-0.8*g").unwrap()];
+        let (steps, choice) = (coulomb_torque(&coulomb, 0), coulomb_choice(&coulomb, 0));
+        for rate in [2.5, 1e-300, 0.0, -0.0, -1e-300, -4.0] {
+            let v = |n: crate::sym::Name| match n.as_str() {
+                "qd1" => Some(rate),
+                "g" => Some(1.5),
+                _ => None,
+            };
+            assert_eq!(steps.eval(&v, &[]).unwrap(), choice.eval(&v, &[]).unwrap(), "at qd1 = {rate}");
+        }
+        let ops = |e: &Expr| OpCount::of(e).arithmetic();
+        assert!(ops(&choice) + 3 <= ops(&steps), "{} against {}", ops(&choice), ops(&steps));
+        // the text form reads back
+        assert_eq!(parse(&crate::sym::text(&choice)).unwrap().eval(&|_| Some(-1.0), &[]).unwrap(), 0.8);
+    }
 }

@@ -14,7 +14,7 @@
 //! (335 before the wrist flange was written in its frame at `q6 = 0`, see [`carrying_rotations`]).
 
 use super::composite;
-use super::friction::coulomb_torque;
+use super::friction::{coulomb_choice, coulomb_torque};
 use super::grouping::{grouped, spans, turn_invariant, LinkInertia};
 use super::model::{model, Body, Model};
 use super::recorder::Recorder;
@@ -32,8 +32,8 @@ pub struct NewtonEuler {
     outputs: Vec<(String, TrigPoly)>,
     inputs: Vec<Name>,
     /// The drives' Coulomb friction, added to the program's output of that index (not a polynomial, so not
-    /// in the closed forms of [`NewtonEuler::expand`]).
-    coulomb: Vec<(usize, Expr)>,
+    /// in the closed forms of [`NewtonEuler::expand`]): as written (the steps) and as computed (the choices).
+    coulomb: Vec<(usize, Expr, Expr)>,
 }
 
 impl NewtonEuler {
@@ -47,7 +47,7 @@ impl NewtonEuler {
     #[must_use]
     pub fn program(&self) -> Program {
         let mut p = self.recorder.program(self.inputs.clone(), &self.outputs);
-        for (k, friction) in &self.coulomb {
+        for (k, _, friction) in &self.coulomb {
             let out = &mut p.outputs[*k];
             out.expr = Expr::add(vec![std::mem::replace(&mut out.expr, Expr::int(0)), friction.clone()]);
         }
@@ -74,7 +74,7 @@ impl NewtonEuler {
     /// [`NewtonEuler::expand`] leave out.
     #[must_use]
     pub fn coulomb_of(&self, k: usize) -> Option<&Expr> {
-        self.coulomb.iter().find(|(i, _)| *i == k).map(|(_, c)| c)
+        self.coulomb.iter().find(|(i, _, _)| *i == k).map(|(_, c, _)| c)
     }
 
     /// The number of temporaries recorded (before unused ones are dropped).
@@ -181,14 +181,14 @@ fn with_drives(
     tau: Vec<TrigPoly>,
     accelerating: bool,
     first: usize,
-    coulomb: &mut Vec<(usize, Expr)>,
+    coulomb: &mut Vec<(usize, Expr, Expr)>,
 ) -> Vec<TrigPoly> {
     tau.into_iter()
         .zip(&model.bodies)
         .enumerate()
         .map(|(i, (t, body))| {
             if let Some(c) = &body.drive.coulomb {
-                coulomb.push((first + i, coulomb_torque(c, i)));
+                coulomb.push((first + i, coulomb_torque(c, i), coulomb_choice(c, i)));
             }
             let t = &t + &(&body.drive.viscous * &TrigPoly::sym(qd(i + 1)));
             if accelerating {

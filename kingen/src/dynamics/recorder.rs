@@ -42,6 +42,7 @@ impl Recorder {
     /// before is `k * t` of that one's temporary (bindings keep the scale first met, so that a use costs no
     /// multiplication by a constant unless it really is a multiple).
     pub(crate) fn bind(&mut self, p: TrigPoly) -> TrigPoly {
+        let p = self.through_identities(p);
         if trivial(&p) {
             return p;
         }
@@ -56,6 +57,68 @@ impl Recorder {
             }
         };
         TrigPoly::sym(temp_name(k)).scale(&(lead / bound_lead))
+    }
+
+    /// `p` with an identity applied that the temporaries hide, each being an atom, until it applies no more (a
+    /// turned pair may be one in turn): a pair turned by an angle keeps its length, so `a^2 + b^2` of temporaries
+    /// bound to `x c + y s` and `y c - x s` (a velocity carried to the next frame) is `x^2 + y^2`. Exact; it
+    /// saves the squares and sums of the turned pair where nothing else needs them.
+    fn through_identities(&self, mut p: TrigPoly) -> TrigPoly {
+        // small bindings only: the identities are between the velocities' components
+        const SMALL: usize = 8;
+        let small = |k: usize| self.bindings[k].poly().len() <= SMALL;
+        let temp = |a: &Atom| match a {
+            Atom::Sym(n) => temp_index(*n).filter(|k| small(*k)),
+            _ => None,
+        };
+        for _ in 0..8 {
+            let mut squared = BTreeSet::new();
+            for (m, _) in p.poly().terms() {
+                for (a, e) in m.pairs() {
+                    if let (Some(k), 2) = (temp(a), e) {
+                        squared.insert(k);
+                    }
+                }
+            }
+            let squared: Vec<usize> = squared.into_iter().collect();
+            let turned = squared
+                .iter()
+                .enumerate()
+                .find_map(|(i, &a)| squared[i + 1..].iter().find_map(|&b| self.turned_pair(&p, a, b)));
+            match turned {
+                Some(q) => p = q,
+                None => break,
+            }
+        }
+        p
+    }
+
+    /// `p` with each `m (a^2 + b^2)` written `m (x^2 + y^2)`, when temporaries `a` and `b` are a turned pair of
+    /// `x` and `y` (their squares sum to two squares of atoms); `None` when there is none.
+    fn turned_pair(&self, p: &TrigPoly, a: usize, b: usize) -> Option<TrigPoly> {
+        let sum = &self.bindings[a].pow(2) + &self.bindings[b].pow(2);
+        let squares = sum.poly().len() <= 2 && sum.poly().terms().all(|(m, _)| matches!(m.pairs(), [(_, 2)]));
+        if !squares {
+            return None;
+        }
+        let (ta, tb) = (Atom::Sym(temp_name(a)), Atom::Sym(temp_name(b)));
+        let (a2, b2) = (Mono::from_pairs(vec![(ta, 2)]), Mono::from_pairs(vec![(tb, 2)]));
+        let mut out = p.poly().clone();
+        let mut hit = false;
+        for (m, c) in p.poly().terms() {
+            if m.exponent(&ta) != 2 || m.exponent(&tb) != 0 {
+                continue;
+            }
+            let rest = m.div(&a2).expect("a^2 divides m");
+            let twin = rest.mul(&b2);
+            if p.poly().coeff(&twin) == *c {
+                out.add_term(-c.clone(), m.clone());
+                out.add_term(-c.clone(), twin);
+                out.add_scaled(c, &rest, sum.poly());
+                hit = true;
+            }
+        }
+        hit.then(|| TrigPoly::reduce(out))
     }
 
     /// Binds each component.
@@ -157,6 +220,8 @@ impl Recorder {
     /// `cos`/`sin` binding per angle used, then the temporaries, each factored; temporaries used once are
     /// inlined and unused ones dropped.
     pub(crate) fn program(&self, inputs: Vec<Name>, outputs: &[(String, TrigPoly)]) -> Program {
+        let outputs: Vec<(String, TrigPoly)> =
+            outputs.iter().map(|(n, p)| (n.clone(), self.through_identities(p.clone()))).collect();
         let polys: Vec<TrigPoly> = outputs.iter().map(|(_, p)| p.clone()).collect();
         let needed = self.needed(&polys);
         // slots: trig calls first, then the needed temporaries in order
@@ -386,6 +451,24 @@ mod tests {
         assert!((program.eval(&values).unwrap()[0] - want).abs() < 1e-14);
         // the temporary used once is inlined: only cos q1, sin q1 remain as bindings
         assert_eq!(program.lets.len(), 2, "{program:?}");
+    }
+
+    #[test]
+    fn a_turned_pair_keeps_its_length() {
+        // a = x c1 + y s1 and b = y c1 - x s1, as a velocity carried to the next frame: a^2 + b^2 = x^2 + y^2
+        let mut rec = Recorder::default();
+        let a = rec.bind(poly("x*c1 + y*s1"));
+        let b = rec.bind(poly("y*c1 - x*s1"));
+        let length = rec.bind(&(&(&a * &a) + &(&b * &b)) * &poly("z"));
+        assert_eq!(length, rec.bind(poly("x^2*z + y^2*z")), "{length:?}");
+        // and the closed forms are unchanged
+        let expanded = rec.expand(std::slice::from_ref(&length));
+        assert_eq!(expanded[0], poly("(x^2 + y^2)*z"));
+        // a pair that is not turned is left alone
+        let c = rec.bind(poly("x*c1 + y*s2"));
+        let d = rec.bind(poly("y*c1 - x*s2"));
+        let sum = &(&c * &c) + &(&d * &d);
+        assert_eq!(rec.through_identities(sum.clone()), sum);
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! order, so each lane of a batch function equals the scalar function to the bit.
 
 use super::module::{Kernel, RustOptions};
-use super::rust::{array_type, doc_lines, ident, scalar, scalar_call};
+use super::rust::{array_type, bits_type, doc_lines, ident, scalar, scalar_call};
 use crate::sym::{Func, Name};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -139,6 +139,19 @@ fn lane_functions(opts: &RustOptions, sincos: bool, atan2: bool) -> Result<Token
             }
         });
     }
+    let (t, bits) = (scalar(opts.scalar), bits_type(opts.scalar));
+    fns.extend(quote! {
+        /// `a` in the lanes where the flag `self` is 1, `b` where it is 0, through a mask of the bits (no branch).
+        #[inline(always)]
+        pub fn select(self, a: Self, b: Self) -> Self {
+            let mut out = b.0;
+            out.iter_mut().zip(self.0.iter().zip(a.0)).for_each(|(o, (c, a))| {
+                let keep = #bits::from(*c != 0.0).wrapping_neg();
+                *o = #t::from_bits((a.to_bits() & keep) | (o.to_bits() & !keep));
+            });
+            Lanes(out)
+        }
+    });
     if opts.fma {
         fns.extend(quote! {
             /// `a * b + c` of each lane through the module's `mul_add`.

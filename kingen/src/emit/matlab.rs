@@ -107,6 +107,8 @@ impl Syntax for Matlab {
             // 1 when a >= b, else 0, element-wise: no branch
             Func::Ge => format!("double({} >= {})", args[0], args[1]),
             Func::Gt => format!("double({} > {})", args[0], args[1]),
+            // MATLAB has no element-wise choice; a flag is exactly 1 or 0, so the weighted sum is the arm chosen
+            Func::Select => format!("({0}).*({1}) + (1 - ({0})).*({2})", args[0], args[1], args[2]),
             _ => format!("{}({})", f.name(), args.join(", ")),
         }
     }

@@ -107,6 +107,7 @@ pub fn module_body(robot: &Robot, kernels: &[Kernel], opts: &RustOptions) -> Res
         helpers.atan2 |= used.atan2;
         helpers.any_atan2 |= used.any_atan2;
         helpers.one_if |= used.one_if;
+        helpers.select |= used.select;
         items.extend(f);
     }
     if opts.batch {
@@ -209,6 +210,7 @@ pub fn standalone_file(doc: &str, kernels: &[Kernel], opts: &RustOptions) -> Res
         helpers.sincos_all |= used.sincos_all;
         helpers.atan2 |= used.atan2;
         helpers.one_if |= used.one_if;
+        helpers.select |= used.select;
         items.extend(f);
     }
     items.extend(helper_items(opts, helpers)?);
@@ -230,6 +232,14 @@ pub(super) fn scalar(s: Scalar) -> TokenStream {
     match s {
         Scalar::F64 => quote!(f64),
         Scalar::F32 => quote!(f32),
+    }
+}
+
+/// The unsigned integer of the scalar's width, for its bits (`select`'s mask).
+pub(super) fn bits_type(s: Scalar) -> TokenStream {
+    match s {
+        Scalar::F64 => quote!(u64),
+        Scalar::F32 => quote!(u32),
     }
 }
 
@@ -391,6 +401,8 @@ struct Helpers {
     any_atan2: bool,
     /// Some function turns a comparison into a number (`one_if`).
     one_if: bool,
+    /// Some function chooses a value by a comparison (`select`).
+    select: bool,
 }
 
 /// The `sincos` helper of the chosen backend, the fast `atan2` helper, and the fast functions themselves.
@@ -412,6 +424,18 @@ fn helper_items(opts: &RustOptions, helpers: Helpers) -> Result<TokenStream, Str
             #[inline(always)]
             fn one_if(holds: bool) -> #t {
                 #t::from(u8::from(holds))
+            }
+        });
+    }
+    let bits = bits_type(opts.scalar);
+    if helpers.select {
+        out.extend(quote! {
+            /// `a` where `holds`, else `b`: a value chosen by a comparison, through a mask of the bits (no branch
+            /// on any target).
+            #[inline(always)]
+            fn select(holds: bool, a: #t, b: #t) -> #t {
+                let keep = #bits::from(holds).wrapping_neg();
+                #t::from_bits((a.to_bits() & keep) | (b.to_bits() & !keep))
             }
         });
     }
@@ -630,7 +654,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
     let used = used_symbols(prog, &consts, &entry_angles, whole.is_some());
     let mut taken: BTreeSet<String> = prog.inputs.iter().chain(params).map(|n| n.as_str().to_string()).collect();
     taken.extend(k.args.iter().map(|a| a.name.clone()));
-    taken.extend(["p", "sincos", "atan2", "fastmath", "one_if"].map(String::from));
+    taken.extend(["p", "sincos", "atan2", "fastmath", "one_if", "select"].map(String::from));
     // a negated name costs nothing to repeat: written at its uses
     let inline: Vec<Option<Expr>> = prog
         .lets
@@ -684,7 +708,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
     for e in prog.lets.iter().chain(prog.outputs.iter().map(|o| &o.expr)) {
         e.visit(&mut |x| atan2 |= matches!(x, Expr::Call(Func::Atan2, _)));
     }
-    let one_if = emitter.one_if.get();
+    let (one_if, select) = (emitter.one_if.get(), emitter.select.get());
     Ok((
         f,
         Helpers {
@@ -693,6 +717,7 @@ fn kernel_fn(k: &Kernel, opts: &RustOptions, params: &[Name], batch: bool) -> Re
             atan2: atan2 && opts.trig == Trig::Fast,
             any_atan2: atan2,
             one_if,
+            select,
         },
     ))
 }
@@ -1309,11 +1334,22 @@ struct Emitter<'a> {
     truth: Vec<bool>,
     /// Whether some comparison was written as a number (`one_if`), so the helper is needed.
     one_if: std::cell::Cell<bool>,
+    /// Whether some value was chosen by a comparison (`select`), so the helper is needed.
+    select: std::cell::Cell<bool>,
 }
 
 impl<'a> Emitter<'a> {
     fn new(opts: &'a RustOptions, consts: &'a [Option<f64>], names: Vec<Option<Ident>>) -> Self {
-        Emitter { opts, consts, names, inline: Vec::new(), batch: false, truth: Vec::new(), one_if: Default::default() }
+        Emitter {
+            opts,
+            consts,
+            names,
+            inline: Vec::new(),
+            batch: false,
+            truth: Vec::new(),
+            one_if: Default::default(),
+            select: Default::default(),
+        }
     }
 
     fn value(&self, e: &Expr) -> Option<f64> {
@@ -1680,6 +1716,17 @@ impl<'a> Emitter<'a> {
                 self.one_if.set(true);
                 let c = self.comparison(f, args)?;
                 (quote!(one_if(#c)), Prec::Atom)
+            }
+            Func::Select => {
+                self.select.set(true);
+                let c = if super::truth::is_truth(&args[0], &self.truth) {
+                    self.truth_value(&args[0])?
+                } else {
+                    let flag = self.at(&args[0], Prec::Sum)?;
+                    quote!(#flag != 0.0)
+                };
+                let (a, b) = (self.at(&args[1], Prec::Sum)?, self.at(&args[2], Prec::Sum)?);
+                (quote!(select(#c, #a, #b)), Prec::Atom)
             }
         })
     }

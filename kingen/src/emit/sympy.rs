@@ -134,6 +134,7 @@ impl Syntax for SymPy {
             Func::Min => format!("sp.Min({a})"),
             Func::Ge => format!("sp.Piecewise((1, sp.Ge({a})), (0, True))"),
             Func::Gt => format!("sp.Piecewise((1, sp.Gt({a})), (0, True))"),
+            Func::Select => format!("sp.Piecewise(({}, sp.Ne({}, 0)), ({}, True))", args[1], args[0], args[2]),
         }
     }
     fn trig_atom(&self, f: Func, a: &Angle) -> Result<String, String> {

@@ -55,6 +55,11 @@ fn mark(e: &Expr, as_truth: bool, as_number: &mut [bool]) {
         Expr::Var(i) if !as_truth => as_number[*i] = true,
         Expr::Var(_) => {}
         Expr::Mul(fs) if as_truth => fs.iter().for_each(|f| mark(f, true, as_number)),
+        // a choice reads its flag as a truth value and its arms as numbers
+        Expr::Call(Func::Select, args) => {
+            mark(&args[0], true, as_number);
+            args[1..].iter().for_each(|a| mark(a, false, as_number));
+        }
         _ => e.children().into_iter().for_each(|c| mark(c, false, as_number)),
     }
 }

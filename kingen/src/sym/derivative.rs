@@ -96,6 +96,8 @@ fn derivative(e: &Expr, x: Name, d: &dyn Fn(usize) -> Option<Expr>, existing: &d
                     ])
                 }
                 Func::Ge | Func::Gt => zero(),
+                // the derivative of the arm chosen (the flag is constant where it is differentiable)
+                Func::Select => Expr::call(Func::Select, vec![arg(0), dargs[1].clone(), dargs[2].clone()]),
             }
         }
     }

@@ -108,6 +108,9 @@ pub enum Func {
     Ge,
     /// The strict step `gt(a, b)`: 1 when `a > b`, else 0 (Coulomb friction's `[qd > 0]`).
     Gt,
+    /// The choice `select(c, a, b)`: `a` where the flag `c` (a step or a product of steps) is 1, else `b`; a
+    /// program's Coulomb friction picks its torque so instead of weighting the steps (no multiplication).
+    Select,
 }
 
 impl Func {
@@ -124,6 +127,7 @@ impl Func {
             Func::Min => "min",
             Func::Ge => "ge",
             Func::Gt => "gt",
+            Func::Select => "select",
         }
     }
     /// How many arguments it takes.
@@ -132,6 +136,7 @@ impl Func {
         match self {
             Func::Atan2 | Func::Max | Func::Min | Func::Ge | Func::Gt => 2,
             Func::Cos | Func::Sin | Func::Sqrt | Func::Abs => 1,
+            Func::Select => 3,
         }
     }
 }
@@ -360,6 +365,7 @@ impl Expr {
                     Func::Min => x.min(ev(&args[1])?),
                     Func::Ge => f64::from(u8::from(x >= ev(&args[1])?)),
                     Func::Gt => f64::from(u8::from(x > ev(&args[1])?)),
+                    Func::Select => ev(&args[if x == 0.0 { 2 } else { 1 }])?,
                 }
             }
             Expr::Var(i) => vars[*i],

@@ -14,6 +14,7 @@ mod expr;
 mod like_terms;
 mod matrix;
 pub(crate) mod name;
+mod negation;
 mod note;
 mod ops;
 mod parse;

@@ -5,7 +5,8 @@ use std::fmt;
 use std::ops::{Add, AddAssign};
 
 /// Operation counts. A negated term of a sum is a subtraction (counted under `adds`); a lone negation under
-/// `negs`. `cos`/`sin` atoms such as `c23` are leaves (their cost is the program's, see `sincos` in a program).
+/// `negs`, unless it is the sign of a literal (`-0.5 * x`). `cos`/`sin` atoms such as `c23` are leaves (their cost
+/// is the program's, see `sincos` in a program).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct OpCount {
     /// Additions and subtractions.
@@ -22,7 +23,7 @@ pub struct OpCount {
     pub sqrts: usize,
     /// Calls of `atan2`.
     pub atan2s: usize,
-    /// `abs`, `max`, `min` and the comparison `ge`: selections, no rounding.
+    /// `abs`, `max`, `min`, the comparisons `ge`, `gt` and `select`: selections, no rounding.
     pub other: usize,
 }
 
@@ -56,7 +57,13 @@ fn count(e: &Expr, c: &mut OpCount, in_sum: bool) {
             fs.iter().for_each(|f| count(f, c, false));
         }
         Expr::Neg(x) => {
-            if !in_sum {
+            // `-0.5 * x` and `-2` are negative literals, not negations
+            let literal = match &**x {
+                Expr::Num(_) => true,
+                Expr::Mul(fs) => matches!(fs.first(), Some(Expr::Num(_))),
+                _ => false,
+            };
+            if !in_sum && !literal {
                 c.negs += 1;
             }
             count(x, c, false);
@@ -78,7 +85,7 @@ fn count(e: &Expr, c: &mut OpCount, in_sum: bool) {
                 Func::Cos | Func::Sin => c.trig += 1,
                 Func::Sqrt => c.sqrts += 1,
                 Func::Atan2 => c.atan2s += 1,
-                Func::Abs | Func::Max | Func::Min | Func::Ge | Func::Gt => c.other += 1,
+                Func::Abs | Func::Max | Func::Min | Func::Ge | Func::Gt | Func::Select => c.other += 1,
             }
             args.iter().for_each(|a| count(a, c, false));
         }

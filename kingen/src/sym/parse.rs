@@ -237,12 +237,13 @@ impl Parser {
                         "min" => Func::Min,
                         "ge" => Func::Ge,
                         "gt" => Func::Gt,
+                        "select" => Func::Select,
                         _ => {
                             return Err(ParseError {
                                 offset: at,
                                 message: format!(
-                                    "unknown function `{id}` (known: cos, sin, sqrt, atan2, abs, max, min, ge)"
-                                ),
+                                "unknown function `{id}` (known: cos, sin, sqrt, atan2, abs, max, min, ge, gt, select)"
+                            ),
                             })
                         }
                     };

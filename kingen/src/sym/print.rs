@@ -242,6 +242,10 @@ impl Printer<'_> {
                     // `[x < 0]` reads better than `[0 > x]`
                     (true, Func::Gt) if args[0].is_zero() => format!("\\left[{} < 0\\right]", args_text[1]),
                     (true, Func::Gt) => format!("\\left[{} > {}\\right]", args_text[0], args_text[1]),
+                    (true, Func::Select) => format!(
+                        "\\begin{{cases}} {} & \\text{{if }} {} \\\\ {} & \\text{{else}} \\end{{cases}}",
+                        args_text[1], args_text[0], args_text[2]
+                    ),
                 }
             }
         }

@@ -263,6 +263,7 @@ impl Program {
         let mut p = Program { inputs, lets, outputs };
         p.cancel_paired_negations();
         p.combine_like_terms();
+        super::negation::fold_negations(&mut p);
         p.drop_unused();
         p
     }

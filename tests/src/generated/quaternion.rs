@@ -53,7 +53,7 @@
 /// r33 = -2*qx^2 - 2*qy^2 + 1
 /// ```
 ///
-/// Cost: 0 sincos, 18 mul, 12 add, 3 neg; straight-line code.
+/// Cost: 0 sincos, 18 mul, 12 add; straight-line code.
 #[inline]
 #[must_use]
 pub fn matrix(q: &[f64; 4]) -> [[f64; 3]; 3] {
