@@ -7,7 +7,8 @@
 //! angle and angle sums by the addition theorems, (3) numbers every subtree so that a subtree met twice is computed
 //! once (common-subexpression elimination; signs taken out of products, and a sum whose negative is bound reused
 //! negated), (4) shares the common pairs of factors of longer products (`share.rs`), then (5) inlines the bindings
-//! used only once, combines like terms (`like_terms.rs`) and drops the unused bindings.
+//! used only once, combines like terms (`like_terms.rs`), folds negations into their users (`negation.rs`) and
+//! drops the unused bindings.
 
 use super::regroup::regroup;
 use super::{share, Angle, Expr, Func, Name, OpCount};
