@@ -374,14 +374,8 @@ impl Expr {
 
     /// Visits every sub-expression, children first.
     pub fn visit(&self, f: &mut dyn FnMut(&Expr)) {
-        match self {
-            Expr::Add(xs) | Expr::Mul(xs) | Expr::Call(_, xs) => xs.iter().for_each(|x| x.visit(f)),
-            Expr::Neg(x) | Expr::Pow(x, _) => x.visit(f),
-            Expr::Div(a, b) => {
-                a.visit(f);
-                b.visit(f);
-            }
-            _ => {}
+        for c in self.children() {
+            c.visit(f);
         }
         f(self);
     }

@@ -1,7 +1,8 @@
 //! Negations folded into their users. A binding whose value costs a negation (`t = -(a + b)`, `t = -a - b`,
 //! `t = -x * y`) is bound as its opposite where every use can take the sign instead: a term of a sum becomes a
 //! subtraction, a product with a number flips the number. Each fold is kept only when the program's count goes
-//! down, and the values are exactly the same (a negation only flips the sign bit).
+//! down. The values are the same: a negation only flips the sign bit, and the rest is the order of a sum's terms
+//! (a sum that a bound `-x` joins is flattened), which may change the last bit.
 
 use super::{Expr, OpCount, Program};
 
