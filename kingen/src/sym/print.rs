@@ -242,13 +242,35 @@ impl Printer<'_> {
                     // `[x < 0]` reads better than `[0 > x]`
                     (true, Func::Gt) if args[0].is_zero() => format!("\\left[{} < 0\\right]", args_text[1]),
                     (true, Func::Gt) => format!("\\left[{} > {}\\right]", args_text[0], args_text[1]),
-                    (true, Func::Select) => format!(
-                        "\\begin{{cases}} {} & \\text{{if }} {} \\\\ {} & \\text{{else}} \\end{{cases}}",
-                        args_text[1], args_text[0], args_text[2]
-                    ),
+                    (true, Func::Select) => self.latex_cases(args),
                 }
             }
         }
+    }
+
+    /// A choice (`select`) in LaTeX, a chain of them as one `cases`: `a` where `x > 0`, `b` where `x < 0`, ...
+    fn latex_cases(&self, args: &[Expr]) -> String {
+        let mut rows = Vec::new();
+        let mut rest = args;
+        loop {
+            let condition = match &rest[0] {
+                Expr::Call(Func::Gt, c) if c[0].is_zero() => format!("{} < 0", self.print(&c[1])),
+                Expr::Call(f @ (Func::Gt | Func::Ge), c) => {
+                    let op = if *f == Func::Gt { ">" } else { "\\ge" };
+                    format!("{} {op} {}", self.print(&c[0]), self.print(&c[1]))
+                }
+                flag => format!("{} = 1", self.print(flag)),
+            };
+            rows.push(format!("{} & {condition}", self.print(&rest[1])));
+            match &rest[2] {
+                Expr::Call(Func::Select, inner) => rest = inner,
+                otherwise => {
+                    rows.push(format!("{} & \\text{{otherwise}}", self.print(otherwise)));
+                    break;
+                }
+            }
+        }
+        format!("\\begin{{cases}} {} \\end{{cases}}", rows.join(" \\\\ "))
     }
 
     /// `e` printed, in parentheses when it binds more loosely than `context` (a short decimal is an atom).
