@@ -83,6 +83,33 @@ fn an_arm_with_twists_at_multiples_of_pi_over_12_has_exact_base_parameters_witho
     }
 }
 
+/// Generic constant twists and offsets (0.3 rad, pi/12, 0.3 + pi/4, a 17-digit decimal): their `cos` and `sin` stay
+/// atoms and the combinations are fractions in them. They are found (the elimination used to grow past its
+/// budget after minutes: `1 - cos^2` and `sin^2` were not seen as one), as many as the numeric rank, and
+/// `Y_b pi_b == Y pi` at random samples; the sines common to a fraction's parts are cancelled.
+#[test]
+fn an_arm_with_generic_constant_twists_has_its_base_parameters() {
+    let path = format!("{}/data/twisted.toml", env!("CARGO_MANIFEST_DIR"));
+    let robot = parse_robot(&std::fs::read_to_string(&path).unwrap(), &path).unwrap();
+    let id = identify(&robot).unwrap();
+    assert_eq!(numeric_rank(&id, 3, &|_| None), id.base.base.len());
+    let pi: Vec<TrigPoly> = standard_parameters(&robot).unwrap().into_iter().flatten().collect();
+    let value = |p: &TrigPoly| p.eval(&|_| None).unwrap();
+    let pi_b: Vec<f64> = id.base.values(&pi).iter().map(|f| f.eval(&|_| None).unwrap()).collect();
+    let program = id.regressor.program(None);
+    let (w, _) = stack(&program, id.columns.len(), &random_samples(3, 50, 11), &|_| None).unwrap();
+    let full = &w * nalgebra::DVector::from_vec(pi.iter().map(value).collect());
+    let mut base = nalgebra::DVector::zeros(w.nrows());
+    for (k, j) in id.base.columns().into_iter().enumerate() {
+        base += w.column(j) * pi_b[k];
+    }
+    assert!((&full - &base).norm() <= 1e-9 * (1.0 + full.norm()), "{} against {}", base, full);
+    let (code, out, err) = run_kingen(&["identify", &path]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("(1/2)*sin(0.3)/cos(0.3)*YY1"), "{out}");
+    assert!(!out.contains("1 - cos(0.3)^2"), "{out}");
+}
+
 /// Random joint positions, rates and accelerations.
 fn random_samples(n: usize, count: usize, seed: u64) -> Vec<Sample> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);

@@ -2,11 +2,14 @@
 //! the field the base-parameter elimination works in, so symbolic link lengths are handled like numbers.
 //!
 //! Kept in lowest terms only as far as cheap steps find them: a number, `cos(pi/4)` or `cos(pi/6)` (square roots
-//! with rational squares) in a monomial denominator, a monomial and a number common to both parts, and a
-//! denominator that divides the numerator (tried on small fractions only) are cleared; zero-testing is exact
-//! either way (a fraction is zero when its numerator is).
+//! with rational squares) in a monomial denominator, the sines of a constant angle common to both parts (with
+//! `1 - cos^2` counted as `sin^2`, which the canonical form writes out), a monomial and a number common to both
+//! parts, and a denominator that divides the numerator (tried on small fractions only) are cleared; zero-testing
+//! is exact either way (a fraction is zero when its numerator is). Printed, each part shows its `1 - cos^2`
+//! factors as `sin^2`.
 
-use crate::sym::{present, Atom, Expr, Mono, Poly, TrigPoly, Q};
+use crate::sym::{present, Atom, Expr, Mono, Name, Poly, TrigPoly, Q};
+use std::collections::BTreeMap;
 
 /// The largest product of the two parts' term counts for which a fraction tries the exact division.
 const EXACT_DIVISION_LIMIT: usize = 64;
@@ -52,6 +55,7 @@ impl Fraction {
                 TrigPoly::reduce(Poly::term(Q::one(), Mono::from_pairs(roots.into_iter().map(|a| (a, 1)).collect())));
             return Fraction::new(&num * &by, &den * &by);
         }
+        let (num, den) = sines_cancelled(num, den);
         // what divides every term of both parts is cancelled (a monomial, the denominator's numeric content), and
         // the denominator's first coefficient made positive
         let (_, in_num) = num.poly().content();
@@ -137,10 +141,11 @@ impl Fraction {
             return present(p);
         }
         // a numerator of negative terms only is written with its sign in front: `- 3/cos(0.3)^2`, not `(-3)/..`
-        if self.num.poly().terms().all(|(_, c)| c.is_negative()) {
-            return Expr::Neg(Box::new(Expr::div(present(&-&self.num), present(&self.den))));
+        let negative = self.num.poly().terms().all(|(_, c)| c.is_negative()) || signed_in_front(&with_sines(&self.num));
+        if negative {
+            return Expr::Neg(Box::new(Expr::div(with_sines(&-&self.num), with_sines(&self.den))));
         }
-        Expr::div(present(&self.num), present(&self.den))
+        Expr::div(with_sines(&self.num), with_sines(&self.den))
     }
 
     /// The value at the given symbols' values.
@@ -149,5 +154,156 @@ impl Fraction {
     /// The first symbol without a value.
     pub fn eval(&self, values: &dyn Fn(crate::sym::Name) -> Option<f64>) -> Result<f64, crate::sym::Name> {
         Ok(self.num.eval(values)? / self.den.eval(values)?)
+    }
+}
+
+/// The constant angles whose cosine `p` holds (the ones `1 - cos^2` may divide).
+fn cosine_angles(p: &TrigPoly) -> Vec<Name> {
+    p.poly()
+        .atoms()
+        .into_iter()
+        .filter_map(|a| match a {
+            Atom::Cos(n) if n.has_own_value() && a.known_square().is_none() => Some(n),
+            _ => None,
+        })
+        .collect()
+}
+
+/// `p / (1 - cos(a)^2)` when it divides exactly, as a polynomial in `cos(a)` (the canonical form writes
+/// `sin(a)^2` so): `p = sum P_k c^k = (1 - c^2) sum Q_k c^k` gives `Q_k = P_k + Q_(k-2)`, and the two
+/// coefficients past the quotient's degree must vanish.
+fn over_sine_square(p: &TrigPoly, a: Name) -> Option<TrigPoly> {
+    let c = Atom::Cos(a);
+    let mut by_power: BTreeMap<u32, Poly<Atom>> = BTreeMap::new();
+    for (m, k) in p.poly().terms() {
+        let e = m.exponent(&c);
+        let rest = if e == 0 { m.clone() } else { m.div(&Mono::from_pairs(vec![(c, e)])).expect("c^e divides m") };
+        by_power.entry(e).or_insert_with(Poly::zero).add_term(k.clone(), rest);
+    }
+    let degree = *by_power.keys().next_back()? as usize;
+    if degree < 2 {
+        return None;
+    }
+    let mut q: Vec<Poly<Atom>> = Vec::with_capacity(degree + 1);
+    for k in 0..=degree {
+        let mut qk = by_power.get(&(k as u32)).cloned().unwrap_or_else(Poly::zero);
+        if k >= 2 {
+            qk.add_scaled(&Q::one(), &Mono::one(), &q[k - 2]);
+        }
+        q.push(qk);
+    }
+    if !q[degree - 1].is_zero() || !q[degree].is_zero() {
+        return None;
+    }
+    let mut out = Poly::zero();
+    for (k, qk) in q.iter().enumerate().take(degree - 1) {
+        let ck = if k == 0 { Mono::one() } else { Mono::from_pairs(vec![(c, k as u32)]) };
+        out.add_scaled(&Q::one(), &ck, qk);
+    }
+    Some(TrigPoly::reduce(out))
+}
+
+/// `p` as `sin(a)^s q`: the power of `sin(a)` it holds, `1 - cos(a)^2` counting twice, and the rest.
+fn sine_power(p: &TrigPoly, a: Name) -> (u32, TrigPoly) {
+    let s = Atom::Sin(a);
+    let (_, common) = p.poly().content();
+    let mut power = common.exponent(&s);
+    let mut rest = if power == 0 {
+        p.clone()
+    } else {
+        TrigPoly::reduce(p.poly().div_term(&Q::one(), &Mono::from_pairs(vec![(s, power)])))
+    };
+    while let Some(q) = over_sine_square(&rest, a) {
+        rest = q;
+        power += 2;
+    }
+    (power, rest)
+}
+
+/// The sines of a constant angle common to both parts cancelled: `(1 - cos(0.3)^2) / (cos(0.3) sin(0.3))` is
+/// `sin(0.3) / cos(0.3)` (the canonical form writes `sin^2` as `1 - cos^2`, which the monomial cancellation
+/// cannot see). Only angles whose sine is a factor of one part are tried, which is cheap to test.
+fn sines_cancelled(mut num: TrigPoly, mut den: TrigPoly) -> (TrigPoly, TrigPoly) {
+    let sine_factor = |p: &TrigPoly, a: Name| p.poly().content().1.exponent(&Atom::Sin(a)) > 0;
+    let in_den = cosine_angles(&den);
+    let mut angles = cosine_angles(&num);
+    angles.extend(in_den.iter().copied());
+    angles.sort();
+    angles.dedup();
+    for a in angles {
+        // a sine factor of either part, or a cosine in both (`1 - cos^2` may divide each)
+        let both = in_den.contains(&a) && num.poly().atoms().contains(&Atom::Cos(a));
+        if !both && !sine_factor(&num, a) && !sine_factor(&den, a) {
+            continue;
+        }
+        let ((pn, rn), (pd, rd)) = (sine_power(&num, a), sine_power(&den, a));
+        let cancelled = pn.min(pd);
+        if cancelled == 0 {
+            continue;
+        }
+        let sine = TrigPoly::sin(a);
+        num = &rn * &sine.pow(pn - cancelled);
+        den = &rd * &sine.pow(pd - cancelled);
+    }
+    (num, den)
+}
+
+/// An expression that prints with a minus sign in front (`-sin(a)^2`, `-2*x`).
+fn signed_in_front(e: &Expr) -> bool {
+    match e {
+        Expr::Neg(_) => true,
+        Expr::Num(q) => q.is_negative(),
+        Expr::Mul(fs) => fs.first().is_some_and(signed_in_front),
+        _ => false,
+    }
+}
+
+/// A part of a fraction presented, with the powers of `1 - cos(a)^2` it holds written as `sin(a)^2`.
+fn with_sines(p: &TrigPoly) -> Expr {
+    let mut rest = p.clone();
+    let mut sines = Vec::new();
+    for a in cosine_angles(p) {
+        let mut k = 0;
+        while let Some(q) = over_sine_square(&rest, a) {
+            rest = q;
+            k += 2;
+        }
+        if k > 0 {
+            sines.push(Expr::pow(Expr::Sin(crate::sym::Angle::single(a)), k));
+        }
+    }
+    if sines.is_empty() {
+        return present(p);
+    }
+    sines.push(present(&rest));
+    Expr::mul(sines)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sym::{text, Name};
+
+    fn twist() -> Name {
+        Name::constant_angle(Q::from(3) / Q::from(10), Q::zero())
+    }
+
+    #[test]
+    fn the_sines_of_a_constant_angle_cancel() {
+        let a = twist();
+        let (c, s) = (TrigPoly::cos(a), TrigPoly::sin(a));
+        // (1 - cos^2) / (cos sin) is sin / cos
+        let f = Fraction::new(&TrigPoly::one() - &(&c * &c), &c * &s);
+        assert_eq!(f, Fraction { num: s.clone(), den: c.clone() });
+        // (1 - cos^2)^2 in a denominator is sin^4: 7/(cos sin (1 - cos^2)^2) keeps its value and is written so
+        let square = &TrigPoly::one() - &(&c * &c);
+        let g = Fraction::new(TrigPoly::int(7), &(&c * &s) * &(&square * &square));
+        assert_eq!(text(&g.to_expr()), "7/(sin(0.3)^5*cos(0.3))", "{g:?}");
+        let v = |_: Name| None;
+        let (x, y) = (0.3f64.cos(), 0.3f64.sin());
+        assert!((g.eval(&v).unwrap() - 7.0 / (x * y.powi(5))).abs() < 1e-9);
+        // a numerator that 1 - cos^2 does not divide is left as it was
+        let h = Fraction::new(&TrigPoly::one() - &c, &c * &s);
+        assert_eq!(h, Fraction { num: &TrigPoly::one() - &c, den: &c * &s });
     }
 }
