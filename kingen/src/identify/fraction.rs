@@ -203,21 +203,21 @@ fn over_sine_square(p: &TrigPoly, a: Name) -> Option<TrigPoly> {
     Some(TrigPoly::reduce(out))
 }
 
-/// `p` as `sin(a)^s q`: the power of `sin(a)` it holds, `1 - cos(a)^2` counting twice, and the rest.
+/// `p` as `sin(a)^k q`: the power of `sin(a)` it holds, `1 - cos(a)^2` counting twice, and the rest. A sine
+/// divides `p` exactly when `1 - cos(a)^2` divides `p sin(a)` (the canonical form has no `sin(a)^2`), which finds
+/// it also where a term holds it as `1 - cos(a)^2`.
 fn sine_power(p: &TrigPoly, a: Name) -> (u32, TrigPoly) {
-    let s = Atom::Sin(a);
-    let (_, common) = p.poly().content();
-    let mut power = common.exponent(&s);
-    let mut rest = if power == 0 {
-        p.clone()
-    } else {
-        TrigPoly::reduce(p.poly().div_term(&Q::one(), &Mono::from_pairs(vec![(s, power)])))
-    };
-    while let Some(q) = over_sine_square(&rest, a) {
-        rest = q;
-        power += 2;
+    let sine = TrigPoly::sin(a);
+    let (mut power, mut rest) = (0, p.clone());
+    loop {
+        if let Some(q) = over_sine_square(&rest, a) {
+            (power, rest) = (power + 2, q);
+        } else if let Some(q) = over_sine_square(&(&rest * &sine), a) {
+            (power, rest) = (power + 1, q);
+        } else {
+            return (power, rest);
+        }
     }
-    (power, rest)
 }
 
 /// The sines of a constant angle common to both parts cancelled: `(1 - cos(0.3)^2) / (cos(0.3) sin(0.3))` is
@@ -272,11 +272,42 @@ fn with_sines(p: &TrigPoly) -> Expr {
             sines.push(Expr::pow(Expr::Sin(crate::sym::Angle::single(a)), k));
         }
     }
+    let rest = with_sine_pairs(&rest);
     if sines.is_empty() {
+        return rest;
+    }
+    sines.push(rest);
+    Expr::mul(sines)
+}
+
+/// A polynomial presented with each pair of terms `k m cos(a)^2 - k m` written `-k m sin(a)^2`
+/// (`0.08*cos(0.3)^2 - 0.08` is `-0.08*sin(0.3)^2`).
+fn with_sine_pairs(p: &TrigPoly) -> Expr {
+    let mut rest = p.poly().clone();
+    let mut pairs = Vec::new();
+    for a in cosine_angles(p) {
+        let c2 = Mono::from_pairs(vec![(Atom::Cos(a), 2)]);
+        let found: Vec<(Mono<Atom>, Q)> = rest
+            .terms()
+            .filter_map(|(m, k)| {
+                let base = m.div(&c2)?;
+                (base.exponent(&Atom::Cos(a)) == 0 && rest.coeff(&base) == -k.clone()).then(|| (base, k.clone()))
+            })
+            .collect();
+        for (base, k) in found {
+            rest.add_term(-k.clone(), base.mul(&c2));
+            rest.add_term(k.clone(), base.clone());
+            let sine_square = Expr::pow(Expr::Sin(crate::sym::Angle::single(a)), 2);
+            pairs.push(Expr::mul(vec![present(&TrigPoly::reduce(Poly::term(-k, base))), sine_square]));
+        }
+    }
+    if pairs.is_empty() {
         return present(p);
     }
-    sines.push(present(&rest));
-    Expr::mul(sines)
+    let rest = TrigPoly::reduce(rest);
+    let mut terms = if rest.is_zero() { Vec::new() } else { vec![present(&rest)] };
+    terms.extend(pairs);
+    Expr::add(terms)
 }
 
 #[cfg(test)]
@@ -302,6 +333,13 @@ mod tests {
         let v = |_: Name| None;
         let (x, y) = (0.3f64.cos(), 0.3f64.sin());
         assert!((g.eval(&v).unwrap() - 7.0 / (x * y.powi(5))).abs() < 1e-9);
+        // a sine that a term holds as 1 - cos^2 is found: (x (1 - cos^2) + y cos sin) / (cos sin) = (x sin + y cos) / cos
+        let (x, y) = (TrigPoly::sym(Name::new("x").unwrap()), TrigPoly::sym(Name::new("y").unwrap()));
+        let hidden = Fraction::new(&(&x * &square) + &(&(&y * &c) * &s), &c * &s);
+        assert_eq!(hidden, Fraction { num: &(&x * &s) + &(&y * &c), den: c.clone() });
+        // printed, k cos^2 - k is -k sin^2
+        assert_eq!(text(&with_sines(&(&(&c * &c).scale(&Q::from(3)) - &TrigPoly::int(2)))), "3*cos(0.3)^2 - 2");
+        assert_eq!(text(&with_sines(&(&(&c * &c) - &(&TrigPoly::one() + &x)))), "-x - sin(0.3)^2");
         // a numerator that 1 - cos^2 does not divide is left as it was
         let h = Fraction::new(&TrigPoly::one() - &c, &c * &s);
         assert_eq!(h, Fraction { num: &TrigPoly::one() - &c, den: &c * &s });
