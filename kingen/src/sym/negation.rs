@@ -4,6 +4,7 @@
 //! down. The values are the same: a negation only flips the sign bit, and the rest is the order of a sum's terms
 //! (a sum that a bound `-x` joins is flattened), which may change the last bit.
 
+use super::program::collect_direct_vars;
 use super::{Expr, OpCount, Program};
 
 /// Arithmetic and negations: what a fold may save.
@@ -80,7 +81,7 @@ fn with_opposite(e: &Expr, i: usize) -> Option<Expr> {
                 return None;
             }
             let terms = ts.iter().zip(mapped).map(|(t, m)| m.unwrap_or_else(|| t.clone()));
-            Some(positive_first(terms.map(|t| if let Expr::Neg(x) = &t { cancel(x) } else { t }).collect()))
+            Some(positive_first(terms.collect()))
         }
         Expr::Mul(fs) => {
             let mapped: Vec<Option<Expr>> = fs.iter().map(|f| with_opposite(f, i)).collect();
@@ -102,10 +103,7 @@ fn with_opposite(e: &Expr, i: usize) -> Option<Expr> {
                 .collect();
             Some(signed_product(factors, negative))
         }
-        Expr::Neg(x) => with_opposite(x, i).map(|m| match m {
-            Expr::Neg(y) => *y,
-            m => Expr::Neg(Box::new(m)),
-        }),
+        Expr::Neg(x) => with_opposite(x, i).map(Expr::neg),
         Expr::Pow(b, k) => with_opposite(b, i).map(|m| match m {
             Expr::Neg(y) if k % 2 == 0 => Expr::Pow(y, *k),
             Expr::Neg(y) => Expr::Neg(Box::new(Expr::Pow(y, *k))),
@@ -132,14 +130,6 @@ fn with_opposite(e: &Expr, i: usize) -> Option<Expr> {
             }
             Some(Expr::Call(*f, xs.iter().zip(mapped).map(|(x, m)| m.unwrap_or_else(|| x.clone())).collect()))
         }
-    }
-}
-
-/// A negated term whose operand is itself a negation: the two cancel.
-fn cancel(x: &Expr) -> Expr {
-    match x {
-        Expr::Neg(y) => (**y).clone(),
-        x => Expr::Neg(Box::new(x.clone())),
     }
 }
 
@@ -183,52 +173,50 @@ pub(super) fn fold_negations(p: &mut Program) {
         o.expr = tidy(&o.expr);
     }
     let n = p.lets.len();
-    for i in 0..n {
-        let body = &p.lets[i];
-        // `-x` of a leaf: every use reads `x` and takes the sign; else the binding becomes its opposite
-        let leaf = match body {
-            Expr::Neg(x) if matches!(**x, Expr::Var(_) | Expr::Sym(_)) => Some((**x).clone()),
-            _ => None,
+    // who reads each binding directly (a fold only rewrites readers; a bound `-x` read as `x` adds readers of
+    // an earlier binding, which is past its turn)
+    let mut readers: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut direct = Vec::new();
+    for (k, e) in p.lets.iter().chain(p.outputs.iter().map(|o| &o.expr)).enumerate() {
+        direct.clear();
+        collect_direct_vars(e, &mut direct);
+        direct.sort_unstable();
+        direct.dedup();
+        direct.iter().for_each(|&j| readers[j].push(k));
+    }
+    for (i, readers) in readers.iter().enumerate() {
+        let users = |p: &Program| -> Vec<(usize, Expr)> {
+            readers.iter().filter_map(|&k| with_opposite(read(p, k), i).map(|m| (k, m))).collect()
         };
-        let flipped = match &leaf {
-            Some(x) => x.clone(),
-            None => opposite(body),
-        };
-        let mut saving = cost(body) as isize - cost(&flipped) as isize;
-        if leaf.is_none() && (saving <= 0 || matches!(flipped, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_))) {
-            continue;
-        }
-        let read = |e: &Expr| {
-            let m = with_opposite(e, i)?;
-            Some(match &leaf {
-                Some(x) => m.map_vars(&|j| if j == i { x.clone() } else { Expr::Var(j) }),
-                None => m,
-            })
-        };
-        let users: Vec<(usize, Expr)> = p
-            .lets
-            .iter()
-            .chain(p.outputs.iter().map(|o| &o.expr))
-            .enumerate()
-            .skip(i + 1)
-            .filter_map(|(k, e)| read(e).map(|m| (k, m)))
-            .collect();
-        let at = |p: &Program, k: usize| if k < n { p.lets[k].clone() } else { p.outputs[k - n].expr.clone() };
-        if leaf.is_some() {
-            // a use that takes the sign for free (a sum, a number) reads the name itself; so does a binding
-            // left a sum of negated terms only, which is folded in its turn (the emitters write the negation
-            // inline there anyway); the binding stays for the other uses
-            for (k, m) in users {
-                let added = cost(&m) as isize - cost(&at(p, k)) as isize;
-                let foldable = k < n && matches!(&m, Expr::Add(ts) if ts.iter().all(negated_term));
-                if added <= 0 || (added == 1 && foldable) {
-                    put(p, k, m);
+        if let Expr::Neg(x) = &p.lets[i] {
+            if matches!(**x, Expr::Var(_) | Expr::Sym(_)) {
+                // a bound `-x` of a leaf: a use that takes the sign for free (a sum, a number) reads `x` itself;
+                // so does a binding left a sum of negated terms only, which is folded in its turn (the emitters
+                // write the negation inline there anyway); the binding stays for the other uses
+                let x = (**x).clone();
+                for (k, m) in users(p) {
+                    let m = m.map_vars(&|j| if j == i { x.clone() } else { Expr::Var(j) });
+                    let added = cost(&m) as isize - cost(read(p, k)) as isize;
+                    let foldable = k < n && matches!(&m, Expr::Add(ts) if ts.iter().all(negated_term));
+                    if added <= 0 || (added == 1 && foldable) {
+                        put(p, k, m);
+                    }
                 }
+                continue;
             }
+        }
+        // any other binding that costs a negation is bound as its opposite, when its users' count grows less
+        let flipped = opposite(&p.lets[i]);
+        if matches!(flipped, Expr::Var(_) | Expr::Sym(_) | Expr::Num(_)) {
             continue;
         }
+        let mut saving = cost(&p.lets[i]) as isize - cost(&flipped) as isize;
+        if saving <= 0 {
+            continue;
+        }
+        let users = users(p);
         for (k, m) in &users {
-            saving -= cost(m) as isize - cost(&at(p, *k)) as isize;
+            saving -= cost(m) as isize - cost(read(p, *k)) as isize;
         }
         if saving <= 0 {
             continue;
@@ -238,6 +226,11 @@ pub(super) fn fold_negations(p: &mut Program) {
             put(p, k, m);
         }
     }
+}
+
+/// Binding `k`, or output `k - lets` past the bindings.
+fn read(p: &Program, k: usize) -> &Expr {
+    p.lets.get(k).unwrap_or_else(|| &p.outputs[k - p.lets.len()].expr)
 }
 
 /// Puts `e` in place of binding `k`, or of output `k - lets` past the bindings.

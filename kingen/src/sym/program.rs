@@ -453,7 +453,7 @@ impl Program {
     }
 }
 
-fn collect_direct_vars(e: &Expr, out: &mut Vec<usize>) {
+pub(super) fn collect_direct_vars(e: &Expr, out: &mut Vec<usize>) {
     e.visit(&mut |x| {
         if let Expr::Var(i) = x {
             out.push(*i);
