@@ -1,6 +1,6 @@
 //! The operation counts of the PUMA 560's generated programs (issue 23's targets: `fk` <= 70, `jacobian` <= 60,
-//! `inverse_dynamics` <= 330 for the rigid arm, mul + add + neg, trig apart; with the drives held at what it
-//! reached), and the programs' values against the numeric path on 10,000 random configurations:
+//! `inverse_dynamics` <= 330, mul + add + neg, trig apart; the rigid arm's held at what it reached), and the
+//! programs' values against the numeric path on 10,000 random configurations:
 //! the cheaper programs (shared pairs of factors, regrouped constants, signs taken out, a rotation column as a
 //! cross product) compute the same thing.
 
@@ -38,15 +38,15 @@ fn the_puma_programs_meet_their_operation_targets() {
     let [fk, jacobian, id] = costs(&["fk", "jacobian", "inverse_dynamics"], &[])[..] else { panic!("three kernels") };
     assert!(fk <= 70, "fk costs {fk} operations");
     assert!(jacobian <= 60, "jacobian costs {jacobian} operations");
-    // issue 23's 330 was set when puma560-dyn had no drives (its inverse dynamics then cost 427): the rigid arm's
-    // program. 403 about the centres of mass, 335 in Khalil and Kleinfinger's form, 322 with the wrist flange
-    // written in its frame at q6 = 0, 315 with the negations folded and the turned pairs' squares summed.
+    // with the drives (the rotors' inertia and the viscous and Coulomb friction): 447 before the grouping, 379
+    // after it, 366 with the wrist flange written in its frame at q6 = 0, 341 with the Coulomb torque chosen
+    // (`select`), the negations folded and the turned pairs' squares summed, 329 with the recursion in units of
+    // the PUMA's repeated length (a2 = d4) and the temporaries written out where their terms cancel
+    assert!(id <= 330, "inverse_dynamics costs {id} operations");
+    // the rigid arm: 403 about the centres of mass, 335 in Khalil and Kleinfinger's form, 322 with the flange, 315
+    // with the negations and the turned pairs, 304 now; this holds what was gained
     let [rigid] = costs(&["inverse_dynamics"], &["--rigid"])[..] else { panic!("one kernel") };
-    assert!(rigid <= 330, "the rigid arm's inverse_dynamics costs {rigid} operations");
-    // the drives add the rotors' inertia and the viscous and Coulomb friction: 447 before the grouping, 379 after
-    // it, 366 with the flange, 341 with the Coulomb torque chosen (`select`), the negations folded and the turned
-    // pairs' squares summed; this holds what was gained
-    assert!(id <= 341, "inverse_dynamics costs {id} operations");
+    assert!(rigid <= 304, "the rigid arm's inverse_dynamics costs {rigid} operations");
 }
 
 #[test]

@@ -9,9 +9,11 @@
 //! The recursion is Khalil and Kleinfinger's customised form: each body's equations about `B_i` with its first
 //! moment and its inertia there (no acceleration of the centre of mass), `w' x p + w x (w x p)` as `U p` with `U`
 //! formed once per body, Euler's equation linear in the inertias, and the inertial parameters grouped
-//! (`grouping.rs`), so that the products of the parameters the grouping removes are never formed. For the
-//! PUMA 560 this is 322 operations for the rigid arm's `tau`, where the form about the centres of mass took 403
-//! (335 before the wrist flange was written in its frame at `q6 = 0`, see [`carrying_rotations`]).
+//! (`grouping.rs`), so that the products of the parameters the grouping removes are never formed. The recursion
+//! runs in a unit of length of its own when that is cheaper ([`length_unit`], [`in_units`]): the PUMA's `a2 =
+//! d4` then multiplies nothing. For the PUMA 560 this is 304 operations for the rigid arm's `tau`, where the
+//! form about the centres of mass took 403 (335 before the wrist flange was written in its frame at `q6 = 0`, see
+//! [`carrying_rotations`]; 315 in metres).
 
 use super::composite;
 use super::friction::{coulomb_choice, coulomb_torque};
@@ -34,6 +36,8 @@ pub struct NewtonEuler {
     /// The drives' Coulomb friction, added to the program's output of that index (not a polynomial, so not
     /// in the closed forms of [`NewtonEuler::expand`]): as written (the steps) and as computed (the choices).
     coulomb: Vec<(usize, Expr, Expr)>,
+    /// The program, once built (choosing the length unit builds it).
+    program: std::sync::OnceLock<Program>,
 }
 
 impl NewtonEuler {
@@ -46,12 +50,16 @@ impl NewtonEuler {
     /// The straight-line program: inputs `q`, `qd`, `qdd` (those used), parameters as free symbols.
     #[must_use]
     pub fn program(&self) -> Program {
-        let mut p = self.recorder.program(self.inputs.clone(), &self.outputs);
-        for (k, _, friction) in &self.coulomb {
-            let out = &mut p.outputs[*k];
-            out.expr = Expr::add(vec![std::mem::replace(&mut out.expr, Expr::int(0)), friction.clone()]);
-        }
-        p
+        self.program
+            .get_or_init(|| {
+                let mut p = self.recorder.program(self.inputs.clone(), &self.outputs);
+                for (k, _, friction) in &self.coulomb {
+                    let out = &mut p.outputs[*k];
+                    out.expr = Expr::add(vec![std::mem::replace(&mut out.expr, Expr::int(0)), friction.clone()]);
+                }
+                p
+            })
+            .clone()
     }
 
     /// The exact closed form of every output, the temporaries substituted back and expanded (without the
@@ -92,7 +100,32 @@ impl NewtonEuler {
 /// When a kinematic or inertial parameter is not a polynomial.
 pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, DeriveError> {
     let model = model(robot)?;
-    let links = grouped(&model);
+    if what.iter().all(|q| *q == Quantity::Mass) {
+        // the composite-rigid-body mass matrix has no lever arms in it to spare
+        return Ok(derive(robot, &model, what, &Q::one()));
+    }
+    Ok(cheapest(&model, |unit| derive(robot, &model, what, unit)))
+}
+
+/// The derivation in the length unit that gives the shorter program: the metre, or [`length_unit`]'s. The
+/// closed forms are the same in both (the unit is exact arithmetic); only the program's numbers differ.
+fn cheapest(model: &Model, derive: impl Fn(&Q) -> NewtonEuler) -> NewtonEuler {
+    let plain = derive(&Q::one());
+    let Some(unit) = length_unit(model) else { return plain };
+    let scaled = derive(&unit);
+    let count = |d: &NewtonEuler| {
+        let c = d.program().op_count();
+        c.arithmetic() + c.negs
+    };
+    if count(&scaled) < count(&plain) {
+        scaled
+    } else {
+        plain
+    }
+}
+
+fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEuler {
+    let links = grouped(model);
     let n = robot.dof();
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
@@ -104,7 +137,7 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     for quantity in what {
         match quantity {
             Quantity::Mass => {
-                let lower = composite::mass_matrix(&model, &links, &mut rec);
+                let lower = composite::mass_matrix(model, &links, &mut rec);
                 for i in 0..n {
                     for j in 0..n {
                         // the lower triangle, mirrored: M is symmetric
@@ -114,24 +147,24 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
             }
             Quantity::Coriolis => {
                 uses_qd = true;
-                let v = torques(&model, &links, &mut rec, &symbols(qd), &zeros, &no_gravity);
+                let v = torques(model, &links, &mut rec, &symbols(qd), &zeros, &no_gravity, unit);
                 outputs.extend(v.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
             Quantity::Gravity => {
-                let g = torques(&model, &links, &mut rec, &zeros, &zeros, &model.gravity);
+                let g = torques(model, &links, &mut rec, &zeros, &zeros, &model.gravity, unit);
                 outputs.extend(g.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
             Quantity::Friction => {
                 uses_qd = true;
                 let rigid = vec![TrigPoly::zero(); n];
-                let f = with_drives(&model, rigid, false, outputs.len(), &mut coulomb);
+                let f = with_drives(model, rigid, false, outputs.len(), &mut coulomb);
                 outputs.extend(f.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
             Quantity::Torque => {
                 uses_qd = true;
                 uses_qdd = true;
-                let t = torques(&model, &links, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity);
-                let t = with_drives(&model, t, true, outputs.len(), &mut coulomb);
+                let t = torques(model, &links, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity, unit);
+                let t = with_drives(model, t, true, outputs.len(), &mut coulomb);
                 outputs.extend(t.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
         }
@@ -143,7 +176,7 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     if uses_qdd {
         inputs.extend((1..=n).map(qdd));
     }
-    Ok(NewtonEuler { recorder: rec, outputs, inputs, coulomb })
+    NewtonEuler { recorder: rec, outputs, inputs, coulomb, program: std::sync::OnceLock::new() }
 }
 
 /// What forward dynamics needs, by Newton–Euler: the lower triangle of `M` (outputs `M{i}{j}`, `i >= j`, as
@@ -154,24 +187,28 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
 /// As [`newton_euler`].
 pub(crate) fn mass_and_bias(robot: &Robot) -> Result<NewtonEuler, DeriveError> {
     let model = model(robot)?;
-    let links = grouped(&model);
+    Ok(cheapest(&model, |unit| mass_and_bias_in(robot, &model, unit)))
+}
+
+fn mass_and_bias_in(robot: &Robot, model: &Model, unit: &Q) -> NewtonEuler {
+    let links = grouped(model);
     let n = robot.dof();
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
     let zeros = vec![TrigPoly::zero(); n];
-    let lower = composite::mass_matrix(&model, &links, &mut rec);
+    let lower = composite::mass_matrix(model, &links, &mut rec);
     for (i, row) in lower.iter().enumerate() {
         outputs
             .extend(row[..=i].iter().enumerate().map(|(j, m)| (entry_name(Quantity::Mass, i, Some(j), n), m.clone())));
     }
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();
-    let bias = torques(&model, &links, &mut rec, &rates, &zeros, &model.gravity);
+    let bias = torques(model, &links, &mut rec, &rates, &zeros, &model.gravity, unit);
     let mut coulomb = Vec::new();
-    let bias = with_drives(&model, bias, false, outputs.len(), &mut coulomb);
+    let bias = with_drives(model, bias, false, outputs.len(), &mut coulomb);
     outputs.extend(bias.into_iter().enumerate().map(|(i, p)| (format!("b{}", i + 1), p)));
     let mut inputs: Vec<Name> = robot.joint_names();
     inputs.extend((1..=n).map(qd));
-    Ok(NewtonEuler { recorder: rec, outputs, inputs, coulomb })
+    NewtonEuler { recorder: rec, outputs, inputs, coulomb, program: std::sync::OnceLock::new() }
 }
 
 /// The rigid-body torques `tau` plus the drives: the rotors' `G^2 Jm qdd_i` (when `accelerating`) and the
@@ -316,10 +353,42 @@ impl JointMotion<'_> {
     }
 }
 
+/// A link's parameters for a recursion in the length unit `unit` (accelerations in `unit/s^2`, forces times
+/// `unit`, moments as they are): `m unit^2`, `h unit`, `J`. Then `F' = m' a' + U h' = unit F`, `N = J w' + w x J
+/// w + h' x a'`, and a lever `p x f` is `(p / unit) x f'`.
+fn in_units(link: &LinkInertia, unit: &Q) -> LinkInertia {
+    LinkInertia {
+        mass: link.mass.scale(&(unit.clone() * unit.clone())),
+        moment: vec3::scale(unit, &link.moment),
+        inertia: link.inertia.clone(),
+    }
+}
+
+/// The length the recursion takes as its unit: the one the links' spans repeat most (the PUMA's `a2 = d4`), so
+/// that the multiplications by it disappear from the levers and the accelerations; `None` when no span has a
+/// numeric length.
+fn length_unit(model: &Model) -> Option<Q> {
+    let mut seen: Vec<(Q, usize)> = Vec::new();
+    for c in spans(&model.bodies).iter().flatten() {
+        let Some(x) = c.as_constant().map(|x| x.abs()) else { continue };
+        if x.is_zero() {
+            continue;
+        }
+        match seen.iter_mut().find(|(y, _)| *y == x) {
+            Some((_, k)) => *k += 1,
+            None => seen.push((x, 1)),
+        }
+    }
+    // the most frequent, the first met among equals
+    seen.iter().rev().max_by_key(|(_, k)| *k).map(|(x, _)| x.clone()).filter(|x| !x.is_one())
+}
+
 /// One Newton–Euler pass: the joint torques for the given rates, accelerations and gravity. Each body's
 /// Newton–Euler equations are taken about its reference point `B_i` with its parameters `links[i]` (mass `m`,
 /// first moment `h`, inertia `J` about `B_i`; Khalil and Kleinfinger's form, which needs no acceleration of the
-/// centre of mass): `F = m a + w' x h + w x (w x h)`, `N = J w' + w x (J w) + h x a`.
+/// centre of mass): `F = m a + w' x h + w x (w x h)`, `N = J w' + w x (J w) + h x a`. Lengths are in units of
+/// `unit` metres ([`in_units`]); the torques come out in newton metres (forces along prismatic joints in
+/// newtons) whatever it is.
 fn torques(
     model: &Model,
     links: &[LinkInertia],
@@ -327,9 +396,19 @@ fn torques(
     qd: &[TrigPoly],
     qdd: &[TrigPoly],
     gravity: &V3,
+    unit: &Q,
 ) -> Vec<TrigPoly> {
     let bodies = &model.bodies;
-    let span = spans(bodies);
+    let per_unit = Q::one() / unit.clone();
+    let span: Vec<V3> = spans(bodies).iter().map(|s| vec3::scale(&per_unit, s)).collect();
+    let links: Vec<LinkInertia> = links.iter().map(|l| in_units(l, unit)).collect();
+    let links = &links[..];
+    let gravity = &vec3::scale(&per_unit, gravity);
+    // a prismatic joint's rates are lengths per second, in the unit too
+    let linear = |i: usize, x: &TrigPoly| match bodies[i].kind {
+        JointKind::Revolute => x.clone(),
+        JointKind::Prismatic => x.scale(&per_unit),
+    };
     let rot = carrying_rotations(bodies, links);
     // The world as body 0: at rest, its reference point at the origin, accelerating upward at -g so that
     // gravity acts on every link at once.
@@ -343,7 +422,8 @@ fn torques(
         // acceleration of B_i as a point of body i-1, in frame i-1
         let at_b = rec.bind3(vec3::add(&accel, &vec3::mul(&turning, &span[i])));
         let a = &body.axis;
-        let joint = JointMotion { kind: body.kind, axis: a, qd: &qd[i], qdd: &qdd[i] };
+        let (rate, acceleration) = (linear(i, &qd[i]), linear(i, &qdd[i]));
+        let joint = JointMotion { kind: body.kind, axis: a, qd: &rate, qdd: &acceleration };
         (omega, omega_dot, accel) = joint.propagate(rec, &rot[i], &omega, &omega_dot, &at_b);
         turning = rec.bind_matrix(turning_matrix(&omega, &omega_dot));
         let h = &link.moment;
@@ -370,8 +450,70 @@ fn torques(
         nm = rec.bind3(vec3::add(&vec3::add(moment, &rn), &lever));
         tau[i] = match bodies[i].kind {
             JointKind::Revolute => vec3::dot(&bodies[i].axis, &nm),
-            JointKind::Prismatic => vec3::dot(&bodies[i].axis, &f),
+            JointKind::Prismatic => vec3::dot(&bodies[i].axis, &f).scale(&per_unit),
         };
     }
     tau
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{builtin, parse_robot};
+
+    /// Lengths that repeat (0.3 twice), a prismatic joint (its rate a length too), masses and first moments off
+    /// the axes: every term of the recursion meets the unit.
+    const PRISMATIC_ARM: &str = r#"
+        name = "rpr"
+        convention = "standard"
+        [[joint]]
+        type = "revolute"
+        d = 0.3
+        alpha = "pi/2"
+        mass = 2
+        com = [0.01, -0.1, 0.02]
+        inertia = [0.02, 0.03, 0.04, 0.001, 0, 0]
+        [[joint]]
+        type = "prismatic"
+        a = 0.3
+        alpha = "-pi/2"
+        mass = 1.5
+        com = [-0.05, 0.01, 0.2]
+        inertia = [0.01, 0.02, 0.015, 0, 0.002, 0]
+        [[joint]]
+        type = "revolute"
+        a = 0.12
+        mass = 0.7
+        com = [-0.06, 0.01, 0]
+        inertia = [0.004, 0.005, 0.003, 0, 0, 0.0005]
+    "#;
+
+    #[test]
+    fn the_recursion_in_another_length_unit_has_the_same_closed_forms_exactly() {
+        let arm = parse_robot(PRISMATIC_ARM, "rpr.toml").unwrap();
+        for robot in [builtin("puma560-dyn").unwrap(), arm] {
+            let model = model(&robot).unwrap();
+            let unit = length_unit(&model).expect("a repeated length");
+            let metre = derive(&robot, &model, &Quantity::ALL, &Q::one());
+            let other = derive(&robot, &model, &Quantity::ALL, &unit);
+            assert_eq!(metre.expand(), other.expand(), "{}: in units of {unit}", robot.name);
+        }
+    }
+
+    #[test]
+    fn the_unit_is_the_length_the_spans_repeat_most() {
+        let model = model(&builtin("puma560-dyn").unwrap()).unwrap();
+        // a2 = d4 = 0.4318 m, a3 = 0.0203 m and d3 = 0.15005 m once each
+        assert_eq!(length_unit(&model), Some(Q::parse_decimal("0.4318").unwrap()));
+        // the PUMA's program in that unit: the levers of a2 and d4 and the gravity's scale are multiplications
+        // fewer (the choice is the cheaper program of the two)
+        let cost = |d: &NewtonEuler| {
+            let c = d.program().op_count();
+            c.arithmetic() + c.negs
+        };
+        let robot = builtin("puma560-dyn").unwrap();
+        let metre = cost(&derive(&robot, &model, &[Quantity::Torque], &Q::one()));
+        let chosen = cost(&newton_euler(&robot, &[Quantity::Torque]).unwrap());
+        assert!(chosen + 8 <= metre, "{chosen} against {metre} in metres");
+    }
 }

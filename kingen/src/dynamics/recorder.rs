@@ -85,12 +85,43 @@ impl Recorder {
                 .iter()
                 .enumerate()
                 .find_map(|(i, &a)| squared[i + 1..].iter().find_map(|&b| self.turned_pair(&p, a, b)));
-            match turned {
+            match turned.or_else(|| self.written_out(&p)) {
                 Some(q) => p = q,
                 None => break,
             }
         }
         p
+    }
+
+    /// `p` with a temporary written out where that cancels terms: `k t4 - k t3` of `t4 = t3 + x` is `k x`. The
+    /// temporaries are atoms, so the sum cannot see that its two terms differ by little; `None` when none
+    /// cancels.
+    fn written_out(&self, p: &TrigPoly) -> Option<TrigPoly> {
+        // a binding of two or three terms, read linearly: what can cancel against another term of `p`
+        const SHORT: usize = 3;
+        let mut temps: BTreeSet<usize> = BTreeSet::new();
+        for (m, _) in p.poly().terms() {
+            for (a, e) in m.pairs() {
+                if let (Atom::Sym(n), 1) = (a, e) {
+                    temps.extend(temp_index(*n).filter(|k| (2..=SHORT).contains(&self.bindings[*k].poly().len())));
+                }
+            }
+        }
+        // a term of the binding, times the rest of a term that reads it, is a term of `p` already
+        let meets = |k: usize| {
+            let t = Atom::Sym(temp_name(k));
+            let unit = Mono::atom(t);
+            p.poly()
+                .terms()
+                .filter(|(m, _)| m.exponent(&t) == 1)
+                .filter_map(|(m, _)| m.div(&unit))
+                .any(|rest| self.bindings[k].poly().terms().any(|(b, _)| !p.poly().coeff(&rest.mul(b)).is_zero()))
+        };
+        temps.into_iter().filter(|&k| meets(k)).find_map(|k| {
+            let binding = &self.bindings[k];
+            let q = p.substitute(&|n| (temp_index(n) == Some(k)).then(|| binding.clone()), &|_| None);
+            (q.poly().len() < p.poly().len()).then_some(q)
+        })
     }
 
     /// `p` with each `m (a^2 + b^2)` written `m (x^2 + y^2)`, when temporaries `a` and `b` are a turned pair of
@@ -469,6 +500,19 @@ mod tests {
         let d = rec.bind(poly("y*c1 - x*s2"));
         let sum = &(&c * &c) + &(&d * &d);
         assert_eq!(rec.through_identities(sum.clone()), sum);
+    }
+
+    #[test]
+    fn a_temporary_is_written_out_where_its_terms_cancel() {
+        // t1 = t0 + z s2 (an angular acceleration's component and its sum with a term): 3 t0 - 3 t1 is -3 z s2
+        let mut rec = Recorder::default();
+        let t0 = rec.bind(poly("x*c1 + y*s1"));
+        let t1 = rec.bind(&t0 + &poly("z*s2"));
+        assert_eq!(rec.len(), 2, "a sum that cancels nothing is bound as it is");
+        let difference = &(&t0 - &t1).scale(&Q::from(3)) + &poly("w");
+        let bound = rec.bind(difference.clone());
+        assert_eq!(bound, rec.bind(poly("w - 3*z*s2")));
+        assert_eq!(rec.expand(std::slice::from_ref(&bound)), rec.expand(&[difference]));
     }
 
     #[test]
