@@ -8,23 +8,27 @@
 //! components along the earlier axes are `M_ij`. Only the upper triangle is computed; Newton–Euler's `n`
 //! passes with a unit acceleration each compute every entry twice over.
 
-use super::grouping::{rotated, shifted_inertia, spans, LinkInertia};
+use super::grouping::{rotated, shifted_inertia, LinkInertia};
 use super::model::Model;
 use super::recorder::Recorder;
+use super::units::{in_units, spans_in};
 use super::vec3::{self, M3, V3};
 use crate::robot::JointKind;
-use crate::sym::TrigPoly;
+use crate::sym::{TrigPoly, Q};
 
 /// A composite body in the frame of its first joint, about that joint's reference point.
 type Composite = LinkInertia;
 
 /// The lower triangle of `M` (`out[i][j]`, `j <= i`), every entry a temporary of `rec` or an exact polynomial;
-/// `links` are the bodies' parameters about their reference points (grouped or not).
-pub(crate) fn mass_matrix(model: &Model, links: &[LinkInertia], rec: &mut Recorder) -> Vec<Vec<TrigPoly>> {
+/// `links` are the bodies' parameters about their reference points (grouped or not), the lengths in units of
+/// `unit` metres (`units.rs`: the momenta's forces times `unit`, their moments as they are).
+pub(crate) fn mass_matrix(model: &Model, links: &[LinkInertia], rec: &mut Recorder, unit: &Q) -> Vec<Vec<TrigPoly>> {
     let bodies = &model.bodies;
     let n = bodies.len();
+    let per_unit = Q::one() / unit.clone();
     // span[i]: from B_(i-1) to B_i, in frame i-1
-    let span = spans(bodies);
+    let span = spans_in(bodies, unit);
+    let links: Vec<LinkInertia> = links.iter().map(|l| in_units(l, unit)).collect();
     let mut m = vec![vec![TrigPoly::zero(); n]; n];
     let mut outer: Option<Composite> = None;
     for i in (0..n).rev() {
@@ -52,11 +56,15 @@ pub(crate) fn mass_matrix(model: &Model, links: &[LinkInertia], rec: &mut Record
         let a = &bodies[i].axis;
         let (mut torque, mut force) = match bodies[i].kind {
             JointKind::Revolute => (vec3::mul(&inertia, a), vec3::cross(a, &here.moment)),
-            JointKind::Prismatic => (vec3::cross(&here.moment, a), vec3::times(&here.mass, a)),
+            // a unit rate along the axis is `1 / unit` in the unit
+            JointKind::Prismatic => (
+                vec3::scale(&per_unit, &vec3::cross(&here.moment, a)),
+                vec3::scale(&per_unit, &vec3::times(&here.mass, a)),
+            ),
         };
         let along = |k: usize, torque: &V3, force: &V3| match bodies[k].kind {
             JointKind::Revolute => vec3::dot(&bodies[k].axis, torque),
-            JointKind::Prismatic => vec3::dot(&bodies[k].axis, force),
+            JointKind::Prismatic => vec3::dot(&bodies[k].axis, force).scale(&per_unit),
         };
         // the rotor turns with joint i alone
         m[i][i] = &along(i, &torque, &force) + &bodies[i].drive.armature;

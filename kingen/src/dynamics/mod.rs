@@ -27,6 +27,7 @@ mod recorder;
 pub(crate) use recorder::Recorder;
 mod regressor;
 pub mod standard_parameters;
+mod units;
 mod vec3;
 
 pub use derivatives::{forward_dynamics_derivatives_program, inverse_dynamics_derivatives_program};

@@ -10,16 +10,17 @@
 //! moment and its inertia there (no acceleration of the centre of mass), `w' x p + w x (w x p)` as `U p` with `U`
 //! formed once per body, Euler's equation linear in the inertias, and the inertial parameters grouped
 //! (`grouping.rs`), so that the products of the parameters the grouping removes are never formed. The recursion
-//! runs in a unit of length of its own when that is cheaper ([`length_unit`], [`in_units`]): the PUMA's `a2 =
+//! runs in a unit of length of its own when that is cheaper (`units.rs`): the PUMA's `a2 =
 //! d4` then multiplies nothing. For the PUMA 560 this is 304 operations for the rigid arm's `tau`, where the
 //! form about the centres of mass took 403 (335 before the wrist flange was written in its frame at `q6 = 0`, see
 //! [`carrying_rotations`]; 315 in metres).
 
 use super::composite;
 use super::friction::{coulomb_choice, coulomb_torque};
-use super::grouping::{grouped, spans, turn_invariant, LinkInertia};
+use super::grouping::{grouped, turn_invariant, LinkInertia};
 use super::model::{model, Body, Model};
 use super::recorder::Recorder;
+use super::units::{in_units, length_unit, spans_in};
 use super::vec3::{self, M3, V3};
 use super::{entry_name, qd, qdd, Quantity};
 use crate::kinematics::DeriveError;
@@ -100,10 +101,6 @@ impl NewtonEuler {
 /// When a kinematic or inertial parameter is not a polynomial.
 pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, DeriveError> {
     let model = model(robot)?;
-    if what.iter().all(|q| *q == Quantity::Mass) {
-        // the composite-rigid-body mass matrix has no lever arms in it to spare
-        return Ok(derive(robot, &model, what, &Q::one()));
-    }
     Ok(cheapest(&model, |unit| derive(robot, &model, what, unit)))
 }
 
@@ -137,7 +134,7 @@ fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEu
     for quantity in what {
         match quantity {
             Quantity::Mass => {
-                let lower = composite::mass_matrix(model, &links, &mut rec);
+                let lower = composite::mass_matrix(model, &links, &mut rec, unit);
                 for i in 0..n {
                     for j in 0..n {
                         // the lower triangle, mirrored: M is symmetric
@@ -196,7 +193,7 @@ fn mass_and_bias_in(robot: &Robot, model: &Model, unit: &Q) -> NewtonEuler {
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
     let zeros = vec![TrigPoly::zero(); n];
-    let lower = composite::mass_matrix(model, &links, &mut rec);
+    let lower = composite::mass_matrix(model, &links, &mut rec, unit);
     for (i, row) in lower.iter().enumerate() {
         outputs
             .extend(row[..=i].iter().enumerate().map(|(j, m)| (entry_name(Quantity::Mass, i, Some(j), n), m.clone())));
@@ -353,36 +350,6 @@ impl JointMotion<'_> {
     }
 }
 
-/// A link's parameters for a recursion in the length unit `unit` (accelerations in `unit/s^2`, forces times
-/// `unit`, moments as they are): `m unit^2`, `h unit`, `J`. Then `F' = m' a' + U h' = unit F`, `N = J w' + w x J
-/// w + h' x a'`, and a lever `p x f` is `(p / unit) x f'`.
-fn in_units(link: &LinkInertia, unit: &Q) -> LinkInertia {
-    LinkInertia {
-        mass: link.mass.scale(&(unit.clone() * unit.clone())),
-        moment: vec3::scale(unit, &link.moment),
-        inertia: link.inertia.clone(),
-    }
-}
-
-/// The length the recursion takes as its unit: the one the links' spans repeat most (the PUMA's `a2 = d4`), so
-/// that the multiplications by it disappear from the levers and the accelerations; `None` when no span has a
-/// numeric length.
-fn length_unit(model: &Model) -> Option<Q> {
-    let mut seen: Vec<(Q, usize)> = Vec::new();
-    for c in spans(&model.bodies).iter().flatten() {
-        let Some(x) = c.as_constant().map(|x| x.abs()) else { continue };
-        if x.is_zero() {
-            continue;
-        }
-        match seen.iter_mut().find(|(y, _)| *y == x) {
-            Some((_, k)) => *k += 1,
-            None => seen.push((x, 1)),
-        }
-    }
-    // the most frequent, the first met among equals
-    seen.iter().rev().max_by_key(|(_, k)| *k).map(|(x, _)| x.clone()).filter(|x| !x.is_one())
-}
-
 /// One Newton–Euler pass: the joint torques for the given rates, accelerations and gravity. Each body's
 /// Newton–Euler equations are taken about its reference point `B_i` with its parameters `links[i]` (mass `m`,
 /// first moment `h`, inertia `J` about `B_i`; Khalil and Kleinfinger's form, which needs no acceleration of the
@@ -400,7 +367,7 @@ fn torques(
 ) -> Vec<TrigPoly> {
     let bodies = &model.bodies;
     let per_unit = Q::one() / unit.clone();
-    let span: Vec<V3> = spans(bodies).iter().map(|s| vec3::scale(&per_unit, s)).collect();
+    let span = spans_in(bodies, unit);
     let links: Vec<LinkInertia> = links.iter().map(|l| in_units(l, unit)).collect();
     let links = &links[..];
     let gravity = &vec3::scale(&per_unit, gravity);
