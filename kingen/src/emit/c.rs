@@ -124,17 +124,13 @@ impl Syntax for CSyntax {
             // the comparison's value, 1 or 0, as a number: no branch
             Func::Ge => format!("(({})({} >= {}))", c_type(self.scalar), args[0], args[1]),
             Func::Gt => format!("(({})({} > {}))", c_type(self.scalar), args[0], args[1]),
-            // a flag is 1 or 0, so it is the condition itself; a comparison's is written as the comparison
-            Func::Select => {
-                let cast = format!("(({})(", c_type(self.scalar));
-                let comparison = args[0].strip_prefix(&cast).and_then(|c| c.strip_suffix("))"));
-                let condition = match comparison {
-                    Some(c) if !c.contains(&cast) => format!("({c})"),
-                    _ => args[0].clone(),
-                };
-                format!("({condition} ? {} : {})", args[1], args[2])
-            }
+            // a flag is 1 or 0, so it is a condition itself
+            Func::Select => format!("({} ? {} : {})", args[0], args[1], args[2]),
         }
+    }
+    fn comparison(&self, f: Func, args: &[String]) -> String {
+        let op = if f == Func::Ge { ">=" } else { ">" };
+        format!("({} {op} {})", args[0], args[1])
     }
 }
 

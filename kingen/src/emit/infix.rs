@@ -33,6 +33,16 @@ pub trait Syntax {
     fn symbol(&self, name: &str) -> String;
     /// A call of `f` on printed arguments, as an atom (`ge` included: `1` when `a >= b`, else `0`).
     fn call(&self, f: Func, args: &[String]) -> String;
+    /// `a >= b` (`Func::Ge`) or `a > b` (`Func::Gt`) as the condition of a [`Syntax::select`]; by default its
+    /// value as a number, 1 or 0 ([`Syntax::call`]), for a language with no boolean of its own.
+    fn comparison(&self, f: Func, args: &[String]) -> String {
+        self.call(f, args)
+    }
+    /// `select(c, a, b)`: `a` where the condition holds, else `b`; by default the call of `select` on the
+    /// condition as printed.
+    fn select(&self, condition: &Condition, a: &str, b: &str) -> String {
+        self.call(Func::Select, &[condition.text().to_string(), a.to_string(), b.to_string()])
+    }
     /// `c23` or `s1`: a trig atom of a closed form (programs have none: they bind every sine and cosine).
     ///
     /// # Errors
@@ -52,6 +62,26 @@ pub trait Syntax {
     /// The quotient operator: `/`, or MATLAB's element-wise `./`.
     fn over(&self) -> &'static str {
         "/"
+    }
+}
+
+/// The condition of a `select` as printed: a comparison written by [`Syntax::comparison`], or a flag's value (1
+/// or 0: a bound comparison, or any other expression).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Condition {
+    /// `a >= b` or `a > b`, in the language's form for a condition.
+    Comparison(String),
+    /// A number that is 1 where the condition holds, 0 elsewhere.
+    Flag(String),
+}
+
+impl Condition {
+    /// The printed condition, whichever kind.
+    #[must_use]
+    pub fn text(&self) -> &str {
+        match self {
+            Condition::Comparison(s) | Condition::Flag(s) => s,
+        }
     }
 }
 
@@ -196,13 +226,25 @@ impl<S: Syntax + ?Sized> Infix<'_, S> {
                 let (a, b) = (self.at(a, Prec::Product)?, self.at(b, Prec::Unary)?);
                 (format!("{a} {} {b}", self.syntax.over()), Prec::Product)
             }
-            Expr::Call(f, args) => {
-                let args: Vec<String> = args.iter().map(|a| self.at(a, Prec::Sum)).collect::<Result<_, _>>()?;
-                (self.syntax.call(*f, &args), Prec::Atom)
+            Expr::Call(Func::Select, args) if args.len() == 3 => {
+                let condition = match &args[0] {
+                    Expr::Call(g @ (Func::Ge | Func::Gt), xs) => {
+                        Condition::Comparison(self.syntax.comparison(*g, &self.each(xs)?))
+                    }
+                    c => Condition::Flag(self.at(c, Prec::Sum)?),
+                };
+                let (a, b) = (self.at(&args[1], Prec::Sum)?, self.at(&args[2], Prec::Sum)?);
+                (self.syntax.select(&condition, &a, &b), Prec::Atom)
             }
+            Expr::Call(f, args) => (self.syntax.call(*f, &self.each(args)?), Prec::Atom),
             Expr::Cos(a) => (self.syntax.trig_atom(Func::Cos, a)?, Prec::Atom),
             Expr::Sin(a) => (self.syntax.trig_atom(Func::Sin, a)?, Prec::Atom),
         })
+    }
+
+    /// The arguments of a call, each printed whole.
+    fn each(&self, args: &[Expr]) -> Result<Vec<String>, String> {
+        args.iter().map(|a| self.at(a, Prec::Sum)).collect()
     }
 
     fn product(&self, fs: &[Expr]) -> Result<String, String> {

@@ -107,10 +107,15 @@ impl Syntax for Matlab {
             // 1 when a >= b, else 0, element-wise: no branch
             Func::Ge => format!("double({} >= {})", args[0], args[1]),
             Func::Gt => format!("double({} > {})", args[0], args[1]),
-            // MATLAB has no element-wise choice; a flag is exactly 1 or 0, so the weighted sum is the arm chosen
+            // MATLAB has no element-wise choice; a flag is exactly 1 or 0 (a comparison's logical array is
+            // too), so the weighted sum is the arm chosen
             Func::Select => format!("({0}).*({1}) + (1 - ({0})).*({2})", args[0], args[1], args[2]),
             _ => format!("{}({})", f.name(), args.join(", ")),
         }
+    }
+    fn comparison(&self, f: Func, args: &[String]) -> String {
+        let op = if f == Func::Ge { ">=" } else { ">" };
+        format!("{} {op} {}", args[0], args[1])
     }
     fn times(&self) -> &'static str {
         ".*"

@@ -50,15 +50,13 @@ impl Syntax for NumPy {
             // 1.0 when a >= b, else 0.0, element-wise: no branch, no np.where
             Func::Ge => return format!("np.greater_equal({}).astype(float)", args.join(", ")),
             Func::Gt => return format!("np.greater({}).astype(float)", args.join(", ")),
-            // a flag is 1.0 or 0.0, which np.where reads as true or false; a comparison's is its boolean array
-            Func::Select => {
-                let condition = match args[0].strip_suffix(".astype(float)") {
-                    Some(c) if c.starts_with("np.greater") && !c.contains(".astype(") => c,
-                    _ => &args[0],
-                };
-                return format!("np.where({condition}, {}, {})", args[1], args[2]);
-            }
+            // a flag is 1.0 or 0.0, which np.where reads as true or false
+            Func::Select => "np.where",
         };
+        format!("{name}({})", args.join(", "))
+    }
+    fn comparison(&self, f: Func, args: &[String]) -> String {
+        let name = if f == Func::Ge { "np.greater_equal" } else { "np.greater" };
         format!("{name}({})", args.join(", "))
     }
 }

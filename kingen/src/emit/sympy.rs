@@ -6,7 +6,7 @@
 //! The script ends with `inputs` (every symbol, joints first) and `closed_forms` (entry name -> expression, in
 //! order), and the matrix the entries form when they form one (`T`, `J`, `M`).
 
-use super::infix::{Bindings, Infix, Prec, Syntax};
+use super::infix::{Bindings, Condition, Infix, Prec, Syntax};
 use crate::sym::{Angle, Expr, Func, Name, Q};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
@@ -137,6 +137,16 @@ impl Syntax for SymPy {
             Func::Select => format!("sp.Piecewise(({}, sp.Ne({}, 0)), ({}, True))", args[1], args[0], args[2]),
         }
     }
+    fn comparison(&self, f: Func, args: &[String]) -> String {
+        let relation = if f == Func::Ge { "sp.Ge" } else { "sp.Gt" };
+        format!("{relation}({})", args.join(", "))
+    }
+    fn select(&self, condition: &Condition, a: &str, b: &str) -> String {
+        match condition {
+            Condition::Comparison(c) => format!("sp.Piecewise(({a}, {c}), ({b}, True))"),
+            Condition::Flag(f) => self.call(Func::Select, &[f.clone(), a.to_string(), b.to_string()]),
+        }
+    }
     fn trig_atom(&self, f: Func, a: &Angle) -> Result<String, String> {
         let call = format!("sp.{}({})", f.name(), self.angle(a));
         match a.joint_digits() {
@@ -226,5 +236,18 @@ mod tests {
         assert!(s.contains("sp.Rational(2159, 5000)") && s.contains("d4 = sp.Symbol(\"d4\", real=True)"), "{s}");
         assert!(s.contains("inputs = [q1, q2, q3, d4]"), "{s}");
         assert_eq!(py_variable("J1,10"), "J1_10");
+    }
+
+    #[test]
+    fn a_choice_on_a_comparison_is_a_piecewise_on_the_relation_and_on_a_flag_its_value() {
+        let e = parse("select(gt(qd1, 0), 2.5, select(x, -1.5, 0))").unwrap();
+        let s = script("friction", &[("tau1".into(), e)], None).unwrap();
+        assert!(
+            s.contains(
+                "sp.Piecewise((sp.Rational(5, 2), sp.Gt(qd1, sp.Integer(0))), (sp.Piecewise((-sp.Rational(3, 2), \
+                 sp.Ne(x, 0)), (sp.Integer(0), True)), True))"
+            ),
+            "{s}"
+        );
     }
 }
