@@ -20,7 +20,7 @@ use super::friction::{coulomb_choice, coulomb_torque};
 use super::grouping::{grouped, turn_invariant, LinkInertia};
 use super::model::{model, Body, Model};
 use super::recorder::Recorder;
-use super::units::{in_units, length_unit, spans_in};
+use super::units::{in_units, length_units, spans_in};
 use super::vec3::{self, M3, V3};
 use super::{entry_name, qd, qdd, Quantity};
 use crate::kinematics::DeriveError;
@@ -104,21 +104,23 @@ pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, Der
     Ok(cheapest(&model, |unit| derive(robot, &model, what, unit)))
 }
 
-/// The derivation in the length unit that gives the shorter program: the metre, or [`length_unit`]'s. The
+/// The derivation in the length unit that gives the shorter program: the metre, or one of [`length_units`]. The
 /// closed forms are the same in both (the unit is exact arithmetic); only the program's numbers differ.
 fn cheapest(model: &Model, derive: impl Fn(&Q) -> NewtonEuler) -> NewtonEuler {
-    let plain = derive(&Q::one());
-    let Some(unit) = length_unit(model) else { return plain };
-    let scaled = derive(&unit);
     let count = |d: &NewtonEuler| {
         let c = d.program().op_count();
         c.arithmetic() + c.negs
     };
-    if count(&scaled) < count(&plain) {
-        scaled
-    } else {
-        plain
+    let mut best = derive(&Q::one());
+    let mut best_count = count(&best);
+    for unit in length_units(model) {
+        let scaled = derive(&unit);
+        let c = count(&scaled);
+        if c < best_count {
+            (best, best_count) = (scaled, c);
+        }
     }
+    best
 }
 
 fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEuler {
@@ -460,7 +462,7 @@ mod tests {
         let arm = parse_robot(PRISMATIC_ARM, "rpr.toml").unwrap();
         for robot in [builtin("puma560-dyn").unwrap(), arm] {
             let model = model(&robot).unwrap();
-            let unit = length_unit(&model).expect("a repeated length");
+            let unit = length_units(&model)[0].clone();
             let metre = derive(&robot, &model, &Quantity::ALL, &Q::one());
             let other = derive(&robot, &model, &Quantity::ALL, &unit);
             assert_eq!(metre.expand(), other.expand(), "{}: in units of {unit}", robot.name);
@@ -471,7 +473,7 @@ mod tests {
     fn the_unit_is_the_length_the_spans_repeat_most() {
         let model = model(&builtin("puma560-dyn").unwrap()).unwrap();
         // a2 = d4 = 0.4318 m, a3 = 0.0203 m and d3 = 0.15005 m once each
-        assert_eq!(length_unit(&model), Some(Q::parse_decimal("0.4318").unwrap()));
+        assert_eq!(length_units(&model), [Q::parse_decimal("0.4318").unwrap()]);
         // the PUMA's program in that unit: the levers of a2 and d4 and the gravity's scale are multiplications
         // fewer (the choice is the cheaper program of the two)
         let cost = |d: &NewtonEuler| {

@@ -20,10 +20,12 @@ pub(super) fn in_units(link: &LinkInertia, unit: &Q) -> LinkInertia {
     }
 }
 
-/// The length the recursion takes as its unit: the one the links' spans repeat most (the PUMA's `a2 = d4`), so
-/// that the multiplications by it disappear from the levers and the accelerations; `None` when no span has a
-/// numeric length.
-pub(super) fn length_unit(model: &Model) -> Option<Q> {
+/// The lengths the recursion may take as its unit: of those the links' spans repeat most (the PUMA's `a2 =
+/// d4`), the first met and the longest (a long link is in more of the levers: the UR5's `a2 = 0.425 m` saves 8
+/// operations of its mass matrix and inverse dynamics where its `d1 = 0.089 m` saves none), so that the
+/// multiplications by it disappear from the levers and the accelerations; none when no span has a numeric
+/// length. Which is cheaper is for the program to tell.
+pub(super) fn length_units(model: &Model) -> Vec<Q> {
     let mut seen: Vec<(Q, usize)> = Vec::new();
     for c in spans(&model.bodies).iter().flatten() {
         let Some(x) = c.as_constant().map(|x| x.abs()) else { continue };
@@ -35,8 +37,12 @@ pub(super) fn length_unit(model: &Model) -> Option<Q> {
             None => seen.push((x, 1)),
         }
     }
-    // the most frequent, the first met among equals
-    seen.iter().rev().max_by_key(|(_, k)| *k).map(|(x, _)| x.clone()).filter(|x| !x.is_one())
+    let most = seen.iter().map(|(_, k)| *k).max().unwrap_or(0);
+    let frequent: Vec<Q> = seen.into_iter().filter(|(_, k)| *k == most).map(|(x, _)| x).collect();
+    let mut units: Vec<Q> = frequent.first().into_iter().chain(frequent.iter().max()).cloned().collect();
+    units.dedup();
+    units.retain(|x| !x.is_one());
+    units
 }
 
 /// [`spans`] in units of `unit`.
