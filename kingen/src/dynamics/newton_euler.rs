@@ -101,16 +101,14 @@ impl NewtonEuler {
 /// When a kinematic or inertial parameter is not a polynomial.
 pub fn newton_euler(robot: &Robot, what: &[Quantity]) -> Result<NewtonEuler, DeriveError> {
     let model = model(robot)?;
-    Ok(cheapest(&model, |unit| derive(robot, &model, what, unit)))
+    let links = grouped(&model);
+    Ok(cheapest(&model, |unit| derive(robot, &model, &links, what, unit)))
 }
 
 /// The derivation in the length unit that gives the shorter program: the metre, or one of [`length_units`]. The
 /// closed forms are the same in both (the unit is exact arithmetic); only the program's numbers differ.
 fn cheapest(model: &Model, derive: impl Fn(&Q) -> NewtonEuler) -> NewtonEuler {
-    let count = |d: &NewtonEuler| {
-        let c = d.program().op_count();
-        c.arithmetic() + c.negs
-    };
+    let count = |d: &NewtonEuler| d.program().op_count().operations();
     let mut best = derive(&Q::one());
     let mut best_count = count(&best);
     for unit in length_units(model) {
@@ -123,8 +121,7 @@ fn cheapest(model: &Model, derive: impl Fn(&Q) -> NewtonEuler) -> NewtonEuler {
     best
 }
 
-fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEuler {
-    let links = grouped(model);
+fn derive(robot: &Robot, model: &Model, links: &[LinkInertia], what: &[Quantity], unit: &Q) -> NewtonEuler {
     let n = robot.dof();
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
@@ -136,7 +133,7 @@ fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEu
     for quantity in what {
         match quantity {
             Quantity::Mass => {
-                let lower = composite::mass_matrix(model, &links, &mut rec, unit);
+                let lower = composite::mass_matrix(model, links, &mut rec, unit);
                 for i in 0..n {
                     for j in 0..n {
                         // the lower triangle, mirrored: M is symmetric
@@ -146,11 +143,11 @@ fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEu
             }
             Quantity::Coriolis => {
                 uses_qd = true;
-                let v = torques(model, &links, &mut rec, &symbols(qd), &zeros, &no_gravity, unit);
+                let v = torques(model, links, &mut rec, &symbols(qd), &zeros, &no_gravity, unit);
                 outputs.extend(v.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
             Quantity::Gravity => {
-                let g = torques(model, &links, &mut rec, &zeros, &zeros, &model.gravity, unit);
+                let g = torques(model, links, &mut rec, &zeros, &zeros, &model.gravity, unit);
                 outputs.extend(g.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
             Quantity::Friction => {
@@ -162,7 +159,7 @@ fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEu
             Quantity::Torque => {
                 uses_qd = true;
                 uses_qdd = true;
-                let t = torques(model, &links, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity, unit);
+                let t = torques(model, links, &mut rec, &symbols(qd), &symbols(qdd), &model.gravity, unit);
                 let t = with_drives(model, t, true, outputs.len(), &mut coulomb);
                 outputs.extend(t.into_iter().enumerate().map(|(i, p)| (entry_name(*quantity, i, None, n), p)));
             }
@@ -186,22 +183,22 @@ fn derive(robot: &Robot, model: &Model, what: &[Quantity], unit: &Q) -> NewtonEu
 /// As [`newton_euler`].
 pub(crate) fn mass_and_bias(robot: &Robot) -> Result<NewtonEuler, DeriveError> {
     let model = model(robot)?;
-    Ok(cheapest(&model, |unit| mass_and_bias_in(robot, &model, unit)))
+    let links = grouped(&model);
+    Ok(cheapest(&model, |unit| mass_and_bias_in(robot, &model, &links, unit)))
 }
 
-fn mass_and_bias_in(robot: &Robot, model: &Model, unit: &Q) -> NewtonEuler {
-    let links = grouped(model);
+fn mass_and_bias_in(robot: &Robot, model: &Model, links: &[LinkInertia], unit: &Q) -> NewtonEuler {
     let n = robot.dof();
     let mut rec = Recorder::default();
     let mut outputs = Vec::new();
     let zeros = vec![TrigPoly::zero(); n];
-    let lower = composite::mass_matrix(model, &links, &mut rec, unit);
+    let lower = composite::mass_matrix(model, links, &mut rec, unit);
     for (i, row) in lower.iter().enumerate() {
         outputs
             .extend(row[..=i].iter().enumerate().map(|(j, m)| (entry_name(Quantity::Mass, i, Some(j), n), m.clone())));
     }
     let rates: Vec<TrigPoly> = (1..=n).map(|i| TrigPoly::sym(qd(i))).collect();
-    let bias = torques(model, &links, &mut rec, &rates, &zeros, &model.gravity, unit);
+    let bias = torques(model, links, &mut rec, &rates, &zeros, &model.gravity, unit);
     let mut coulomb = Vec::new();
     let bias = with_drives(model, bias, false, outputs.len(), &mut coulomb);
     outputs.extend(bias.into_iter().enumerate().map(|(i, p)| (format!("b{}", i + 1), p)));
@@ -462,9 +459,9 @@ mod tests {
         let arm = parse_robot(PRISMATIC_ARM, "rpr.toml").unwrap();
         for robot in [builtin("puma560-dyn").unwrap(), arm] {
             let model = model(&robot).unwrap();
-            let unit = length_units(&model)[0].clone();
-            let metre = derive(&robot, &model, &Quantity::ALL, &Q::one());
-            let other = derive(&robot, &model, &Quantity::ALL, &unit);
+            let (unit, links) = (length_units(&model)[0].clone(), grouped(&model));
+            let metre = derive(&robot, &model, &links, &Quantity::ALL, &Q::one());
+            let other = derive(&robot, &model, &links, &Quantity::ALL, &unit);
             assert_eq!(metre.expand(), other.expand(), "{}: in units of {unit}", robot.name);
         }
     }
@@ -476,12 +473,9 @@ mod tests {
         assert_eq!(length_units(&model), [Q::parse_decimal("0.4318").unwrap()]);
         // the PUMA's program in that unit: the levers of a2 and d4 and the gravity's scale are multiplications
         // fewer (the choice is the cheaper program of the two)
-        let cost = |d: &NewtonEuler| {
-            let c = d.program().op_count();
-            c.arithmetic() + c.negs
-        };
+        let cost = |d: &NewtonEuler| d.program().op_count().operations();
         let robot = builtin("puma560-dyn").unwrap();
-        let metre = cost(&derive(&robot, &model, &[Quantity::Torque], &Q::one()));
+        let metre = cost(&derive(&robot, &model, &grouped(&model), &[Quantity::Torque], &Q::one()));
         let chosen = cost(&newton_euler(&robot, &[Quantity::Torque]).unwrap());
         assert!(chosen + 8 <= metre, "{chosen} against {metre} in metres");
     }

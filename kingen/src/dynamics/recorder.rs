@@ -329,8 +329,7 @@ fn monomial(c: &Q, m: &Mono<Atom>, leaf: &dyn Fn(&Atom) -> Expr) -> Expr {
 }
 
 fn cost(e: &Expr) -> usize {
-    let c = OpCount::of(e);
-    c.arithmetic() + c.negs
+    OpCount::of(e).operations()
 }
 
 /// A cheap form of a small polynomial for a program: greedy multivariate Horner (pull out the atom most terms

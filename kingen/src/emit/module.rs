@@ -595,10 +595,7 @@ fn kernel_with_program(
 /// are a right-handed orthonormal frame), whichever costs the fewest operations: a column computed by its own
 /// closed form can cost far more than the six products of a cross product (the PUMA's `s` column).
 fn transforms_program(inputs: Vec<Name>, outputs: Vec<(String, Expr)>) -> Program {
-    let cost = |p: &Program| {
-        let c = p.op_count();
-        c.arithmetic() + c.negs
-    };
+    let cost = |p: &Program| p.op_count().operations();
     let mut chosen = outputs.clone();
     let mut best = Program::build(inputs.clone(), chosen.clone());
     for frame in 0..outputs.len() / 16 {

@@ -9,8 +9,7 @@ use super::{Expr, OpCount, Program};
 
 /// Arithmetic and negations: what a fold may save.
 fn cost(e: &Expr) -> usize {
-    let c = OpCount::of(e);
-    c.arithmetic() + c.negs
+    OpCount::of(e).operations()
 }
 
 /// A term that a sum writes as a subtraction.
@@ -276,10 +275,7 @@ mod tests {
         let before = program();
         let mut after = before.clone();
         fold_negations(&mut after);
-        let count = |p: &Program| {
-            let c = p.op_count();
-            c.arithmetic() + c.negs
-        };
+        let count = |p: &Program| p.op_count().operations();
         assert!(count(&after) < count(&before), "{} -> {}: {after:?}", count(&before), count(&after));
         // `t0` is bound as `a + b`; `t4 = t1 - d` became `-c - d` and is folded in its turn
         assert_eq!(after.lets[0], x("a + b"));

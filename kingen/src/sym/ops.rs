@@ -33,6 +33,12 @@ impl OpCount {
     pub fn arithmetic(&self) -> usize {
         self.adds + self.muls + self.divs
     }
+    /// Arithmetic operations and lone negations: what the program passes minimise (`mul + add + neg`, trig and
+    /// selections apart).
+    #[must_use]
+    pub fn operations(&self) -> usize {
+        self.arithmetic() + self.negs
+    }
     /// The count for one expression.
     #[must_use]
     pub fn of(e: &Expr) -> OpCount {

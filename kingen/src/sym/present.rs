@@ -229,8 +229,7 @@ fn normalise_sin(a: Angle) -> (DAtom, Q) {
 /// The cost that factoring minimises: arithmetic operations plus lone negations.
 #[must_use]
 pub fn cost(e: &Expr) -> usize {
-    let c = OpCount::of(e);
-    c.arithmetic() + c.negs
+    OpCount::of(e).operations()
 }
 
 /// Factors a presentation polynomial into a compact expression (multivariate Horner with a small search).
